@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.16)
+project(quadsmc VERSION 0.1.0 DESCRIPTION "Sliding-mode control of quadrotors, header-only" LANGUAGES CXX)
+
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(QUADSMC_TOP_LEVEL ON)
+else()
+  set(QUADSMC_TOP_LEVEL OFF)
+endif()
+
+option(QUADSMC_BUILD_TESTS "Build the tests" ${QUADSMC_TOP_LEVEL})
+option(QUADSMC_BUILD_APPS "Build quad_sim" ${QUADSMC_TOP_LEVEL})
+option(QUADSMC_INSTALL "Generate the install rules" ${QUADSMC_TOP_LEVEL})
+
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+endif()
+
+include(GNUInstallDirs)
+
+# The library: headers only. Users get the include path, C++17 and Eigen, nothing else
+# (no warning flags, no definitions).
+add_library(quadsmc INTERFACE)
+add_library(quadsmc::quadsmc ALIAS quadsmc)
+target_include_directories(quadsmc INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(quadsmc INTERFACE Eigen3::Eigen)
+target_compile_features(quadsmc INTERFACE cxx_std_17)
+
+if(QUADSMC_TOP_LEVEL)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  # Warnings for our own targets only; QUADSMC_WERROR=ON (CI) turns them into errors.
+  option(QUADSMC_WERROR "Treat warnings as errors in quadsmc's own targets" OFF)
+  # The full list applies to the headers (tests/strict_headers.cpp) and the apps; the
+  # test sources compare exact values on purpose and mix float with double.
+  set(QUADSMC_TEST_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+      -Wold-style-cast -Wnon-virtual-dtor)
+  set(QUADSMC_STRICT_WARNINGS ${QUADSMC_TEST_WARNINGS} -Wfloat-equal -Wdouble-promotion)
+  add_library(quadsmc_warnings INTERFACE)
+  add_library(quadsmc_test_warnings INTERFACE)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(quadsmc_warnings INTERFACE ${QUADSMC_STRICT_WARNINGS} $<$<BOOL:${QUADSMC_WERROR}>:-Werror>)
+    target_compile_options(quadsmc_test_warnings INTERFACE ${QUADSMC_TEST_WARNINGS} $<$<BOOL:${QUADSMC_WERROR}>:-Werror>)
+  endif()
+endif()
+
+if(QUADSMC_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+
+if(QUADSMC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(QUADSMC_INSTALL)
+  include(CMakePackageConfigHelpers)
+  install(DIRECTORY include/quadsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS quadsmc EXPORT quadsmcTargets)
+  set(QUADSMC_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/quadsmc)
+  install(EXPORT quadsmcTargets NAMESPACE quadsmc:: DESTINATION ${QUADSMC_CMAKE_DIR})
+  configure_package_config_file(cmake/quadsmcConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/quadsmcConfig.cmake INSTALL_DESTINATION ${QUADSMC_CMAKE_DIR})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/quadsmcConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quadsmcConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/quadsmcConfigVersion.cmake DESTINATION ${QUADSMC_CMAKE_DIR})
+endif()

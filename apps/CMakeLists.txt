@@ -1,0 +1,1 @@
+# quad_sim (issue 3)

@@ -1,0 +1,122 @@
+// quadsmc: the two plants, as pure derivative functions of the body state (eq. (22)).
+//  - paper model: eq. (1) translation verbatim, rotation J(eta) etadd + C etadot = T^T tau_b;
+//  - rigid-body model: thrust u R e3 with yaw (ZYX), Newton-Euler rotation, gyroscopic
+//    term of the rotors, optional friction and drag, external force and torque.
+// Simulator side (the controller does not include it), but allocation-free as well.
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/LU>  // inverse() of the fixed 3x3 J
+
+#include "quadsmc/kinematics.hpp"
+#include "quadsmc/params.hpp"
+#include "quadsmc/state.hpp"
+
+namespace quadsmc {
+
+/// Inputs to the body dynamics besides thrust and torque (rigid-body model only).
+template <class Scalar>
+struct BodyDisturbance {
+  Vector3<Scalar> force = Vector3<Scalar>::Zero();   ///< external force, inertial frame (N): wind, push
+  Vector3<Scalar> torque = Vector3<Scalar>::Zero();  ///< external torque, body frame (N m)
+  Scalar rotor_momentum_speed = Scalar(0);           ///< Omega_r = -w1 + w2 - w3 + w4 (rad/s), gyroscopic term
+  bool aerodynamic_friction = true;                  ///< apply Kfa and Kft of VehicleParams
+};
+
+namespace detail {
+template <class Scalar>
+void write_body_derivative(BodyState<Scalar>& d, const BodyState<Scalar>& s, const Vector3<Scalar>& accel,
+                           const Vector3<Scalar>& eta_ddot) {
+  d[StateIndex::x] = s[StateIndex::x_dot];
+  d[StateIndex::y] = s[StateIndex::y_dot];
+  d[StateIndex::z] = s[StateIndex::z_dot];
+  d[StateIndex::psi] = s[StateIndex::psi_dot];
+  d[StateIndex::theta] = s[StateIndex::theta_dot];
+  d[StateIndex::phi] = s[StateIndex::phi_dot];
+  d[StateIndex::x_dot] = accel[0];
+  d[StateIndex::y_dot] = accel[1];
+  d[StateIndex::z_dot] = accel[2];
+  d[StateIndex::psi_dot] = eta_ddot[0];
+  d[StateIndex::theta_dot] = eta_ddot[1];
+  d[StateIndex::phi_dot] = eta_ddot[2];
+}
+}  // namespace detail
+
+/// Translational acceleration of the paper model, eq. (1):
+/// m xdd = -u s_theta, m ydd = u c_theta s_phi, m zdd = u c_theta c_phi - m g.
+template <class Scalar>
+Vector3<Scalar> paper_translational_acceleration(const VehicleParams<Scalar>& p, const AttitudeTrig<Scalar>& a,
+                                                 Scalar thrust) {
+  const Scalar u_over_m = thrust / p.mass;
+  return {-u_over_m * a.s_theta, u_over_m * a.c_theta * a.s_phi, u_over_m * a.c_theta * a.c_phi - p.gravity};
+}
+
+/// Euler-Lagrange rotation (MODEL.md): etadd = J^-1 (T^T tau_b - C etadot), with J = T^T I T
+/// and C from the Christoffel symbols of J. Singular at cos(theta) = 0.
+template <class Scalar>
+Vector3<Scalar> euler_lagrange_angular_acceleration(const VehicleParams<Scalar>& p, const AttitudeTrig<Scalar>& a,
+                                                    const Vector3<Scalar>& eta_dot, const Vector3<Scalar>& torque) {
+  const Matrix3<Scalar> t = euler_rate_matrix(a);
+  const Matrix3<Scalar> j = euler_inertia(a, p.inertia);
+  const Matrix3<Scalar> c = coriolis_matrix(a, p.inertia, eta_dot);
+  const Vector3<Scalar> rhs = t.transpose() * torque - c * eta_dot;
+  return j.inverse() * rhs;  // fixed 3x3: closed-form cofactor inverse, no allocation
+}
+
+/// Paper model: d/dt of the body state for thrust u (N) and body torque tau_b (N m).
+template <class Scalar>
+BodyState<Scalar> paper_model_derivative(const VehicleParams<Scalar>& p, const BodyState<Scalar>& s,
+                                         Scalar thrust, const Vector3<Scalar>& torque) {
+  const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
+  BodyState<Scalar> d;
+  detail::write_body_derivative(d, s, paper_translational_acceleration(p, a, thrust),
+                                euler_lagrange_angular_acceleration(p, a, euler_rates(s), torque));
+  return d;
+}
+
+/// Newton-Euler rotation: I wdot = tau_b - w x I w + tau_extra, then
+/// etadd = T^-1 (wdot - Tdot etadot). Equal to the Euler-Lagrange form (MODEL.md).
+template <class Scalar>
+Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p, const AttitudeTrig<Scalar>& a,
+                                                  const Vector3<Scalar>& eta_dot, const Vector3<Scalar>& torque) {
+  const Vector3<Scalar> w = body_rates(a, eta_dot);
+  const Vector3<Scalar> iw = p.inertia.cwiseProduct(w);
+  const Vector3<Scalar> w_dot = (torque - w.cross(iw)).cwiseQuotient(p.inertia);
+  return solve_euler_rate_matrix(a, Vector3<Scalar>(w_dot - euler_rate_matrix_dot_times(a, eta_dot)));
+}
+
+/// Rigid-body model (MODEL.md): m a = u R e3 - m g e3 - Kft v + F_ext, and
+/// I wdot = tau_b - w x I w - Jr Omega_r (w x e3) - Kfa w|w| + tau_ext.
+template <class Scalar>
+BodyState<Scalar> rigid_body_derivative(const VehicleParams<Scalar>& p, const BodyState<Scalar>& s, Scalar thrust,
+                                        const Vector3<Scalar>& torque, const BodyDisturbance<Scalar>& extra) {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
+  const Scalar psi = s[StateIndex::psi];
+  const Scalar s_psi = sin(psi), c_psi = cos(psi);
+  // R e3 = [cpsi stheta cphi + spsi sphi, spsi stheta cphi - cpsi sphi, ctheta cphi]
+  const Vector3<Scalar> thrust_axis(c_psi * a.s_theta * a.c_phi + s_psi * a.s_phi,
+                                    s_psi * a.s_theta * a.c_phi - c_psi * a.s_phi, a.c_theta * a.c_phi);
+  Vector3<Scalar> force = thrust * thrust_axis + extra.force;
+  force[2] -= p.mass * p.gravity;
+  const Vector3<Scalar> eta_dot = euler_rates(s);
+  const Vector3<Scalar> w = body_rates(a, eta_dot);
+  Vector3<Scalar> body_torque = torque + extra.torque;
+  // gyroscopic: -w x (Jr Omega_r e3) = -Jr Omega_r (q, -p, 0)
+  const Scalar gyro = p.rotor.rotor_inertia * extra.rotor_momentum_speed;
+  body_torque[0] -= gyro * w[1];
+  body_torque[1] += gyro * w[0];
+  if (extra.aerodynamic_friction) {
+    force -= p.translational_drag.cwiseProduct(velocity(s));
+    for (int i = 0; i < 3; ++i) body_torque[i] -= p.rotational_friction[i] * w[i] * abs(w[i]);
+  }
+  BodyState<Scalar> d;
+  detail::write_body_derivative(d, s, Vector3<Scalar>(force / p.mass),
+                                newton_euler_angular_acceleration(p, a, eta_dot, body_torque));
+  return d;
+}
+
+}  // namespace quadsmc

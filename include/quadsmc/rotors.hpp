@@ -1,0 +1,150 @@
+// quadsmc: rotor model and mixer, eqs. (9)-(14), plus layout (MODEL.md).
+// Firmware-facing: no allocation, no exceptions.
+//
+// Layout: rotor 1 on +x_b, 2 on +y_b, 3 on -x_b, 4 on -y_b, arm length l.
+// Spin: rotors 1 and 3 turn clockwise seen from above (angular velocity along -z_b),
+// 2 and 4 counter-clockwise (+z_b). The drag torque on the body opposes each rotor's
+// spin, so tau_z = kd (w1^2 - w2^2 + w3^2 - w4^2), and the rotors' angular momentum
+// is Jr * (-w1 + w2 - w3 + w4) along z_b.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "quadsmc/params.hpp"
+
+namespace quadsmc {
+
+/// Total thrust and body torque of the four rotors, eqs. (9)-(12).
+template <class Scalar>
+struct RotorWrench {
+  Scalar thrust;             ///< u = sum F_i along z_b (N)
+  Vector3<Scalar> torque;    ///< tau_b = (tau_x, tau_y, tau_z) in the body frame (N m)
+};
+
+/// eq. (14): wdot = b V - beta0 - beta1 w - beta2 w^2, with V clamped to [0, V_max].
+/// The rotor cannot turn backwards: at w <= 0 a negative acceleration is cut to 0.
+template <class Scalar>
+Scalar rotor_acceleration(const RotorParams<Scalar>& r, Scalar rotor_speed, Scalar voltage) {
+  const Scalar v = clamp(voltage, Scalar(0), r.voltage_max);
+  const Scalar accel = r.motor_gain * v - r.friction_const - r.friction_lin * rotor_speed -
+                       r.friction_quad * rotor_speed * rotor_speed;
+  return (rotor_speed <= Scalar(0) && accel < Scalar(0)) ? Scalar(0) : accel;
+}
+
+/// Voltage that holds a rotor at a constant speed: eq. (14) with wdot = 0.
+template <class Scalar>
+Scalar steady_state_voltage(const RotorParams<Scalar>& r, Scalar rotor_speed) {
+  return (r.friction_const + r.friction_lin * rotor_speed + r.friction_quad * rotor_speed * rotor_speed) /
+         r.motor_gain;
+}
+
+/// Highest steady rotor speed, at V_max (rad/s).
+template <class Scalar>
+Scalar max_rotor_speed(const RotorParams<Scalar>& r) {
+  return steady_state_rotor_speed(r, r.voltage_max);
+}
+
+/// Sign of each rotor's angular momentum along z_b (see the file comment).
+template <class Scalar>
+constexpr Scalar rotor_spin_sign(int rotor) {
+  return (rotor % 2 == 0) ? Scalar(-1) : Scalar(1);
+}
+
+/// Thrust and torques from rotor speeds, eqs. (9)-(12). Negative speeds count as 0.
+template <class Scalar>
+RotorWrench<Scalar> rotor_wrench(const VehicleParams<Scalar>& p, const Vector4<Scalar>& rotor_speed) {
+  Vector4<Scalar> force;
+  Scalar yaw = Scalar(0);
+  for (int i = 0; i < 4; ++i) {
+    const Scalar w = rotor_speed[i] > Scalar(0) ? rotor_speed[i] : Scalar(0);
+    force[i] = p.rotor.thrust_coeff * w * w;
+    yaw -= rotor_spin_sign<Scalar>(i) * p.rotor.drag_coeff * w * w;
+  }
+  return {force.sum(),
+          Vector3<Scalar>(p.arm_length * (force[1] - force[3]), p.arm_length * (force[2] - force[0]), yaw)};
+}
+
+/// Signed sum of rotor speeds, Omega_r = -w1 + w2 - w3 + w4: the rotors' angular momentum
+/// is Jr Omega_r along z_b (gyroscopic term of the rigid-body model).
+template <class Scalar>
+Scalar rotor_momentum_speed(const Vector4<Scalar>& rotor_speed) {
+  Scalar sum = Scalar(0);
+  for (int i = 0; i < 4; ++i) sum += rotor_spin_sign<Scalar>(i) * rotor_speed[i];
+  return sum;
+}
+
+/// What the mixer had to give up, as bit flags.
+enum MixerSaturation : std::uint32_t {
+  mixer_ok = 0,
+  mixer_thrust_clipped = 1u << 0,      ///< collective thrust changed to fit the rotor range
+  mixer_roll_pitch_scaled = 1u << 1,   ///< roll/pitch torques reduced (their ratio kept)
+  mixer_yaw_scaled = 1u << 2,          ///< yaw torque reduced
+};
+
+template <class Scalar>
+struct MixerOutput {
+  Vector4<Scalar> rotor_force;  ///< F_i, each in [0, F_max] (N)
+  Vector4<Scalar> rotor_speed;  ///< w_i = sqrt(F_i / kf) (rad/s)
+  RotorWrench<Scalar> wrench;   ///< what these speeds produce: thrust and torques actually allocated
+  std::uint32_t saturation;     ///< MixerSaturation flags
+};
+
+/// Inverts eqs. (9)-(12) for the rotor forces and saturates them to [0, kf w_max^2].
+/// Priority: roll and pitch torque first (collective thrust moves to keep them; if their
+/// spread alone exceeds the range they are scaled together), then collective thrust, then
+/// yaw torque, which is scaled down last. Never a negative thrust.
+/// Non-finite requests must be filtered by the caller (the controller does).
+template <class Scalar>
+MixerOutput<Scalar> mix(const VehicleParams<Scalar>& p, Scalar thrust, const Vector3<Scalar>& torque) {
+  using std::sqrt;
+  const Scalar speed_max = max_rotor_speed(p.rotor);
+  const Scalar force_max = p.rotor.thrust_coeff * speed_max * speed_max;
+  const Scalar drag_per_thrust = p.rotor.drag_coeff / p.rotor.thrust_coeff;  // tau_Mi / F_i (m)
+  std::uint32_t flags = mixer_ok;
+
+  // Per-rotor shares of the inverse allocation (MODEL.md layout).
+  const Scalar half_inv_arm = Scalar(0.5) / p.arm_length;
+  Vector4<Scalar> roll_pitch(-torque[1] * half_inv_arm, torque[0] * half_inv_arm,
+                             torque[1] * half_inv_arm, -torque[0] * half_inv_arm);
+  const Scalar yaw_share = torque[2] / (Scalar(4) * drag_per_thrust);
+  const Vector4<Scalar> yaw(yaw_share, -yaw_share, yaw_share, -yaw_share);
+
+  Scalar rp_max = roll_pitch.maxCoeff();
+  Scalar rp_min = roll_pitch.minCoeff();
+  if (rp_max - rp_min > force_max) {
+    roll_pitch *= force_max / (rp_max - rp_min);
+    rp_max = roll_pitch.maxCoeff();
+    rp_min = roll_pitch.minCoeff();
+    flags |= mixer_roll_pitch_scaled;
+  }
+  // Collective share such that every rotor stays in [0, F_max] with the roll/pitch part.
+  const Scalar collective_request = thrust / Scalar(4);
+  if (collective_request < -rp_min || collective_request > force_max - rp_max) flags |= mixer_thrust_clipped;
+  const Scalar collective = clamp(collective_request, -rp_min, force_max - rp_max);
+
+  // Largest yaw fraction in [0, 1] that keeps every rotor in range.
+  Scalar yaw_fraction = Scalar(1);
+  for (int i = 0; i < 4; ++i) {
+    const Scalar base = collective + roll_pitch[i];
+    if (yaw[i] > Scalar(0) && base + yaw[i] > force_max) {
+      yaw_fraction = std::fmin(yaw_fraction, (force_max - base) / yaw[i]);
+    } else if (yaw[i] < Scalar(0) && base + yaw[i] < Scalar(0)) {
+      yaw_fraction = std::fmin(yaw_fraction, -base / yaw[i]);
+    }
+  }
+  yaw_fraction = clamp(yaw_fraction, Scalar(0), Scalar(1));
+  if (yaw_fraction < Scalar(1)) flags |= mixer_yaw_scaled;
+
+  MixerOutput<Scalar> out;
+  for (int i = 0; i < 4; ++i) {
+    // clamp guards the last rounding of the sums above
+    out.rotor_force[i] = clamp(collective + roll_pitch[i] + yaw_fraction * yaw[i], Scalar(0), force_max);
+    out.rotor_speed[i] = sqrt(out.rotor_force[i] / p.rotor.thrust_coeff);
+  }
+  out.wrench = rotor_wrench(p, out.rotor_speed);
+  out.saturation = flags;
+  return out;
+}
+
+}  // namespace quadsmc

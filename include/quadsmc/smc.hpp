@@ -1,0 +1,421 @@
+// quadsmc: the sliding-mode controller of the paper, eqs. (15)-(34), as corrected in
+// MODEL.md. Tracks x, y, z and yaw; deduces the desired roll and pitch.
+// Firmware-facing: no allocation, no exceptions, no virtual calls, no I/O, no globals.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "quadsmc/kinematics.hpp"
+#include "quadsmc/math.hpp"
+#include "quadsmc/params.hpp"
+#include "quadsmc/rotors.hpp"
+#include "quadsmc/state.hpp"
+
+namespace quadsmc {
+
+/// Channel order of gains and surfaces: x, y, z, psi, theta, phi (eq. (25)).
+struct Channel {
+  enum : int { x = 0, y, z, psi, theta, phi, count };
+};
+
+/// Gains of the six laws. Surfaces S = edot + lambda e with e = reference - measured.
+template <class Scalar>
+struct SmcGains {
+  Vector6<Scalar> lambda;          ///< lambda_1..6, surface slopes (1/s)
+  Vector6<Scalar> k;               ///< k_1..6, switching gains: m/s^2 (x, y, z), rad/s^2 (psi, theta, phi)
+  Vector6<Scalar> boundary_layer;  ///< Phi_1..6, half-width of sat/tanh: m/s (x, y, z), rad/s (angles)
+  SwitchingFunction switching = SwitchingFunction::saturation;
+
+  template <class Other>
+  SmcGains<Other> cast() const {
+    return {lambda.template cast<Other>(), k.template cast<Other>(), boundary_layer.template cast<Other>(),
+            switching};
+  }
+};
+
+/// How the desired roll and pitch are deduced from the position laws.
+enum class AttitudeExtraction : std::uint8_t {
+  paper_model,  ///< eqs. (33)-(34), corrected: for the paper model's eq. (1), yaw-free
+  rigid_body,   ///< from u R e3 = m (u_x, u_y, U_z), with yaw: for the rigid-body model
+};
+
+/// How the derivatives of the desired roll and pitch are obtained (the paper is silent).
+enum class DesiredAngleDerivatives : std::uint8_t {
+  zero,            ///< thetadot_d = thetadd_d = 0: the attitude law treats them as disturbances
+  command_filter,  ///< a critically damped 2nd-order filter whose output and derivatives are the reference
+};
+
+/// Safety limits and the parts of the controller the paper leaves open.
+template <class Scalar>
+struct SmcLimits {
+  Scalar max_tilt = Scalar(0.6);                  ///< bound on desired roll/pitch tilt (rad)
+  Scalar min_vertical_accel = Scalar(2.0);        ///< lower bound on U_z, against commanded free fall (m/s^2)
+  Scalar min_thrust_cosine = Scalar(0.5);         ///< below this cos(theta)cos(phi), thrust ramps to 0 (-)
+  Scalar command_filter_frequency = Scalar(50);   ///< natural frequency of the command filter (rad/s)
+  Scalar rotor_speed_gain = Scalar(40);           ///< rotor speed loop bandwidth when speeds are measured (1/s)
+  Scalar max_dt = Scalar(0.1);                    ///< a longer controller period is refused (s)
+
+  template <class Other>
+  SmcLimits<Other> cast() const {
+    return {Other(max_tilt), Other(min_vertical_accel), Other(min_thrust_cosine),
+            Other(command_filter_frequency), Other(rotor_speed_gain), Other(max_dt)};
+  }
+};
+
+template <class Scalar>
+struct SmcConfig {
+  SmcGains<Scalar> gains;
+  SmcLimits<Scalar> limits;
+  AttitudeExtraction extraction = AttitudeExtraction::paper_model;
+  DesiredAngleDerivatives angle_derivatives = DesiredAngleDerivatives::command_filter;
+
+  template <class Other>
+  SmcConfig<Other> cast() const {
+    return {gains.template cast<Other>(), limits.template cast<Other>(), extraction, angle_derivatives};
+  }
+};
+
+namespace presets {
+/// Gains tuned on the paper's vehicle for the paper's circle with the DC rotors in the
+/// loop (data/README.md: how they were chosen, what they achieve, where they stop working).
+/// Cascade: position (k/Phi = 4/s, lambda 3/s) slower than attitude (k/Phi = 16/s,
+/// lambda 8/s), slower than the rotor speed loop (40/s). Yaw is gentle: the yaw torque
+/// authority of this airframe is small (about 1.5 rad/s^2).
+template <class Scalar>
+SmcGains<Scalar> paper_gains() {
+  SmcGains<Scalar> g;
+  //          x          y          z          psi        theta      phi
+  g.lambda << Scalar(3), Scalar(3), Scalar(3), Scalar(5), Scalar(8), Scalar(8);
+  g.k << Scalar(2), Scalar(2), Scalar(2), Scalar(4), Scalar(16), Scalar(16);
+  g.boundary_layer << Scalar(0.5), Scalar(0.5), Scalar(0.5), Scalar(0.5), Scalar(1), Scalar(1);
+  g.switching = SwitchingFunction::saturation;
+  return g;
+}
+template <class Scalar>
+SmcConfig<Scalar> paper_config(AttitudeExtraction extraction = AttitudeExtraction::paper_model) {
+  SmcConfig<Scalar> c;
+  c.gains = paper_gains<Scalar>();
+  c.extraction = extraction;
+  return c;
+}
+}  // namespace presets
+
+/// Names the first invalid entry of a controller configuration, or nullptr.
+template <class Scalar>
+const char* validate(const SmcConfig<Scalar>& c) {
+  using std::isfinite;
+  for (int i = 0; i < Channel::count; ++i) {
+    if (!(isfinite(c.gains.lambda[i]) && c.gains.lambda[i] > Scalar(0))) return "gains.lambda must be finite and > 0";
+    if (!(isfinite(c.gains.k[i]) && c.gains.k[i] >= Scalar(0))) return "gains.k must be finite and >= 0";
+    if (!(isfinite(c.gains.boundary_layer[i]) && c.gains.boundary_layer[i] > Scalar(0))) return "gains.boundary_layer must be finite and > 0";
+  }
+  const SmcLimits<Scalar>& l = c.limits;
+  if (!(isfinite(l.max_tilt) && l.max_tilt > Scalar(0) && l.max_tilt < Scalar(1.5))) return "limits.max_tilt must be in (0, 1.5) rad";
+  if (!(isfinite(l.min_vertical_accel) && l.min_vertical_accel > Scalar(0))) return "limits.min_vertical_accel must be finite and > 0";
+  if (!(isfinite(l.min_thrust_cosine) && l.min_thrust_cosine > Scalar(0) && l.min_thrust_cosine <= Scalar(1))) return "limits.min_thrust_cosine must be in (0, 1]";
+  if (!(isfinite(l.command_filter_frequency) && l.command_filter_frequency > Scalar(0))) return "limits.command_filter_frequency must be finite and > 0";
+  if (!(isfinite(l.rotor_speed_gain) && l.rotor_speed_gain >= Scalar(0))) return "limits.rotor_speed_gain must be finite and >= 0";
+  if (!(isfinite(l.max_dt) && l.max_dt > Scalar(0))) return "limits.max_dt must be finite and > 0";
+  return nullptr;
+}
+
+/// Reference for x, y, z and yaw, with the derivatives the laws use (inertial frame, z up).
+template <class Scalar>
+struct Setpoint {
+  Vector3<Scalar> position = Vector3<Scalar>::Zero();      ///< (m)
+  Vector3<Scalar> velocity = Vector3<Scalar>::Zero();      ///< (m/s)
+  Vector3<Scalar> acceleration = Vector3<Scalar>::Zero();  ///< (m/s^2)
+  Scalar yaw = Scalar(0);                                  ///< psi_d (rad), any number of turns
+  Scalar yaw_rate = Scalar(0);                             ///< (rad/s)
+  Scalar yaw_accel = Scalar(0);                            ///< (rad/s^2)
+};
+
+/// Status bits of one update. 0 means the laws ran as written.
+enum ControlStatus : std::uint32_t {
+  status_ok = 0,
+  status_config_invalid = 1u << 0,         ///< the configuration or vehicle failed validate(): safe output
+  status_state_nonfinite = 1u << 1,        ///< NaN or infinity in the state: safe output
+  status_setpoint_nonfinite = 1u << 2,     ///< NaN or infinity in the setpoint: last valid setpoint held
+  status_dt_invalid = 1u << 3,             ///< dt not in (0, max_dt]: command filter frozen
+  status_tilt_limited = 1u << 4,           ///< desired tilt clamped to max_tilt
+  status_vertical_accel_limited = 1u << 5, ///< U_z raised to min_vertical_accel (commanded free fall)
+  status_thrust_tilt_limited = 1u << 6,    ///< cos(theta)cos(phi) < min_thrust_cosine: thrust ramped down
+  status_attitude_singular = 1u << 7,      ///< |cos(theta)| tiny: the Euler-angle model's gimbal lock
+  status_thrust_saturated = 1u << 8,       ///< mixer changed the collective thrust
+  status_roll_pitch_saturated = 1u << 9,   ///< mixer reduced roll/pitch torque
+  status_yaw_saturated = 1u << 10,         ///< mixer reduced yaw torque
+  status_rotor_feedback_nonfinite = 1u << 11,  ///< measured rotor speeds not finite: feed-forward voltages used
+  status_internal_nonfinite = 1u << 12,    ///< a law overflowed: safe output
+};
+
+/// Status bits after which the output is the safe fallback rather than the laws' result.
+constexpr std::uint32_t status_fallback_mask =
+    status_config_invalid | status_state_nonfinite | status_internal_nonfinite;
+
+template <class Scalar>
+struct ControlOutput {
+  Scalar thrust = Scalar(0);                             ///< u the rotor speeds below produce (N)
+  Vector3<Scalar> torque = Vector3<Scalar>::Zero();      ///< tau_b they produce (N m)
+  Scalar thrust_request = Scalar(0);                     ///< u asked by the laws, before the mixer (N)
+  Vector3<Scalar> torque_request = Vector3<Scalar>::Zero();  ///< tau_b asked, before the mixer (N m)
+  Vector4<Scalar> rotor_speed = Vector4<Scalar>::Zero(); ///< commanded w_i (rad/s)
+  Vector4<Scalar> voltage = Vector4<Scalar>::Zero();     ///< commanded V_i in [0, V_max] (V)
+  Vector6<Scalar> surface = Vector6<Scalar>::Zero();     ///< S_x, S_y, S_z, S_psi, S_theta, S_phi
+  Vector3<Scalar> accel_command = Vector3<Scalar>::Zero();   ///< (u_x, u_y, U_z) of eq. (25) (m/s^2)
+  Vector3<Scalar> angular_accel_command = Vector3<Scalar>::Zero();  ///< tau~ = (psidd, thetadd, phidd) (rad/s^2)
+  Scalar theta_ref = Scalar(0);                          ///< desired pitch used by the attitude law (rad)
+  Scalar phi_ref = Scalar(0);                            ///< desired roll used by the attitude law (rad)
+  std::uint32_t status = status_ok;                      ///< ControlStatus bits
+
+  bool is_fallback() const { return (status & status_fallback_mask) != 0; }
+};
+
+/// The sliding-mode controller. One update() per control tick.
+template <class Scalar>
+class SlidingModeController {
+ public:
+  SlidingModeController(const VehicleParams<Scalar>& vehicle, const SmcConfig<Scalar>& config)
+      : vehicle_(vehicle), config_(config) {
+    config_error_ = validate(vehicle_);
+    if (config_error_ == nullptr) config_error_ = validate(config_);
+    reset();
+  }
+
+  /// nullptr when the vehicle and configuration are valid, else what is wrong.
+  const char* config_error() const { return config_error_; }
+  const VehicleParams<Scalar>& vehicle() const { return vehicle_; }
+  const SmcConfig<Scalar>& config() const { return config_; }
+
+  /// Forgets the command filter and the held setpoint.
+  void reset() {
+    filter_started_ = false;
+    have_setpoint_ = false;
+    for (int i = 0; i < 2; ++i) filter_angle_[i] = filter_rate_[i] = Scalar(0);
+  }
+
+  /// One control tick. `dt` is the time since the previous update (s), used by the command
+  /// filter. `measured_rotor_speed` (rad/s), when given, closes a rotor speed loop on the
+  /// voltages; otherwise the voltages are the steady-state feed-forward of eq. (14).
+  ControlOutput<Scalar> update(const BodyState<Scalar>& state, const Setpoint<Scalar>& setpoint_in, Scalar dt,
+                               const Vector4<Scalar>* measured_rotor_speed = nullptr) {
+    using std::abs;
+    using std::atan;
+    using std::atan2;
+    using std::cos;
+    using std::exp;
+    using std::isfinite;
+    using std::sin;
+    using std::sqrt;
+    using std::tan;
+    ControlOutput<Scalar> out;
+    if (config_error_ != nullptr) return fallback(status_config_invalid);
+    if (!all_finite(state)) return fallback(status_state_nonfinite);
+
+    std::uint32_t status = status_ok;
+    if (setpoint_finite(setpoint_in)) {
+      setpoint_ = setpoint_in;
+      have_setpoint_ = true;
+    } else {
+      status |= status_setpoint_nonfinite;
+      if (!have_setpoint_) {  // nothing valid yet: hold the current position and heading
+        setpoint_ = Setpoint<Scalar>{};
+        setpoint_.position = position(state);
+        setpoint_.yaw = state[StateIndex::psi];
+        have_setpoint_ = true;
+      }
+    }
+    const Setpoint<Scalar>& sp = setpoint_;
+    const bool dt_valid = isfinite(dt) && dt > Scalar(0) && dt <= config_.limits.max_dt;
+    if (!dt_valid) status |= status_dt_invalid;
+
+    const SmcGains<Scalar>& g = config_.gains;
+    const SmcLimits<Scalar>& lim = config_.limits;
+    const auto law = [&](int channel, Scalar error, Scalar error_rate, Scalar ref_accel, Scalar& surface) {
+      // S = edot + lambda e;  v = xdd_d + lambda edot + k sw(S)  (eq. (25), sign corrected in MODEL.md)
+      surface = error_rate + g.lambda[channel] * error;
+      return ref_accel + g.lambda[channel] * error_rate +
+             g.k[channel] * switching(g.switching, surface, g.boundary_layer[channel]);
+    };
+
+    // Position laws, eq. (25): u_x, u_y, U_z = ... + g.
+    const Vector3<Scalar> pos_error = sp.position - position(state);
+    const Vector3<Scalar> vel_error = sp.velocity - velocity(state);
+    Vector3<Scalar> accel;
+    for (int i = 0; i < 3; ++i) accel[i] = law(Channel::x + i, pos_error[i], vel_error[i], sp.acceleration[i], out.surface[i]);
+    accel[2] += vehicle_.gravity;
+    if (!(accel[2] >= lim.min_vertical_accel)) {
+      accel[2] = lim.min_vertical_accel;
+      status |= status_vertical_accel_limited;
+    }
+    // Tilt limit: |(u_x, u_y)| <= U_z tan(max_tilt), direction kept.
+    const Scalar horizontal = sqrt(accel[0] * accel[0] + accel[1] * accel[1]);
+    const Scalar horizontal_max = accel[2] * tan(lim.max_tilt);
+    if (horizontal > horizontal_max) {
+      const Scalar scale = horizontal_max / horizontal;
+      accel[0] *= scale;
+      accel[1] *= scale;
+      status |= status_tilt_limited;
+    }
+    out.accel_command = accel;
+
+    const Scalar psi = state[StateIndex::psi];
+    const Scalar theta = state[StateIndex::theta];
+    const Scalar phi = state[StateIndex::phi];
+    const AttitudeTrig<Scalar> trig = AttitudeTrig<Scalar>::from(theta, phi);
+
+    // Desired roll and pitch.
+    Scalar theta_desired, phi_desired;
+    if (config_.extraction == AttitudeExtraction::paper_model) {
+      // eq. (33): phi_d = atan(u_y / U_z); eq. (34) corrected: theta_d = atan(-u_x cos(phi) / U_z)
+      phi_desired = atan(accel[1] / accel[2]);
+      theta_desired = atan(-accel[0] * trig.c_phi / accel[2]);
+    } else {
+      // u R e3 = m a: in the yaw frame R e3 = (s_theta c_phi, -s_phi, c_theta c_phi) (MODEL.md)
+      const Scalar s_psi = sin(psi), c_psi = cos(psi);
+      const Scalar forward = c_psi * accel[0] + s_psi * accel[1];
+      const Scalar left = -s_psi * accel[0] + c_psi * accel[1];
+      theta_desired = atan(forward / accel[2]);
+      phi_desired = atan2(-left, sqrt(forward * forward + accel[2] * accel[2]));
+    }
+    theta_desired = clamp(theta_desired, -lim.max_tilt, lim.max_tilt);
+    phi_desired = clamp(phi_desired, -lim.max_tilt, lim.max_tilt);
+
+    // Desired-angle derivatives (MODEL.md: the paper does not say how).
+    Scalar ref_angle[2] = {theta_desired, phi_desired};
+    Scalar ref_rate[2] = {Scalar(0), Scalar(0)};
+    Scalar ref_accel[2] = {Scalar(0), Scalar(0)};
+    if (config_.angle_derivatives == DesiredAngleDerivatives::command_filter) {
+      if (!filter_started_) {
+        filter_angle_[0] = theta_desired;
+        filter_angle_[1] = phi_desired;
+        filter_rate_[0] = filter_rate_[1] = Scalar(0);
+        filter_started_ = true;
+      }
+      const Scalar wn = lim.command_filter_frequency;
+      const Scalar target[2] = {theta_desired, phi_desired};
+      // Exact step of xdd_f = wn^2 (r - x_f) - 2 wn xd_f with r held: stable for any dt.
+      const Scalar decay = dt_valid ? exp(-wn * dt) : Scalar(1);
+      const Scalar elapsed = dt_valid ? dt : Scalar(0);
+      for (int i = 0; i < 2; ++i) {
+        ref_angle[i] = filter_angle_[i];
+        ref_rate[i] = filter_rate_[i];
+        ref_accel[i] = wn * wn * (target[i] - filter_angle_[i]) - Scalar(2) * wn * filter_rate_[i];
+        const Scalar offset = filter_angle_[i] - target[i];
+        const Scalar mode = filter_rate_[i] + wn * offset;
+        filter_angle_[i] = target[i] + (offset + mode * elapsed) * decay;
+        filter_rate_[i] = (filter_rate_[i] - wn * mode * elapsed) * decay;
+      }
+    }
+    out.theta_ref = ref_angle[0];
+    out.phi_ref = ref_angle[1];
+
+    // Attitude laws, eq. (25) with their own gains k5, k6 (MODEL.md); yaw error wrapped.
+    const Vector3<Scalar> eta_dot = euler_rates(state);
+    Vector3<Scalar> angular;  // tau~ = (psidd, thetadd, phidd)
+    angular[0] = law(Channel::psi, wrap_pi(sp.yaw - psi), sp.yaw_rate - eta_dot[0], sp.yaw_accel, out.surface[Channel::psi]);
+    angular[1] = law(Channel::theta, ref_angle[0] - theta, ref_rate[0] - eta_dot[1], ref_accel[0], out.surface[Channel::theta]);
+    angular[2] = law(Channel::phi, ref_angle[1] - phi, ref_rate[1] - eta_dot[2], ref_accel[1], out.surface[Channel::phi]);
+    out.angular_accel_command = angular;
+
+    // Thrust, eq. (25): u = m U_z / (cos theta cos phi), ramped to 0 past min_thrust_cosine.
+    const Scalar tilt_cosine = trig.c_theta * trig.c_phi;
+    Scalar thrust;
+    if (tilt_cosine >= lim.min_thrust_cosine) {
+      thrust = vehicle_.mass * accel[2] / tilt_cosine;
+    } else {
+      const Scalar ramp = tilt_cosine > Scalar(0) ? tilt_cosine / lim.min_thrust_cosine : Scalar(0);
+      thrust = vehicle_.mass * accel[2] * ramp / lim.min_thrust_cosine;
+      status |= status_thrust_tilt_limited;
+    }
+    if (abs(trig.c_theta) < Scalar(1e-3)) status |= status_attitude_singular;
+
+    // Inverse dynamics (MODEL.md): wdot = T tau~ + Tdot etadot, tau_b = I wdot + w x I w.
+    // Equal to T^-T (J tau~ + C etadot) but needs no inverse of T, so it stays finite at gimbal lock.
+    const Vector3<Scalar> w = body_rates(trig, eta_dot);
+    const Vector3<Scalar> w_dot = euler_rate_matrix(trig) * angular + euler_rate_matrix_dot_times(trig, eta_dot);
+    const Vector3<Scalar> iw = vehicle_.inertia.cwiseProduct(w);
+    Vector3<Scalar> torque = vehicle_.inertia.cwiseProduct(w_dot) + w.cross(iw);
+
+    out.thrust_request = thrust;
+    out.torque_request = torque;
+    if (!(isfinite(thrust) && all_finite(torque))) return fallback(status | status_internal_nonfinite);
+    finish(out, thrust, torque, status, measured_rotor_speed);
+    return out;
+  }
+
+ private:
+  static bool setpoint_finite(const Setpoint<Scalar>& s) {
+    using std::isfinite;
+    return all_finite(s.position) && all_finite(s.velocity) && all_finite(s.acceleration) && isfinite(s.yaw) &&
+           isfinite(s.yaw_rate) && isfinite(s.yaw_accel);
+  }
+
+  // Mixer, rotor speeds and voltages.
+  void finish(ControlOutput<Scalar>& out, Scalar thrust, const Vector3<Scalar>& torque, std::uint32_t status,
+              const Vector4<Scalar>* measured_rotor_speed) const {
+    using std::abs;
+    const RotorParams<Scalar>& r = vehicle_.rotor;
+    // Requests bounded to what the rotors can produce, so the mixer sees finite numbers.
+    const Scalar speed_max = max_rotor_speed(r);
+    const Scalar force_max = r.thrust_coeff * speed_max * speed_max;
+    const Scalar roll_pitch_max = vehicle_.arm_length * force_max;
+    const Scalar yaw_max = Scalar(2) * r.drag_coeff / r.thrust_coeff * force_max;
+    const Vector3<Scalar> bounded(clamp(torque[0], -roll_pitch_max, roll_pitch_max),
+                                  clamp(torque[1], -roll_pitch_max, roll_pitch_max),
+                                  clamp(torque[2], -yaw_max, yaw_max));
+    const bool roll_pitch_clipped = abs(torque[0]) > roll_pitch_max || abs(torque[1]) > roll_pitch_max;
+    const bool yaw_clipped = abs(torque[2]) > yaw_max;
+    const MixerOutput<Scalar> mixed = mix(vehicle_, clamp(thrust, Scalar(0), Scalar(4) * force_max), bounded);
+    if (mixed.saturation & mixer_thrust_clipped) status |= status_thrust_saturated;
+    if (mixed.saturation & mixer_roll_pitch_scaled) status |= status_roll_pitch_saturated;
+    if (mixed.saturation & mixer_yaw_scaled) status |= status_yaw_saturated;
+    if (roll_pitch_clipped) status |= status_roll_pitch_saturated;
+    if (yaw_clipped) status |= status_yaw_saturated;
+    out.thrust = mixed.wrench.thrust;
+    out.torque = mixed.wrench.torque;
+    out.rotor_speed = mixed.rotor_speed;
+    const bool feedback = measured_rotor_speed != nullptr && config_.limits.rotor_speed_gain > Scalar(0);
+    const bool feedback_finite = feedback && all_finite(*measured_rotor_speed);
+    if (feedback && !feedback_finite) status |= status_rotor_feedback_nonfinite;
+    for (int i = 0; i < 4; ++i) {
+      Scalar v;
+      if (feedback_finite) {
+        // eq. (14) inverted for wdot = k_w (w_cmd - w): V = (wdot + beta0 + beta1 w + beta2 w^2) / b
+        const Scalar speed = (*measured_rotor_speed)[i] > Scalar(0) ? (*measured_rotor_speed)[i] : Scalar(0);
+        v = (config_.limits.rotor_speed_gain * (out.rotor_speed[i] - speed)) / r.motor_gain +
+            steady_state_voltage(r, speed);
+      } else {
+        v = steady_state_voltage(r, out.rotor_speed[i]);
+      }
+      out.voltage[i] = out.rotor_speed[i] > Scalar(0) || feedback_finite ? clamp(v, Scalar(0), r.voltage_max)
+                                                                         : Scalar(0);
+    }
+    out.status = status;
+  }
+
+  // Safe output: hover thrust m g, no torque, rotors at the matching speed. Used when the
+  // laws cannot run; finite by construction when the vehicle is valid, all-zero otherwise.
+  ControlOutput<Scalar> fallback(std::uint32_t status) const {
+    ControlOutput<Scalar> out;
+    if (validate(vehicle_) != nullptr) {
+      out.status = status | status_config_invalid;
+      return out;
+    }
+    const Scalar hover = vehicle_.mass * vehicle_.gravity;
+    out.thrust_request = hover;
+    finish(out, hover, Vector3<Scalar>::Zero(), status, nullptr);
+    return out;
+  }
+
+  VehicleParams<Scalar> vehicle_;
+  SmcConfig<Scalar> config_;
+  const char* config_error_ = nullptr;
+  Setpoint<Scalar> setpoint_;
+  bool have_setpoint_ = false;
+  bool filter_started_ = false;
+  Scalar filter_angle_[2];  // command filter: theta_ref, phi_ref (rad)
+  Scalar filter_rate_[2];   // their rates (rad/s)
+};
+
+}  // namespace quadsmc

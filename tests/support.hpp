@@ -1,0 +1,57 @@
+// Shared helpers of the tests: per-scalar tolerances and seeded random states.
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+#include <quadsmc/quadsmc.hpp>
+
+namespace quadsmc_test {
+
+/// Tolerances that depend on the scalar: looser for float.
+template <class Scalar>
+struct Tol;
+template <>
+struct Tol<double> {
+  static constexpr double relative = 1e-10;
+  static constexpr double loose = 1e-8;
+};
+template <>
+struct Tol<float> {
+  static constexpr float relative = 2e-4f;
+  static constexpr float loose = 2e-3f;
+};
+
+/// Every test draws from its own fixed seed: the same numbers on every run.
+class Rng {
+ public:
+  explicit Rng(std::uint32_t seed) : engine_(seed) {}
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(engine_); }
+  template <class Scalar>
+  quadsmc::Vector3<Scalar> vec3(double lo, double hi) {
+    return {Scalar(uniform(lo, hi)), Scalar(uniform(lo, hi)), Scalar(uniform(lo, hi))};
+  }
+
+ private:
+  std::mt19937 engine_;
+};
+
+/// A random body state away from gimbal lock (|theta| <= 1.2 rad).
+template <class Scalar>
+quadsmc::BodyState<Scalar> random_body_state(Rng& rng) {
+  using quadsmc::Vector3;
+  const Vector3<Scalar> eta(Scalar(rng.uniform(-3.1, 3.1)), Scalar(rng.uniform(-1.2, 1.2)),
+                            Scalar(rng.uniform(-3.1, 3.1)));
+  return quadsmc::make_body_state<Scalar>(rng.vec3<Scalar>(-5, 5), rng.vec3<Scalar>(-3, 3), eta,
+                                          rng.vec3<Scalar>(-4, 4));
+}
+
+/// A random diagonal inertia that satisfies the triangle inequality.
+template <class Scalar>
+quadsmc::Vector3<Scalar> random_inertia(Rng& rng) {
+  const double a = rng.uniform(0.002, 0.05), b = rng.uniform(0.002, 0.05);
+  const double c = rng.uniform(0.5 * (a + b) * 0.3, a + b);
+  return {Scalar(a), Scalar(b), Scalar(c)};
+}
+
+}  // namespace quadsmc_test

@@ -1,0 +1,220 @@
+// Closed loop on the paper's experiment: circle of radius 1 m at 0.5 rad/s, 20 s, dt = 1 ms,
+// from rest on the ground at the origin. RMS position error over t > 5 s.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+
+#include "support.hpp"
+
+using namespace quadsmc;
+
+namespace {
+
+struct Flight {
+  double rms_position = 0;  // m, over t > 5 s
+  double max_position = 0;  // m, over t > 5 s
+  double rms_yaw = 0;       // rad, over t > 5 s
+  std::uint32_t status = 0; // union of the controller's status over the flight
+  PlantState<double> final_state;
+  bool finite = true;
+};
+
+struct FlightSetup {
+  PlantModel model = PlantModel::paper;
+  RotorModel rotors = RotorModel::dc_motor;
+  YawKind yaw = YawKind::constant;
+  double control_period = 1e-3;
+};
+
+Reference<double> paper_circle(YawKind yaw) {
+  Reference<double> ref;
+  ref.path.kind = PathKind::circle;
+  ref.path.center = Vector3<double>(0, 0, 1);
+  ref.path.radius = 1;
+  ref.path.rate = 0.5;
+  ref.yaw.kind = yaw;
+  return ref;
+}
+
+// Accumulates the error figures of a run over t > 5 s.
+struct ErrorStats {
+  double sum_position = 0, sum_yaw = 0, max_position = 0;
+  long count = 0;
+  void add(double t, const Setpoint<double>& sp, const PlantState<double>& x) {
+    if (t <= 5.0) return;
+    const double e = (sp.position - position(x)).norm();
+    const double ey = wrap_pi(sp.yaw - x[StateIndex::psi]);
+    sum_position += e * e;
+    sum_yaw += ey * ey;
+    max_position = std::max(max_position, e);
+    ++count;
+  }
+  void write(Flight& f) const {
+    f.rms_position = std::sqrt(sum_position / double(count));
+    f.rms_yaw = std::sqrt(sum_yaw / double(count));
+    f.max_position = max_position;
+  }
+};
+
+Flight fly(const FlightSetup& setup) {
+  PlantConfig<double> plant;
+  plant.vehicle = presets::paper<double>();
+  plant.model = setup.model;
+  plant.rotors = setup.rotors;
+  const AttitudeExtraction ex =
+      setup.model == PlantModel::paper ? AttitudeExtraction::paper_model : AttitudeExtraction::rigid_body;
+  SlidingModeController<double> ctl(plant.vehicle, presets::paper_config<double>(ex));
+  const Reference<double> ref = paper_circle(setup.yaw);
+  LoopConfig<double> loop;
+  REQUIRE(make_loop_config(0.0, 1e-3, setup.control_period, 20.0, loop) == LoopConfigError::none);
+  Flight f;
+  ErrorStats stats;
+  const auto result = simulate_closed_loop(
+      plant, ctl, ref, loop, hover_state(plant.vehicle, Vector3<double>::Zero()), PerfectMeasurement<double>{},
+      [&](std::int64_t, double t, const PlantState<double>& x, const ControlSample<double>& s) {
+        f.status |= s.control.status;
+        stats.add(t, ref(t), x);
+        f.finite = f.finite && all_finite(x);
+        return f.finite;
+      });
+  REQUIRE(result.steps_done == 20000);
+  stats.write(f);
+  f.final_state = result.final_state;
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("Paper model, ideal actuators: RMS position error over t > 5 s at most 3 mm", "[closed-loop]") {
+  const Flight f = fly({PlantModel::paper, RotorModel::ideal, YawKind::constant});
+  INFO("RMS " << f.rms_position * 1e3 << " mm, max " << f.max_position * 1e3 << " mm");
+  CHECK(f.rms_position <= 3e-3);
+  CHECK(f.rms_yaw <= 1e-6);
+}
+
+TEST_CASE("Paper model, DC rotors in the loop: RMS position error over t > 5 s at most 10 mm", "[closed-loop]") {
+  const Flight f = fly({PlantModel::paper, RotorModel::dc_motor, YawKind::constant});
+  INFO("RMS " << f.rms_position * 1e3 << " mm, max " << f.max_position * 1e3 << " mm");
+  CHECK(f.rms_position <= 10e-3);
+  for (int i = 0; i < 4; ++i) CHECK(f.final_state[StateIndex::rotor_speed_0 + i] > 150);
+}
+
+TEST_CASE("Rigid-body model, DC rotors, sinusoidal yaw reference: tracks within 3 mm RMS and 1e-4 rad of yaw",
+          "[closed-loop]") {
+  // Measured at the paper gains: 2.2 mm RMS, 1.5e-5 rad RMS of yaw.
+  const Flight f = fly({PlantModel::rigid_body, RotorModel::dc_motor, YawKind::sinusoid});
+  INFO("RMS " << f.rms_position * 1e3 << " mm, max " << f.max_position * 1e3 << " mm, yaw RMS " << f.rms_yaw);
+  CHECK(f.rms_position <= 3e-3);
+  CHECK(f.rms_yaw <= 1e-4);
+  const Flight ramp = fly({PlantModel::rigid_body, RotorModel::dc_motor, YawKind::ramp});
+  INFO("yaw ramp: RMS " << ramp.rms_position * 1e3 << " mm, yaw RMS " << ramp.rms_yaw);
+  CHECK(ramp.rms_position <= 3e-3);
+  CHECK(ramp.rms_yaw <= 1e-4);
+}
+
+TEST_CASE("Multi-rate: controller at 200 Hz over 1 kHz physics, zero-order hold, still tracks", "[closed-loop]") {
+  const Flight f = fly({PlantModel::paper, RotorModel::dc_motor, YawKind::constant, 5e-3});
+  INFO("RMS " << f.rms_position * 1e3 << " mm");
+  CHECK(f.rms_position <= 10e-3);
+}
+
+TEST_CASE("Same inputs, same bits", "[closed-loop][determinism]") {
+  const Flight a = fly({PlantModel::rigid_body, RotorModel::dc_motor, YawKind::sinusoid});
+  const Flight b = fly({PlantModel::rigid_body, RotorModel::dc_motor, YawKind::sinusoid});
+  CHECK(std::memcmp(a.final_state.data(), b.final_state.data(), sizeof(double) * StateIndex::plant_size) == 0);
+}
+
+TEST_CASE("A float controller flies the double plant as firmware would", "[closed-loop][float]") {
+  PlantConfig<double> plant;
+  plant.vehicle = presets::paper<double>();
+  SlidingModeController<float> ctl(plant.vehicle.cast<float>(), presets::paper_config<float>());
+  const Reference<float> ref_f = [] {
+    Reference<float> r;
+    r.path.kind = PathKind::circle;
+    return r;
+  }();
+  LoopConfig<double> loop;
+  REQUIRE(make_loop_config(0.0, 1e-3, 1e-3, 20.0, loop) == LoopConfigError::none);
+  ErrorStats stats;
+  const auto result = run_fixed_step(
+      loop, hover_state(plant.vehicle, Vector3<double>::Zero()),
+      [&](std::int64_t, double t, const PlantState<double>& x) {
+        const Vector4<float> speed = x.segment<4>(StateIndex::rotor_speed_0).cast<float>();
+        const ControlOutput<float> o =
+            ctl.update(x.head<StateIndex::body_size>().cast<float>(), ref_f(float(t)), 1e-3f, &speed);
+        ActuatorCommand<double> cmd;
+        cmd.rotor_speed = o.rotor_speed.cast<double>();
+        cmd.voltage = o.voltage.cast<double>();
+        return cmd;
+      },
+      [&](double, const PlantState<double>& x, const ActuatorCommand<double>& u) { return plant_derivative(plant, x, u); },
+      [&](std::int64_t, double t, const PlantState<double>& x, const ActuatorCommand<double>&) {
+        stats.add(t, paper_circle(YawKind::constant)(t), x);
+        return true;
+      },
+      [](const PlantState<double>& x) { return project_plant_state(x); });
+  REQUIRE(result.steps_done == 20000);
+  Flight f;
+  stats.write(f);
+  INFO("float controller: RMS " << f.rms_position * 1e3 << " mm");
+  CHECK(f.rms_position <= 10e-3);
+}
+
+namespace {
+
+// The laws as the paper prints them, on the paper model with ideal actuators, so the errata
+// of MODEL.md stay documented by a test: the switching term's sign in (25) and eq. (34).
+// Returns the largest position error after the first 10 s (the start transient left out),
+// or infinity / > 100 m once the flight has diverged.
+double fly_printed(bool printed_switching_sign, bool printed_pitch_sign) {
+  const VehicleParams<double> v = presets::paper<double>();
+  const SmcGains<double> g = presets::paper_gains<double>();
+  const Reference<double> ref = paper_circle(YawKind::constant);
+  BodyState<double> x = hover_state(v, Vector3<double>(1, 0, 1)).head<StateIndex::body_size>();
+  const double switching_sign = printed_switching_sign ? -1.0 : 1.0;
+  const double pitch_sign = printed_pitch_sign ? 1.0 : -1.0;
+  double worst = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double t = k * 1e-3;
+    const Setpoint<double> sp = ref(t);
+    const auto law = [&](int c, double e, double edot, double accel) {
+      const double s = edot + g.lambda[c] * e;
+      return accel + g.lambda[c] * edot + switching_sign * g.k[c] * clamp(s / g.boundary_layer[c], -1.0, 1.0);
+    };
+    const double ux = law(0, sp.position[0] - x[StateIndex::x], sp.velocity[0] - x[StateIndex::x_dot], sp.acceleration[0]);
+    const double uy = law(1, sp.position[1] - x[StateIndex::y], sp.velocity[1] - x[StateIndex::y_dot], sp.acceleration[1]);
+    const double uz = law(2, sp.position[2] - x[StateIndex::z], sp.velocity[2] - x[StateIndex::z_dot], sp.acceleration[2]) + v.gravity;
+    const double phi_d = std::atan(uy / uz);
+    const double theta_d = pitch_sign * std::atan(ux * std::cos(x[StateIndex::phi]) / uz);
+    const Vector3<double> angular(law(3, -x[StateIndex::psi], -x[StateIndex::psi_dot], 0),
+                                  law(4, theta_d - x[StateIndex::theta], -x[StateIndex::theta_dot], 0),
+                                  law(5, phi_d - x[StateIndex::phi], -x[StateIndex::phi_dot], 0));
+    const auto a = AttitudeTrig<double>::from(x[StateIndex::theta], x[StateIndex::phi]);
+    const double thrust = v.mass * uz / (a.c_theta * a.c_phi);
+    const Vector3<double> w = body_rates(a, euler_rates(x));
+    const Vector3<double> torque =
+        v.inertia.cwiseProduct(euler_rate_matrix(a) * angular + euler_rate_matrix_dot_times(a, euler_rates(x))) +
+        w.cross(v.inertia.cwiseProduct(w));
+    const auto f = [&](double, const BodyState<double>& s) { return paper_model_derivative(v, s, thrust, torque); };
+    x = rk4_step(f, t, x, 1e-3);
+    const double error = (ref(t + 1e-3).position - position(x)).norm();
+    if (!std::isfinite(error) || !all_finite(x)) return std::numeric_limits<double>::infinity();
+    if (error > 100) return error;
+    if (t >= 10) worst = std::max(worst, error);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("The paper's printed signs diverge while MODEL.md's corrected ones track", "[closed-loop][errata]") {
+  const double corrected = fly_printed(false, false);
+  const double printed_switching = fly_printed(true, false);
+  const double printed_pitch = fly_printed(false, true);
+  INFO("max position error after 10 s: corrected " << corrected << " m, printed switching sign " << printed_switching
+                                        << " m, printed eq. (34) " << printed_pitch << " m");
+  CHECK(corrected < 0.01);
+  CHECK(printed_switching > 10);
+  CHECK(printed_pitch > 10);
+}

@@ -1,0 +1,311 @@
+// The sliding-mode controller: sliding condition, attitude extraction, inverse dynamics,
+// and the guards on bad numbers.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "support.hpp"
+
+using namespace quadsmc;
+using quadsmc_test::Rng;
+using quadsmc_test::Tol;
+
+namespace {
+
+template <class Scalar>
+SmcConfig<Scalar> test_config(SwitchingFunction sw, AttitudeExtraction ex = AttitudeExtraction::paper_model) {
+  SmcConfig<Scalar> c = presets::paper_config<Scalar>(ex);
+  c.gains.switching = sw;
+  c.angle_derivatives = DesiredAngleDerivatives::zero;
+  return c;
+}
+
+// A state near the setpoint: small errors, so no limit of the controller engages.
+template <class Scalar>
+BodyState<Scalar> near_hover(Rng& rng, const Setpoint<Scalar>& sp) {
+  const Vector3<Scalar> eta(Scalar(sp.yaw + rng.uniform(-0.4, 0.4)), Scalar(rng.uniform(-0.1, 0.1)),
+                            Scalar(rng.uniform(-0.1, 0.1)));
+  return make_body_state<Scalar>(Vector3<Scalar>(sp.position + rng.vec3<Scalar>(-0.4, 0.4)),
+                                 Vector3<Scalar>(sp.velocity + rng.vec3<Scalar>(-0.4, 0.4)), eta,
+                                 rng.vec3<Scalar>(-0.5, 0.5));
+}
+
+template <class Scalar>
+bool outputs_finite_and_bounded(const VehicleParams<Scalar>& v, const ControlOutput<Scalar>& o) {
+  const Scalar speed_max = max_rotor_speed(v.rotor);
+  const Scalar force_max = v.rotor.thrust_coeff * speed_max * speed_max;
+  if (!(std::isfinite(o.thrust) && all_finite(o.torque) && all_finite(o.rotor_speed) && all_finite(o.voltage) &&
+        all_finite(o.surface) && std::isfinite(o.theta_ref) && std::isfinite(o.phi_ref))) {
+    return false;
+  }
+  if (!(o.thrust >= Scalar(0) && o.thrust <= Scalar(4.0001) * force_max)) return false;
+  for (int i = 0; i < 4; ++i) {
+    if (!(o.rotor_speed[i] >= Scalar(0) && o.rotor_speed[i] <= speed_max * Scalar(1.0001))) return false;
+    if (!(o.voltage[i] >= Scalar(0) && o.voltage[i] <= v.rotor.voltage_max)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("Sliding condition S Sdot < 0 outside the boundary layer, every channel and switching function",
+                   "[smc]", float, double) {
+  using Scalar = TestType;
+  const VehicleParams<Scalar> v = presets::paper<Scalar>();
+  Rng rng(5);
+  for (const SwitchingFunction sw : {SwitchingFunction::sign, SwitchingFunction::saturation, SwitchingFunction::tanh}) {
+    SlidingModeController<Scalar> ctl(v, test_config<Scalar>(sw));
+    REQUIRE(ctl.config_error() == nullptr);
+    const SmcGains<Scalar>& g = ctl.config().gains;
+    int outside = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+      Setpoint<Scalar> sp;
+      sp.position = rng.vec3<Scalar>(-2, 2);
+      sp.velocity = rng.vec3<Scalar>(-0.3, 0.3);
+      sp.acceleration = rng.vec3<Scalar>(-0.3, 0.3);
+      sp.yaw = Scalar(rng.uniform(-3, 3));
+      sp.yaw_rate = Scalar(rng.uniform(-0.3, 0.3));
+      sp.yaw_accel = Scalar(rng.uniform(-0.3, 0.3));
+      const BodyState<Scalar> s = near_hover(rng, sp);
+      ctl.reset();
+      const ControlOutput<Scalar> o = ctl.update(s, sp, Scalar(0.001));
+      REQUIRE((o.status & (status_tilt_limited | status_vertical_accel_limited)) == 0u);
+      // Each channel as the double integrator the law was designed on (eq. (23)):
+      // xdd = u_x, ydd = u_y, zdd = U_z - g, psidd = tau~_psi, thetadd = tau~_theta, phidd = tau~_phi.
+      const Scalar ref_accel[6] = {sp.acceleration[0], sp.acceleration[1], sp.acceleration[2], sp.yaw_accel,
+                                   Scalar(0), Scalar(0)};
+      const Scalar plant_accel[6] = {o.accel_command[0], o.accel_command[1], o.accel_command[2] - v.gravity,
+                                     o.angular_accel_command[0], o.angular_accel_command[1],
+                                     o.angular_accel_command[2]};
+      const Scalar error_rate[6] = {sp.velocity[0] - s[StateIndex::x_dot], sp.velocity[1] - s[StateIndex::y_dot],
+                                    sp.velocity[2] - s[StateIndex::z_dot], sp.yaw_rate - s[StateIndex::psi_dot],
+                                    -s[StateIndex::theta_dot], -s[StateIndex::phi_dot]};
+      for (int c = 0; c < Channel::count; ++c) {
+        const Scalar surface = o.surface[c];
+        // Sdot = xdd_d - xdd + lambda edot
+        const Scalar surface_rate = ref_accel[c] - plant_accel[c] + g.lambda[c] * error_rate[c];
+        if (std::abs(surface) > g.boundary_layer[c]) {
+          ++outside;
+          INFO("switching " << int(sw) << " channel " << c << " S " << surface << " Sdot " << surface_rate);
+          CHECK(surface * surface_rate < Scalar(0));
+          // and |Sdot| = k for sign and sat outside the layer (reaching law of MODEL.md)
+          if (sw != SwitchingFunction::tanh) {
+            CHECK(double(std::abs(surface_rate)) == Approx(double(g.k[c])).epsilon(double(Tol<Scalar>::loose)));
+          }
+        } else if (sw != SwitchingFunction::sign) {
+          CHECK(surface * surface_rate <= Scalar(0));
+        }
+      }
+    }
+    CHECK(outside > 100);  // the check above ran on many points
+  }
+}
+
+TEMPLATE_TEST_CASE("Desired roll and pitch make the model's acceleration equal the position laws' command", "[smc]",
+                   float, double) {
+  using Scalar = TestType;
+  const VehicleParams<Scalar> v = presets::paper<Scalar>();
+  Rng rng(9);
+  for (const AttitudeExtraction ex : {AttitudeExtraction::paper_model, AttitudeExtraction::rigid_body}) {
+    SlidingModeController<Scalar> ctl(v, test_config<Scalar>(SwitchingFunction::saturation, ex));
+    for (int trial = 0; trial < 200; ++trial) {
+      Setpoint<Scalar> sp;
+      sp.position = rng.vec3<Scalar>(-1, 1);
+      BodyState<Scalar> s = near_hover(rng, sp);
+      s[StateIndex::psi] = Scalar(rng.uniform(-3, 3));
+      ctl.reset();
+      ControlOutput<Scalar> o = ctl.update(s, sp, Scalar(0.001));
+      // Fly at the desired angles (the paper's theta_d uses the measured roll: iterate to the fixed point).
+      for (int it = 0; it < 30; ++it) {
+        s[StateIndex::theta] = o.theta_ref;
+        s[StateIndex::phi] = o.phi_ref;
+        ctl.reset();
+        o = ctl.update(s, sp, Scalar(0.001));
+      }
+      REQUIRE((o.status & status_tilt_limited) == 0u);
+      const auto a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
+      Vector3<Scalar> accel;
+      if (ex == AttitudeExtraction::paper_model) {
+        accel = paper_translational_acceleration(v, a, o.thrust_request);
+      } else {
+        accel = o.thrust_request / v.mass * rotation_matrix(s[StateIndex::psi], a).col(2);
+        accel[2] -= v.gravity;
+      }
+      Vector3<Scalar> expected = o.accel_command;
+      expected[2] -= v.gravity;
+      CHECK(double((accel - expected).norm()) <= double(Tol<Scalar>::loose) * 10);
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("Inverse dynamics: the allocated torques give the commanded angular accelerations", "[smc]", float,
+                   double) {
+  using Scalar = TestType;
+  const VehicleParams<Scalar> v = presets::paper<Scalar>();
+  Rng rng(13);
+  SlidingModeController<Scalar> ctl(v, test_config<Scalar>(SwitchingFunction::saturation));
+  for (int trial = 0; trial < 300; ++trial) {
+    Setpoint<Scalar> sp;
+    const BodyState<Scalar> s = near_hover(rng, sp);
+    ctl.reset();
+    const ControlOutput<Scalar> o = ctl.update(s, sp, Scalar(0.001));
+    if ((o.status & (status_roll_pitch_saturated | status_yaw_saturated)) != 0u) continue;
+    const auto a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
+    const Vector3<Scalar> lagrange = euler_lagrange_angular_acceleration(v, a, euler_rates(s), o.torque);
+    CHECK(double((lagrange - o.angular_accel_command).norm()) <=
+          double(Tol<Scalar>::loose) * 10 * std::max(1.0, double(o.angular_accel_command.norm())));
+  }
+}
+
+TEST_CASE("Yaw error is wrapped into the half-open interval from -pi to pi", "[smc]") {
+  CHECK(wrap_pi(0.1 + 20 * pi<double>()) == Approx(0.1));
+  CHECK(wrap_pi(-0.1 - 14 * pi<double>()) == Approx(-0.1));
+  CHECK(wrap_pi(pi<double>()) == Approx(pi<double>()));
+  CHECK(wrap_pi(-pi<double>()) == Approx(pi<double>()));
+  CHECK(wrap_pi(3 * pi<float>()) == Approx(pi<float>()));
+  const VehicleParams<double> v = presets::paper<double>();
+  SlidingModeController<double> ctl(v, test_config<double>(SwitchingFunction::saturation));
+  Setpoint<double> sp;
+  sp.yaw = 0.1 + 10 * 2 * pi<double>();  // ten turns ahead
+  const BodyState<double> s = BodyState<double>::Zero();
+  const ControlOutput<double> o = ctl.update(s, sp, 0.001);
+  CHECK(o.surface[Channel::psi] == Approx(ctl.config().gains.lambda[Channel::psi] * 0.1));
+}
+
+TEMPLATE_TEST_CASE("At the setpoint in hover the output is hover thrust and no torque", "[smc]", float, double) {
+  using Scalar = TestType;
+  const VehicleParams<Scalar> v = presets::paper<Scalar>();
+  SlidingModeController<Scalar> ctl(v, presets::paper_config<Scalar>());
+  Setpoint<Scalar> sp;
+  sp.position = Vector3<Scalar>(Scalar(1), Scalar(2), Scalar(3));
+  sp.yaw = Scalar(0.5);
+  BodyState<Scalar> s = BodyState<Scalar>::Zero();
+  s[StateIndex::x] = Scalar(1);
+  s[StateIndex::y] = Scalar(2);
+  s[StateIndex::z] = Scalar(3);
+  s[StateIndex::psi] = Scalar(0.5);
+  for (int k = 0; k < 1000; ++k) {
+    const ControlOutput<Scalar> o = ctl.update(s, sp, Scalar(0.001));
+    REQUIRE(o.status == status_ok);
+    REQUIRE(double(o.thrust) == Approx(double(v.mass * v.gravity)).epsilon(double(Tol<Scalar>::relative) * 10));
+    REQUIRE(double(o.torque.norm()) <= double(Tol<Scalar>::relative));
+    REQUIRE(double(o.rotor_speed.maxCoeff() - o.rotor_speed.minCoeff()) <= double(Tol<Scalar>::loose));
+  }
+}
+
+TEMPLATE_TEST_CASE("Bad numbers give finite, bounded outputs and a status that names them", "[smc][guard]", float,
+                   double) {
+  using Scalar = TestType;
+  const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+  const Scalar inf = std::numeric_limits<Scalar>::infinity();
+  const VehicleParams<Scalar> v = presets::paper<Scalar>();
+  SlidingModeController<Scalar> ctl(v, presets::paper_config<Scalar>());
+  Setpoint<Scalar> sp;
+  sp.position = Vector3<Scalar>(Scalar(0), Scalar(0), Scalar(1));
+  BodyState<Scalar> good = BodyState<Scalar>::Zero();
+  good[StateIndex::z] = Scalar(1);
+
+  SECTION("NaN or infinity in any state entry: safe hover output") {
+    for (int i = 0; i < StateIndex::body_size; ++i) {
+      for (const Scalar bad : {nan, inf, -inf}) {
+        BodyState<Scalar> s = good;
+        s[i] = bad;
+        const ControlOutput<Scalar> o = ctl.update(s, sp, Scalar(0.001));
+        CHECK(outputs_finite_and_bounded(v, o));
+        CHECK((o.status & status_state_nonfinite) != 0u);
+        CHECK(o.is_fallback());
+        CHECK(double(o.thrust) == Approx(double(v.mass * v.gravity)).epsilon(1e-4));
+      }
+    }
+  }
+  SECTION("non-finite setpoint: the last valid one is held") {
+    const ControlOutput<Scalar> reference = ctl.update(good, sp, Scalar(0.001));
+    Setpoint<Scalar> bad = sp;
+    bad.velocity[1] = nan;
+    const ControlOutput<Scalar> o = ctl.update(good, bad, Scalar(0.001));
+    CHECK(outputs_finite_and_bounded(v, o));
+    CHECK((o.status & status_setpoint_nonfinite) != 0u);
+    CHECK(double(o.thrust) == Approx(double(reference.thrust)).epsilon(1e-4));
+    SlidingModeController<Scalar> fresh(v, presets::paper_config<Scalar>());
+    bad.yaw = inf;
+    const ControlOutput<Scalar> first = fresh.update(good, bad, Scalar(0.001));  // nothing valid yet
+    CHECK(outputs_finite_and_bounded(v, first));
+    CHECK((first.status & status_setpoint_nonfinite) != 0u);
+  }
+  SECTION("bad dt: the command filter is frozen, the output stays finite") {
+    for (const Scalar dt : {nan, inf, Scalar(-1), Scalar(0), Scalar(10)}) {
+      const ControlOutput<Scalar> o = ctl.update(good, sp, dt);
+      CHECK(outputs_finite_and_bounded(v, o));
+      CHECK((o.status & status_dt_invalid) != 0u);
+    }
+  }
+  SECTION("singular and extreme attitudes: gimbal lock, 90 degrees of roll, inverted") {
+    const Scalar half_pi = pi<Scalar>() / Scalar(2);
+    for (const Vector3<Scalar>& eta : {Vector3<Scalar>(Scalar(0), half_pi, Scalar(0)),
+                                      Vector3<Scalar>(Scalar(0), -half_pi, Scalar(0.3)),
+                                      Vector3<Scalar>(Scalar(0), Scalar(0), half_pi),
+                                      Vector3<Scalar>(Scalar(1), Scalar(0), pi<Scalar>()),
+                                      Vector3<Scalar>(Scalar(0), Scalar(2), Scalar(0.3))}) {
+      BodyState<Scalar> s = good;
+      s[StateIndex::psi] = eta[0];
+      s[StateIndex::theta] = eta[1];
+      s[StateIndex::phi] = eta[2];
+      s[StateIndex::phi_dot] = Scalar(5);
+      const ControlOutput<Scalar> o = ctl.update(s, sp, Scalar(0.001));
+      CHECK(outputs_finite_and_bounded(v, o));
+      CHECK((o.status & status_thrust_tilt_limited) != 0u);
+    }
+    BodyState<Scalar> s = good;
+    s[StateIndex::theta] = half_pi;
+    CHECK((ctl.update(s, sp, Scalar(0.001)).status & status_attitude_singular) != 0u);
+  }
+  SECTION("a commanded free fall (U_z <= 0) is floored, never a negative thrust") {
+    Setpoint<Scalar> down = sp;
+    down.position[2] = Scalar(-50);
+    down.acceleration[2] = Scalar(-30);
+    const ControlOutput<Scalar> o = ctl.update(good, down, Scalar(0.001));
+    CHECK(outputs_finite_and_bounded(v, o));
+    CHECK((o.status & status_vertical_accel_limited) != 0u);
+    CHECK(o.accel_command[2] >= ctl.config().limits.min_vertical_accel);
+  }
+  SECTION("an impossible setpoint: tilt limited, thrust saturated, all bounded") {
+    Setpoint<Scalar> far = sp;
+    far.position = Vector3<Scalar>(Scalar(1e6), Scalar(-1e6), Scalar(1e6));
+    far.acceleration = Vector3<Scalar>(Scalar(40), Scalar(-40), Scalar(40));  // 4 g sideways, 5 g up
+    const ControlOutput<Scalar> o = ctl.update(good, far, Scalar(0.001));
+    CHECK(outputs_finite_and_bounded(v, o));
+    CHECK((o.status & status_tilt_limited) != 0u);
+    CHECK((o.status & status_thrust_saturated) != 0u);
+    CHECK(std::abs(o.theta_ref) <= ctl.config().limits.max_tilt);
+  }
+  SECTION("huge finite state values that overflow the laws give the safe output") {
+    BodyState<Scalar> s = good;
+    s[StateIndex::theta_dot] = std::numeric_limits<Scalar>::max();
+    const ControlOutput<Scalar> o = ctl.update(s, sp, Scalar(0.001));
+    CHECK(outputs_finite_and_bounded(v, o));
+    CHECK(o.status != status_ok);
+  }
+  SECTION("non-finite measured rotor speeds: feed-forward voltages") {
+    const Vector4<Scalar> speeds(nan, Scalar(200), Scalar(200), Scalar(200));
+    const ControlOutput<Scalar> o = ctl.update(good, sp, Scalar(0.001), &speeds);
+    CHECK(outputs_finite_and_bounded(v, o));
+    CHECK((o.status & status_rotor_feedback_nonfinite) != 0u);
+  }
+  SECTION("an invalid vehicle or configuration is reported and never flies") {
+    VehicleParams<Scalar> broken = v;
+    broken.mass = nan;
+    SlidingModeController<Scalar> bad(broken, presets::paper_config<Scalar>());
+    REQUIRE(bad.config_error() != nullptr);
+    CHECK(std::string(bad.config_error()).find("mass") != std::string::npos);
+    const ControlOutput<Scalar> o = bad.update(good, sp, Scalar(0.001));
+    CHECK((o.status & status_config_invalid) != 0u);
+    CHECK(all_finite(o.voltage));
+    CHECK(o.voltage.isZero());
+    SmcConfig<Scalar> c = presets::paper_config<Scalar>();
+    c.gains.boundary_layer[Channel::theta] = Scalar(0);
+    SlidingModeController<Scalar> bad_gain(v, c);
+    REQUIRE(bad_gain.config_error() != nullptr);
+    CHECK(std::string(bad_gain.config_error()).find("boundary_layer") != std::string::npos);
+  }
+}
