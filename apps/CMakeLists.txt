@@ -1,1 +1,15 @@
-# quad_sim (issue 3)
+find_package(tomlplusplus 3 REQUIRED)
+
+add_library(quadsmc_sim STATIC
+  ../src/sim/options.cpp ../src/sim/simulation.cpp ../src/sim/plot.cpp)
+target_include_directories(quadsmc_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(quadsmc_sim PUBLIC quadsmc::quadsmc PRIVATE tomlplusplus::tomlplusplus quadsmc_warnings)
+target_compile_definitions(quadsmc_sim PRIVATE QUADSMC_PLOT_SCRIPTS_SOURCE="${PROJECT_SOURCE_DIR}/data/plots")
+
+add_executable(quad_sim quad_sim.cpp)
+target_link_libraries(quad_sim PRIVATE quadsmc_sim quadsmc_warnings)
+
+if(QUADSMC_INSTALL)
+  install(TARGETS quad_sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/plots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/quadsmc/plots)
+endif()

@@ -1,0 +1,150 @@
+// quad_sim: flies the paper's quadrotor under sliding-mode control and writes the trajectory.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "../src/sim/options.hpp"
+#include "../src/sim/plot.hpp"
+#include "../src/sim/simulation.hpp"
+
+namespace {
+
+using namespace quadsmc::sim;
+
+constexpr int kExitDone = 0, kExitError = 1, kExitUsage = 2, kExitDiverged = 3;
+
+std::string shell_quote(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_=.,/:+;") ==
+                        std::string::npos && s.find(';') == std::string::npos) {
+    return s;
+  }
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// "dir/name.csv" -> "dir/name.FAILED.csv"; other names get ".FAILED" appended.
+std::string failed_name(const std::string& path) {
+  const std::string ext = ".csv";
+  if (path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0) {
+    return path.substr(0, path.size() - ext.size()) + ".FAILED.csv";
+  }
+  return path + ".FAILED";
+}
+
+int run(const std::vector<std::string>& args) {
+  SimOptions options;
+  try {
+    options = parse_options(args);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "quad_sim: %s\n", e.what());
+    return kExitUsage;
+  }
+  if (options.help) {
+    std::fputs(help_text().c_str(), stdout);
+    return kExitDone;
+  }
+  if (options.version) {
+    std::printf("quad_sim %s (quadsmc %s)\n", QUADSMC_VERSION_STRING, QUADSMC_VERSION_STRING);
+    return kExitDone;
+  }
+  try {
+    check_scenario(options);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "quad_sim: %s\n", e.what());
+    return kExitUsage;
+  }
+
+  std::string command_line = "quad_sim";
+  for (const std::string& a : args) command_line += " " + shell_quote(a);
+  const std::string path = default_output_path(options);
+  const bool to_stdout = !options.no_output && path == "-";
+  const std::string temporary = path + ".partial-" + std::to_string(::getpid());
+  std::FILE* csv = nullptr;
+  if (to_stdout) {
+    csv = stdout;
+  } else if (!options.no_output) {
+    csv = std::fopen(temporary.c_str(), "w");
+    if (csv == nullptr) {
+      std::fprintf(stderr, "quad_sim: --out: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
+      return kExitUsage;
+    }
+  }
+  RunResult result;
+  if (csv != nullptr) {
+    for (const std::string& line : provenance_header(options, command_line)) std::fprintf(csv, "%s\n", line.c_str());
+    const auto& columns = csv_columns();
+    for (std::size_t i = 0; i < columns.size(); ++i) std::fprintf(csv, "%s%s", i ? "," : "", columns[i].c_str());
+    std::fputc('\n', csv);
+  }
+  try {
+    result = run_simulation(options, csv);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "quad_sim: %s\n", e.what());
+    if (csv != nullptr && !to_stdout) {
+      std::fclose(csv);
+      std::remove(temporary.c_str());
+    }
+    return kExitUsage;
+  }
+  const std::string summary = summary_text(options, result);
+  std::fputs(summary.c_str(), stderr);
+  if (csv != nullptr) {
+    // The last line says the file is complete (or not): a reader can check it.
+    if (result.diverged) {
+      std::fprintf(csv, "# FAILED at t = %s s: %s\n", format_number(result.failure_time).c_str(), result.failure.c_str());
+    } else {
+      std::fprintf(csv, "# complete: %lld rows\n", static_cast<long long>(result.summary.rows));
+    }
+    const bool write_error = std::ferror(csv) != 0 || std::fflush(csv) != 0;
+    if (!to_stdout) {
+      const bool close_error = std::fclose(csv) != 0;
+      if (write_error || close_error) {
+        std::fprintf(stderr, "quad_sim: --out: writing %s failed: %s\n", path.c_str(), std::strerror(errno));
+        std::remove(temporary.c_str());
+        return kExitError;
+      }
+      const std::string final_path = result.diverged ? failed_name(path) : path;
+      if (std::rename(temporary.c_str(), final_path.c_str()) != 0) {
+        std::fprintf(stderr, "quad_sim: --out: cannot rename %s to %s: %s\n", temporary.c_str(), final_path.c_str(),
+                     std::strerror(errno));
+        std::remove(temporary.c_str());
+        return kExitError;
+      }
+      std::fprintf(stderr, "  %s %s (%lld rows)\n", result.diverged ? "rows up to the failure kept in" : "wrote",
+                   final_path.c_str(), static_cast<long long>(result.summary.rows));
+    } else if (write_error) {
+      return kExitError;
+    }
+  }
+  if (result.diverged) {
+    std::fprintf(stderr, "quad_sim: the flight diverged at t = %s s: %s\n", format_number(result.failure_time).c_str(),
+                 result.failure.c_str());
+    return kExitDiverged;
+  }
+  if (!options.plot_dir.empty()) {
+    try {
+      for (const std::string& png : render_plots(path, options.plot_dir)) std::fprintf(stderr, "  plotted %s\n", png.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "quad_sim: %s\n", e.what());
+      return kExitError;
+    }
+  }
+  return kExitDone;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "quad_sim: internal error: %s\n", e.what());
+    return kExitError;
+  }
+}

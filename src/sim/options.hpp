@@ -1,0 +1,80 @@
+// quad_sim's settings: one table of options drives the command line, the TOML parameter
+// file, --help and the provenance header of the CSV, so they cannot disagree.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <quadsmc/quadsmc.hpp>
+
+namespace quadsmc::sim {
+
+using Vec3 = Vector3<double>;
+
+/// Bad input: the message names the option and the valid range. Exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class TrajectoryKind { hover, step, circle, helix, figure8, waypoints };
+
+struct SimOptions {
+  // scenario
+  TrajectoryKind trajectory = TrajectoryKind::circle;
+  PathParams<double> path;            // sizes and periods of the analytic paths
+  std::vector<Vec3> waypoints = {Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(1, 1, 1.5), Vec3(0, 1, 1), Vec3(0, 0, 1)};
+  double segment_time = 4.0;          // s per waypoint segment
+  YawParams<double> yaw;
+  double duration = 20.0;             // s
+  double dt = 0.001;                  // physics step (s)
+  double control_rate = 1000.0;       // Hz
+  PlantModel plant = PlantModel::paper;
+  RotorModel rotors = RotorModel::dc_motor;
+  bool rotor_feedback = true;
+  bool aerodynamic_friction = true;
+  bool gyroscopic = true;
+  // vehicle and controller (the controller's model of the vehicle; the plant may differ)
+  VehicleParams<double> vehicle = presets::paper<double>();
+  SmcConfig<double> controller = presets::paper_config<double>();
+  bool extraction_set = false;        // else chosen from the plant
+  // initial state
+  Vec3 initial_position = Vec3::Zero();
+  Vec3 initial_velocity = Vec3::Zero();
+  Vec3 initial_attitude = Vec3::Zero();  // psi, theta, phi (rad)
+  // measurement noise (standard deviations) and its seed
+  double noise_attitude = 0, noise_rates = 0, noise_position = 0, noise_velocity = 0;
+  std::uint64_t seed = 1;
+  // disturbances and model mismatch (plant = controller's model scaled by 1 + error)
+  Vec3 wind_force = Vec3::Zero();
+  Vec3 disturbance_torque = Vec3::Zero();
+  double mass_error = 0, inertia_error = 0;
+  // output
+  std::string out;                    // empty: quad_sim_<traj>.csv
+  std::int64_t log_every = 1;
+  std::string plot_dir;
+  bool no_output = false;
+  double settle_time = 5.0;           // s, start of the error statistics
+  std::string config_file;
+  // actions
+  bool help = false, version = false;
+};
+
+/// Reads the TOML file named by --config (if any), then the command line over it.
+/// Throws UsageError.
+SimOptions parse_options(const std::vector<std::string>& args);
+
+/// Every option and its current value as "key = value" lines (TOML syntax).
+std::vector<std::string> describe_options(const SimOptions& o);
+
+std::string help_text();
+std::string trajectory_name(TrajectoryKind k);
+std::string default_output_path(const SimOptions& o);
+
+/// Locale-independent number parsing: the whole string, finite. Throws std::invalid_argument.
+double parse_number(const std::string& text);
+/// Shortest text that reads back to the same double.
+std::string format_number(double value);
+
+}  // namespace quadsmc::sim
