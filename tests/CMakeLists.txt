@@ -32,3 +32,80 @@ add_test(NAME package_find_package_and_add_subdirectory
           -DWORK_DIR=${CMAKE_BINARY_DIR}/package_test -DGENERATOR=${CMAKE_GENERATOR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package_test.cmake)
 set_tests_properties(package_find_package_and_add_subdirectory PROPERTIES TIMEOUT 600)
+
+if(TARGET quad_sim)
+  add_executable(quadsmc_sim_tests test_sim.cpp)
+  target_link_libraries(quadsmc_sim_tests PRIVATE quadsmc_sim quadsmc_test_warnings quadsmc_test_main)
+  target_compile_definitions(quadsmc_sim_tests PRIVATE QUAD_SIM_EXE="$<TARGET_FILE:quad_sim>")
+  add_dependencies(quadsmc_sim_tests quad_sim)
+  catch_discover_tests(quadsmc_sim_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+  # quad_sim as a user meets it: exit codes, messages, and the files left behind.
+  set(cli_work ${CMAKE_CURRENT_BINARY_DIR}/cli)
+  function(quad_sim_case name rc args)
+    cmake_parse_arguments(C "" "STDERR;STDOUT;ABSENT;PRESENT;CONFIG_TEXT;LAST_LINE;LAST_LINE_FILE;ENV" "" ${ARGN})
+    set(defs -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/${name} -DRC=${rc} "-DARGS=${args}")
+    foreach(key STDERR STDOUT ABSENT PRESENT CONFIG_TEXT LAST_LINE LAST_LINE_FILE ENV)
+      if(DEFINED C_${key})
+        list(APPEND defs "-D${key}=${C_${key}}")
+      endif()
+    endforeach()
+    add_test(NAME quad_sim_${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/cli_case.cmake)
+  endfunction()
+
+  quad_sim_case(default_circle 0 "--traj|circle" STDERR "position error.*RMS" PRESENT quad_sim_circle.csv
+                LAST_LINE "^# complete: 20001 rows$" LAST_LINE_FILE quad_sim_circle.csv)
+  quad_sim_case(help 0 "--help" STDOUT "--dt NUM.*physics step.*default 0.001")
+  quad_sim_case(version 0 "--version" STDOUT "quad_sim ${PROJECT_VERSION}")
+  quad_sim_case(stdout_output 0 "--duration|0.01|--out|-" STDOUT "t,x,y,z,vx.*# complete: 11 rows")
+  quad_sim_case(no_output 0 "--no-output|--duration|1" STDERR "position error" ABSENT quad_sim_circle.csv)
+  quad_sim_case(log_every 0 "--duration|1|--log-every|10|--out|sparse.csv"
+                LAST_LINE "^# complete: 101 rows$" LAST_LINE_FILE sparse.csv)
+  quad_sim_case(unknown_trajectory 2 "--traj|square"
+                STDERR "--traj: expected one of hover, step, circle, helix, figure8, waypoints, got 'square'")
+  quad_sim_case(unknown_option 2 "--frobnicate|3" STDERR "--frobnicate: unknown option")
+  quad_sim_case(stray_argument 2 "circle" STDERR "unexpected argument 'circle'")
+  quad_sim_case(missing_value 2 "--dt" STDERR "--dt: missing value")
+  quad_sim_case(not_a_number 2 "--dt|abc" STDERR "--dt: expected a number in \\(0, 0.1\\] s, got 'abc'")
+  quad_sim_case(nan 2 "--radius|nan" STDERR "--radius: expected a number in \\(0, 1000\\] m, got 'nan'")
+  quad_sim_case(infinity 2 "--duration|inf" STDERR "--duration: expected a number")
+  quad_sim_case(trailing_garbage 2 "--dt=0.001s" STDERR "--dt: expected a number in .*got '0.001s'")
+  quad_sim_case(out_of_range 2 "--dt|0.5" STDERR "--dt: expected a number in \\(0, 0.1\\] s, got 0.5")
+  quad_sim_case(negative_mass 2 "--mass|-1" STDERR "--mass: expected a number in \\(0, ")
+  quad_sim_case(bad_vector 2 "--center|1,2" STDERR "--center: expected 3 comma-separated numbers")
+  quad_sim_case(bad_seed 2 "--seed|-4" STDERR "--seed: expected an integer")
+  quad_sim_case(bad_log_every 2 "--log-every|2.5" STDERR "--log-every: expected a whole number")
+  quad_sim_case(control_rate_not_multiple 2 "--control-rate|300"
+                STDERR "--control-rate: the physics rate 1/dt = 1000 Hz must be a whole multiple of the control rate 300 Hz")
+  quad_sim_case(control_rate_above_physics 2 "--control-rate|2000" STDERR "--control-rate: the physics rate")
+  quad_sim_case(duration_not_whole_steps 2 "--duration|1.0005" STDERR "--duration: 1.0005 s is not a whole number of --dt steps")
+  quad_sim_case(cannot_lift 2 "--mass|5" STDERR "vehicle parameters: rotors cannot lift the vehicle")
+  quad_sim_case(inertia_triangle 2 "--inertia|0.001,0.001,0.01" STDERR "vehicle parameters: inertia violates the triangle inequality")
+  quad_sim_case(plant_mismatch_not_physical 2 "--mass-error|10" STDERR "--mass-error/--inertia-error: .*cannot lift")
+  quad_sim_case(unwritable_output 2 "--out|/nonexistent/dir/run.csv" STDERR "--out: cannot write /nonexistent/dir/run.csv")
+  quad_sim_case(plot_needs_file 2 "--out|-|--plot|figs" STDERR "--plot: needs a CSV file")
+  quad_sim_case(config_missing 2 "--config|missing.toml" STDERR "--config: missing.toml.*")
+  quad_sim_case(config_malformed 2 "--config|config.toml" CONFIG_TEXT "[scenario]\ndt = 0.001\nduration = = 3\n"
+                STDERR "--config: config.toml:3:")
+  quad_sim_case(config_unknown_key 2 "--config|config.toml" CONFIG_TEXT "[scenario]\n\nspeed = 3\n"
+                STDERR "--config: config.toml:3: scenario.speed: unknown key")
+  quad_sim_case(config_out_of_range 2 "--config|config.toml" CONFIG_TEXT "[vehicle]\nmass = -0.5\n"
+                STDERR "--config: config.toml:2: vehicle.mass: expected a number in \\(0, ")
+  quad_sim_case(config_nan 2 "--config|config.toml" CONFIG_TEXT "[scenario]\nradius = nan\n"
+                STDERR "--config: config.toml:2: scenario.radius: expected a number")
+  quad_sim_case(config_wrong_type 2 "--config|config.toml" CONFIG_TEXT "[scenario]\ntraj = 3\n"
+                STDERR "scenario.traj: expected one of")
+  quad_sim_case(config_overridden 0 "--config|config.toml|--duration|0.5|--out|o.csv" CONFIG_TEXT "[scenario]\nduration = 2.0\n"
+                LAST_LINE "^# complete: 501 rows$" LAST_LINE_FILE o.csv)
+  quad_sim_case(locale_ignored 0 "--dt|0.002|--duration|0.5|--out|o.csv" ENV "LC_ALL=de_DE.UTF-8"
+                LAST_LINE "^# complete: 251 rows$" LAST_LINE_FILE o.csv)
+  quad_sim_case(diverged 3 "--plant|rigid|--disturbance-torque|2,0,0|--out|run.csv"
+                STDERR "diverged at t = [0-9.]+ s: tilt beyond 1.4 rad" ABSENT run.csv PRESENT run.FAILED.csv
+                LAST_LINE "^# FAILED at t = " LAST_LINE_FILE run.FAILED.csv)
+  quad_sim_case(plot 0 "--duration|2|--out|p.csv|--plot|figs"
+                PRESENT "figs/fig3_path.png|figs/fig4_tracking.png|figs/fig5_errors.png|figs/fig6_attitude.png|figs/rotors.png|figs/surfaces.png")
+
+  add_test(NAME quad_sim_determinism
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/determinism
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/determinism.cmake)
+endif()

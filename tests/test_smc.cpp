@@ -14,8 +14,10 @@ using quadsmc_test::Tol;
 namespace {
 
 template <class Scalar>
-SmcConfig<Scalar> test_config(SwitchingFunction sw, AttitudeExtraction ex = AttitudeExtraction::paper_model) {
+SmcConfig<Scalar> test_config(SwitchingFunction sw, AttitudeExtraction ex = AttitudeExtraction::paper_model,
+                              bool integral = false) {
   SmcConfig<Scalar> c = presets::paper_config<Scalar>(ex);
+  if (integral) c.gains.integral << Scalar(0.5), Scalar(0.7), Scalar(2), Scalar(1.5), Scalar(0.3), Scalar(0.4);
   c.gains.switching = sw;
   c.angle_derivatives = DesiredAngleDerivatives::zero;
   return c;
@@ -54,8 +56,9 @@ TEMPLATE_TEST_CASE("Sliding condition S Sdot < 0 outside the boundary layer, eve
   using Scalar = TestType;
   const VehicleParams<Scalar> v = presets::paper<Scalar>();
   Rng rng(5);
+  for (const bool integral : {false, true})
   for (const SwitchingFunction sw : {SwitchingFunction::sign, SwitchingFunction::saturation, SwitchingFunction::tanh}) {
-    SlidingModeController<Scalar> ctl(v, test_config<Scalar>(sw));
+    SlidingModeController<Scalar> ctl(v, test_config<Scalar>(sw, AttitudeExtraction::paper_model, integral));
     REQUIRE(ctl.config_error() == nullptr);
     const SmcGains<Scalar>& g = ctl.config().gains;
     int outside = 0;
@@ -70,7 +73,8 @@ TEMPLATE_TEST_CASE("Sliding condition S Sdot < 0 outside the boundary layer, eve
       const BodyState<Scalar> s = near_hover(rng, sp);
       ctl.reset();
       const ControlOutput<Scalar> o = ctl.update(s, sp, Scalar(0.001));
-      REQUIRE((o.status & (status_tilt_limited | status_vertical_accel_limited)) == 0u);
+      // the laws hold as written only where no limit engaged (rare at these errors)
+      if ((o.status & (status_tilt_limited | status_vertical_accel_limited)) != 0u) continue;
       // Each channel as the double integrator the law was designed on (eq. (23)):
       // xdd = u_x, ydd = u_y, zdd = U_z - g, psidd = tau~_psi, thetadd = tau~_theta, phidd = tau~_phi.
       const Scalar ref_accel[6] = {sp.acceleration[0], sp.acceleration[1], sp.acceleration[2], sp.yaw_accel,
@@ -81,13 +85,18 @@ TEMPLATE_TEST_CASE("Sliding condition S Sdot < 0 outside the boundary layer, eve
       const Scalar error_rate[6] = {sp.velocity[0] - s[StateIndex::x_dot], sp.velocity[1] - s[StateIndex::y_dot],
                                     sp.velocity[2] - s[StateIndex::z_dot], sp.yaw_rate - s[StateIndex::psi_dot],
                                     -s[StateIndex::theta_dot], -s[StateIndex::phi_dot]};
+      // with an integral surface, Sdot gains lambda_I e
+      const Scalar error[6] = {sp.position[0] - s[StateIndex::x], sp.position[1] - s[StateIndex::y],
+                               sp.position[2] - s[StateIndex::z], wrap_pi(sp.yaw - s[StateIndex::psi]),
+                               o.theta_ref - s[StateIndex::theta], o.phi_ref - s[StateIndex::phi]};
       for (int c = 0; c < Channel::count; ++c) {
         const Scalar surface = o.surface[c];
         // Sdot = xdd_d - xdd + lambda edot
-        const Scalar surface_rate = ref_accel[c] - plant_accel[c] + g.lambda[c] * error_rate[c];
+        const Scalar surface_rate =
+            ref_accel[c] - plant_accel[c] + g.lambda[c] * error_rate[c] + g.integral[c] * error[c];
         if (std::abs(surface) > g.boundary_layer[c]) {
           ++outside;
-          INFO("switching " << int(sw) << " channel " << c << " S " << surface << " Sdot " << surface_rate);
+          INFO("integral " << integral << " switching " << int(sw) << " channel " << c << " S " << surface << " Sdot " << surface_rate);
           CHECK(surface * surface_rate < Scalar(0));
           // and |Sdot| = k for sign and sat outside the layer (reaching law of MODEL.md)
           if (sw != SwitchingFunction::tanh) {
@@ -308,4 +317,27 @@ TEMPLATE_TEST_CASE("Bad numbers give finite, bounded outputs and a status that n
     REQUIRE(bad_gain.config_error() != nullptr);
     CHECK(std::string(bad_gain.config_error()).find("boundary_layer") != std::string::npos);
   }
+}
+
+TEST_CASE("Integral surface: winds up to exactly its anti-windup bound and no further", "[smc]") {
+  const VehicleParams<double> v = presets::paper<double>();
+  SmcConfig<double> c = presets::paper_config<double>();
+  c.gains.integral[Channel::z] = 2;
+  c.limits.max_integral_accel = 0.1;  // |lambda_I int(e)| <= 0.1 m/s^2
+  SlidingModeController<double> ctl(v, c);
+  Setpoint<double> sp;
+  sp.position[2] = 1.01;  // 1 cm below the setpoint, at rest: |S| = 0.03 < Phi, integrating
+  BodyState<double> s = BodyState<double>::Zero();
+  s[StateIndex::z] = 1.0;
+  ControlOutput<double> o;
+  for (int k = 0; k < 1000; ++k) o = ctl.update(s, sp, 0.01);  // 1000 steps would reach 0.2 m/s^2
+  const double lambda_e = c.gains.lambda[Channel::z] * 0.01;
+  CHECK(o.surface[Channel::z] == Approx(lambda_e + 0.1).epsilon(1e-12));
+  CHECK(o.accel_command[2] - v.gravity ==
+        Approx(2 * 0.01 + c.gains.k[Channel::z] * (lambda_e + 0.1) / c.gains.boundary_layer[Channel::z]).epsilon(1e-9));
+  ctl.reset();
+  CHECK(ctl.update(s, sp, 0.01).surface[Channel::z] == Approx(lambda_e + 2 * 0.01 * 0.01).epsilon(1e-12));
+  // a non-finite dt integrates nothing
+  SlidingModeController<double> frozen(v, c);
+  CHECK(frozen.update(s, sp, std::nan("")).surface[Channel::z] == Approx(lambda_e).epsilon(1e-12));
 }

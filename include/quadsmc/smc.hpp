@@ -25,12 +25,16 @@ struct SmcGains {
   Vector6<Scalar> lambda;          ///< lambda_1..6, surface slopes (1/s)
   Vector6<Scalar> k;               ///< k_1..6, switching gains: m/s^2 (x, y, z), rad/s^2 (psi, theta, phi)
   Vector6<Scalar> boundary_layer;  ///< Phi_1..6, half-width of sat/tanh: m/s (x, y, z), rad/s (angles)
+  /// lambda_I,1..6 of an integral sliding surface S = edot + lambda e + lambda_I int(e) (1/s^2).
+  /// 0 (the default) is the paper's law. With a boundary layer a constant disturbance d
+  /// leaves e = Phi d / (k lambda); the integral removes it (see data/README.md).
+  Vector6<Scalar> integral = Vector6<Scalar>::Zero();
   SwitchingFunction switching = SwitchingFunction::saturation;
 
   template <class Other>
   SmcGains<Other> cast() const {
     return {lambda.template cast<Other>(), k.template cast<Other>(), boundary_layer.template cast<Other>(),
-            switching};
+            integral.template cast<Other>(), switching};
   }
 };
 
@@ -55,11 +59,12 @@ struct SmcLimits {
   Scalar command_filter_frequency = Scalar(50);   ///< natural frequency of the command filter (rad/s)
   Scalar rotor_speed_gain = Scalar(40);           ///< rotor speed loop bandwidth when speeds are measured (1/s)
   Scalar max_dt = Scalar(0.1);                    ///< a longer controller period is refused (s)
+  Scalar max_integral_accel = Scalar(3);          ///< anti-windup: |lambda_I int(e)| bound, m/s^2 or rad/s^2
 
   template <class Other>
   SmcLimits<Other> cast() const {
     return {Other(max_tilt), Other(min_vertical_accel), Other(min_thrust_cosine),
-            Other(command_filter_frequency), Other(rotor_speed_gain), Other(max_dt)};
+            Other(command_filter_frequency), Other(rotor_speed_gain), Other(max_dt), Other(max_integral_accel)};
   }
 };
 
@@ -92,6 +97,17 @@ SmcGains<Scalar> paper_gains() {
   g.switching = SwitchingFunction::saturation;
   return g;
 }
+/// paper_gains() with an integral surface on z and k_3 = 4: holds altitude against a mass
+/// error (the boundary layer alone leaves e_z = Phi_3 (m_true/m - 1) g / (k_3 lambda_3), 8 cm
+/// for +10 % at paper_gains). Horizontal integrals remove a wind offset too, at the cost of
+/// a slower start transient, so they are left at 0 here (data/README.md has the figures).
+template <class Scalar>
+SmcGains<Scalar> robust_gains() {
+  SmcGains<Scalar> g = paper_gains<Scalar>();
+  g.integral[Channel::z] = Scalar(2);
+  g.k[Channel::z] = Scalar(4);
+  return g;
+}
 template <class Scalar>
 SmcConfig<Scalar> paper_config(AttitudeExtraction extraction = AttitudeExtraction::paper_model) {
   SmcConfig<Scalar> c;
@@ -109,6 +125,7 @@ const char* validate(const SmcConfig<Scalar>& c) {
     if (!(isfinite(c.gains.lambda[i]) && c.gains.lambda[i] > Scalar(0))) return "gains.lambda must be finite and > 0";
     if (!(isfinite(c.gains.k[i]) && c.gains.k[i] >= Scalar(0))) return "gains.k must be finite and >= 0";
     if (!(isfinite(c.gains.boundary_layer[i]) && c.gains.boundary_layer[i] > Scalar(0))) return "gains.boundary_layer must be finite and > 0";
+    if (!(isfinite(c.gains.integral[i]) && c.gains.integral[i] >= Scalar(0))) return "gains.integral must be finite and >= 0";
   }
   const SmcLimits<Scalar>& l = c.limits;
   if (!(isfinite(l.max_tilt) && l.max_tilt > Scalar(0) && l.max_tilt < Scalar(1.5))) return "limits.max_tilt must be in (0, 1.5) rad";
@@ -117,6 +134,7 @@ const char* validate(const SmcConfig<Scalar>& c) {
   if (!(isfinite(l.command_filter_frequency) && l.command_filter_frequency > Scalar(0))) return "limits.command_filter_frequency must be finite and > 0";
   if (!(isfinite(l.rotor_speed_gain) && l.rotor_speed_gain >= Scalar(0))) return "limits.rotor_speed_gain must be finite and >= 0";
   if (!(isfinite(l.max_dt) && l.max_dt > Scalar(0))) return "limits.max_dt must be finite and > 0";
+  if (!(isfinite(l.max_integral_accel) && l.max_integral_accel >= Scalar(0))) return "limits.max_integral_accel must be finite and >= 0";
   return nullptr;
 }
 
@@ -187,10 +205,12 @@ class SlidingModeController {
   const VehicleParams<Scalar>& vehicle() const { return vehicle_; }
   const SmcConfig<Scalar>& config() const { return config_; }
 
-  /// Forgets the command filter and the held setpoint.
+  /// Forgets the command filter, the integrals and the held setpoint.
   void reset() {
     filter_started_ = false;
     have_setpoint_ = false;
+    integral_.setZero();
+    integrate_ = true;
     for (int i = 0; i < 2; ++i) filter_angle_[i] = filter_rate_[i] = Scalar(0);
   }
 
@@ -232,9 +252,22 @@ class SlidingModeController {
     const SmcGains<Scalar>& g = config_.gains;
     const SmcLimits<Scalar>& lim = config_.limits;
     const auto law = [&](int channel, Scalar error, Scalar error_rate, Scalar ref_accel, Scalar& surface) {
-      // S = edot + lambda e;  v = xdd_d + lambda edot + k sw(S)  (eq. (25), sign corrected in MODEL.md)
-      surface = error_rate + g.lambda[channel] * error;
-      return ref_accel + g.lambda[channel] * error_rate +
+      // S = edot + lambda e (+ lambda_I int e);  v = xdd_d + lambda edot (+ lambda_I e) + k sw(S)
+      // (eq. (25), sign corrected in MODEL.md; the integral term is off by default)
+      const Scalar ki = g.integral[channel];
+      Scalar integral_term = Scalar(0);
+      if (ki > Scalar(0)) {
+        // conditional integration: only near the surface (|S| < Phi, not while reaching it),
+        // and frozen while the last output was saturated or dt is bad
+        const Scalar reaching = error_rate + g.lambda[channel] * error + ki * integral_[channel];
+        const bool near = reaching < g.boundary_layer[channel] && reaching > -g.boundary_layer[channel];
+        if (integrate_ && dt_valid && near) integral_[channel] += error * dt;
+        const Scalar bound = lim.max_integral_accel / ki;
+        integral_[channel] = clamp(integral_[channel], -bound, bound);
+        integral_term = ki * integral_[channel];
+      }
+      surface = error_rate + g.lambda[channel] * error + integral_term;
+      return ref_accel + g.lambda[channel] * error_rate + ki * error +
              g.k[channel] * switching(g.switching, surface, g.boundary_layer[channel]);
     };
 
@@ -339,8 +372,13 @@ class SlidingModeController {
 
     out.thrust_request = thrust;
     out.torque_request = torque;
-    if (!(isfinite(thrust) && all_finite(torque))) return fallback(status | status_internal_nonfinite);
+    if (!(isfinite(thrust) && all_finite(torque) && all_finite(integral_))) {
+      integral_.setZero();
+      return fallback(status | status_internal_nonfinite);
+    }
     finish(out, thrust, torque, status, measured_rotor_speed);
+    integrate_ = (out.status & (status_tilt_limited | status_vertical_accel_limited | status_thrust_saturated |
+                                status_roll_pitch_saturated)) == 0u;
     return out;
   }
 
@@ -414,6 +452,8 @@ class SlidingModeController {
   Setpoint<Scalar> setpoint_;
   bool have_setpoint_ = false;
   bool filter_started_ = false;
+  bool integrate_ = true;
+  Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
   Scalar filter_angle_[2];  // command filter: theta_ref, phi_ref (rad)
   Scalar filter_rate_[2];   // their rates (rad/s)
 };

@@ -198,9 +198,9 @@ const std::vector<Option>& option_table() {
                        [](S& s) -> double& { return s.duration; }, "flight time, a whole number of --dt steps"));
     t.push_back(number("dt", "scenario", "dt", "s", {0, 0.1, true, false}, [](S& s) -> double& { return s.dt; },
                        "physics step"));
-    t.push_back(number("control-rate", "scenario", "control_rate", "Hz", {0, 1e6, true, false},
+    t.push_back(number("control-rate", "scenario", "control_rate", "Hz", {0, 1e6, false, false},
                        [](S& s) -> double& { return s.control_rate; },
-                       "controller rate; 1/dt must be a whole multiple of it"));
+                       "controller rate, 0 for the physics rate 1/dt; 1/dt must be a whole multiple of it"));
     t.push_back(vector<3>("center", "scenario", "center", "X,Y,Z", "m", any,
                           [](S& s) -> Vec3& { return s.path.center; }, "centre of circle/helix/figure8, hover point, step start"));
     t.push_back(number("radius", "scenario", "radius", "m", {0, 1000, true, false},
@@ -304,6 +304,9 @@ const std::vector<Option>& option_table() {
     t.push_back(vector<6>("boundary-layer", "gains", "boundary_layer", "X,Y,Z,PSI,THETA,PHI", "m/s | rad/s", positive,
                           [](S& s) -> Vector6<double>& { return s.controller.gains.boundary_layer; },
                           "boundary layer half-widths Phi_1..6"));
+    t.push_back(vector<6>("integral", "gains", "integral", "X,Y,Z,PSI,THETA,PHI", "1/s^2", non_negative,
+                          [](S& s) -> Vector6<double>& { return s.controller.gains.integral; },
+                          "integral surface gains lambda_I (0: the paper's law)"));
     t.push_back(choice<SwitchingFunction>("switching", "gains", "switching", kSwitching,
                                           [](S& s) -> SwitchingFunction& { return s.controller.gains.switching; },
                                           "sign(S), sat(S/Phi) or tanh(S/Phi)"));
@@ -325,6 +328,9 @@ const std::vector<Option>& option_table() {
                        "below this cos(theta)cos(phi) the thrust ramps to 0"));
     t.push_back(number("rotor-speed-gain", "controller", "rotor_speed_gain", "1/s", non_negative,
                        [](S& s) -> double& { return s.controller.limits.rotor_speed_gain; }, "rotor speed loop bandwidth"));
+    t.push_back(number("max-integral-accel", "controller", "max_integral_accel", "m/s^2 | rad/s^2", non_negative,
+                       [](S& s) -> double& { return s.controller.limits.max_integral_accel; },
+                       "anti-windup bound on lambda_I int(e)"));
     // noise
     t.push_back(number("noise-attitude", "noise", "attitude", "rad", {0, 1, false, false},
                        [](S& s) -> double& { return s.noise_attitude; }, "std dev on measured psi, theta, phi (paper Fig. 7)"));
@@ -375,7 +381,7 @@ const std::vector<Option>& option_table() {
         if (v.empty()) bad_value("expected a directory, got an empty string");
         s.plot_dir = v;
       };
-      o.get = [](const S& s) { return quoted(s.plot_dir); };
+      o.get = [](const S& s) { return s.plot_dir.empty() ? std::string() : quoted(s.plot_dir); };
       t.push_back(o);
     }
     {
@@ -523,6 +529,7 @@ SimOptions parse_options(const std::vector<std::string>& args) {
     }
     apply(s, *o, value, "--" + name + ": ");
   }
+  if (!(s.control_rate > 0)) s.control_rate = 1.0 / s.dt;
   if (!s.extraction_set) {
     s.controller.extraction =
         s.plant == PlantModel::paper ? AttitudeExtraction::paper_model : AttitudeExtraction::rigid_body;
@@ -538,7 +545,8 @@ std::vector<std::string> describe_options(const SimOptions& s) {
       section = o.section;
       lines.push_back("[" + section + "]");
     }
-    lines.push_back(o.key + " = " + o.get(s));
+    const std::string value = o.get(s);
+    if (!value.empty()) lines.push_back(o.key + " = " + value);  // unset options (--plot) are left out
   }
   return lines;
 }
@@ -563,8 +571,9 @@ std::string help_text() {
     if (left.size() < 25) left.resize(25, ' '); else left += "\n" + std::string(25, ' ');
     h << left << o.help;
     if (!o.unit.empty()) h << " (" << o.unit << ")";
-    h << "\n" << std::string(25, ' ') << "default " << o.get(defaults) << "; file key " << o.section << "." << o.key
-      << "\n";
+    const std::string value = o.get(defaults);
+    h << "\n" << std::string(25, ' ') << "default " << (value.empty() ? "none" : value) << "; file key " << o.section
+      << "." << o.key << "\n";
   }
   h << "\nExit status: 0 done, 2 bad input, 3 the flight diverged (rows kept in *.FAILED.csv), 1 other errors.\n";
   return h.str();

@@ -29,7 +29,7 @@ struct SimOptions {
   YawParams<double> yaw;
   double duration = 20.0;             // s
   double dt = 0.001;                  // physics step (s)
-  double control_rate = 1000.0;       // Hz
+  double control_rate = 0.0;          // Hz; 0: the physics rate 1/dt
   PlantModel plant = PlantModel::paper;
   RotorModel rotors = RotorModel::dc_motor;
   bool rotor_feedback = true;

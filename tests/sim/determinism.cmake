@@ -1,0 +1,26 @@
+# Same command and seed: byte-identical CSV. Another seed with noise on: a different one.
+#   -DEXE=quad_sim -DWORK=dir
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(common --traj figure8 --plant rigid --duration 4 --noise-attitude 0.005 --noise-position 0.001 --wind 0.1,0,0)
+# the same --out in two folders: the header records the command line, which must be equal too
+foreach(run a b)
+  file(MAKE_DIRECTORY ${WORK}/${run})
+  execute_process(COMMAND ${EXE} ${common} --seed 42 --out run.csv WORKING_DIRECTORY ${WORK}/${run} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "run ${run} failed: ${rc}")
+  endif()
+endforeach()
+execute_process(COMMAND ${EXE} ${common} --seed 43 --out c.csv WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/a/run.csv ${WORK}/b/run.csv RESULT_VARIABLE same)
+if(NOT same EQUAL 0)
+  message(FATAL_ERROR "the same command and seed gave different files")
+endif()
+# the files differ only in the command line and in the data: compare without the command line
+file(STRINGS ${WORK}/a/run.csv a REGEX "^[0-9]")
+file(STRINGS ${WORK}/c.csv c REGEX "^[0-9]")
+if(a STREQUAL c)
+  message(FATAL_ERROR "another seed with noise on gave the same trajectory")
+endif()
+list(LENGTH a n)
+message(STATUS "identical for seed 42 twice, different for seed 43 (${n} rows)")
