@@ -1,9 +1,10 @@
 find_package(tomlplusplus 3 REQUIRED)
 
 add_library(quadsmc_sim STATIC
-  ../src/sim/options.cpp ../src/sim/simulation.cpp ../src/sim/plot.cpp)
+  ../src/sim/options.cpp ../src/sim/simulation.cpp ../src/sim/plot.cpp ../src/sim/batch.cpp)
+find_package(Threads REQUIRED)
 target_include_directories(quadsmc_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(quadsmc_sim PUBLIC quadsmc::quadsmc PRIVATE tomlplusplus::tomlplusplus quadsmc_warnings)
+target_link_libraries(quadsmc_sim PUBLIC quadsmc::quadsmc Threads::Threads PRIVATE tomlplusplus::tomlplusplus quadsmc_warnings)
 target_compile_definitions(quadsmc_sim PRIVATE QUADSMC_PLOT_SCRIPTS_SOURCE="${PROJECT_SOURCE_DIR}/data/plots")
 
 add_executable(quad_sim quad_sim.cpp)

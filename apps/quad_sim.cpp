@@ -1,13 +1,17 @@
 // quad_sim: flies the paper's quadrotor under sliding-mode control and writes the trajectory.
 #include <unistd.h>
 
+#include <chrono>
 #include <cerrno>
+#include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <string>
 #include <vector>
 
+#include "../src/sim/batch.hpp"
 #include "../src/sim/options.hpp"
 #include "../src/sim/plot.hpp"
 #include "../src/sim/simulation.hpp"
@@ -37,6 +41,81 @@ std::string failed_name(const std::string& path) {
   return path + ".FAILED";
 }
 
+// Batch mode: one summary row per flight, then the aggregate and the throughput on stderr.
+int run_batch_mode(const SimOptions& options, const std::string& command_line) {
+  BatchSpec spec;
+  spec.base = options;
+  spec.flights = options.batch_flights;
+  spec.threads = static_cast<unsigned>(options.threads);
+  spec.mass_error_sigma = options.mc_mass_error;
+  spec.inertia_error_sigma = options.mc_inertia_error;
+  spec.wind_sigma = options.mc_wind;
+  const std::string path = default_output_path(options);
+  const bool to_stdout = path == "-";
+  const std::string temporary = path + ".partial-" + std::to_string(::getpid());
+  std::FILE* csv = nullptr;
+  if (!options.no_output) {
+    csv = to_stdout ? stdout : std::fopen(temporary.c_str(), "w");
+    if (csv == nullptr) {
+      std::fprintf(stderr, "quad_sim: --out: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
+      return kExitUsage;
+    }
+  }
+  const bool show = options.progress || ::isatty(2);
+  const std::int64_t step = std::max<std::int64_t>(1, spec.flights / 100);
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<FlightOutcome> outcomes = run_batch(spec, [&](std::int64_t done) {
+    if (show && (done % step == 0 || done == spec.flights)) {
+      std::fprintf(stderr, "\r  batch: %" PRId64 " / %" PRId64 " flights", done, spec.flights);
+    }
+  });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (show) std::fputc('\n', stderr);
+  std::int64_t diverged = 0, steps = 0;
+  double worst = 0, sum = 0;
+  for (const FlightOutcome& f : outcomes) {
+    steps += f.result.summary.steps;
+    if (f.result.diverged) {
+      ++diverged;
+    } else {
+      worst = std::max(worst, f.result.summary.rms_position);
+      sum += f.result.summary.rms_position;
+    }
+  }
+  if (csv != nullptr) {
+    for (const std::string& line : provenance_header(options, command_line)) std::fprintf(csv, "%s\n", line.c_str());
+    std::fputs("flight,seed,mass_error,inertia_error,wind_x,wind_y,rms_position,max_position,rms_yaw,max_yaw,"
+               "saturation_time,steps,diverged,failure_time\n", csv);
+    for (const FlightOutcome& f : outcomes) {
+      const Summary& m = f.result.summary;
+      std::fprintf(csv, "%" PRId64 ",%" PRIu64, f.index, f.seed);
+      for (double v : {f.mass_error, f.inertia_error, f.wind[0], f.wind[1], m.rms_position, m.max_position, m.rms_yaw,
+                       m.max_yaw, m.saturation_time}) {
+        std::fprintf(csv, ",%s", format_number(v).c_str());
+      }
+      std::fprintf(csv, ",%" PRId64 ",%d,%s\n", m.steps, f.result.diverged ? 1 : 0,
+                   format_number(f.result.diverged ? f.result.failure_time : 0.0).c_str());
+    }
+    std::fprintf(csv, "# complete: %" PRId64 " rows\n", spec.flights);
+    const bool failed = std::ferror(csv) != 0 || std::fflush(csv) != 0;
+    if (!to_stdout) {
+      if (std::fclose(csv) != 0 || failed || std::rename(temporary.c_str(), path.c_str()) != 0) {
+        std::fprintf(stderr, "quad_sim: --out: writing %s failed: %s\n", path.c_str(), std::strerror(errno));
+        std::remove(temporary.c_str());
+        return kExitError;
+      }
+    }
+  }
+  const std::int64_t kept = spec.flights - diverged;
+  std::fprintf(stderr, "quad_sim: batch of %" PRId64 " flights: %" PRId64 " diverged; RMS position error (t >= %s s) mean %s m, worst %s m\n",
+               spec.flights, diverged, format_number(options.settle_time).c_str(),
+               format_number(kept ? sum / double(kept) : 0.0).c_str(), format_number(worst).c_str());
+  std::fprintf(stderr, "  %" PRId64 " flight-steps in %.3f s: %.4g flight-steps/s\n", steps, seconds,
+               seconds > 0 ? double(steps) / seconds : 0.0);
+  if (csv != nullptr && !to_stdout) std::fprintf(stderr, "  wrote %s\n", path.c_str());
+  return kExitDone;
+}
+
 int run(const std::vector<std::string>& args) {
   SimOptions options;
   try {
@@ -62,6 +141,7 @@ int run(const std::vector<std::string>& args) {
 
   std::string command_line = "quad_sim";
   for (const std::string& a : args) command_line += " " + shell_quote(a);
+  if (options.batch_flights > 0) return run_batch_mode(options, command_line);
   const std::string path = default_output_path(options);
   const bool to_stdout = !options.no_output && path == "-";
   const std::string temporary = path + ".partial-" + std::to_string(::getpid());

@@ -105,7 +105,36 @@ if(TARGET quad_sim)
   quad_sim_case(plot 0 "--duration|2|--out|p.csv|--plot|figs"
                 PRESENT "figs/fig3_path.png|figs/fig4_tracking.png|figs/fig5_errors.png|figs/fig6_attitude.png|figs/rotors.png|figs/surfaces.png")
 
+  add_test(NAME quad_sim_batch_same_whatever_the_threads
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/batch
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/batch_threads.cmake)
+  quad_sim_case(bad_batch 2 "--batch|-3" STDERR "--batch: expected a whole number in \\[0, 100000000\\], got -3")
   add_test(NAME quad_sim_determinism
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/determinism
             -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/determinism.cmake)
+endif()
+
+# Firmware drop-in: cross-build, QEMU, host agreement, size, stack, instructions.
+add_executable(quadsmc_fw_golden firmware/golden_tool.cpp)
+target_link_libraries(quadsmc_fw_golden PRIVATE quadsmc::quadsmc)
+target_compile_options(quadsmc_fw_golden PRIVATE -ffp-contract=off)  # as the firmware build
+# Regression ceilings, a little above what the current code measures (744 B, 1914 instructions).
+# They are NOT yet the budgets a flight build aims for (512 B, 1000 instructions): the gap is
+# tracked in the project's issues. Lower these as the code gets leaner, never raise them quietly.
+set(QUADSMC_FW_MAX_STACK 768 CACHE STRING "stack ceiling of one controller update on the target (bytes)")
+set(QUADSMC_FW_MAX_INSTRUCTIONS 2000 CACHE STRING "instruction ceiling of one controller update on the target")
+find_program(ARM_GCC arm-none-eabi-gcc)
+find_program(QEMU_ARM qemu-system-arm)
+if(ARM_GCC AND QEMU_ARM)
+  add_test(NAME firmware_cortex_m4f_qemu
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/firmware
+            -DGOLDEN_TOOL=$<TARGET_FILE:quadsmc_fw_golden> -DGENERATOR=${CMAKE_GENERATOR}
+            -DMAX_STACK=${QUADSMC_FW_MAX_STACK} -DMAX_INSTRUCTIONS=${QUADSMC_FW_MAX_INSTRUCTIONS}
+            -DMAX_ERROR_FULL_SCALE=1e-5
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/firmware_test.cmake)
+  set_tests_properties(firmware_cortex_m4f_qemu PROPERTIES TIMEOUT 900)
+else()
+  add_test(NAME firmware_cortex_m4f_qemu COMMAND ${CMAKE_COMMAND} -E echo
+    "SKIPPED: arm-none-eabi-gcc or qemu-system-arm not found (apt-get install gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi qemu-system-arm)")
+  set_tests_properties(firmware_cortex_m4f_qemu PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endif()

@@ -45,13 +45,18 @@ Scalar wrap_pi(Scalar angle) {
   return wrapped;
 }
 
+/// True when every entry is finite. x - x is 0 for a finite x and NaN for an infinity or a
+/// NaN, and a NaN survives the sum: one test instead of one per entry, and no overflow.
 template <class Derived>
 bool all_finite(const Eigen::MatrixBase<Derived>& m) {
-  using std::isfinite;
+  using std::isnan;
+  using Scalar = typename Derived::Scalar;
+  Scalar residue = Scalar(0);
   for (Eigen::Index i = 0; i < m.size(); ++i) {
-    if (!isfinite(m.derived().coeff(i))) return false;
+    const Scalar v = m.derived().coeff(i);
+    residue += v - v;
   }
-  return true;
+  return !isnan(residue);
 }
 
 /// Switching function of the sliding-mode laws: sign(S) in the paper (eq. 25), or a

@@ -64,17 +64,6 @@ Vector3<Scalar> euler_lagrange_angular_acceleration(const VehicleParams<Scalar>&
   return j.inverse() * rhs;  // fixed 3x3: closed-form cofactor inverse, no allocation
 }
 
-/// Paper model: d/dt of the body state for thrust u (N) and body torque tau_b (N m).
-template <class Scalar>
-BodyState<Scalar> paper_model_derivative(const VehicleParams<Scalar>& p, const BodyState<Scalar>& s,
-                                         Scalar thrust, const Vector3<Scalar>& torque) {
-  const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
-  BodyState<Scalar> d;
-  detail::write_body_derivative(d, s, paper_translational_acceleration(p, a, thrust),
-                                euler_lagrange_angular_acceleration(p, a, euler_rates(s), torque));
-  return d;
-}
-
 /// Newton-Euler rotation: I wdot = tau_b - w x I w + tau_extra, then
 /// etadd = T^-1 (wdot - Tdot etadot). Equal to the Euler-Lagrange form (MODEL.md).
 template <class Scalar>
@@ -84,6 +73,20 @@ Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p
   const Vector3<Scalar> iw = p.inertia.cwiseProduct(w);
   const Vector3<Scalar> w_dot = (torque - w.cross(iw)).cwiseQuotient(p.inertia);
   return solve_euler_rate_matrix(a, Vector3<Scalar>(w_dot - euler_rate_matrix_dot_times(a, eta_dot)));
+}
+
+/// Paper model: d/dt of the body state for thrust u (N) and body torque tau_b (N m).
+/// The rotation J(eta) etadd + C etadot = T^T tau_b is evaluated in its Newton-Euler form
+/// (MODEL.md: identical; tests hold euler_lagrange_angular_acceleration to it at 1e-10),
+/// which needs no 3x3 inverse and no Christoffel sums.
+template <class Scalar>
+BodyState<Scalar> paper_model_derivative(const VehicleParams<Scalar>& p, const BodyState<Scalar>& s,
+                                         Scalar thrust, const Vector3<Scalar>& torque) {
+  const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
+  BodyState<Scalar> d;
+  detail::write_body_derivative(d, s, paper_translational_acceleration(p, a, thrust),
+                                newton_euler_angular_acceleration(p, a, euler_rates(s), torque));
+  return d;
 }
 
 /// Rigid-body model (MODEL.md): m a = u R e3 - m g e3 - Kft v + F_ext, and

@@ -95,56 +95,78 @@ struct MixerOutput {
 /// spread alone exceeds the range they are scaled together), then collective thrust, then
 /// yaw torque, which is scaled down last. Never a negative thrust.
 /// Non-finite requests must be filtered by the caller (the controller does).
+/// `force_max` = kf w_max^2 (N), precomputed by callers on a hot path.
 template <class Scalar>
-MixerOutput<Scalar> mix(const VehicleParams<Scalar>& p, Scalar thrust, const Vector3<Scalar>& torque) {
+MixerOutput<Scalar> mix(const VehicleParams<Scalar>& p, Scalar thrust, const Vector3<Scalar>& torque,
+                        Scalar force_max) {
   using std::sqrt;
-  const Scalar speed_max = max_rotor_speed(p.rotor);
-  const Scalar force_max = p.rotor.thrust_coeff * speed_max * speed_max;
   const Scalar drag_per_thrust = p.rotor.drag_coeff / p.rotor.thrust_coeff;  // tau_Mi / F_i (m)
   std::uint32_t flags = mixer_ok;
 
-  // Per-rotor shares of the inverse allocation (MODEL.md layout).
+  // Per-rotor shares of the inverse allocation (MODEL.md layout): rotors 1 and 3 carry pitch,
+  // 2 and 4 roll, each pair symmetric, so the roll/pitch part spans [-a, a] with
+  // a = max(|tau_y|, |tau_x|) / (2 l).
   const Scalar half_inv_arm = Scalar(0.5) / p.arm_length;
-  Vector4<Scalar> roll_pitch(-torque[1] * half_inv_arm, torque[0] * half_inv_arm,
-                             torque[1] * half_inv_arm, -torque[0] * half_inv_arm);
-  const Scalar yaw_share = torque[2] / (Scalar(4) * drag_per_thrust);
-  const Vector4<Scalar> yaw(yaw_share, -yaw_share, yaw_share, -yaw_share);
-
-  Scalar rp_max = roll_pitch.maxCoeff();
-  Scalar rp_min = roll_pitch.minCoeff();
-  if (rp_max - rp_min > force_max) {
-    roll_pitch *= force_max / (rp_max - rp_min);
-    rp_max = roll_pitch.maxCoeff();
-    rp_min = roll_pitch.minCoeff();
+  Scalar pitch = torque[1] * half_inv_arm;  // F3 - F1 = 2 pitch
+  Scalar roll = torque[0] * half_inv_arm;   // F2 - F4 = 2 roll
+  const Scalar pitch_abs = pitch < Scalar(0) ? -pitch : pitch;
+  const Scalar roll_abs = roll < Scalar(0) ? -roll : roll;
+  Scalar spread = pitch_abs > roll_abs ? pitch_abs : roll_abs;  // half the roll/pitch range
+  if (Scalar(2) * spread > force_max) {
+    const Scalar scale = force_max / (Scalar(2) * spread);
+    pitch *= scale;
+    roll *= scale;
+    spread = Scalar(0.5) * force_max;
     flags |= mixer_roll_pitch_scaled;
   }
   // Collective share such that every rotor stays in [0, F_max] with the roll/pitch part.
   const Scalar collective_request = thrust / Scalar(4);
-  if (collective_request < -rp_min || collective_request > force_max - rp_max) flags |= mixer_thrust_clipped;
-  const Scalar collective = clamp(collective_request, -rp_min, force_max - rp_max);
+  if (collective_request < spread || collective_request > force_max - spread) flags |= mixer_thrust_clipped;
+  const Scalar collective = clamp(collective_request, spread, force_max - spread);
 
-  // Largest yaw fraction in [0, 1] that keeps every rotor in range.
+  // Yaw share +y on rotors 1 and 3, -y on 2 and 4; the largest fraction in [0, 1] that keeps
+  // every rotor in range.
+  const Scalar yaw = torque[2] / (Scalar(4) * drag_per_thrust);
+  const Scalar base[4] = {collective - pitch, collective + roll, collective + pitch, collective - roll};
   Scalar yaw_fraction = Scalar(1);
   for (int i = 0; i < 4; ++i) {
-    const Scalar base = collective + roll_pitch[i];
-    if (yaw[i] > Scalar(0) && base + yaw[i] > force_max) {
-      yaw_fraction = std::fmin(yaw_fraction, (force_max - base) / yaw[i]);
-    } else if (yaw[i] < Scalar(0) && base + yaw[i] < Scalar(0)) {
-      yaw_fraction = std::fmin(yaw_fraction, -base / yaw[i]);
+    const Scalar share = (i % 2 == 0) ? yaw : -yaw;
+    if (share > Scalar(0) && base[i] + share > force_max) {
+      yaw_fraction = std::fmin(yaw_fraction, (force_max - base[i]) / share);
+    } else if (share < Scalar(0) && base[i] + share < Scalar(0)) {
+      yaw_fraction = std::fmin(yaw_fraction, -base[i] / share);
     }
   }
   yaw_fraction = clamp(yaw_fraction, Scalar(0), Scalar(1));
   if (yaw_fraction < Scalar(1)) flags |= mixer_yaw_scaled;
 
   MixerOutput<Scalar> out;
+  const Scalar yaw_applied = yaw_fraction * yaw;
+  const Scalar inv_kf = Scalar(1) / p.rotor.thrust_coeff;
   for (int i = 0; i < 4; ++i) {
     // clamp guards the last rounding of the sums above
-    out.rotor_force[i] = clamp(collective + roll_pitch[i] + yaw_fraction * yaw[i], Scalar(0), force_max);
-    out.rotor_speed[i] = sqrt(out.rotor_force[i] / p.rotor.thrust_coeff);
+    out.rotor_force[i] = clamp(base[i] + ((i % 2 == 0) ? yaw_applied : -yaw_applied), Scalar(0), force_max);
+    out.rotor_speed[i] = sqrt(out.rotor_force[i] * inv_kf);
   }
-  out.wrench = rotor_wrench(p, out.rotor_speed);
+  // what these forces produce, eqs. (9)-(12)
+  const Vector4<Scalar>& f = out.rotor_force;
+  out.wrench.thrust = (f[0] + f[1]) + (f[2] + f[3]);
+  out.wrench.torque = Vector3<Scalar>(p.arm_length * (f[1] - f[3]), p.arm_length * (f[2] - f[0]),
+                                      drag_per_thrust * ((f[0] - f[1]) + (f[2] - f[3])));
   out.saturation = flags;
   return out;
+}
+
+/// Largest thrust of one rotor, kf w_max^2 (N).
+template <class Scalar>
+Scalar max_rotor_force(const RotorParams<Scalar>& r) {
+  const Scalar speed_max = max_rotor_speed(r);
+  return r.thrust_coeff * speed_max * speed_max;
+}
+
+template <class Scalar>
+MixerOutput<Scalar> mix(const VehicleParams<Scalar>& p, Scalar thrust, const Vector3<Scalar>& torque) {
+  return mix(p, thrust, torque, max_rotor_force(p.rotor));
 }
 
 }  // namespace quadsmc

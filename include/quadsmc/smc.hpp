@@ -197,6 +197,14 @@ class SlidingModeController {
       : vehicle_(vehicle), config_(config) {
     config_error_ = validate(vehicle_);
     if (config_error_ == nullptr) config_error_ = validate(config_);
+    if (config_error_ == nullptr) {
+      using std::tan;
+      // constants of the hot path, computed once
+      force_max_ = max_rotor_force(vehicle_.rotor);
+      roll_pitch_max_ = vehicle_.arm_length * force_max_;
+      yaw_max_ = Scalar(2) * vehicle_.rotor.drag_coeff / vehicle_.rotor.thrust_coeff * force_max_;
+      tan_max_tilt_ = tan(config_.limits.max_tilt);
+    }
     reset();
   }
 
@@ -283,7 +291,7 @@ class SlidingModeController {
     }
     // Tilt limit: |(u_x, u_y)| <= U_z tan(max_tilt), direction kept.
     const Scalar horizontal = sqrt(accel[0] * accel[0] + accel[1] * accel[1]);
-    const Scalar horizontal_max = accel[2] * tan(lim.max_tilt);
+    const Scalar horizontal_max = accel[2] * tan_max_tilt_;
     if (horizontal > horizontal_max) {
       const Scalar scale = horizontal_max / horizontal;
       accel[0] *= scale;
@@ -328,7 +336,11 @@ class SlidingModeController {
       const Scalar wn = lim.command_filter_frequency;
       const Scalar target[2] = {theta_desired, phi_desired};
       // Exact step of xdd_f = wn^2 (r - x_f) - 2 wn xd_f with r held: stable for any dt.
-      const Scalar decay = dt_valid ? exp(-wn * dt) : Scalar(1);
+      if (dt_valid && !(dt <= filter_dt_ && dt >= filter_dt_)) {  // exp only when the period changes
+        filter_dt_ = dt;
+        filter_decay_ = exp(-wn * dt);
+      }
+      const Scalar decay = dt_valid ? filter_decay_ : Scalar(1);
       const Scalar elapsed = dt_valid ? dt : Scalar(0);
       for (int i = 0; i < 2; ++i) {
         ref_angle[i] = filter_angle_[i];
@@ -366,7 +378,7 @@ class SlidingModeController {
     // Inverse dynamics (MODEL.md): wdot = T tau~ + Tdot etadot, tau_b = I wdot + w x I w.
     // Equal to T^-T (J tau~ + C etadot) but needs no inverse of T, so it stays finite at gimbal lock.
     const Vector3<Scalar> w = body_rates(trig, eta_dot);
-    const Vector3<Scalar> w_dot = euler_rate_matrix(trig) * angular + euler_rate_matrix_dot_times(trig, eta_dot);
+    const Vector3<Scalar> w_dot = body_rates(trig, angular) + euler_rate_matrix_dot_times(trig, eta_dot);  // T tau~ + ...
     const Vector3<Scalar> iw = vehicle_.inertia.cwiseProduct(w);
     Vector3<Scalar> torque = vehicle_.inertia.cwiseProduct(w_dot) + w.cross(iw);
 
@@ -384,9 +396,9 @@ class SlidingModeController {
 
  private:
   static bool setpoint_finite(const Setpoint<Scalar>& s) {
-    using std::isfinite;
-    return all_finite(s.position) && all_finite(s.velocity) && all_finite(s.acceleration) && isfinite(s.yaw) &&
-           isfinite(s.yaw_rate) && isfinite(s.yaw_accel);
+    using std::isnan;
+    const Scalar residue = (s.yaw - s.yaw) + (s.yaw_rate - s.yaw_rate) + (s.yaw_accel - s.yaw_accel);
+    return all_finite(s.position) && all_finite(s.velocity) && all_finite(s.acceleration) && !isnan(residue);
   }
 
   // Mixer, rotor speeds and voltages.
@@ -395,16 +407,13 @@ class SlidingModeController {
     using std::abs;
     const RotorParams<Scalar>& r = vehicle_.rotor;
     // Requests bounded to what the rotors can produce, so the mixer sees finite numbers.
-    const Scalar speed_max = max_rotor_speed(r);
-    const Scalar force_max = r.thrust_coeff * speed_max * speed_max;
-    const Scalar roll_pitch_max = vehicle_.arm_length * force_max;
-    const Scalar yaw_max = Scalar(2) * r.drag_coeff / r.thrust_coeff * force_max;
+    const Scalar force_max = force_max_, roll_pitch_max = roll_pitch_max_, yaw_max = yaw_max_;
     const Vector3<Scalar> bounded(clamp(torque[0], -roll_pitch_max, roll_pitch_max),
                                   clamp(torque[1], -roll_pitch_max, roll_pitch_max),
                                   clamp(torque[2], -yaw_max, yaw_max));
     const bool roll_pitch_clipped = abs(torque[0]) > roll_pitch_max || abs(torque[1]) > roll_pitch_max;
     const bool yaw_clipped = abs(torque[2]) > yaw_max;
-    const MixerOutput<Scalar> mixed = mix(vehicle_, clamp(thrust, Scalar(0), Scalar(4) * force_max), bounded);
+    const MixerOutput<Scalar> mixed = mix(vehicle_, clamp(thrust, Scalar(0), Scalar(4) * force_max), bounded, force_max);
     if (mixed.saturation & mixer_thrust_clipped) status |= status_thrust_saturated;
     if (mixed.saturation & mixer_roll_pitch_scaled) status |= status_roll_pitch_saturated;
     if (mixed.saturation & mixer_yaw_scaled) status |= status_yaw_saturated;
@@ -453,6 +462,8 @@ class SlidingModeController {
   bool have_setpoint_ = false;
   bool filter_started_ = false;
   bool integrate_ = true;
+  Scalar force_max_ = Scalar(0), roll_pitch_max_ = Scalar(0), yaw_max_ = Scalar(0), tan_max_tilt_ = Scalar(0);
+  Scalar filter_dt_ = Scalar(-1), filter_decay_ = Scalar(1);  // exp(-wn dt) for the last dt
   Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
   Scalar filter_angle_[2];  // command filter: theta_ref, phi_ref (rad)
   Scalar filter_rate_[2];   // their rates (rad/s)

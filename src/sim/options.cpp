@@ -391,6 +391,38 @@ const std::vector<Option>& option_table() {
       o.get = [](const S& s) { return s.no_output ? "true" : "false"; };
       t.push_back(o);
     }
+    // batch
+    const auto whole = [](std::string name, std::string key, std::int64_t lo, std::int64_t hi,
+                          std::function<std::int64_t&(S&)> field, std::string help) {
+      Option o{name, "batch", key, "N", "", help + " [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", nullptr, nullptr};
+      o.set = [field, lo, hi](S& s, const std::string& v) {
+        const std::string expected = "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        std::int64_t n = 0;
+        const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+        if (v.empty() || ec != std::errc() || ptr != v.data() + v.size()) bad_value(expected + ", got '" + v + "'");
+        if (n < lo || n > hi) bad_value(expected + ", got " + v);
+        field(s) = n;
+      };
+      o.get = [field](const S& s) { return std::to_string(field(const_cast<S&>(s))); };
+      return o;
+    };
+    t.push_back(whole("batch", "flights", 0, 100000000, [](S& s) -> std::int64_t& { return s.batch_flights; },
+                      "Monte-Carlo: fly N independent flights, write one summary row each (0: one flight)"));
+    t.push_back(whole("threads", "threads", 0, 1024, [](S& s) -> std::int64_t& { return s.threads; },
+                      "batch worker threads, 0 for every core"));
+    t.push_back(number("mc-mass-error", "batch", "mass_error_sigma", "", {0, 1, false, false},
+                       [](S& s) -> double& { return s.mc_mass_error; }, "std dev of each flight's relative mass error"));
+    t.push_back(number("mc-inertia-error", "batch", "inertia_error_sigma", "", {0, 1, false, false},
+                       [](S& s) -> double& { return s.mc_inertia_error; }, "std dev of each flight's relative inertia error"));
+    t.push_back(number("mc-wind", "batch", "wind_sigma", "N", {0, 10, false, false},
+                       [](S& s) -> double& { return s.mc_wind; }, "std dev of each flight's horizontal wind force components"));
+    {
+      Option o{"progress", "batch", "progress", "", "", "show batch progress on standard error", nullptr, nullptr};
+      o.flag = true;
+      o.set = [](S& s, const std::string& v) { s.progress = checked_bool(v); };
+      o.get = [](const S& s) { return s.progress ? "true" : "false"; };
+      t.push_back(o);
+    }
     return t;
   }();
   return table;
@@ -473,7 +505,8 @@ void read_config_file(SimOptions& s, const std::string& path) {
 std::string trajectory_name(TrajectoryKind k) { return choice_name(k, kTrajectories); }
 
 std::string default_output_path(const SimOptions& o) {
-  return o.out.empty() ? "quad_sim_" + trajectory_name(o.trajectory) + ".csv" : o.out;
+  if (!o.out.empty()) return o.out;
+  return "quad_sim_" + trajectory_name(o.trajectory) + (o.batch_flights > 0 ? "_batch.csv" : ".csv");
 }
 
 SimOptions parse_options(const std::vector<std::string>& args) {

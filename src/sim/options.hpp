@@ -57,6 +57,11 @@ struct SimOptions {
   bool no_output = false;
   double settle_time = 5.0;           // s, start of the error statistics
   std::string config_file;
+  // batch (Monte-Carlo) mode: batch_flights > 0
+  std::int64_t batch_flights = 0;
+  std::int64_t threads = 0;           // 0: every core
+  double mc_mass_error = 0, mc_inertia_error = 0, mc_wind = 0;  // standard deviations
+  bool progress = false;
   // actions
   bool help = false, version = false;
 };

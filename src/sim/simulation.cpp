@@ -110,6 +110,7 @@ void check_scenario(const SimOptions& o) {
   if (o.plot_dir.size() && (o.no_output || default_output_path(o) == "-")) {
     throw UsageError("--plot: needs a CSV file (not --out - nor --no-output)");
   }
+  if (o.plot_dir.size() && o.batch_flights > 0) throw UsageError("--plot: not with --batch (plot one flight)");
 }
 
 RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
@@ -155,7 +156,7 @@ RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
   RunResult result;
   Summary& sum = result.summary;
   double sum_position = 0, sum_yaw = 0, sum_thrust = 0, sum_torque = 0, previous_thrust = 0;
-  std::int64_t statistic_count = 0;
+  std::int64_t statistic_count = 0, saturated_steps = 0, limited_steps = 0;
   std::uint32_t last_status = 0;
   RowWriter writer(csv);
 
@@ -197,9 +198,9 @@ RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
       previous_thrust = wrench.thrust;
       if (k < loop.steps) {
         if (last_status & (status_thrust_saturated | status_roll_pitch_saturated | status_yaw_saturated)) {
-          sum.saturation_time += o.dt;
+          ++saturated_steps;
         }
-        if (last_status & (status_tilt_limited | status_vertical_accel_limited)) sum.tilt_limit_time += o.dt;
+        if (last_status & (status_tilt_limited | status_vertical_accel_limited)) ++limited_steps;
       }
     }
     if (csv != nullptr && (k % o.log_every == 0 || !finite)) {
@@ -238,6 +239,8 @@ RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
   const auto r = run_fixed_step(loop, x0, control, derivative, observe,
                                 [](const PlantState<double>& x) { return project_plant_state(x); });
   sum.steps = r.steps_done;
+  sum.saturation_time = double(saturated_steps) * o.dt;
+  sum.tilt_limit_time = double(limited_steps) * o.dt;
   const double samples = double(r.steps_done + 1);
   sum.rms_position = statistic_count ? std::sqrt(sum_position / double(statistic_count)) : 0.0;
   sum.rms_yaw = statistic_count ? std::sqrt(sum_yaw / double(statistic_count)) : 0.0;

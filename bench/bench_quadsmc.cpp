@@ -1,0 +1,206 @@
+// Benchmarks of the controller, the models, one RK4 step and one full closed-loop step, with
+// a straightforward implementation of the same step measured side by side (reference_step.hpp).
+//   build/bench/quadsmc_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include <quadsmc/quadsmc.hpp>
+
+#include "reference_step.hpp"
+#include "sim/batch.hpp"
+
+using namespace quadsmc;
+
+namespace {
+
+template <class Scalar>
+struct Bench {
+  PlantConfig<Scalar> plant;
+  SlidingModeController<Scalar> controller;
+  Reference<Scalar> reference;
+  PlantState<Scalar> x;
+  explicit Bench(PlantModel model)
+      : plant{presets::paper<Scalar>(), model, RotorModel::dc_motor},
+        controller(plant.vehicle, presets::paper_config<Scalar>(model == PlantModel::paper
+                                                                     ? AttitudeExtraction::paper_model
+                                                                     : AttitudeExtraction::rigid_body)),
+        x(hover_state(plant.vehicle, Vector3<Scalar>(Scalar(0.9), Scalar(0.1), Scalar(1)))) {
+    reference.yaw.kind = YawKind::sinusoid;
+    x[StateIndex::theta] = Scalar(0.02);
+    x[StateIndex::phi] = Scalar(-0.03);
+    x[StateIndex::psi_dot] = Scalar(0.1);
+  }
+  // reference, controller, mixer, rotors, plant, RK4: one physics step at 1 kHz
+  void step(std::int64_t k) {
+    const Scalar dt = Scalar(1e-3);
+    const Scalar t = Scalar(k % 20000) * dt;
+    const Vector4<Scalar> speed = x.template segment<4>(StateIndex::rotor_speed_0);
+    const ControlOutput<Scalar> o =
+        controller.update(x.template head<StateIndex::body_size>(), reference(t), dt, &speed);
+    ActuatorCommand<Scalar> cmd{o.rotor_speed, o.voltage};
+    const auto f = [&](Scalar, const PlantState<Scalar>& y) { return plant_derivative(plant, y, cmd); };
+    x = project_plant_state(rk4_step(f, t, x, dt));
+  }
+};
+
+template <class Scalar>
+void BM_ControllerUpdate(benchmark::State& state) {
+  Bench<Scalar> b(PlantModel::rigid_body);
+  const BodyState<Scalar> s = b.x.template head<StateIndex::body_size>();
+  const Setpoint<Scalar> sp = b.reference(Scalar(1));
+  const Vector4<Scalar> speed = b.x.template segment<4>(StateIndex::rotor_speed_0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(b.controller.update(s, sp, Scalar(1e-3), &speed));
+  }
+}
+BENCHMARK_TEMPLATE(BM_ControllerUpdate, double);
+BENCHMARK_TEMPLATE(BM_ControllerUpdate, float);
+
+template <class Scalar>
+void BM_ModelDerivative(benchmark::State& state) {
+  const VehicleParams<Scalar> v = presets::paper<Scalar>();
+  Bench<Scalar> b(PlantModel::paper);
+  const BodyState<Scalar> s = b.x.template head<StateIndex::body_size>();
+  const Vector3<Scalar> torque(Scalar(0.01), Scalar(-0.02), Scalar(0.001));
+  const bool paper = state.range(0) == 0;
+  BodyDisturbance<Scalar> extra;
+  extra.rotor_momentum_speed = Scalar(5);
+  for (auto _ : state) {
+    if (paper) {
+      benchmark::DoNotOptimize(paper_model_derivative(v, s, Scalar(5.1), torque));
+    } else {
+      benchmark::DoNotOptimize(rigid_body_derivative(v, s, Scalar(5.1), torque, extra));
+    }
+  }
+  state.SetLabel(paper ? "paper model" : "rigid-body model");
+}
+BENCHMARK_TEMPLATE(BM_ModelDerivative, double)->Arg(0)->Arg(1);
+
+template <class Scalar>
+void BM_Rk4PlantAndRotors(benchmark::State& state) {
+  Bench<Scalar> b(state.range(0) == 0 ? PlantModel::paper : PlantModel::rigid_body);
+  ActuatorCommand<Scalar> cmd;
+  cmd.voltage.setConstant(Scalar(7.02));
+  const auto f = [&](Scalar, const PlantState<Scalar>& y) { return plant_derivative(b.plant, y, cmd); };
+  PlantState<Scalar> x = b.x;
+  for (auto _ : state) {
+    x = rk4_step(f, Scalar(0), x, Scalar(1e-3));
+    benchmark::DoNotOptimize(x);
+  }
+  state.SetLabel(state.range(0) == 0 ? "paper model + DC rotors" : "rigid body + DC rotors");
+}
+BENCHMARK_TEMPLATE(BM_Rk4PlantAndRotors, double)->Arg(0)->Arg(1);
+
+template <class Scalar>
+void BM_FullStep(benchmark::State& state) {
+  Bench<Scalar> b(state.range(0) == 0 ? PlantModel::paper : PlantModel::rigid_body);
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    b.step(k++);
+    benchmark::DoNotOptimize(b.x);
+  }
+  state.SetLabel(state.range(0) == 0 ? "paper model" : "rigid body");
+}
+BENCHMARK_TEMPLATE(BM_FullStep, double)->Arg(0)->Arg(1);
+BENCHMARK_TEMPLATE(BM_FullStep, float)->Arg(0)->Arg(1);
+
+void BM_ReferenceFullStep(benchmark::State& state) {
+  quadsmc_bench::ReferenceStep r(state.range(0) == 0);
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    r.step(k++);
+    benchmark::DoNotOptimize(r.x);
+  }
+  state.SetLabel(state.range(0) == 0 ? "straightforward, paper model" : "straightforward, rigid body");
+}
+BENCHMARK(BM_ReferenceFullStep)->Arg(0)->Arg(1);
+
+void BM_CircleFlight20s(benchmark::State& state) {
+  for (auto _ : state) {
+    PlantConfig<double> plant;
+    plant.vehicle = presets::paper<double>();
+    SlidingModeController<double> controller(plant.vehicle, presets::paper_config<double>());
+    Reference<double> reference;
+    LoopConfig<double> loop;
+    make_loop_config(0.0, 1e-3, 1e-3, 20.0, loop);
+    const auto r = simulate_closed_loop(
+        plant, controller, reference, loop, hover_state(plant.vehicle, Vector3<double>::Zero()),
+        PerfectMeasurement<double>{},
+        [](std::int64_t, double, const PlantState<double>&, const ControlSample<double>&) { return true; });
+    benchmark::DoNotOptimize(r.final_state);
+  }
+  state.SetItemsProcessed(state.iterations() * 20000);
+}
+BENCHMARK(BM_CircleFlight20s)->Unit(benchmark::kMillisecond);
+
+// Batch scaling: flights of 1 s (1000 steps) each; items = flight-steps.
+void BM_Batch(benchmark::State& state) {
+  quadsmc::sim::BatchSpec spec;
+  spec.base = quadsmc::sim::parse_options({"--duration", "1", "--settle-time", "0.5"});
+  spec.flights = state.range(0);
+  spec.threads = static_cast<unsigned>(state.range(1));
+  spec.mass_error_sigma = 0.05;
+  spec.wind_sigma = 0.05;
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    const auto outcomes = quadsmc::sim::run_batch(spec);
+    for (const auto& f : outcomes) steps += f.result.summary.steps;
+  }
+  state.SetItemsProcessed(steps);
+  state.counters["ns_per_flight_step"] =
+      benchmark::Counter(double(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Batch)
+    ->ArgNames({"flights", "threads"})
+    ->Args({1, 1})->Args({10, 1})->Args({100, 1})->Args({1000, 1})->Args({100, 2})->Args({1000, 2})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Prints, after the table, the ratio of each full step to the straightforward one.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
+      times_[r.benchmark_name()] = r.GetAdjustedRealTime();
+    }
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    const auto find = [&](const std::string& prefix) {
+      for (const auto& [name, t] : times_) {
+        if (name.rfind(prefix, 0) == 0) return t;
+      }
+      return 0.0;
+    };
+    for (const char* arg : {"0", "1"}) {
+      const std::string suffix = std::string("/") + arg;
+      const double reference = find("BM_ReferenceFullStep" + suffix);
+      if (reference <= 0) continue;
+      for (const char* scalar : {"double", "float"}) {
+        const double ours = find(std::string("BM_FullStep<") + scalar + ">" + suffix);
+        if (ours > 0) {
+          std::printf("full step %s, %s: %.3g ns, straightforward %.3g ns, ratio %.2f\n", scalar,
+                      arg[0] == '0' ? "paper model" : "rigid body", ours, reference, ours / reference);
+        }
+      }
+    }
+  }
+
+ private:
+  std::map<std::string, double> times_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,29 @@
+# The firmware example, built with cmake/arm-none-eabi.cmake:
+#   cmake -S firmware -B build-fw -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake -DGOLDEN_DIR=<dir>
+# GOLDEN_DIR holds golden_inputs.inc, written by the host tool quadsmc_fw_golden.
+cmake_minimum_required(VERSION 3.16)
+project(quadsmc_firmware LANGUAGES CXX)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")  # the flight build of the issue: -O2, NDEBUG set below
+get_filename_component(QUADSMC_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
+find_path(EIGEN_INCLUDE Eigen/Core PATHS /usr/include/eigen3 NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+
+set(common_options -g -std=c++17 -fno-exceptions -fno-rtti -ffunction-sections -fdata-sections -ffp-contract=off
+    -fno-threadsafe-statics -Wall -Wextra -Wdouble-promotion -Werror)
+set(common_definitions EIGEN_NO_MALLOC NDEBUG EIGEN_DONT_VECTORIZE)
+
+# The controller alone, so its size, stack and symbols can be read off.
+add_library(controller OBJECT controller_tu.cpp)
+target_include_directories(controller SYSTEM PRIVATE ${EIGEN_INCLUDE})
+target_include_directories(controller PRIVATE ${QUADSMC_ROOT}/include)
+target_compile_options(controller PRIVATE ${common_options} -fstack-usage)
+target_compile_definitions(controller PRIVATE ${common_definitions})
+
+add_executable(quadsmc_fw.elf main.cpp startup.cpp $<TARGET_OBJECTS:controller>)
+target_include_directories(quadsmc_fw.elf PRIVATE ${GOLDEN_DIR})
+target_compile_options(quadsmc_fw.elf PRIVATE ${common_options})
+target_link_options(quadsmc_fw.elf PRIVATE -nostartfiles --specs=nano.specs -Wl,--gc-sections
+                    -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld -Wl,-Map=quadsmc_fw.map)
+target_link_libraries(quadsmc_fw.elf PRIVATE m)

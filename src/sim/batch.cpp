@@ -1,0 +1,67 @@
+#include "batch.hpp"
+
+#include <algorithm>
+#include <thread>
+
+#include "noise.hpp"
+
+namespace quadsmc::sim {
+
+namespace {
+std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index) {  // splitmix64 of (seed, index)
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (index + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+}  // namespace
+
+SimOptions batch_flight_options(const BatchSpec& spec, std::int64_t index, FlightOutcome& draws) {
+  GaussianNoise draw(mix_seed(spec.base.seed, std::uint64_t(index)));
+  SimOptions o = spec.base;
+  draws.index = index;
+  draws.mass_error = spec.base.mass_error + spec.mass_error_sigma * draw.next();
+  draws.inertia_error = spec.base.inertia_error + spec.inertia_error_sigma * draw.next();
+  draws.wind = spec.base.wind_force;
+  draws.wind[0] += spec.wind_sigma * draw.next();
+  draws.wind[1] += spec.wind_sigma * draw.next();
+  // keep the draws physical: a plant with no mass or inertia is not a flight
+  draws.mass_error = std::max(draws.mass_error, -0.5);
+  draws.inertia_error = std::max(draws.inertia_error, -0.5);
+  draws.seed = mix_seed(spec.base.seed ^ 0x5bd1e995ULL, std::uint64_t(index));
+  o.mass_error = draws.mass_error;
+  o.inertia_error = draws.inertia_error;
+  o.wind_force = draws.wind;
+  o.seed = draws.seed;
+  return o;
+}
+
+std::vector<FlightOutcome> run_batch(const BatchSpec& spec, const std::function<void(std::int64_t)>& progress) {
+  std::vector<FlightOutcome> outcomes(static_cast<std::size_t>(spec.flights));
+  std::atomic<std::int64_t> next{0}, done{0};
+  const auto worker = [&] {
+    for (;;) {
+      const std::int64_t i = next.fetch_add(1);
+      if (i >= spec.flights) return;
+      FlightOutcome& out = outcomes[static_cast<std::size_t>(i)];
+      const SimOptions o = batch_flight_options(spec, i, out);
+      try {
+        out.result = run_simulation(o, nullptr);
+      } catch (const UsageError& e) {  // a draw that made the plant non-physical
+        out.result.diverged = true;
+        out.result.failure = e.what();
+      }
+      const std::int64_t finished = done.fetch_add(1) + 1;
+      if (progress) progress(finished);
+    }
+  };
+  unsigned threads = spec.threads ? spec.threads : std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::int64_t>(threads, std::max<std::int64_t>(spec.flights, 1)));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  return outcomes;
+}
+
+}  // namespace quadsmc::sim

@@ -1,0 +1,94 @@
+# The controller core as firmware: cross-build for Cortex-M4F, run under QEMU mps2-an386,
+# compare with the host, and report and bound size, stack and instructions per update.
+#   -DSOURCE_DIR -DWORK -DGOLDEN_TOOL -DGENERATOR -DMAX_STACK -DMAX_INSTRUCTIONS -DMAX_ERROR_FULL_SCALE
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(run_out "${out}" PARENT_SCOPE)
+  set(run_err "${err}" PARENT_SCOPE)
+endfunction()
+
+set(ticks 400)
+run(${GOLDEN_TOOL} generate ${WORK} ${ticks})
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/firmware -B ${WORK}/build -G ${GENERATOR}
+    -DCMAKE_TOOLCHAIN_FILE=${SOURCE_DIR}/cmake/arm-none-eabi.cmake -DGOLDEN_DIR=${WORK})
+run(${CMAKE_COMMAND} --build ${WORK}/build)
+set(elf ${WORK}/build/quadsmc_fw.elf)
+file(GLOB_RECURSE controller_obj ${WORK}/build/*controller_tu.cpp.obj ${WORK}/build/*controller_tu.cpp.o)
+file(GLOB_RECURSE controller_su ${WORK}/build/*controller_tu.cpp.su ${WORK}/build/*controller_tu.su)
+
+# 1. No heap, no exceptions, no RTTI anywhere in the image; no double helpers in the controller.
+run(arm-none-eabi-nm ${elf})
+foreach(symbol malloc free calloc realloc _Znwj _Znaj _ZdlPv _ZdaPv _ZdlPvj __cxa_throw __cxa_allocate_exception
+               __gxx_personality_v0 __cxa_begin_catch _ZTVN10__cxxabiv117__class_type_infoE)
+  if(run_out MATCHES "[ \t]${symbol}\n")
+    message(FATAL_ERROR "the image links ${symbol}")
+  endif()
+endforeach()
+run(arm-none-eabi-nm -u ${controller_obj})
+if(run_out MATCHES "__aeabi_d|__aeabi_[fil]2d|__aeabi_d2")
+  string(REGEX MATCHALL "__aeabi_[a-z0-9]+" helpers "${run_out}")
+  message(FATAL_ERROR "the controller calls double-precision helpers: ${helpers}")
+endif()
+string(REGEX MATCHALL "[a-z_0-9]+f\n" libm "${run_out}")
+string(REPLACE "\n" " " libm "${libm}")
+message(STATUS "controller object imports: ${libm}(newlib libm, float only)")
+
+# 2. Size of the controller (its object: libm not included).
+run(arm-none-eabi-size ${controller_obj})
+string(REGEX MATCH "\n *([0-9]+)[ \t]+([0-9]+)[ \t]+([0-9]+)" _ "${run_out}")
+set(text ${CMAKE_MATCH_1})
+set(data ${CMAKE_MATCH_2})
+set(bss ${CMAKE_MATCH_3})
+
+# 3. Run under QEMU; outputs against the host's.
+set(qemu qemu-system-arm -machine mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none
+         -semihosting-config enable=on,target=native -kernel ${elf})
+execute_process(COMMAND ${qemu} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+file(WRITE ${WORK}/target.txt "${out}${err}")  # semihosting writes to QEMU's standard error
+if(NOT rc EQUAL 0 OR NOT "${out}${err}" MATCHES "DONE")
+  message(FATAL_ERROR "QEMU run failed (${rc}):\n${out}\n${err}")
+endif()
+string(REGEX MATCH "STACK ([0-9]+)" _ "${err}${out}")
+set(stack_measured ${CMAKE_MATCH_1})
+run(${GOLDEN_TOOL} compare ${WORK}/golden_expected.txt ${WORK}/target.txt ${MAX_ERROR_FULL_SCALE})
+string(REPLACE "\n" "\n-- " compare_report "${run_out}")
+message(STATUS "${compare_report}")
+
+# 4. Static stack: the frames on the update's call chain, from -fstack-usage.
+file(STRINGS ${controller_su} su_lines)
+set(stack_static 0)
+foreach(line ${su_lines})
+  if(line MATCHES "(fw_controller_update|::update\\(|::finish\\(|::mix\\(|::fallback\\()[^\t]*\t([0-9]+)")
+    math(EXPR stack_static "${stack_static} + ${CMAKE_MATCH_2}")
+  endif()
+endforeach()
+
+# 5. Instructions per update: QEMU single-step exec trace between the two markers.
+run(arm-none-eabi-nm ${elf})
+string(REGEX MATCH "([0-9a-f]+) T fw_mark_begin" _ "${run_out}")
+set(begin ${CMAKE_MATCH_1})
+string(REGEX MATCH "([0-9a-f]+) T fw_mark_end" _ "${run_out}")
+set(end ${CMAKE_MATCH_1})
+execute_process(COMMAND ${qemu} -singlestep -d exec,nochain -D ${WORK}/trace.log
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET TIMEOUT 600)
+run(${GOLDEN_TOOL} count ${WORK}/trace.log ${begin} ${end} ${ticks})
+string(REGEX MATCH "INSTRUCTIONS_PER_UPDATE ([0-9]+)" _ "${run_out}")
+set(instructions ${CMAKE_MATCH_1})
+file(REMOVE ${WORK}/trace.log)
+
+message(STATUS "quadsmc firmware figures (Cortex-M4F, -O2, float, QEMU mps2-an386):")
+message(STATUS "  controller object: text ${text} B, data ${data} B, bss ${bss} B (libm not included)")
+message(STATUS "  stack of one update: ${stack_measured} B measured (painted stack, wrapper included), "
+               "${stack_static} B static sum of the frames on its call chain (-fstack-usage; libm frames not included)")
+message(STATUS "  instructions per update: ${instructions} (wrapper and libm included; ceiling ${MAX_INSTRUCTIONS})")
+if(stack_measured GREATER MAX_STACK)
+  message(FATAL_ERROR "stack ${stack_measured} B over the ceiling of ${MAX_STACK} B")
+endif()
+if(instructions GREATER MAX_INSTRUCTIONS)
+  message(FATAL_ERROR "${instructions} instructions per update, over the ceiling of ${MAX_INSTRUCTIONS}")
+endif()

@@ -1,0 +1,26 @@
+# A batch gives the same flights whatever the thread count.  -DEXE=quad_sim -DWORK=dir
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+foreach(threads 1 2 3)
+  execute_process(COMMAND ${EXE} --batch 12 --duration 2 --settle-time 1 --plant rigid --mc-mass-error 0.1
+                          --mc-inertia-error 0.1 --mc-wind 0.2 --noise-attitude 0.003 --seed 5 --threads ${threads}
+                          --out t${threads}.csv
+                  WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "batch with ${threads} threads failed (${rc}): ${err}")
+  endif()
+  file(STRINGS ${WORK}/t${threads}.csv rows${threads} REGEX "^[0-9]")
+endforeach()
+list(LENGTH rows1 n)
+if(NOT n EQUAL 12)
+  message(FATAL_ERROR "expected 12 flight rows, got ${n}")
+endif()
+if(NOT rows1 STREQUAL rows2 OR NOT rows1 STREQUAL rows3)
+  message(FATAL_ERROR "the flights differ with the thread count")
+endif()
+list(REMOVE_DUPLICATES rows1)
+list(LENGTH rows1 distinct)
+if(NOT distinct EQUAL 12)
+  message(FATAL_ERROR "flights are not independent draws: ${distinct} distinct rows of 12")
+endif()
+message(STATUS "12 flights identical with 1, 2 and 3 threads")
