@@ -22,6 +22,15 @@ target_compile_options(quadsmc_float_core PRIVATE ${QUADSMC_STRICT_WARNINGS} -We
 add_test(NAME float_core_compiles_without_double_promotion
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target quadsmc_float_core)
 
+# The headers refuse fast-math (it deletes the NaN guards). The flag is spelt in two pieces so
+# that a search of the tree for it finds only real uses.
+string(CONCAT fast_math_flag "-f" "fast-math")
+add_test(NAME headers_refuse_fast_math
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 ${fast_math_flag} -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
+          -isystem ${EIGEN3_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/fast_math_refused.cpp)
+set_tests_properties(headers_refuse_fast_math PROPERTIES
+  PASS_REGULAR_EXPRESSION "quadsmc must not be compiled with fast-math")
+
 # The version in config.hpp is the project's version.
 add_test(NAME version_header_matches_project
   COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_SOURCE_DIR}/include/quadsmc/config.hpp
@@ -84,7 +93,7 @@ if(TARGET quad_sim)
   quad_sim_case(plant_mismatch_not_physical 2 "--mass-error|10" STDERR "--mass-error/--inertia-error: .*cannot lift")
   quad_sim_case(unwritable_output 2 "--out|/nonexistent/dir/run.csv" STDERR "--out: cannot write /nonexistent/dir/run.csv")
   quad_sim_case(plot_needs_file 2 "--out|-|--plot|figs" STDERR "--plot: needs a CSV file")
-  quad_sim_case(config_missing 2 "--config|missing.toml" STDERR "--config: missing.toml.*")
+  quad_sim_case(config_missing 2 "--config|missing.toml" STDERR "--config: cannot read missing.toml: No such file")
   quad_sim_case(config_malformed 2 "--config|config.toml" CONFIG_TEXT "[scenario]\ndt = 0.001\nduration = = 3\n"
                 STDERR "--config: config.toml:3:")
   quad_sim_case(config_unknown_key 2 "--config|config.toml" CONFIG_TEXT "[scenario]\n\nspeed = 3\n"
@@ -109,6 +118,9 @@ if(TARGET quad_sim)
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/batch
             -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/batch_threads.cmake)
   quad_sim_case(bad_batch 2 "--batch|-3" STDERR "--batch: expected a whole number in \\[0, 100000000\\], got -3")
+  # A small fault campaign; the long one (100,000 scenarios) is a documented command.
+  add_test(NAME fault_campaign_small COMMAND quadsmc_fault_campaign --scenarios 200 --updates 2000 --seed 1)
+  set_tests_properties(fault_campaign_small PROPERTIES PASS_REGULAR_EXPRESSION " passed, 0 failed" TIMEOUT 600)
   add_test(NAME quad_sim_determinism
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/determinism
             -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/determinism.cmake)

@@ -280,7 +280,7 @@ TEMPLATE_TEST_CASE("Bad numbers give finite, bounded outputs and a status that n
   }
   SECTION("an impossible setpoint: tilt limited, thrust saturated, all bounded") {
     Setpoint<Scalar> far = sp;
-    far.position = Vector3<Scalar>(Scalar(1e6), Scalar(-1e6), Scalar(1e6));
+    far.position = Vector3<Scalar>(Scalar(1e4), Scalar(-1e4), Scalar(1e4));
     far.acceleration = Vector3<Scalar>(Scalar(40), Scalar(-40), Scalar(40));  // 4 g sideways, 5 g up
     const ControlOutput<Scalar> o = ctl.update(good, far, Scalar(0.001));
     CHECK(outputs_finite_and_bounded(v, o));
@@ -288,12 +288,20 @@ TEMPLATE_TEST_CASE("Bad numbers give finite, bounded outputs and a status that n
     CHECK((o.status & status_thrust_saturated) != 0u);
     CHECK(std::abs(o.theta_ref) <= ctl.config().limits.max_tilt);
   }
-  SECTION("huge finite state values that overflow the laws give the safe output") {
-    BodyState<Scalar> s = good;
-    s[StateIndex::theta_dot] = std::numeric_limits<Scalar>::max();
-    const ControlOutput<Scalar> o = ctl.update(s, sp, Scalar(0.001));
+  SECTION("huge finite state values are refused before any law can overflow") {
+    for (int i = 0; i < StateIndex::body_size; ++i) {
+      BodyState<Scalar> s = good;
+      s[i] = std::numeric_limits<Scalar>::max();
+      const ControlOutput<Scalar> o = ctl.update(s, sp, Scalar(0.001));
+      CHECK(outputs_finite_and_bounded(v, o));
+      CHECK((o.status & status_state_out_of_range) != 0u);
+      CHECK(o.is_fallback());
+    }
+    Setpoint<Scalar> far = sp;
+    far.acceleration[0] = std::numeric_limits<Scalar>::max();
+    const ControlOutput<Scalar> o = ctl.update(good, far, Scalar(0.001));
     CHECK(outputs_finite_and_bounded(v, o));
-    CHECK(o.status != status_ok);
+    CHECK((o.status & status_setpoint_out_of_range) != 0u);
   }
   SECTION("non-finite measured rotor speeds: feed-forward voltages") {
     const Vector4<Scalar> speeds(nan, Scalar(200), Scalar(200), Scalar(200));

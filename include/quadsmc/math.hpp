@@ -45,18 +45,22 @@ Scalar wrap_pi(Scalar angle) {
   return wrapped;
 }
 
-/// True when every entry is finite. x - x is 0 for a finite x and NaN for an infinity or a
-/// NaN, and a NaN survives the sum: one test instead of one per entry, and no overflow.
+/// True when every entry is finite. std::isfinite classifies without raising a
+/// floating-point exception, so this is safe to call on NaN and infinity with traps on.
 template <class Derived>
 bool all_finite(const Eigen::MatrixBase<Derived>& m) {
-  using std::isnan;
-  using Scalar = typename Derived::Scalar;
-  Scalar residue = Scalar(0);
-  for (Eigen::Index i = 0; i < m.size(); ++i) {
-    const Scalar v = m.derived().coeff(i);
-    residue += v - v;
-  }
-  return !isnan(residue);
+  using std::isfinite;
+  bool finite = true;
+  for (Eigen::Index i = 0; i < m.size(); ++i) finite = finite && isfinite(m.derived().coeff(i));
+  return finite;
+}
+
+/// True when x is finite and |x| <= bound (no exception raised for NaN or infinity).
+template <class Scalar>
+bool finite_within(Scalar x, Scalar bound) {
+  using std::abs;
+  using std::isfinite;
+  return isfinite(x) && abs(x) <= bound;
 }
 
 /// Switching function of the sliding-mode laws: sign(S) in the paper (eq. 25), or a

@@ -60,11 +60,18 @@ struct SmcLimits {
   Scalar rotor_speed_gain = Scalar(40);           ///< rotor speed loop bandwidth when speeds are measured (1/s)
   Scalar max_dt = Scalar(0.1);                    ///< a longer controller period is refused (s)
   Scalar max_integral_accel = Scalar(3);          ///< anti-windup: |lambda_I int(e)| bound, m/s^2 or rad/s^2
+  // Plausibility bounds of the inputs: beyond them a state is refused as a sensor fault and a
+  // setpoint is replaced by the last valid one. They also keep every law far from overflow.
+  Scalar max_position = Scalar(1e5);    ///< |x|, |y|, |z| and setpoint positions (m)
+  Scalar max_speed = Scalar(1e3);       ///< velocities and setpoint velocities (m/s), setpoint accelerations (m/s^2)
+  Scalar max_angle = Scalar(1e4);       ///< |psi|, |theta|, |phi| and setpoint yaw (rad): many turns allowed
+  Scalar max_rate = Scalar(1e3);        ///< Euler rates, setpoint yaw rate (rad/s) and yaw acceleration (rad/s^2)
 
   template <class Other>
   SmcLimits<Other> cast() const {
-    return {Other(max_tilt), Other(min_vertical_accel), Other(min_thrust_cosine),
-            Other(command_filter_frequency), Other(rotor_speed_gain), Other(max_dt), Other(max_integral_accel)};
+    return {Other(max_tilt),         Other(min_vertical_accel), Other(min_thrust_cosine),
+            Other(command_filter_frequency), Other(rotor_speed_gain), Other(max_dt),
+            Other(max_integral_accel), Other(max_position), Other(max_speed), Other(max_angle), Other(max_rate)};
   }
 };
 
@@ -121,11 +128,13 @@ SmcConfig<Scalar> paper_config(AttitudeExtraction extraction = AttitudeExtractio
 template <class Scalar>
 const char* validate(const SmcConfig<Scalar>& c) {
   using std::isfinite;
+  // Bounds keep every product of the laws far from overflow, even in float.
+  const Scalar big = Scalar(1e4);
   for (int i = 0; i < Channel::count; ++i) {
-    if (!(isfinite(c.gains.lambda[i]) && c.gains.lambda[i] > Scalar(0))) return "gains.lambda must be finite and > 0";
-    if (!(isfinite(c.gains.k[i]) && c.gains.k[i] >= Scalar(0))) return "gains.k must be finite and >= 0";
-    if (!(isfinite(c.gains.boundary_layer[i]) && c.gains.boundary_layer[i] > Scalar(0))) return "gains.boundary_layer must be finite and > 0";
-    if (!(isfinite(c.gains.integral[i]) && c.gains.integral[i] >= Scalar(0))) return "gains.integral must be finite and >= 0";
+    if (!(isfinite(c.gains.lambda[i]) && c.gains.lambda[i] > Scalar(0) && c.gains.lambda[i] <= big)) return "gains.lambda must be in (0, 1e4]";
+    if (!(isfinite(c.gains.k[i]) && c.gains.k[i] >= Scalar(0) && c.gains.k[i] <= big)) return "gains.k must be in [0, 1e4]";
+    if (!(isfinite(c.gains.boundary_layer[i]) && c.gains.boundary_layer[i] >= Scalar(1e-6) && c.gains.boundary_layer[i] <= big)) return "gains.boundary_layer must be in [1e-6, 1e4]";
+    if (!(isfinite(c.gains.integral[i]) && c.gains.integral[i] >= Scalar(0) && c.gains.integral[i] <= big)) return "gains.integral must be in [0, 1e4]";
   }
   const SmcLimits<Scalar>& l = c.limits;
   if (!(isfinite(l.max_tilt) && l.max_tilt > Scalar(0) && l.max_tilt < Scalar(1.5))) return "limits.max_tilt must be in (0, 1.5) rad";
@@ -134,7 +143,13 @@ const char* validate(const SmcConfig<Scalar>& c) {
   if (!(isfinite(l.command_filter_frequency) && l.command_filter_frequency > Scalar(0))) return "limits.command_filter_frequency must be finite and > 0";
   if (!(isfinite(l.rotor_speed_gain) && l.rotor_speed_gain >= Scalar(0))) return "limits.rotor_speed_gain must be finite and >= 0";
   if (!(isfinite(l.max_dt) && l.max_dt > Scalar(0))) return "limits.max_dt must be finite and > 0";
-  if (!(isfinite(l.max_integral_accel) && l.max_integral_accel >= Scalar(0))) return "limits.max_integral_accel must be finite and >= 0";
+  if (!(isfinite(l.max_integral_accel) && l.max_integral_accel >= Scalar(0) && l.max_integral_accel <= big)) return "limits.max_integral_accel must be in [0, 1e4]";
+  if (!(isfinite(l.command_filter_frequency) && l.command_filter_frequency <= big)) return "limits.command_filter_frequency must be <= 1e4";
+  if (!(isfinite(l.rotor_speed_gain) && l.rotor_speed_gain <= big)) return "limits.rotor_speed_gain must be <= 1e4";
+  if (!(isfinite(l.max_position) && l.max_position > Scalar(0) && l.max_position <= Scalar(1e7))) return "limits.max_position must be in (0, 1e7]";
+  if (!(isfinite(l.max_speed) && l.max_speed > Scalar(0) && l.max_speed <= Scalar(1e5))) return "limits.max_speed must be in (0, 1e5]";
+  if (!(isfinite(l.max_angle) && l.max_angle > Scalar(0) && l.max_angle <= Scalar(1e6))) return "limits.max_angle must be in (0, 1e6]";
+  if (!(isfinite(l.max_rate) && l.max_rate > Scalar(0) && l.max_rate <= Scalar(1e5))) return "limits.max_rate must be in (0, 1e5]";
   return nullptr;
 }
 
@@ -165,11 +180,13 @@ enum ControlStatus : std::uint32_t {
   status_yaw_saturated = 1u << 10,         ///< mixer reduced yaw torque
   status_rotor_feedback_nonfinite = 1u << 11,  ///< measured rotor speeds not finite: feed-forward voltages used
   status_internal_nonfinite = 1u << 12,    ///< a law overflowed: safe output
+  status_state_out_of_range = 1u << 13,    ///< finite state beyond the plausibility limits: safe output
+  status_setpoint_out_of_range = 1u << 14, ///< finite setpoint beyond the limits: last valid one held
 };
 
 /// Status bits after which the output is the safe fallback rather than the laws' result.
 constexpr std::uint32_t status_fallback_mask =
-    status_config_invalid | status_state_nonfinite | status_internal_nonfinite;
+    status_config_invalid | status_state_nonfinite | status_internal_nonfinite | status_state_out_of_range;
 
 template <class Scalar>
 struct ControlOutput {
@@ -239,13 +256,15 @@ class SlidingModeController {
     ControlOutput<Scalar> out;
     if (config_error_ != nullptr) return fallback(status_config_invalid);
     if (!all_finite(state)) return fallback(status_state_nonfinite);
+    if (!state_in_range(state)) return fallback(status_state_out_of_range);
 
     std::uint32_t status = status_ok;
-    if (setpoint_finite(setpoint_in)) {
+    const bool setpoint_finite_ = setpoint_finite(setpoint_in);
+    if (setpoint_finite_ && setpoint_in_range(setpoint_in)) {
       setpoint_ = setpoint_in;
       have_setpoint_ = true;
     } else {
-      status |= status_setpoint_nonfinite;
+      status |= setpoint_finite_ ? status_setpoint_out_of_range : status_setpoint_nonfinite;
       if (!have_setpoint_) {  // nothing valid yet: hold the current position and heading
         setpoint_ = Setpoint<Scalar>{};
         setpoint_.position = position(state);
@@ -396,9 +415,29 @@ class SlidingModeController {
 
  private:
   static bool setpoint_finite(const Setpoint<Scalar>& s) {
-    using std::isnan;
-    const Scalar residue = (s.yaw - s.yaw) + (s.yaw_rate - s.yaw_rate) + (s.yaw_accel - s.yaw_accel);
-    return all_finite(s.position) && all_finite(s.velocity) && all_finite(s.acceleration) && !isnan(residue);
+    using std::isfinite;
+    return all_finite(s.position) && all_finite(s.velocity) && all_finite(s.acceleration) && isfinite(s.yaw) &&
+           isfinite(s.yaw_rate) && isfinite(s.yaw_accel);
+  }
+  // Called on finite values only.
+  bool state_in_range(const BodyState<Scalar>& s) const {
+    const SmcLimits<Scalar>& l = config_.limits;
+    bool ok = true;
+    for (int i = 0; i < 3; ++i) {
+      ok = ok && finite_within(s[2 * i], l.max_position) && finite_within(s[2 * i + 1], l.max_speed) &&
+           finite_within(s[StateIndex::psi + 2 * i], l.max_angle) && finite_within(s[StateIndex::psi + 2 * i + 1], l.max_rate);
+    }
+    return ok;
+  }
+  bool setpoint_in_range(const Setpoint<Scalar>& s) const {
+    const SmcLimits<Scalar>& l = config_.limits;
+    bool ok = finite_within(s.yaw, l.max_angle) && finite_within(s.yaw_rate, l.max_rate) &&
+              finite_within(s.yaw_accel, l.max_rate);
+    for (int i = 0; i < 3; ++i) {
+      ok = ok && finite_within(s.position[i], l.max_position) && finite_within(s.velocity[i], l.max_speed) &&
+           finite_within(s.acceleration[i], l.max_speed);
+    }
+    return ok;
   }
 
   // Mixer, rotor speeds and voltages.

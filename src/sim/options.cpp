@@ -1,7 +1,10 @@
 #include "options.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -466,10 +469,12 @@ std::string toml_text(const toml::node& node, const std::string& where) {
   throw UsageError(where + "unsupported value type");
 }
 
-void read_config_file(SimOptions& s, const std::string& path) {
+}  // namespace
+
+void apply_config_text(SimOptions& s, const std::string& text, const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     const auto& begin = e.source().begin;
     std::ostringstream m;
@@ -500,6 +505,15 @@ void read_config_file(SimOptions& s, const std::string& path) {
   }
 }
 
+namespace {
+void read_config_file(SimOptions& s, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError("--config: cannot read " + path + ": " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw UsageError("--config: cannot read " + path);
+  apply_config_text(s, text.str(), path);
+}
 }  // namespace
 
 std::string trajectory_name(TrajectoryKind k) { return choice_name(k, kTrajectories); }

@@ -70,6 +70,10 @@ struct SimOptions {
 /// Throws UsageError.
 SimOptions parse_options(const std::vector<std::string>& args);
 
+/// Applies a TOML parameter text (what --config reads); `path` names it in messages.
+/// Throws UsageError with the line number.
+void apply_config_text(SimOptions& s, const std::string& text, const std::string& path);
+
 /// Every option and its current value as "key = value" lines (TOML syntax).
 std::vector<std::string> describe_options(const SimOptions& o);
 

@@ -76,6 +76,8 @@ class RowWriter {
 
 }  // namespace
 
+Setpoint<double> reference_at(const SimOptions& o, double t) { return make_reference(o)(t); }
+
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> columns = {
       "t",       "x",     "y",     "z",     "vx",    "vy",      "vz",      "psi",     "theta",     "phi",

@@ -31,6 +31,9 @@ struct RunResult {
   std::string failure;      // why it stopped
 };
 
+/// The scenario's reference (path and yaw) at time t.
+Setpoint<double> reference_at(const SimOptions& o, double t);
+
 /// The CSV column names, in order.
 const std::vector<std::string>& csv_columns();
 

@@ -1,0 +1,20 @@
+# Fuzz targets. Every build replays the corpus and the kept crash inputs through each target
+# (ctest fuzz_*_replay); with clang and QUADSMC_FUZZ=ON they are also libFuzzer executables:
+#   CXX=clang++ cmake -S . -B build-fuzz -DQUADSMC_FUZZ=ON && cmake --build build-fuzz && fuzz/run.sh 60 build-fuzz
+set(fuzz_targets cli config trajectory controller)
+foreach(t ${fuzz_targets})
+  if(t STREQUAL "controller")
+    set(libs quadsmc::quadsmc)
+  else()
+    set(libs quadsmc_sim)
+  endif()
+  add_executable(fuzz_${t}_replay fuzz_${t}.cpp replay_main.cpp)
+  target_link_libraries(fuzz_${t}_replay PRIVATE ${libs} quadsmc_test_warnings)
+  file(GLOB inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}/* ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t}/crash-*)
+  add_test(NAME fuzz_${t}_replay COMMAND fuzz_${t}_replay ${inputs})
+  if(QUADSMC_FUZZ)
+    add_executable(fuzz_${t} fuzz_${t}.cpp)
+    target_link_libraries(fuzz_${t} PRIVATE ${libs})
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()
