@@ -255,26 +255,26 @@ class SlidingModeController {
     using std::tan;
     ControlOutput<Scalar> out;
     if (config_error_ != nullptr) return fallback(status_config_invalid);
-    if (!all_finite(state)) return fallback(status_state_nonfinite);
-    if (!state_in_range(state)) return fallback(status_state_out_of_range);
-
+    // Every input is checked before anything is refused, so the status names each fault.
     std::uint32_t status = status_ok;
     const bool setpoint_finite_ = setpoint_finite(setpoint_in);
-    if (setpoint_finite_ && setpoint_in_range(setpoint_in)) {
-      setpoint_ = setpoint_in;
-      have_setpoint_ = true;
-    } else {
-      status |= setpoint_finite_ ? status_setpoint_out_of_range : status_setpoint_nonfinite;
-      if (!have_setpoint_) {  // nothing valid yet: hold the current position and heading
-        setpoint_ = Setpoint<Scalar>{};
-        setpoint_.position = position(state);
-        setpoint_.yaw = state[StateIndex::psi];
-        have_setpoint_ = true;
-      }
-    }
-    const Setpoint<Scalar>& sp = setpoint_;
+    const bool setpoint_valid = setpoint_finite_ && setpoint_in_range(setpoint_in);
+    if (!setpoint_valid) status |= setpoint_finite_ ? status_setpoint_out_of_range : status_setpoint_nonfinite;
     const bool dt_valid = isfinite(dt) && dt > Scalar(0) && dt <= config_.limits.max_dt;
     if (!dt_valid) status |= status_dt_invalid;
+    if (!all_finite(state)) return fallback(status | status_state_nonfinite);
+    if (!state_in_range(state)) return fallback(status | status_state_out_of_range);
+
+    if (setpoint_valid) {
+      setpoint_ = setpoint_in;
+      have_setpoint_ = true;
+    } else if (!have_setpoint_) {  // nothing valid yet: hold the current position and heading
+      setpoint_ = Setpoint<Scalar>{};
+      setpoint_.position = position(state);
+      setpoint_.yaw = state[StateIndex::psi];
+      have_setpoint_ = true;
+    }
+    const Setpoint<Scalar>& sp = setpoint_;
 
     const SmcGains<Scalar>& g = config_.gains;
     const SmcLimits<Scalar>& lim = config_.limits;

@@ -155,9 +155,8 @@ void fly(Draw& d, std::int64_t updates, CampaignResult& r, std::int64_t index) {
     broke[check_status_names_nonfinite_state] = nonfinite && !(o.status & status_state_nonfinite);
     broke[check_status_names_out_of_range_state] =
         !nonfinite && out_of_range && !(o.status & (status_state_out_of_range | status_state_nonfinite));
-    broke[check_status_names_bad_setpoint] =
-        bad_setpoint && !nonfinite && !out_of_range && !(o.status & status_setpoint_nonfinite);
-    broke[check_status_names_bad_dt] = bad_dt && !nonfinite && !out_of_range && !(o.status & status_dt_invalid);
+    broke[check_status_names_bad_setpoint] = bad_setpoint && !(o.status & status_setpoint_nonfinite);
+    broke[check_status_names_bad_dt] = bad_dt && !(o.status & status_dt_invalid);
     for (int c = 0; c < check_count; ++c) {
       if (!broke[c]) continue;
       ++r.violations[std::size_t(c)];
