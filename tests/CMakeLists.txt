@@ -12,7 +12,9 @@ catch_discover_tests(quadsmc_tests)
 # Its own executable: it replaces the global operator new.
 add_executable(quadsmc_no_alloc_tests test_no_alloc.cpp)
 target_link_libraries(quadsmc_no_alloc_tests PRIVATE quadsmc::quadsmc quadsmc_test_warnings quadsmc_test_main)
-catch_discover_tests(quadsmc_no_alloc_tests)
+# Under ASan, memory from before main comes from the runtime's own operator new and reaches our
+# delete (free): a pairing ASan cannot see through, not a bug. Our new and delete agree.
+catch_discover_tests(quadsmc_no_alloc_tests PROPERTIES ENVIRONMENT "ASAN_OPTIONS=alloc_dealloc_mismatch=0")
 
 # The float core must compile without promoting to double, warnings as errors.
 # Every header, with the full warning list as errors (whatever QUADSMC_WERROR says).

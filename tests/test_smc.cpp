@@ -303,11 +303,14 @@ TEMPLATE_TEST_CASE("Bad numbers give finite, bounded outputs and a status that n
     CHECK(outputs_finite_and_bounded(v, o));
     CHECK((o.status & status_setpoint_out_of_range) != 0u);
   }
-  SECTION("non-finite measured rotor speeds: feed-forward voltages") {
-    const Vector4<Scalar> speeds(nan, Scalar(200), Scalar(200), Scalar(200));
-    const ControlOutput<Scalar> o = ctl.update(good, sp, Scalar(0.001), &speeds);
-    CHECK(outputs_finite_and_bounded(v, o));
-    CHECK((o.status & status_rotor_feedback_nonfinite) != 0u);
+  SECTION("non-finite or absurd measured rotor speeds: feed-forward voltages") {
+    // (the huge one was found by fuzz_controller: it overflowed eq. (14) into a NaN voltage)
+    for (const Scalar bad : {nan, inf, Scalar(2.15583e37), Scalar(-1e30)}) {
+      const Vector4<Scalar> speeds(Scalar(200), Scalar(200), Scalar(200), bad);
+      const ControlOutput<Scalar> o = ctl.update(good, sp, Scalar(0.001), &speeds);
+      CHECK(outputs_finite_and_bounded(v, o));
+      CHECK((o.status & status_rotor_feedback_invalid) != 0u);
+    }
   }
   SECTION("an invalid vehicle or configuration is reported and never flies") {
     VehicleParams<Scalar> broken = v;

@@ -178,7 +178,7 @@ enum ControlStatus : std::uint32_t {
   status_thrust_saturated = 1u << 8,       ///< mixer changed the collective thrust
   status_roll_pitch_saturated = 1u << 9,   ///< mixer reduced roll/pitch torque
   status_yaw_saturated = 1u << 10,         ///< mixer reduced yaw torque
-  status_rotor_feedback_nonfinite = 1u << 11,  ///< measured rotor speeds not finite: feed-forward voltages used
+  status_rotor_feedback_invalid = 1u << 11,  ///< measured rotor speeds not finite or beyond 2 w_max: feed-forward voltages used
   status_internal_nonfinite = 1u << 12,    ///< a law overflowed: safe output
   status_state_out_of_range = 1u << 13,    ///< finite state beyond the plausibility limits: safe output
   status_setpoint_out_of_range = 1u << 14, ///< finite setpoint beyond the limits: last valid one held
@@ -218,6 +218,7 @@ class SlidingModeController {
       using std::tan;
       // constants of the hot path, computed once
       force_max_ = max_rotor_force(vehicle_.rotor);
+      speed_max_ = max_rotor_speed(vehicle_.rotor);
       roll_pitch_max_ = vehicle_.arm_length * force_max_;
       yaw_max_ = Scalar(2) * vehicle_.rotor.drag_coeff / vehicle_.rotor.thrust_coeff * force_max_;
       tan_max_tilt_ = tan(config_.limits.max_tilt);
@@ -257,9 +258,9 @@ class SlidingModeController {
     if (config_error_ != nullptr) return fallback(status_config_invalid);
     // Every input is checked before anything is refused, so the status names each fault.
     std::uint32_t status = status_ok;
-    const bool setpoint_finite_ = setpoint_finite(setpoint_in);
-    const bool setpoint_valid = setpoint_finite_ && setpoint_in_range(setpoint_in);
-    if (!setpoint_valid) status |= setpoint_finite_ ? status_setpoint_out_of_range : status_setpoint_nonfinite;
+    const bool setpoint_is_finite = setpoint_finite(setpoint_in);
+    const bool setpoint_valid = setpoint_is_finite && setpoint_in_range(setpoint_in);
+    if (!setpoint_valid) status |= setpoint_is_finite ? status_setpoint_out_of_range : status_setpoint_nonfinite;
     const bool dt_valid = isfinite(dt) && dt > Scalar(0) && dt <= config_.limits.max_dt;
     if (!dt_valid) status |= status_dt_invalid;
     if (!all_finite(state)) return fallback(status | status_state_nonfinite);
@@ -462,8 +463,13 @@ class SlidingModeController {
     out.torque = mixed.wrench.torque;
     out.rotor_speed = mixed.rotor_speed;
     const bool feedback = measured_rotor_speed != nullptr && config_.limits.rotor_speed_gain > Scalar(0);
-    const bool feedback_finite = feedback && all_finite(*measured_rotor_speed);
-    if (feedback && !feedback_finite) status |= status_rotor_feedback_nonfinite;
+    // a speed reading must be finite and plausible (|w| <= 2 w_max), else it would overflow eq. (14)
+    bool feedback_valid = feedback;
+    for (int i = 0; i < 4 && feedback_valid; ++i) {
+      feedback_valid = finite_within((*measured_rotor_speed)[i], Scalar(2) * speed_max_);
+    }
+    const bool feedback_finite = feedback_valid;
+    if (feedback && !feedback_valid) status |= status_rotor_feedback_invalid;
     for (int i = 0; i < 4; ++i) {
       Scalar v;
       if (feedback_finite) {
@@ -501,7 +507,7 @@ class SlidingModeController {
   bool have_setpoint_ = false;
   bool filter_started_ = false;
   bool integrate_ = true;
-  Scalar force_max_ = Scalar(0), roll_pitch_max_ = Scalar(0), yaw_max_ = Scalar(0), tan_max_tilt_ = Scalar(0);
+  Scalar force_max_ = Scalar(0), speed_max_ = Scalar(0), roll_pitch_max_ = Scalar(0), yaw_max_ = Scalar(0), tan_max_tilt_ = Scalar(0);
   Scalar filter_dt_ = Scalar(-1), filter_decay_ = Scalar(1);  // exp(-wn dt) for the last dt
   Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
   Scalar filter_angle_[2];  // command filter: theta_ref, phi_ref (rad)

@@ -126,7 +126,14 @@ void fly(Draw& d, std::int64_t updates, CampaignResult& r, std::int64_t index) {
     for (int i = 0; i < StateIndex::body_size; ++i) {
       if (std::isfinite(measured[i]) && !std::isfinite(m[i])) nonfinite = false, out_of_range = true;
     }
-    const Vector4<Scalar> speed = x.segment<4>(StateIndex::rotor_speed_0).cast<Scalar>();
+    Vector4<Scalar> speed = x.segment<4>(StateIndex::rotor_speed_0).cast<Scalar>();
+    bool bad_speed = false;
+    if (d.chance(fault_rate / 2)) {
+      const Scalar bad[] = {Scalar(nan), Scalar(inf), Scalar(1e30), Scalar(-1e30), Scalar(5000)};
+      speed[d.index(4)] = bad[d.index(5)];
+      bad_speed = true;
+      ++r.injected[fault_bad_rotor_speed];
+    }
     Setpoint<Scalar> sps;
     sps.position = sp.position.cast<Scalar>();
     sps.velocity = sp.velocity.cast<Scalar>();
@@ -157,6 +164,9 @@ void fly(Draw& d, std::int64_t updates, CampaignResult& r, std::int64_t index) {
         !nonfinite && out_of_range && !(o.status & (status_state_out_of_range | status_state_nonfinite));
     broke[check_status_names_bad_setpoint] = bad_setpoint && !(o.status & status_setpoint_nonfinite);
     broke[check_status_names_bad_dt] = bad_dt && !(o.status & status_dt_invalid);
+    // a refused state gives the fallback, which ignores the readings: nothing to name then
+    broke[check_status_names_bad_rotor_speed] =
+        bad_speed && !o.is_fallback() && !(o.status & status_rotor_feedback_invalid);
     for (int c = 0; c < check_count; ++c) {
       if (!broke[c]) continue;
       ++r.violations[std::size_t(c)];
@@ -189,7 +199,8 @@ const char* check_name(int c) {
   static const char* const names[] = {"output finite", "thrust in [0, 4 F_max]", "torques within reach",
                                       "rotor speeds in [0, w_max]", "voltages in [0, V_max]", "desired tilt <= max_tilt",
                                       "status names a non-finite state", "status names an out-of-range state",
-                                      "status names a bad setpoint", "status names a bad dt"};
+                                      "status names a bad setpoint", "status names a bad dt",
+                                      "status names a bad rotor speed reading"};
   return c >= 0 && c < check_count ? names[c] : "?";
 }
 
@@ -199,7 +210,7 @@ const char* fault_name(int f) {
                                       "rotor failed off (scenarios)", "rotor stuck at full (scenarios)",
                                       "mass/inertia mismatch (scenarios)", "gust", "tilt near or past 90 deg (scenarios)",
                                       "inverted start (scenarios)", "yaw reference of many turns (scenarios)",
-                                      "float controller (scenarios)"};
+                                      "float controller (scenarios)", "bad rotor speed reading"};
   return f >= 0 && f < fault_count ? names[f] : "?";
 }
 

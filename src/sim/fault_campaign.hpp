@@ -1,7 +1,7 @@
 // Seeded fault campaign: many random scenarios that attack the controller (extreme and
 // inverted attitudes, huge and tiny values, NaN and infinity in single channels, sensor
-// spikes, rotor failure, mass and inertia mismatch, gusts, dt jitter, yaw references of many
-// turns). Over every update the outputs must be finite and inside their bounds, and the
+// spikes, rotor failure, bad rotor speed readings, mass and inertia mismatch, gusts, dt
+// jitter, yaw references of many turns). Over every update the outputs must be finite and inside their bounds, and the
 // status must name each injected input fault.
 #pragma once
 
@@ -21,13 +21,14 @@ struct CampaignSpec {
 enum CampaignCheck : int {
   check_output_finite, check_thrust_bound, check_torque_bound, check_rotor_speed_bound, check_voltage_bound,
   check_desired_tilt_bound, check_status_names_nonfinite_state, check_status_names_out_of_range_state,
-  check_status_names_bad_setpoint, check_status_names_bad_dt, check_count
+  check_status_names_bad_setpoint, check_status_names_bad_dt, check_status_names_bad_rotor_speed, check_count
 };
 
 enum CampaignFault : int {
   fault_nan_state, fault_inf_state, fault_huge_state, fault_tiny_state, fault_spike, fault_nan_setpoint,
   fault_bad_dt, fault_dt_jitter, fault_rotor_failure, fault_rotor_stuck_full, fault_mismatch, fault_gust,
-  fault_extreme_attitude, fault_inverted, fault_many_turns_yaw, fault_float_controller, fault_count
+  fault_extreme_attitude, fault_inverted, fault_many_turns_yaw, fault_float_controller, fault_bad_rotor_speed,
+  fault_count
 };
 
 struct CampaignResult {
