@@ -33,13 +33,11 @@ if(QUADSMC_TOP_LEVEL)
   endif()
   # Warnings for our own targets only; QUADSMC_WERROR=ON (CI) turns them into errors.
   option(QUADSMC_WERROR "Treat warnings as errors in quadsmc's own targets" OFF)
-  # The full list applies to the headers (tests/strict_headers.cpp) and the apps; the
-  # test sources compare exact values on purpose and mix float with double.
-  set(QUADSMC_TEST_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
-      -Wold-style-cast -Wnon-virtual-dtor)
-  set(QUADSMC_STRICT_WARNINGS ${QUADSMC_TEST_WARNINGS} -Wfloat-equal -Wdouble-promotion)
+  # One strict list for the headers (through tests/strict_headers.cpp), the tests, the fuzz
+  # targets and the apps.
+  set(QUADSMC_STRICT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+      -Wold-style-cast -Wnon-virtual-dtor -Wfloat-equal -Wdouble-promotion)
   add_library(quadsmc_warnings INTERFACE)
-  add_library(quadsmc_test_warnings INTERFACE)
   # Same bits from gcc and clang at any -O: no fused multiply-add behind the code's back.
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     add_compile_options(-ffp-contract=off)
@@ -59,7 +57,6 @@ if(QUADSMC_TOP_LEVEL)
   endif()
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(quadsmc_warnings INTERFACE ${QUADSMC_STRICT_WARNINGS} $<$<BOOL:${QUADSMC_WERROR}>:-Werror>)
-    target_compile_options(quadsmc_test_warnings INTERFACE ${QUADSMC_TEST_WARNINGS} $<$<BOOL:${QUADSMC_WERROR}>:-Werror>)
   endif()
 endif()
 

@@ -2,11 +2,19 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <random>
 
 #include <quadsmc/quadsmc.hpp>
 
 namespace quadsmc_test {
+
+/// Bit-for-bit equality of two floating-point values (what == means in these tests, without
+/// tripping -Wfloat-equal; -0.0 and 0.0 differ, NaN equals the same NaN).
+template <class Scalar>
+bool same_bits(Scalar a, Scalar b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 /// Tolerances that depend on the scalar: looser for float.
 template <class Scalar>

@@ -156,7 +156,7 @@ TEMPLATE_TEST_CASE("Free fall with the rotors off matches the analytic parabola"
     CHECK(double(x[StateIndex::z]) == Approx(10 + 2 * t - 0.5 * g * t * t).margin(tol * 10));
     CHECK(double(x[StateIndex::z_dot]) == Approx(2 - g * t).margin(tol * 10));
     CHECK(double(x[StateIndex::psi]) == Approx(0.3).margin(tol));
-    for (int i = 0; i < 4; ++i) CHECK(double(x[StateIndex::rotor_speed_0 + i]) == 0.0);
+    for (int i = 0; i < 4; ++i) CHECK(quadsmc_test::same_bits(double(x[StateIndex::rotor_speed_0 + i]), 0.0));
   }
 }
 

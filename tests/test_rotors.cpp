@@ -31,7 +31,7 @@ TEMPLATE_TEST_CASE("Integrating eq. (14) at constant voltage reaches its closed-
 
 TEST_CASE("A rotor never turns backwards and the voltage is clamped to [0, V_max]", "[rotor]") {
   const RotorParams<double> r = presets::literature_rotor<double>();
-  CHECK(rotor_acceleration(r, 0.0, -5.0) == 0.0);
+  CHECK(quadsmc_test::same_bits(rotor_acceleration(r, 0.0, -5.0), 0.0));
   CHECK(rotor_acceleration(r, 100.0, 50.0) == Approx(rotor_acceleration(r, 100.0, r.voltage_max)));
   CHECK(rotor_acceleration(r, 100.0, -1.0) == Approx(rotor_acceleration(r, 100.0, 0.0)));
   double speed = 50;
@@ -40,7 +40,7 @@ TEST_CASE("A rotor never turns backwards and the voltage is clamped to [0, V_max
     speed = std::max(0.0, rk4_step(f, k * 1e-3, speed, 1e-3));
     REQUIRE(speed >= 0);
   }
-  CHECK(speed == 0.0);
+  CHECK(quadsmc_test::same_bits(speed, 0.0));
 }
 
 TEMPLATE_TEST_CASE("Mixer round trip recovers thrust and torques when not saturated", "[mixer]", float, double) {
@@ -123,6 +123,6 @@ TEST_CASE("Parameter validation names the first non-physical value", "[params]")
   CHECK(std::string(validate(p)).find("cannot lift") != std::string::npos);
   // cast<> keeps the values
   const auto f = presets::paper<double>().cast<float>();
-  CHECK(f.mass == 0.52f);
-  CHECK(f.rotor.thrust_coeff == float(2.9842e-5));
+  CHECK(quadsmc_test::same_bits(f.mass, 0.52f));
+  CHECK(quadsmc_test::same_bits(f.rotor.thrust_coeff, float(2.9842e-5)));
 }

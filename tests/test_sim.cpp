@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/options.hpp"
+#include "support.hpp"
 #include "sim/simulation.hpp"
 
 using namespace quadsmc::sim;
@@ -142,11 +143,11 @@ TEST_CASE("Numbers parse and print the same whatever the locale", "[sim]") {
   }
   if (found == nullptr) WARN("no comma-decimal locale installed: checked in the C locale only");
   for (const double v : {0.5, -1.25e-7, 3.0, 0.1, 1e300, 6.02214076e23}) {
-    CHECK(parse_number(format_number(v)) == v);
+    CHECK(quadsmc_test::same_bits(parse_number(format_number(v)), v));
   }
-  CHECK(parse_number("0.001") == 0.001);
+  CHECK(quadsmc_test::same_bits(parse_number("0.001"), 0.001));
   CHECK(format_number(0.5) == "0.5");
-  CHECK(parse_number("+2") == 2.0);
+  CHECK(quadsmc_test::same_bits(parse_number("+2"), 2.0));
   for (const char* bad : {"", "abc", "1,5", "0.5x", "nan", "inf", "-inf", "1e999", " 1"}) {
     INFO("'" << bad << "'");
     CHECK_THROWS_AS(parse_number(bad), std::invalid_argument);

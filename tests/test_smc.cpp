@@ -26,7 +26,7 @@ SmcConfig<Scalar> test_config(SwitchingFunction sw, AttitudeExtraction ex = Atti
 // A state near the setpoint: small errors, so no limit of the controller engages.
 template <class Scalar>
 BodyState<Scalar> near_hover(Rng& rng, const Setpoint<Scalar>& sp) {
-  const Vector3<Scalar> eta(Scalar(sp.yaw + rng.uniform(-0.4, 0.4)), Scalar(rng.uniform(-0.1, 0.1)),
+  const Vector3<Scalar> eta(Scalar(double(sp.yaw) + rng.uniform(-0.4, 0.4)), Scalar(rng.uniform(-0.1, 0.1)),
                             Scalar(rng.uniform(-0.1, 0.1)));
   return make_body_state<Scalar>(Vector3<Scalar>(sp.position + rng.vec3<Scalar>(-0.4, 0.4)),
                                  Vector3<Scalar>(sp.velocity + rng.vec3<Scalar>(-0.4, 0.4)), eta,

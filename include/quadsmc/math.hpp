@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross()
@@ -45,22 +48,67 @@ Scalar wrap_pi(Scalar angle) {
   return wrapped;
 }
 
-/// True when every entry is finite. std::isfinite classifies without raising a
-/// floating-point exception, so this is safe to call on NaN and infinity with traps on.
+namespace detail {
+// IEEE 754 magnitude as an unsigned integer: for |x| the bit patterns are ordered like the
+// values, with infinity above every finite value and NaN above infinity. Integer tests on them
+// raise no floating-point exception, whatever x is.
+template <class Scalar>
+struct MagnitudeBits {};
+template <>
+struct MagnitudeBits<float> {
+  using Bits = std::uint32_t;
+  static constexpr Bits abs_mask = 0x7fffffffu;
+  static constexpr int mantissa_bits = 23;
+};
+template <>
+struct MagnitudeBits<double> {
+  using Bits = std::uint64_t;
+  static constexpr Bits abs_mask = 0x7fffffffffffffffull;
+  static constexpr int mantissa_bits = 52;
+};
+template <class Scalar>
+typename MagnitudeBits<Scalar>::Bits magnitude_bits(Scalar x) {
+  static_assert(std::numeric_limits<Scalar>::is_iec559, "IEEE 754 floating point expected");
+  typename MagnitudeBits<Scalar>::Bits bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return bits & MagnitudeBits<Scalar>::abs_mask;
+}
+template <class Scalar>
+constexpr bool has_magnitude_bits = std::is_same<Scalar, float>::value || std::is_same<Scalar, double>::value;
+}  // namespace detail
+
+/// True when every entry is finite. No floating-point exception is raised for NaN or
+/// infinity (safe with traps on). For float and double: one integer add and or per entry,
+/// since a magnitude reaches the sign bit when one unit of exponent is added iff its
+/// exponent is all ones (infinity or NaN).
 template <class Derived>
 bool all_finite(const Eigen::MatrixBase<Derived>& m) {
-  using std::isfinite;
-  bool finite = true;
-  for (Eigen::Index i = 0; i < m.size(); ++i) finite = finite && isfinite(m.derived().coeff(i));
-  return finite;
+  using Scalar = typename Derived::Scalar;
+  if constexpr (detail::has_magnitude_bits<Scalar>) {
+    using Bits = typename detail::MagnitudeBits<Scalar>::Bits;
+    constexpr Bits exponent_unit = Bits(1) << detail::MagnitudeBits<Scalar>::mantissa_bits;
+    Bits any = 0;
+    for (Eigen::Index i = 0; i < m.size(); ++i) any |= detail::magnitude_bits(m.derived().coeff(i)) + exponent_unit;
+    return (any >> (sizeof(Bits) * 8 - 1)) == 0;
+  } else {
+    using std::isfinite;
+    bool finite = true;
+    for (Eigen::Index i = 0; i < m.size(); ++i) finite = finite && isfinite(m.derived().coeff(i));
+    return finite;
+  }
 }
 
-/// True when x is finite and |x| <= bound (no exception raised for NaN or infinity).
+/// True when x is finite and |x| <= bound, for a finite bound >= 0 (no exception for NaN or
+/// infinity: an integer comparison of magnitudes for float and double).
 template <class Scalar>
 bool finite_within(Scalar x, Scalar bound) {
-  using std::abs;
-  using std::isfinite;
-  return isfinite(x) && abs(x) <= bound;
+  if constexpr (detail::has_magnitude_bits<Scalar>) {
+    return detail::magnitude_bits(x) <= detail::magnitude_bits(bound);
+  } else {
+    using std::abs;
+    using std::isfinite;
+    return isfinite(x) && abs(x) <= bound;
+  }
 }
 
 /// Switching function of the sliding-mode laws: sign(S) in the paper (eq. 25), or a

@@ -254,7 +254,6 @@ class SlidingModeController {
     using std::sin;
     using std::sqrt;
     using std::tan;
-    ControlOutput<Scalar> out;
     if (config_error_ != nullptr) return fallback(status_config_invalid);
     // Every input is checked before anything is refused, so the status names each fault.
     std::uint32_t status = status_ok;
@@ -277,6 +276,7 @@ class SlidingModeController {
     }
     const Setpoint<Scalar>& sp = setpoint_;
 
+    ControlOutput<Scalar> out;
     const SmcGains<Scalar>& g = config_.gains;
     const SmcLimits<Scalar>& lim = config_.limits;
     const auto law = [&](int channel, Scalar error, Scalar error_rate, Scalar ref_accel, Scalar& surface) {

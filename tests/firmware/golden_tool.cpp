@@ -137,8 +137,9 @@ int compare(const std::string& expected_path, const std::string& actual_path, do
   long identical = 0, values = 0, status_differs = 0;
   for (std::size_t r = 0; r < expected.size(); ++r) {
     for (int f = 0; f < 12; ++f) {
-      const float a = float_of(std::uint32_t(std::strtoul(expected[r][2 + f].c_str(), nullptr, 16)));
-      const float b = float_of(std::uint32_t(std::strtoul(actual[r][2 + f].c_str(), nullptr, 16)));
+      const std::size_t cell = std::size_t(2 + f);
+      const float a = float_of(std::uint32_t(std::strtoul(expected[r][cell].c_str(), nullptr, 16)));
+      const float b = float_of(std::uint32_t(std::strtoul(actual[r][cell].c_str(), nullptr, 16)));
       worst[f] = std::max(worst[f], std::fabs(double(a) - double(b)) / full_scale[f]);
       identical += bits_of(a) == bits_of(b);
       ++values;
