@@ -468,11 +468,10 @@ class SlidingModeController {
     for (int i = 0; i < 4 && feedback_valid; ++i) {
       feedback_valid = finite_within((*measured_rotor_speed)[i], Scalar(2) * speed_max_);
     }
-    const bool feedback_finite = feedback_valid;
     if (feedback && !feedback_valid) status |= status_rotor_feedback_invalid;
     for (int i = 0; i < 4; ++i) {
       Scalar v;
-      if (feedback_finite) {
+      if (feedback_valid) {
         // eq. (14) inverted for wdot = k_w (w_cmd - w): V = (wdot + beta0 + beta1 w + beta2 w^2) / b
         const Scalar speed = (*measured_rotor_speed)[i] > Scalar(0) ? (*measured_rotor_speed)[i] : Scalar(0);
         v = (config_.limits.rotor_speed_gain * (out.rotor_speed[i] - speed)) / r.motor_gain +
@@ -480,17 +479,18 @@ class SlidingModeController {
       } else {
         v = steady_state_voltage(r, out.rotor_speed[i]);
       }
-      out.voltage[i] = out.rotor_speed[i] > Scalar(0) || feedback_finite ? clamp(v, Scalar(0), r.voltage_max)
+      out.voltage[i] = out.rotor_speed[i] > Scalar(0) || feedback_valid ? clamp(v, Scalar(0), r.voltage_max)
                                                                          : Scalar(0);
     }
     out.status = status;
   }
 
-  // Safe output: hover thrust m g, no torque, rotors at the matching speed. Used when the
-  // laws cannot run; finite by construction when the vehicle is valid, all-zero otherwise.
+  // Safe output: hover thrust m g, no torque, rotors at the matching speed, when the laws
+  // cannot run on this input. With an invalid vehicle or configuration nothing is trusted:
+  // all-zero output (motors off); the caller checks config_error() before flying.
   ControlOutput<Scalar> fallback(std::uint32_t status) const {
     ControlOutput<Scalar> out;
-    if (validate(vehicle_) != nullptr) {
+    if (config_error_ != nullptr) {
       out.status = status | status_config_invalid;
       return out;
     }
