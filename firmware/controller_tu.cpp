@@ -35,7 +35,7 @@ extern "C" void fw_controller_update(const FwInput* in, FwOutput* out) {
   g_setpoint.yaw_rate = in->yaw_rate;
   g_setpoint.yaw_accel = in->yaw_accel;
   for (int i = 0; i < 4; ++i) g_measured[i] = in->rotor_speed[i];
-  g_output = g_controller->update(g_state, g_setpoint, in->dt, &g_measured);
+  g_controller->update(g_output, g_state, g_setpoint, in->dt, &g_measured);
   const quadsmc::ControlOutput<float>& o = g_output;
   out->thrust = o.thrust;
   for (int i = 0; i < 3; ++i) out->torque[i] = o.torque[i];

@@ -132,10 +132,10 @@ endif()
 add_executable(quadsmc_fw_golden firmware/golden_tool.cpp)
 target_link_libraries(quadsmc_fw_golden PRIVATE quadsmc::quadsmc quadsmc_warnings)
 target_compile_options(quadsmc_fw_golden PRIVATE -ffp-contract=off)  # as the firmware build
-# Regression ceilings, a little above what the current code measures (736 B, 2135 instructions).
-# They are NOT yet the budgets a flight build aims for (512 B, 1000 instructions): the gap is
-# tracked in the project's issues. Lower these as the code gets leaner, never raise them quietly.
-set(QUADSMC_FW_MAX_STACK 768 CACHE STRING "stack ceiling of one controller update on the target (bytes)")
+# The stack budget of a flight build (512 B; measured 480 B). The instruction count (measured
+# 2080) is held to a regression ceiling: it is NOT yet the 1000 a flight build aims for, a gap
+# tracked in the project's issues. Lower the ceiling as the code gets leaner, never raise it quietly.
+set(QUADSMC_FW_MAX_STACK 512 CACHE STRING "stack budget of one controller update on the target (bytes)")
 set(QUADSMC_FW_MAX_INSTRUCTIONS 2200 CACHE STRING "instruction ceiling of one controller update on the target")
 find_program(ARM_GCC arm-none-eabi-gcc)
 find_program(QEMU_ARM qemu-system-arm)

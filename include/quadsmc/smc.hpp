@@ -204,6 +204,19 @@ struct ControlOutput {
   std::uint32_t status = status_ok;                      ///< ControlStatus bits
 
   bool is_fallback() const { return (status & status_fallback_mask) != 0; }
+
+  /// Back to the default values, in place.
+  void clear() {
+    thrust = thrust_request = theta_ref = phi_ref = Scalar(0);
+    torque.setZero();
+    torque_request.setZero();
+    rotor_speed.setZero();
+    voltage.setZero();
+    surface.setZero();
+    accel_command.setZero();
+    angular_accel_command.setZero();
+    status = status_ok;
+  }
 };
 
 /// The sliding-mode controller. One update() per control tick.
@@ -245,6 +258,15 @@ class SlidingModeController {
   /// voltages; otherwise the voltages are the steady-state feed-forward of eq. (14).
   ControlOutput<Scalar> update(const BodyState<Scalar>& state, const Setpoint<Scalar>& setpoint_in, Scalar dt,
                                const Vector4<Scalar>* measured_rotor_speed = nullptr) {
+    ControlOutput<Scalar> out;
+    update(out, state, setpoint_in, dt, measured_rotor_speed);
+    return out;
+  }
+
+  /// The same, writing into `out` in place: no output-sized temporary on the stack, which is
+  /// what a firmware task with the output in static storage wants.
+  void update(ControlOutput<Scalar>& out, const BodyState<Scalar>& state, const Setpoint<Scalar>& setpoint_in,
+              Scalar dt, const Vector4<Scalar>* measured_rotor_speed = nullptr) {
     using std::abs;
     using std::atan;
     using std::atan2;
@@ -254,7 +276,8 @@ class SlidingModeController {
     using std::sin;
     using std::sqrt;
     using std::tan;
-    if (config_error_ != nullptr) return fallback(status_config_invalid);
+    out.clear();
+    if (config_error_ != nullptr) return fallback(out, status_config_invalid);
     // Every input is checked before anything is refused, so the status names each fault.
     std::uint32_t status = status_ok;
     const bool setpoint_is_finite = setpoint_finite(setpoint_in);
@@ -262,8 +285,8 @@ class SlidingModeController {
     if (!setpoint_valid) status |= setpoint_is_finite ? status_setpoint_out_of_range : status_setpoint_nonfinite;
     const bool dt_valid = isfinite(dt) && dt > Scalar(0) && dt <= config_.limits.max_dt;
     if (!dt_valid) status |= status_dt_invalid;
-    if (!all_finite(state)) return fallback(status | status_state_nonfinite);
-    if (!state_in_range(state)) return fallback(status | status_state_out_of_range);
+    if (!all_finite(state)) return fallback(out, status | status_state_nonfinite);
+    if (!state_in_range(state)) return fallback(out, status | status_state_out_of_range);
 
     if (setpoint_valid) {
       setpoint_ = setpoint_in;
@@ -276,7 +299,6 @@ class SlidingModeController {
     }
     const Setpoint<Scalar>& sp = setpoint_;
 
-    ControlOutput<Scalar> out;
     const SmcGains<Scalar>& g = config_.gains;
     const SmcLimits<Scalar>& lim = config_.limits;
     const auto law = [&](int channel, Scalar error, Scalar error_rate, Scalar ref_accel, Scalar& surface) {
@@ -406,12 +428,12 @@ class SlidingModeController {
     out.torque_request = torque;
     if (!(isfinite(thrust) && all_finite(torque) && all_finite(integral_))) {
       integral_.setZero();
-      return fallback(status | status_internal_nonfinite);
+      out.clear();
+      return fallback(out, status | status_internal_nonfinite);
     }
     finish(out, thrust, torque, status, measured_rotor_speed);
     integrate_ = (out.status & (status_tilt_limited | status_vertical_accel_limited | status_thrust_saturated |
                                 status_roll_pitch_saturated)) == 0u;
-    return out;
   }
 
  private:
@@ -488,16 +510,15 @@ class SlidingModeController {
   // Safe output: hover thrust m g, no torque, rotors at the matching speed, when the laws
   // cannot run on this input. With an invalid vehicle or configuration nothing is trusted:
   // all-zero output (motors off); the caller checks config_error() before flying.
-  ControlOutput<Scalar> fallback(std::uint32_t status) const {
-    ControlOutput<Scalar> out;
+  // `out` arrives cleared.
+  void fallback(ControlOutput<Scalar>& out, std::uint32_t status) const {
     if (config_error_ != nullptr) {
       out.status = status | status_config_invalid;
-      return out;
+      return;
     }
     const Scalar hover = vehicle_.mass * vehicle_.gravity;
     out.thrust_request = hover;
     finish(out, hover, Vector3<Scalar>::Zero(), status, nullptr);
-    return out;
   }
 
   VehicleParams<Scalar> vehicle_;
