@@ -41,6 +41,61 @@ std::string failed_name(const std::string& path) {
   return path + ".FAILED";
 }
 
+// Where a run's CSV goes: a temporary next to PATH, renamed only once complete, so a failed
+// run leaves no file that looks complete (the destructor removes an uncommitted temporary);
+// or standard output for "-".
+class CsvOutput {
+ public:
+  CsvOutput() = default;
+  CsvOutput(const CsvOutput&) = delete;
+  CsvOutput& operator=(const CsvOutput&) = delete;
+  ~CsvOutput() {
+    if (file_ != nullptr && file_ != stdout) {
+      std::fclose(file_);
+      std::remove(temporary_.c_str());
+    }
+  }
+
+  /// False, with a message naming --out, when the file cannot be created.
+  bool open(const std::string& path) {
+    if (path == "-") {
+      file_ = stdout;
+      return true;
+    }
+    temporary_ = path + ".partial-" + std::to_string(::getpid());
+    file_ = std::fopen(temporary_.c_str(), "w");
+    if (file_ == nullptr) std::fprintf(stderr, "quad_sim: --out: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
+    return file_ != nullptr;
+  }
+  std::FILE* file() const { return file_; }
+  bool to_stdout() const { return file_ == stdout; }
+
+  /// Flushes and moves the file to `final_path`; false, with a message, when anything failed.
+  bool commit(const std::string& final_path) {
+    const bool write_error = std::ferror(file_) != 0 || std::fflush(file_) != 0;
+    if (file_ == stdout) {
+      file_ = nullptr;
+      return !write_error;
+    }
+    const bool close_error = std::fclose(file_) != 0;
+    file_ = nullptr;
+    const char* failure = nullptr;
+    if (write_error || close_error) {
+      failure = "writing";
+    } else if (std::rename(temporary_.c_str(), final_path.c_str()) != 0) {
+      failure = "renaming";
+    }
+    if (failure == nullptr) return true;
+    std::fprintf(stderr, "quad_sim: --out: %s %s failed: %s\n", failure, final_path.c_str(), std::strerror(errno));
+    std::remove(temporary_.c_str());
+    return false;
+  }
+
+ private:
+  std::string temporary_;
+  std::FILE* file_ = nullptr;
+};
+
 // Batch mode: one summary row per flight, then the aggregate and the throughput on stderr.
 int run_batch_mode(const SimOptions& options, const std::string& command_line) {
   BatchSpec spec;
@@ -51,16 +106,9 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
   spec.inertia_error_sigma = options.mc_inertia_error;
   spec.wind_sigma = options.mc_wind;
   const std::string path = default_output_path(options);
-  const bool to_stdout = path == "-";
-  const std::string temporary = path + ".partial-" + std::to_string(::getpid());
-  std::FILE* csv = nullptr;
-  if (!options.no_output) {
-    csv = to_stdout ? stdout : std::fopen(temporary.c_str(), "w");
-    if (csv == nullptr) {
-      std::fprintf(stderr, "quad_sim: --out: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
-      return kExitUsage;
-    }
-  }
+  CsvOutput output;
+  if (!options.no_output && !output.open(path)) return kExitUsage;
+  std::FILE* const csv = output.file();
   const bool show = options.progress || ::isatty(2);
   const std::int64_t step = std::max<std::int64_t>(1, spec.flights / 100);
   const auto start = std::chrono::steady_clock::now();
@@ -97,14 +145,7 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
                    format_number(f.result.diverged ? f.result.failure_time : 0.0).c_str());
     }
     std::fprintf(csv, "# complete: %" PRId64 " rows\n", spec.flights);
-    const bool failed = std::ferror(csv) != 0 || std::fflush(csv) != 0;
-    if (!to_stdout) {
-      if (std::fclose(csv) != 0 || failed || std::rename(temporary.c_str(), path.c_str()) != 0) {
-        std::fprintf(stderr, "quad_sim: --out: writing %s failed: %s\n", path.c_str(), std::strerror(errno));
-        std::remove(temporary.c_str());
-        return kExitError;
-      }
-    }
+    if (!output.commit(path)) return kExitError;
   }
   const std::int64_t kept = spec.flights - diverged;
   std::fprintf(stderr, "quad_sim: batch of %" PRId64 " flights: %" PRId64 " diverged; RMS position error (t >= %s s) mean %s m, worst %s m\n",
@@ -112,7 +153,7 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
                format_number(kept ? sum / double(kept) : 0.0).c_str(), format_number(worst).c_str());
   std::fprintf(stderr, "  %" PRId64 " flight-steps in %.3f s: %.4g flight-steps/s\n", steps, seconds,
                seconds > 0 ? double(steps) / seconds : 0.0);
-  if (csv != nullptr && !to_stdout) std::fprintf(stderr, "  wrote %s\n", path.c_str());
+  if (csv != nullptr && path != "-") std::fprintf(stderr, "  wrote %s\n", path.c_str());
   return kExitDone;
 }
 
@@ -143,18 +184,9 @@ int run(const std::vector<std::string>& args) {
   for (const std::string& a : args) command_line += " " + shell_quote(a);
   if (options.batch_flights > 0) return run_batch_mode(options, command_line);
   const std::string path = default_output_path(options);
-  const bool to_stdout = !options.no_output && path == "-";
-  const std::string temporary = path + ".partial-" + std::to_string(::getpid());
-  std::FILE* csv = nullptr;
-  if (to_stdout) {
-    csv = stdout;
-  } else if (!options.no_output) {
-    csv = std::fopen(temporary.c_str(), "w");
-    if (csv == nullptr) {
-      std::fprintf(stderr, "quad_sim: --out: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
-      return kExitUsage;
-    }
-  }
+  CsvOutput output;
+  if (!options.no_output && !output.open(path)) return kExitUsage;
+  std::FILE* const csv = output.file();
   RunResult result;
   if (csv != nullptr) {
     for (const std::string& line : provenance_header(options, command_line)) std::fprintf(csv, "%s\n", line.c_str());
@@ -164,12 +196,8 @@ int run(const std::vector<std::string>& args) {
   }
   try {
     result = run_simulation(options, csv);
-  } catch (const UsageError& e) {
+  } catch (const UsageError& e) {  // the destructor of output removes the temporary
     std::fprintf(stderr, "quad_sim: %s\n", e.what());
-    if (csv != nullptr && !to_stdout) {
-      std::fclose(csv);
-      std::remove(temporary.c_str());
-    }
     return kExitUsage;
   }
   const std::string summary = summary_text(options, result);
@@ -181,25 +209,12 @@ int run(const std::vector<std::string>& args) {
     } else {
       std::fprintf(csv, "# complete: %lld rows\n", static_cast<long long>(result.summary.rows));
     }
-    const bool write_error = std::ferror(csv) != 0 || std::fflush(csv) != 0;
+    const bool to_stdout = output.to_stdout();
+    const std::string final_path = result.diverged && !to_stdout ? failed_name(path) : path;
+    if (!output.commit(final_path)) return kExitError;
     if (!to_stdout) {
-      const bool close_error = std::fclose(csv) != 0;
-      if (write_error || close_error) {
-        std::fprintf(stderr, "quad_sim: --out: writing %s failed: %s\n", path.c_str(), std::strerror(errno));
-        std::remove(temporary.c_str());
-        return kExitError;
-      }
-      const std::string final_path = result.diverged ? failed_name(path) : path;
-      if (std::rename(temporary.c_str(), final_path.c_str()) != 0) {
-        std::fprintf(stderr, "quad_sim: --out: cannot rename %s to %s: %s\n", temporary.c_str(), final_path.c_str(),
-                     std::strerror(errno));
-        std::remove(temporary.c_str());
-        return kExitError;
-      }
       std::fprintf(stderr, "  %s %s (%lld rows)\n", result.diverged ? "rows up to the failure kept in" : "wrote",
                    final_path.c_str(), static_cast<long long>(result.summary.rows));
-    } else if (write_error) {
-      return kExitError;
     }
   }
   if (result.diverged) {
