@@ -74,6 +74,18 @@ double checked_number(const std::string& text, const Range& r, const std::string
   return v;
 }
 
+// The whole text as an integer in [lo, hi]; `kind` names it in the message ("an integer").
+template <class Int>
+Int checked_integer(const std::string& text, Int lo, Int hi, const char* kind) {
+  const std::string expected =
+      std::string("expected ") + kind + " in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  Int n = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) bad_value(expected + ", got '" + text + "'");
+  if (n < lo || n > hi) bad_value(expected + ", got " + text);
+  return n;
+}
+
 std::vector<std::string> split(const std::string& text, char sep) {
   std::vector<std::string> parts;
   std::string current;
@@ -346,12 +358,7 @@ const std::vector<Option>& option_table() {
     {
       Option o{"seed", "noise", "seed", "N", "", "seed of the noise generator, an integer in [0, 2^64)", nullptr, nullptr};
       o.set = [](S& s, const std::string& v) {
-        std::uint64_t seed = 0;
-        const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), seed);
-        if (v.empty() || ec != std::errc() || ptr != v.data() + v.size()) {
-          bad_value("expected an integer in [0, 18446744073709551615], got '" + v + "'");
-        }
-        s.seed = seed;
+        s.seed = checked_integer<std::uint64_t>(v, 0, ~std::uint64_t(0), "an integer");
       };
       o.get = [](const S& s) { return std::to_string(s.seed); };
       t.push_back(o);
@@ -398,14 +405,7 @@ const std::vector<Option>& option_table() {
     const auto whole = [](std::string name, std::string key, std::int64_t lo, std::int64_t hi,
                           std::function<std::int64_t&(S&)> field, std::string help) {
       Option o{name, "batch", key, "N", "", help + " [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", nullptr, nullptr};
-      o.set = [field, lo, hi](S& s, const std::string& v) {
-        const std::string expected = "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-        std::int64_t n = 0;
-        const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-        if (v.empty() || ec != std::errc() || ptr != v.data() + v.size()) bad_value(expected + ", got '" + v + "'");
-        if (n < lo || n > hi) bad_value(expected + ", got " + v);
-        field(s) = n;
-      };
+      o.set = [field, lo, hi](S& s, const std::string& v) { field(s) = checked_integer(v, lo, hi, "a whole number"); };
       o.get = [field](const S& s) { return std::to_string(field(const_cast<S&>(s))); };
       return o;
     };
