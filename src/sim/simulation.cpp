@@ -179,7 +179,8 @@ RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
     return plant_derivative(plant, x, s.command);
   };
   const auto observe = [&](std::int64_t k, double t, const PlantState<double>& x, const ControlSample<double>& s) {
-    const Setpoint<double> sp = reference(t);
+    // at a control tick the held setpoint is reference(t) already
+    const Setpoint<double> sp = k % loop.control_every == 0 ? s.setpoint : reference(t);
     const Vector4<double> speed = acting_rotor_speed(plant, x, s.command);
     const RotorWrench<double> wrench = rotor_wrench(plant.vehicle, speed);
     const bool finite = all_finite(x);
