@@ -2,19 +2,23 @@ find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
 add_library(quadsmc_test_main OBJECT main.cpp)
+# A test name that ctest cannot pass back to Catch (a ';' splits it) would match no test case
+# and pass having run nothing: that is a failure.
+set(QUADSMC_CATCH_PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran|No test cases matched")
 target_link_libraries(quadsmc_test_main PUBLIC Catch2::Catch2)
 
 add_executable(quadsmc_tests
-  test_rk4.cpp test_dynamics.cpp test_rotors.cpp test_smc.cpp test_closed_loop.cpp)
+  test_rk4.cpp test_trig.cpp test_dynamics.cpp test_rotors.cpp test_smc.cpp test_closed_loop.cpp)
 target_link_libraries(quadsmc_tests PRIVATE quadsmc::quadsmc quadsmc_warnings quadsmc_test_main)
-catch_discover_tests(quadsmc_tests)
+catch_discover_tests(quadsmc_tests PROPERTIES ${QUADSMC_CATCH_PROPERTIES})
 
 # Its own executable: it replaces the global operator new.
 add_executable(quadsmc_no_alloc_tests test_no_alloc.cpp)
 target_link_libraries(quadsmc_no_alloc_tests PRIVATE quadsmc::quadsmc quadsmc_warnings quadsmc_test_main)
 # Under ASan, memory from before main comes from the runtime's own operator new and reaches our
 # delete (free): a pairing ASan cannot see through, not a bug. Our new and delete agree.
-catch_discover_tests(quadsmc_no_alloc_tests PROPERTIES ENVIRONMENT "ASAN_OPTIONS=alloc_dealloc_mismatch=0")
+catch_discover_tests(quadsmc_no_alloc_tests PROPERTIES ENVIRONMENT "ASAN_OPTIONS=alloc_dealloc_mismatch=0"
+                     ${QUADSMC_CATCH_PROPERTIES})
 
 # The float core must compile without promoting to double, warnings as errors.
 # Every header, with the full warning list as errors (whatever QUADSMC_WERROR says).
@@ -49,7 +53,7 @@ if(TARGET quad_sim)
   target_link_libraries(quadsmc_sim_tests PRIVATE quadsmc_sim quadsmc_warnings quadsmc_test_main)
   target_compile_definitions(quadsmc_sim_tests PRIVATE QUAD_SIM_EXE="$<TARGET_FILE:quad_sim>")
   add_dependencies(quadsmc_sim_tests quad_sim)
-  catch_discover_tests(quadsmc_sim_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  catch_discover_tests(quadsmc_sim_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES ${QUADSMC_CATCH_PROPERTIES})
 
   # quad_sim as a user meets it: exit codes, messages, and the files left behind.
   set(cli_work ${CMAKE_CURRENT_BINARY_DIR}/cli)

@@ -98,7 +98,7 @@ TEST_CASE("Every trajectory ends with the tracking figures the core promises", "
   }
 }
 
-TEST_CASE("A mass error leaves the boundary layer's predicted offset; the integral surface removes it", "[sim]") {
+TEST_CASE("A mass error leaves the boundary layer's predicted offset, the integral surface removes it", "[sim]") {
   // At paper gains and hover, a plant 10 % heavier settles where k sat(S/Phi) = 0.1 g:
   // e_z = Phi_3 * 0.1 g / (k_3 lambda_3).
   const RunResult offset = fly({"--traj", "hover", "--mass-error", "0.1", "--duration", "30", "--settle-time", "25"});

@@ -8,3 +8,4 @@
 #include "quadsmc/rotors.hpp"
 #include "quadsmc/smc.hpp"
 #include "quadsmc/state.hpp"
+#include "quadsmc/trig.hpp"

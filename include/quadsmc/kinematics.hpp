@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "quadsmc/math.hpp"
+#include "quadsmc/trig.hpp"
 
 namespace quadsmc {
 
@@ -14,9 +15,8 @@ template <class Scalar>
 struct AttitudeTrig {
   Scalar s_theta, c_theta, s_phi, c_phi;
   static AttitudeTrig from(Scalar theta, Scalar phi) {
-    using std::cos;
-    using std::sin;
-    return {sin(theta), cos(theta), sin(phi), cos(phi)};
+    const SinCos<Scalar> t = sin_cos(theta), p = sin_cos(phi);
+    return {t.sin, t.cos, p.sin, p.cos};
   }
 };
 
@@ -112,9 +112,8 @@ Matrix3<Scalar> coriolis_matrix(const AttitudeTrig<Scalar>& a, const Vector3<Sca
 /// R = Rz(psi) Ry(theta) Rx(phi): body to inertial (MODEL.md, rigid-body model).
 template <class Scalar>
 Matrix3<Scalar> rotation_matrix(Scalar psi, const AttitudeTrig<Scalar>& a) {
-  using std::cos;
-  using std::sin;
-  const Scalar s_psi = sin(psi), c_psi = cos(psi);
+  const SinCos<Scalar> yaw = sin_cos(psi);
+  const Scalar s_psi = yaw.sin, c_psi = yaw.cos;
   Matrix3<Scalar> r;
   r << c_psi * a.c_theta, c_psi * a.s_theta * a.s_phi - s_psi * a.c_phi, c_psi * a.s_theta * a.c_phi + s_psi * a.s_phi,
        s_psi * a.c_theta, s_psi * a.s_theta * a.s_phi + c_psi * a.c_phi, s_psi * a.s_theta * a.c_phi - c_psi * a.s_phi,

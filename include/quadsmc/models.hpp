@@ -95,11 +95,9 @@ template <class Scalar>
 BodyState<Scalar> rigid_body_derivative(const VehicleParams<Scalar>& p, const BodyState<Scalar>& s, Scalar thrust,
                                         const Vector3<Scalar>& torque, const BodyDisturbance<Scalar>& extra) {
   using std::abs;
-  using std::cos;
-  using std::sin;
   const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
-  const Scalar psi = s[StateIndex::psi];
-  const Scalar s_psi = sin(psi), c_psi = cos(psi);
+  const SinCos<Scalar> yaw = sin_cos(s[StateIndex::psi]);
+  const Scalar s_psi = yaw.sin, c_psi = yaw.cos;
   // R e3 = [cpsi stheta cphi + spsi sphi, spsi stheta cphi - cpsi sphi, ctheta cphi]
   const Vector3<Scalar> thrust_axis(c_psi * a.s_theta * a.c_phi + s_psi * a.s_phi,
                                     s_psi * a.s_theta * a.c_phi - c_psi * a.s_phi, a.c_theta * a.c_phi);

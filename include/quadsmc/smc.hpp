@@ -268,14 +268,9 @@ class SlidingModeController {
   void update(ControlOutput<Scalar>& out, const BodyState<Scalar>& state, const Setpoint<Scalar>& setpoint_in,
               Scalar dt, const Vector4<Scalar>* measured_rotor_speed = nullptr) {
     using std::abs;
-    using std::atan;
-    using std::atan2;
-    using std::cos;
     using std::exp;
     using std::isfinite;
-    using std::sin;
     using std::sqrt;
-    using std::tan;
     out.clear();
     if (config_error_ != nullptr) return fallback(out, status_config_invalid);
     // Every input is checked before anything is refused, so the status names each fault.
@@ -351,15 +346,16 @@ class SlidingModeController {
     Scalar theta_desired, phi_desired;
     if (config_.extraction == AttitudeExtraction::paper_model) {
       // eq. (33): phi_d = atan(u_y / U_z); eq. (34) corrected: theta_d = atan(-u_x cos(phi) / U_z)
-      phi_desired = atan(accel[1] / accel[2]);
-      theta_desired = atan(-accel[0] * trig.c_phi / accel[2]);
+      phi_desired = arctan(accel[1] / accel[2]);
+      theta_desired = arctan(-accel[0] * trig.c_phi / accel[2]);
     } else {
       // u R e3 = m a: in the yaw frame R e3 = (s_theta c_phi, -s_phi, c_theta c_phi) (MODEL.md)
-      const Scalar s_psi = sin(psi), c_psi = cos(psi);
-      const Scalar forward = c_psi * accel[0] + s_psi * accel[1];
-      const Scalar left = -s_psi * accel[0] + c_psi * accel[1];
-      theta_desired = atan(forward / accel[2]);
-      phi_desired = atan2(-left, sqrt(forward * forward + accel[2] * accel[2]));
+      const SinCos<Scalar> yaw = sin_cos(psi);
+      const Scalar forward = yaw.cos * accel[0] + yaw.sin * accel[1];
+      const Scalar left = -yaw.sin * accel[0] + yaw.cos * accel[1];
+      theta_desired = arctan(forward / accel[2]);
+      // atan2(-left, r) with r > 0 (U_z >= min_vertical_accel > 0)
+      phi_desired = arctan(-left / sqrt(forward * forward + accel[2] * accel[2]));
     }
     theta_desired = clamp(theta_desired, -lim.max_tilt, lim.max_tilt);
     phi_desired = clamp(phi_desired, -lim.max_tilt, lim.max_tilt);

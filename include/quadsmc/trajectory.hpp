@@ -48,8 +48,6 @@ struct YawParams {
 
 template <class Scalar>
 Setpoint<Scalar> evaluate_path(const PathParams<Scalar>& p, Scalar t) {
-  using std::cos;
-  using std::sin;
   Setpoint<Scalar> s;
   s.position = p.center;
   switch (p.kind) {
@@ -63,7 +61,8 @@ Setpoint<Scalar> evaluate_path(const PathParams<Scalar>& p, Scalar t) {
       s.velocity[2] = p.climb_rate;
       [[fallthrough]];
     case PathKind::circle: {
-      const Scalar a = p.rate * t, c = cos(a), sn = sin(a);
+      const SinCos<Scalar> phase = sin_cos(p.rate * t);
+      const Scalar c = phase.cos, sn = phase.sin;
       const Scalar r = p.radius, w = p.rate;
       s.position[0] += r * c;
       s.position[1] += r * sn;
@@ -74,14 +73,15 @@ Setpoint<Scalar> evaluate_path(const PathParams<Scalar>& p, Scalar t) {
       break;
     }
     case PathKind::figure8: {
-      const Scalar a = p.rate * t, r = p.radius, w = p.rate;
+      const Scalar r = p.radius, w = p.rate;
       const Scalar half = r / Scalar(2);
-      s.position[0] += r * sin(a);
-      s.position[1] += half * sin(Scalar(2) * a);
-      s.velocity[0] = r * w * cos(a);
-      s.velocity[1] = Scalar(2) * half * w * cos(Scalar(2) * a);
-      s.acceleration[0] = -r * w * w * sin(a);
-      s.acceleration[1] = -Scalar(4) * half * w * w * sin(Scalar(2) * a);
+      const SinCos<Scalar> phase = sin_cos(p.rate * t), double_phase = sin_cos(Scalar(2) * p.rate * t);
+      s.position[0] += r * phase.sin;
+      s.position[1] += half * double_phase.sin;
+      s.velocity[0] = r * w * phase.cos;
+      s.velocity[1] = Scalar(2) * half * w * double_phase.cos;
+      s.acceleration[0] = -r * w * w * phase.sin;
+      s.acceleration[1] = -Scalar(4) * half * w * w * double_phase.sin;
       break;
     }
   }
@@ -90,8 +90,6 @@ Setpoint<Scalar> evaluate_path(const PathParams<Scalar>& p, Scalar t) {
 
 template <class Scalar>
 void evaluate_yaw(const YawParams<Scalar>& y, Scalar t, Setpoint<Scalar>& s) {
-  using std::cos;
-  using std::sin;
   s.yaw = y.yaw0;
   s.yaw_rate = Scalar(0);
   s.yaw_accel = Scalar(0);
@@ -103,9 +101,12 @@ void evaluate_yaw(const YawParams<Scalar>& y, Scalar t, Setpoint<Scalar>& s) {
       s.yaw_rate = y.rate;
       break;
     case YawKind::sinusoid:
-      s.yaw += y.amplitude * sin(y.frequency * t);
-      s.yaw_rate = y.amplitude * y.frequency * cos(y.frequency * t);
-      s.yaw_accel = -y.amplitude * y.frequency * y.frequency * sin(y.frequency * t);
+    {
+      const SinCos<Scalar> phase = sin_cos(y.frequency * t);
+      s.yaw += y.amplitude * phase.sin;
+      s.yaw_rate = y.amplitude * y.frequency * phase.cos;
+      s.yaw_accel = -y.amplitude * y.frequency * y.frequency * phase.sin;
+    }
       break;
   }
 }

@@ -1,0 +1,192 @@
+// quadsmc: sine, cosine and arctangent for the hot paths of the models and the controller.
+// Firmware-facing: plain arithmetic in the argument's own precision (float stays float), no
+// table, no allocation, no errno, the same bits on every IEEE 754 target that does not fuse
+// multiply-adds differently.
+//
+// sin_cos: one Cody-Waite reduction by pi/2 shared by both results, then minimax polynomials on
+// [-pi/4, pi/4] (the fdlibm kernels in double, the cephes kernels in float). Beyond the range
+// where the reduction is exact (|x| > 1e5 in double, 1e4 in float) it calls std::sin and
+// std::cos; a non-finite input gives NaN without raising an FP exception. arctan: the fdlibm
+// (double) and cephes (float) reductions and polynomials. Accuracy (tests/test_trig.cpp, against
+// a reference of higher precision): sin and cos within 1.5 ulp for |x| <= pi and 2.5 ulp up to
+// 1e5 in double, 2 ulp for |x| <= pi in float, absolute error at most 2^-52 (double) and
+// 1.5 * 2^-24 (float) over the fast range; arctan within 1 ulp (double) and 3 ulp (float).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include "quadsmc/config.hpp"
+
+namespace quadsmc {
+
+template <class Scalar>
+struct SinCos {
+  Scalar sin;
+  Scalar cos;
+};
+
+namespace detail {
+
+// sin and cos of r in [-pi/4, pi/4] (slightly beyond is fine), and the quadrant.
+inline SinCos<double> sin_cos_kernel(double r) {
+  const double z = r * r;
+  // fdlibm __kernel_sin: r + r^3 (S1 + z S2 + ... + z^5 S6)
+  const double sin_poly = 8.33333333332248946124e-03 +
+                          z * (-1.98412698298579493134e-04 +
+                               z * (2.75573137070700676789e-06 +
+                                    z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)));
+  const double s = r + (z * r) * (-1.66666666666666324348e-01 + z * sin_poly);
+  // fdlibm __kernel_cos: 1 - z/2 + z^2 (C1 + ... + z^5 C6), with 1 - z/2 split for accuracy
+  const double cos_poly =
+      z * (4.16666666666666019037e-02 +
+           z * (-1.38888888888741095749e-03 +
+                z * (2.48015872894767294178e-05 +
+                     z * (-2.75573143513906633035e-07 +
+                          z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  const double half_z = 0.5 * z;
+  const double w = 1.0 - half_z;
+  const double c = w + (((1.0 - w) - half_z) + z * cos_poly);
+  return {s, c};
+}
+
+inline SinCos<float> sin_cos_kernel(float r) {
+  const float z = r * r;
+  // cephes sinf / cosf polynomials on [-pi/4, pi/4]
+  const float s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
+  const float c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z -
+                  0.5f * z + 1.0f;
+  return {s, c};
+}
+
+// Reduction constants: pi/2 split so that n * part is exact for every n of the fast range.
+template <class Scalar>
+struct TrigReduction;
+template <>
+struct TrigReduction<double> {
+  static constexpr double fast_range = 1e5;                   // |n| < 2^17: n * pio2_1 exact (33 bits)
+  static constexpr double two_over_pi = 6.36619772367581382433e-01;
+  static constexpr double round_shift = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  static constexpr double pio2_1 = 1.57079632673412561417e+00;
+  static constexpr double pio2_2 = 6.07710050630396597660e-11;
+  static constexpr double pio2_3 = 2.02226624871116645580e-21;
+};
+template <>
+struct TrigReduction<float> {
+  static constexpr float fast_range = 1e4f;       // |n| < 2^13: n * pio2_2 exact (11 bits)
+  static constexpr float two_over_pi = 0.636619772367581f;
+  static constexpr float round_shift = 12582912.0f;  // 1.5 * 2^23
+  static constexpr float pio2_1 = 1.5703125f;
+  static constexpr float pio2_2 = 4.837512969970703125e-4f;
+  static constexpr float pio2_3 = 7.54978995489188216e-8f;
+};
+
+template <class Scalar>
+constexpr bool fast_trig = std::is_same<Scalar, float>::value || std::is_same<Scalar, double>::value;
+
+}  // namespace detail
+
+/// sin(x) and cos(x) with one shared range reduction.
+template <class Scalar>
+SinCos<Scalar> sin_cos(Scalar x) {
+  using std::cos;
+  using std::sin;
+  if constexpr (detail::fast_trig<Scalar>) {
+    using R = detail::TrigReduction<Scalar>;
+    // !(|x| <= range) is also true for NaN; fabs and the quiet comparison raise no exception for it
+    if (!std::islessequal(std::fabs(x), R::fast_range)) {
+      if (!std::isfinite(x)) return {std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::quiet_NaN()};
+      return {sin(x), cos(x)};
+    }
+    // on |x|, the sign put back at the end: sin odd and cos even bit for bit, sin(-0) = -0
+    const Scalar a = std::fabs(x);
+    const Scalar n = (a * R::two_over_pi + R::round_shift) - R::round_shift;  // nearest integer to |x| 2/pi
+    const Scalar r = ((a - n * R::pio2_1) - n * R::pio2_2) - n * R::pio2_3;   // |x| - n pi/2, |r| <= pi/4
+    const SinCos<Scalar> k = detail::sin_cos_kernel(r);
+    Scalar s, c;
+    switch (static_cast<int>(n) & 3) {
+      case 0: s = k.sin; c = k.cos; break;
+      case 1: s = k.cos; c = -k.sin; break;
+      case 2: s = -k.sin; c = -k.cos; break;
+      default: s = -k.cos; c = k.sin; break;
+    }
+    return {std::signbit(x) ? -s : s, c};
+  } else {
+    return {sin(x), cos(x)};
+  }
+}
+
+/// atan(x), in (-pi/2, pi/2).
+template <class Scalar>
+Scalar arctan(Scalar x) {
+  using std::atan;
+  if constexpr (std::is_same<Scalar, double>::value) {
+    // fdlibm s_atan.c: reduce |x| to [0, 7/16] around atan(0.5), atan(1), atan(1.5), atan(inf)
+    static constexpr double atan_hi[4] = {4.63647609000806093515e-01, 7.85398163397448278999e-01,
+                                          9.82793723247329054082e-01, 1.57079632679489655800e+00};
+    static constexpr double atan_lo[4] = {2.26987774529616870924e-17, 3.06161699786838301793e-17,
+                                          1.39033110312309984516e-17, 6.12323399573676603587e-17};
+    if (std::isnan(x)) return x;
+    const bool negative = std::signbit(x);
+    double a = negative ? -x : x;
+    int id;
+    if (a < 0.4375) {
+      id = -1;
+    } else if (a < 0.6875) {
+      id = 0;
+      a = (2.0 * a - 1.0) / (2.0 + a);
+    } else if (a < 1.1875) {
+      id = 1;
+      a = (a - 1.0) / (a + 1.0);
+    } else if (a < 2.4375) {
+      id = 2;
+      a = (a - 1.5) / (1.0 + 1.5 * a);
+    } else {
+      id = 3;
+      a = -1.0 / a;
+    }
+    const double z = a * a;
+    const double w = z * z;
+    const double odd = z * (3.33333333333329318027e-01 +
+                            w * (1.42857142725034663711e-01 +
+                                 w * (9.09088713343650656196e-02 +
+                                      w * (6.66107313738753120669e-02 +
+                                           w * (4.97687799461593236017e-02 + w * 1.62858201153657823623e-02)))));
+    const double even = w * (-1.99999999998764832476e-01 +
+                             w * (-1.11111104054623557880e-01 +
+                                  w * (-7.69187620504482999495e-02 +
+                                       w * (-5.83357013379057348645e-02 + w * -3.65315727442169155270e-02))));
+    double result;
+    if (id < 0) {
+      result = a - a * (odd + even);
+    } else {
+      result = atan_hi[id] - ((a * (odd + even) - atan_lo[id]) - a);
+    }
+    return negative ? -result : result;
+  } else if constexpr (std::is_same<Scalar, float>::value) {
+    // cephes atanf: reduce to |a| <= tan(pi/8) around pi/4 and pi/2
+    if (std::isnan(x)) return x;
+    const bool negative = std::signbit(x);
+    float a = negative ? -x : x;
+    float offset = 0.0f;
+    if (a > 2.414213562373095f) {
+      offset = 1.5707963267948966f;
+      a = -1.0f / a;
+    } else if (a > 0.4142135623730950f) {
+      offset = 0.7853981633974483f;
+      a = (a - 1.0f) / (a + 1.0f);
+    }
+    const float z = a * a;
+    const float result =
+        offset + ((((8.05374449538e-2f * z - 1.38776856032e-1f) * z + 1.99777106478e-1f) * z - 3.33329491539e-1f) *
+                      z * a +
+                  a);
+    return negative ? -result : result;
+  } else {
+    return atan(x);
+  }
+}
+
+}  // namespace quadsmc
