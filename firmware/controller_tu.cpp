@@ -1,5 +1,6 @@
 // The only quadsmc code in the image: the paper's float controller, one update per tick.
 // Firmware-facing headers only (no simulator, no iostream).
+#include <cstring>
 #include <new>
 
 #include <quadsmc/controller.hpp>
@@ -25,23 +26,20 @@ extern "C" int fw_controller_init(void) {
 }
 
 extern "C" void fw_controller_update(const FwInput* in, FwOutput* out) {
-  for (int i = 0; i < 12; ++i) g_state[i] = in->state[i];
-  for (int i = 0; i < 3; ++i) {
-    g_setpoint.position[i] = in->position[i];
-    g_setpoint.velocity[i] = in->velocity[i];
-    g_setpoint.acceleration[i] = in->acceleration[i];
-  }
+  // fixed-size Eigen vectors are contiguous floats: block copies
+  std::memcpy(g_state.data(), in->state, sizeof in->state);
+  std::memcpy(g_setpoint.position.data(), in->position, sizeof in->position);
+  std::memcpy(g_setpoint.velocity.data(), in->velocity, sizeof in->velocity);
+  std::memcpy(g_setpoint.acceleration.data(), in->acceleration, sizeof in->acceleration);
   g_setpoint.yaw = in->yaw;
   g_setpoint.yaw_rate = in->yaw_rate;
   g_setpoint.yaw_accel = in->yaw_accel;
-  for (int i = 0; i < 4; ++i) g_measured[i] = in->rotor_speed[i];
+  std::memcpy(g_measured.data(), in->rotor_speed, sizeof in->rotor_speed);
   g_controller->update(g_output, g_state, g_setpoint, in->dt, &g_measured);
   const quadsmc::ControlOutput<float>& o = g_output;
   out->thrust = o.thrust;
-  for (int i = 0; i < 3; ++i) out->torque[i] = o.torque[i];
-  for (int i = 0; i < 4; ++i) {
-    out->rotor_speed[i] = o.rotor_speed[i];
-    out->voltage[i] = o.voltage[i];
-  }
+  std::memcpy(out->torque, o.torque.data(), sizeof out->torque);
+  std::memcpy(out->rotor_speed, o.rotor_speed.data(), sizeof out->rotor_speed);
+  std::memcpy(out->voltage, o.voltage.data(), sizeof out->voltage);
   out->status = o.status;
 }

@@ -111,6 +111,47 @@ bool finite_within(Scalar x, Scalar bound) {
   }
 }
 
+/// Accumulates |x| <= bound tests over many values, for finite bounds >= 0; NaN and infinity
+/// fail. No floating-point exception for any input. For float and double each test is an
+/// integer subtraction of magnitudes (both below the sign bit: the difference wraps past it
+/// iff |x| > bound) or-ed into one word, tested once at the end.
+template <class Scalar>
+class RangeCheck {
+ public:
+  struct Bound {
+    typename std::conditional<detail::has_magnitude_bits<Scalar>, typename detail::MagnitudeBits<Scalar>::Bits,
+                              Scalar>::type value;
+  };
+  static Bound bound(Scalar limit) {
+    if constexpr (detail::has_magnitude_bits<Scalar>) {
+      return {detail::magnitude_bits(limit)};
+    } else {
+      return {limit};
+    }
+  }
+  void check(Scalar x, Bound b) {
+    if constexpr (detail::has_magnitude_bits<Scalar>) {
+      failed_ |= b.value - detail::magnitude_bits(x);
+    } else {
+      using std::abs;
+      using std::isfinite;
+      ok_ = ok_ && isfinite(x) && abs(x) <= b.value;
+    }
+  }
+  bool ok() const {
+    if constexpr (detail::has_magnitude_bits<Scalar>) {
+      return (failed_ >> (sizeof(failed_) * 8 - 1)) == 0;
+    } else {
+      return ok_;
+    }
+  }
+
+ private:
+  typename std::conditional<detail::has_magnitude_bits<Scalar>, typename detail::MagnitudeBits<Scalar>::Bits,
+                            bool>::type failed_{};
+  bool ok_ = true;
+};
+
 /// Switching function of the sliding-mode laws: sign(S) in the paper (eq. 25), or a
 /// boundary layer of half-width Phi to remove chattering (MODEL.md, "Laws").
 enum class SwitchingFunction : std::uint8_t {

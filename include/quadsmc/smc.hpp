@@ -235,6 +235,12 @@ class SlidingModeController {
       roll_pitch_max_ = vehicle_.arm_length * force_max_;
       yaw_max_ = Scalar(2) * vehicle_.rotor.drag_coeff / vehicle_.rotor.thrust_coeff * force_max_;
       tan_max_tilt_ = tan(config_.limits.max_tilt);
+      const SmcLimits<Scalar>& l = config_.limits;
+      position_bound_ = Check::bound(l.max_position);
+      speed_bound_ = Check::bound(l.max_speed);
+      angle_bound_ = Check::bound(l.max_angle);
+      rate_bound_ = Check::bound(l.max_rate);
+      rotor_speed_bound_ = Check::bound(Scalar(2) * speed_max_);
     }
     reset();
   }
@@ -271,17 +277,19 @@ class SlidingModeController {
     using std::exp;
     using std::isfinite;
     using std::sqrt;
-    out.clear();
+    // On the laws' path every field of `out` is written below; fallback() clears it first.
     if (config_error_ != nullptr) return fallback(out, status_config_invalid);
     // Every input is checked before anything is refused, so the status names each fault.
+    // One range test per value covers finiteness too; which fault it was is sorted out only
+    // when one is found.
     std::uint32_t status = status_ok;
-    const bool setpoint_is_finite = setpoint_finite(setpoint_in);
-    const bool setpoint_valid = setpoint_is_finite && setpoint_in_range(setpoint_in);
-    if (!setpoint_valid) status |= setpoint_is_finite ? status_setpoint_out_of_range : status_setpoint_nonfinite;
+    const bool setpoint_valid = setpoint_in_range(setpoint_in);
+    if (!setpoint_valid) status |= setpoint_finite(setpoint_in) ? status_setpoint_out_of_range : status_setpoint_nonfinite;
     const bool dt_valid = isfinite(dt) && dt > Scalar(0) && dt <= config_.limits.max_dt;
     if (!dt_valid) status |= status_dt_invalid;
-    if (!all_finite(state)) return fallback(out, status | status_state_nonfinite);
-    if (!state_in_range(state)) return fallback(out, status | status_state_out_of_range);
+    if (!state_in_range(state)) {
+      return fallback(out, status | (all_finite(state) ? status_state_out_of_range : status_state_nonfinite));
+    }
 
     if (setpoint_valid) {
       setpoint_ = setpoint_in;
@@ -424,7 +432,6 @@ class SlidingModeController {
     out.torque_request = torque;
     if (!(isfinite(thrust) && all_finite(torque) && all_finite(integral_))) {
       integral_.setZero();
-      out.clear();
       return fallback(out, status | status_internal_nonfinite);
     }
     finish(out, thrust, torque, status, measured_rotor_speed);
@@ -438,25 +445,28 @@ class SlidingModeController {
     return all_finite(s.position) && all_finite(s.velocity) && all_finite(s.acceleration) && isfinite(s.yaw) &&
            isfinite(s.yaw_rate) && isfinite(s.yaw_accel);
   }
-  // Called on finite values only.
+  // Finite and within the plausibility limits.
   bool state_in_range(const BodyState<Scalar>& s) const {
-    const SmcLimits<Scalar>& l = config_.limits;
-    bool ok = true;
+    Check check;
     for (int i = 0; i < 3; ++i) {
-      ok = ok && finite_within(s[2 * i], l.max_position) && finite_within(s[2 * i + 1], l.max_speed) &&
-           finite_within(s[StateIndex::psi + 2 * i], l.max_angle) && finite_within(s[StateIndex::psi + 2 * i + 1], l.max_rate);
+      check.check(s[2 * i], position_bound_);
+      check.check(s[2 * i + 1], speed_bound_);
+      check.check(s[StateIndex::psi + 2 * i], angle_bound_);
+      check.check(s[StateIndex::psi + 2 * i + 1], rate_bound_);
     }
-    return ok;
+    return check.ok();
   }
   bool setpoint_in_range(const Setpoint<Scalar>& s) const {
-    const SmcLimits<Scalar>& l = config_.limits;
-    bool ok = finite_within(s.yaw, l.max_angle) && finite_within(s.yaw_rate, l.max_rate) &&
-              finite_within(s.yaw_accel, l.max_rate);
+    Check check;
+    check.check(s.yaw, angle_bound_);
+    check.check(s.yaw_rate, rate_bound_);
+    check.check(s.yaw_accel, rate_bound_);
     for (int i = 0; i < 3; ++i) {
-      ok = ok && finite_within(s.position[i], l.max_position) && finite_within(s.velocity[i], l.max_speed) &&
-           finite_within(s.acceleration[i], l.max_speed);
+      check.check(s.position[i], position_bound_);
+      check.check(s.velocity[i], speed_bound_);
+      check.check(s.acceleration[i], speed_bound_);
     }
-    return ok;
+    return check.ok();
   }
 
   // Mixer, rotor speeds and voltages.
@@ -483,8 +493,10 @@ class SlidingModeController {
     const bool feedback = measured_rotor_speed != nullptr && config_.limits.rotor_speed_gain > Scalar(0);
     // a speed reading must be finite and plausible (|w| <= 2 w_max), else it would overflow eq. (14)
     bool feedback_valid = feedback;
-    for (int i = 0; i < 4 && feedback_valid; ++i) {
-      feedback_valid = finite_within((*measured_rotor_speed)[i], Scalar(2) * speed_max_);
+    if (feedback) {
+      Check check;
+      for (int i = 0; i < 4; ++i) check.check((*measured_rotor_speed)[i], rotor_speed_bound_);
+      feedback_valid = check.ok();
     }
     if (feedback && !feedback_valid) status |= status_rotor_feedback_invalid;
     for (int i = 0; i < 4; ++i) {
@@ -506,8 +518,8 @@ class SlidingModeController {
   // Safe output: hover thrust m g, no torque, rotors at the matching speed, when the laws
   // cannot run on this input. With an invalid vehicle or configuration nothing is trusted:
   // all-zero output (motors off); the caller checks config_error() before flying.
-  // `out` arrives cleared.
   void fallback(ControlOutput<Scalar>& out, std::uint32_t status) const {
+    out.clear();
     if (config_error_ != nullptr) {
       out.status = status | status_config_invalid;
       return;
@@ -517,8 +529,10 @@ class SlidingModeController {
     finish(out, hover, Vector3<Scalar>::Zero(), status, nullptr);
   }
 
+  using Check = RangeCheck<Scalar>;
   VehicleParams<Scalar> vehicle_;
   SmcConfig<Scalar> config_;
+  typename Check::Bound position_bound_{}, speed_bound_{}, angle_bound_{}, rate_bound_{}, rotor_speed_bound_{};
   const char* config_error_ = nullptr;
   Setpoint<Scalar> setpoint_;
   bool have_setpoint_ = false;

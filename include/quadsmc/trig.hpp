@@ -83,6 +83,18 @@ struct TrigReduction<float> {
   static constexpr float pio2_3 = 7.54978995489188216e-8f;
 };
 
+// Out of the fast range: kept out of line so that the fast path saves no registers for it.
+template <class Scalar>
+#if defined(__GNUC__)
+__attribute__((noinline, cold))
+#endif
+SinCos<Scalar> sin_cos_outside_fast_range(Scalar x) {
+  using std::cos;
+  using std::sin;
+  if (!std::isfinite(x)) return {std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::quiet_NaN()};
+  return {sin(x), cos(x)};
+}
+
 template <class Scalar>
 constexpr bool fast_trig = std::is_same<Scalar, float>::value || std::is_same<Scalar, double>::value;
 
@@ -96,23 +108,18 @@ SinCos<Scalar> sin_cos(Scalar x) {
   if constexpr (detail::fast_trig<Scalar>) {
     using R = detail::TrigReduction<Scalar>;
     // !(|x| <= range) is also true for NaN; fabs and the quiet comparison raise no exception for it
-    if (!std::islessequal(std::fabs(x), R::fast_range)) {
-      if (!std::isfinite(x)) return {std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::quiet_NaN()};
-      return {sin(x), cos(x)};
-    }
+    if (!std::islessequal(std::fabs(x), R::fast_range)) return detail::sin_cos_outside_fast_range(x);
     // on |x|, the sign put back at the end: sin odd and cos even bit for bit, sin(-0) = -0
     const Scalar a = std::fabs(x);
     const Scalar n = (a * R::two_over_pi + R::round_shift) - R::round_shift;  // nearest integer to |x| 2/pi
     const Scalar r = ((a - n * R::pio2_1) - n * R::pio2_2) - n * R::pio2_3;   // |x| - n pi/2, |r| <= pi/4
     const SinCos<Scalar> k = detail::sin_cos_kernel(r);
-    Scalar s, c;
-    switch (static_cast<int>(n) & 3) {
-      case 0: s = k.sin; c = k.cos; break;
-      case 1: s = k.cos; c = -k.sin; break;
-      case 2: s = -k.sin; c = -k.cos; break;
-      default: s = -k.cos; c = k.sin; break;
-    }
-    return {std::signbit(x) ? -s : s, c};
+    // quadrant q = n mod 4: (sin, cos) = (s, c), (c, -s), (-s, -c), (-c, s); selects, not branches
+    const int q = static_cast<int>(n);
+    const bool swap = (q & 1) != 0;
+    const Scalar s = swap ? k.cos : k.sin, c = swap ? k.sin : k.cos;
+    const bool negate_sin = ((q & 2) != 0) != std::signbit(x), negate_cos = (((q + 1) & 2) != 0);
+    return {negate_sin ? -s : s, negate_cos ? -c : c};
   } else {
     return {sin(x), cos(x)};
   }
