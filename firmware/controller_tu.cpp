@@ -35,7 +35,9 @@ extern "C" void fw_controller_update(const FwInput* in, FwOutput* out) {
   g_setpoint.yaw_rate = in->yaw_rate;
   g_setpoint.yaw_accel = in->yaw_accel;
   std::memcpy(g_measured.data(), in->rotor_speed, sizeof in->rotor_speed);
+  fw_update_begin();
   g_controller->update(g_output, g_state, g_setpoint, in->dt, &g_measured);
+  fw_update_end();
   const quadsmc::ControlOutput<float>& o = g_output;
   out->thrust = o.thrust;
   std::memcpy(out->torque, o.torque.data(), sizeof out->torque);

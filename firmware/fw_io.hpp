@@ -27,6 +27,10 @@ struct FwOutput {
 /// 0 when the paper preset and gains are valid (always, unless the headers change).
 int fw_controller_init(void);
 void fw_controller_update(const FwInput* in, FwOutput* out);
+/// Markers of the instruction count: empty functions called just before and after the
+/// controller's update (the host counts the instructions executed between them).
+void fw_update_begin(void);
+void fw_update_end(void);
 }
 
 constexpr int kFwInputWords = 12 + 3 + 3 + 3 + 3 + 1 + 4;

@@ -17,9 +17,12 @@ constexpr int kTicks = sizeof(kInputs) / sizeof(kInputs[0]);
 extern "C" std::uint32_t _stack_limit;
 constexpr std::uint32_t kPaint = 0xC0FFEE11u;
 
-// Markers for the instruction count: the host counts instructions executed between them.
+// Markers for the instruction count: the host counts instructions executed between them, over
+// the whole loop (fw_mark_*) and inside each controller update (fw_update_*, see fw_io.hpp).
 extern "C" __attribute__((noinline, used)) void fw_mark_begin() { __asm volatile("" ::: "memory"); }
 extern "C" __attribute__((noinline, used)) void fw_mark_end() { __asm volatile("" ::: "memory"); }
+extern "C" __attribute__((noinline, used)) void fw_update_begin() { __asm volatile("" ::: "memory"); }
+extern "C" __attribute__((noinline, used)) void fw_update_end() { __asm volatile("" ::: "memory"); }
 
 __attribute__((noinline)) void run_updates(FwOutput* outputs) {
   fw_mark_begin();

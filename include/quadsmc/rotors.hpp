@@ -90,25 +90,43 @@ struct MixerOutput {
   std::uint32_t saturation;     ///< MixerSaturation flags
 };
 
+/// Constants of the mixer, computed once from the vehicle (divisions off the hot path).
+template <class Scalar>
+struct MixerConstants {
+  Scalar force_max;        ///< kf w_max^2 (N)
+  Scalar half_inv_arm;     ///< 1 / (2 l) (1/m)
+  Scalar drag_per_thrust;  ///< kd / kf = tau_Mi / F_i (m)
+  Scalar inv_yaw_share;    ///< 1 / (4 kd / kf): yaw torque to per-rotor force (1/m)
+  Scalar inv_thrust_coeff; ///< 1 / kf (s^2/rad^2 per N)
+  Scalar arm_length;       ///< l (m)
+
+  static MixerConstants from(const VehicleParams<Scalar>& p, Scalar force_max) {
+    const Scalar drag_per_thrust = p.rotor.drag_coeff / p.rotor.thrust_coeff;
+    return {force_max,
+            Scalar(0.5) / p.arm_length,
+            drag_per_thrust,
+            Scalar(1) / (Scalar(4) * drag_per_thrust),
+            Scalar(1) / p.rotor.thrust_coeff,
+            p.arm_length};
+  }
+};
+
 /// Inverts eqs. (9)-(12) for the rotor forces and saturates them to [0, kf w_max^2].
 /// Priority: roll and pitch torque first (collective thrust moves to keep them; if their
 /// spread alone exceeds the range they are scaled together), then collective thrust, then
 /// yaw torque, which is scaled down last. Never a negative thrust.
 /// Non-finite requests must be filtered by the caller (the controller does).
-/// `force_max` = kf w_max^2 (N), precomputed by callers on a hot path.
 template <class Scalar>
-MixerOutput<Scalar> mix(const VehicleParams<Scalar>& p, Scalar thrust, const Vector3<Scalar>& torque,
-                        Scalar force_max) {
+MixerOutput<Scalar> mix(const MixerConstants<Scalar>& c, Scalar thrust, const Vector3<Scalar>& torque) {
   using std::sqrt;
-  const Scalar drag_per_thrust = p.rotor.drag_coeff / p.rotor.thrust_coeff;  // tau_Mi / F_i (m)
+  const Scalar force_max = c.force_max;
   std::uint32_t flags = mixer_ok;
 
   // Per-rotor shares of the inverse allocation (MODEL.md layout): rotors 1 and 3 carry pitch,
   // 2 and 4 roll, each pair symmetric, so the roll/pitch part spans [-a, a] with
   // a = max(|tau_y|, |tau_x|) / (2 l).
-  const Scalar half_inv_arm = Scalar(0.5) / p.arm_length;
-  Scalar pitch = torque[1] * half_inv_arm;  // F3 - F1 = 2 pitch
-  Scalar roll = torque[0] * half_inv_arm;   // F2 - F4 = 2 roll
+  Scalar pitch = torque[1] * c.half_inv_arm;  // F3 - F1 = 2 pitch
+  Scalar roll = torque[0] * c.half_inv_arm;   // F2 - F4 = 2 roll
   const Scalar pitch_abs = pitch < Scalar(0) ? -pitch : pitch;
   const Scalar roll_abs = roll < Scalar(0) ? -roll : roll;
   Scalar spread = pitch_abs > roll_abs ? pitch_abs : roll_abs;  // half the roll/pitch range
@@ -120,41 +138,53 @@ MixerOutput<Scalar> mix(const VehicleParams<Scalar>& p, Scalar thrust, const Vec
     flags |= mixer_roll_pitch_scaled;
   }
   // Collective share such that every rotor stays in [0, F_max] with the roll/pitch part.
-  const Scalar collective_request = thrust / Scalar(4);
-  if (collective_request < spread || collective_request > force_max - spread) flags |= mixer_thrust_clipped;
-  const Scalar collective = clamp(collective_request, spread, force_max - spread);
-
-  // Yaw share +y on rotors 1 and 3, -y on 2 and 4; the largest fraction in [0, 1] that keeps
-  // every rotor in range.
-  const Scalar yaw = torque[2] / (Scalar(4) * drag_per_thrust);
-  const Scalar base[4] = {collective - pitch, collective + roll, collective + pitch, collective - roll};
-  Scalar yaw_fraction = Scalar(1);
-  for (int i = 0; i < 4; ++i) {
-    const Scalar share = (i % 2 == 0) ? yaw : -yaw;
-    if (share > Scalar(0) && base[i] + share > force_max) {
-      yaw_fraction = std::fmin(yaw_fraction, (force_max - base[i]) / share);
-    } else if (share < Scalar(0) && base[i] + share < Scalar(0)) {
-      yaw_fraction = std::fmin(yaw_fraction, -base[i] / share);
-    }
+  Scalar collective = thrust * Scalar(0.25);
+  if (collective < spread) {
+    collective = spread;
+    flags |= mixer_thrust_clipped;
+  } else if (collective > force_max - spread) {
+    collective = force_max - spread;
+    flags |= mixer_thrust_clipped;
   }
-  yaw_fraction = clamp(yaw_fraction, Scalar(0), Scalar(1));
-  if (yaw_fraction < Scalar(1)) flags |= mixer_yaw_scaled;
+
+  // Yaw share +y on rotors 1 and 3, -y on 2 and 4: the largest fraction in [0, 1] that keeps
+  // every rotor in range. The rotors it raises need headroom to F_max, those it lowers to 0.
+  const Scalar yaw = torque[2] * c.inv_yaw_share;
+  const Scalar base[4] = {collective - pitch, collective + roll, collective + pitch, collective - roll};
+  const bool raises_13 = yaw > Scalar(0);
+  const Scalar yaw_abs = raises_13 ? yaw : -yaw;
+  const Scalar up_a = force_max - (raises_13 ? base[0] : base[1]), up_b = force_max - (raises_13 ? base[2] : base[3]);
+  const Scalar down_a = raises_13 ? base[1] : base[0], down_b = raises_13 ? base[3] : base[2];
+  Scalar room = up_a < up_b ? up_a : up_b;
+  room = down_a < room ? down_a : room;
+  room = down_b < room ? down_b : room;
+  Scalar yaw_applied = yaw;
+  if (yaw_abs > room && yaw_abs > Scalar(0)) {  // room >= 0 but for rounding
+    const Scalar fraction = room > Scalar(0) ? room / yaw_abs : Scalar(0);
+    yaw_applied = fraction * yaw;
+    flags |= mixer_yaw_scaled;
+  }
 
   MixerOutput<Scalar> out;
-  const Scalar yaw_applied = yaw_fraction * yaw;
-  const Scalar inv_kf = Scalar(1) / p.rotor.thrust_coeff;
   for (int i = 0; i < 4; ++i) {
     // clamp guards the last rounding of the sums above
     out.rotor_force[i] = clamp(base[i] + ((i % 2 == 0) ? yaw_applied : -yaw_applied), Scalar(0), force_max);
-    out.rotor_speed[i] = sqrt(out.rotor_force[i] * inv_kf);
+    out.rotor_speed[i] = sqrt(out.rotor_force[i] * c.inv_thrust_coeff);
   }
   // what these forces produce, eqs. (9)-(12)
   const Vector4<Scalar>& f = out.rotor_force;
   out.wrench.thrust = (f[0] + f[1]) + (f[2] + f[3]);
-  out.wrench.torque = Vector3<Scalar>(p.arm_length * (f[1] - f[3]), p.arm_length * (f[2] - f[0]),
-                                      drag_per_thrust * ((f[0] - f[1]) + (f[2] - f[3])));
+  out.wrench.torque = Vector3<Scalar>(c.arm_length * (f[1] - f[3]), c.arm_length * (f[2] - f[0]),
+                                      c.drag_per_thrust * ((f[0] - f[1]) + (f[2] - f[3])));
   out.saturation = flags;
   return out;
+}
+
+/// The same for a vehicle; `force_max` = kf w_max^2 (N).
+template <class Scalar>
+MixerOutput<Scalar> mix(const VehicleParams<Scalar>& p, Scalar thrust, const Vector3<Scalar>& torque,
+                        Scalar force_max) {
+  return mix(MixerConstants<Scalar>::from(p, force_max), thrust, torque);
 }
 
 /// Largest thrust of one rotor, kf w_max^2 (N).

@@ -241,6 +241,10 @@ class SlidingModeController {
       angle_bound_ = Check::bound(l.max_angle);
       rate_bound_ = Check::bound(l.max_rate);
       rotor_speed_bound_ = Check::bound(Scalar(2) * speed_max_);
+      mixer_ = MixerConstants<Scalar>::from(vehicle_, force_max_);
+      inv_motor_gain_ = Scalar(1) / vehicle_.rotor.motor_gain;
+      inv_boundary_layer_ = config_.gains.boundary_layer.cwiseInverse();
+      has_integral_ = (config_.gains.integral.array() > Scalar(0)).any();
     }
     reset();
   }
@@ -307,7 +311,8 @@ class SlidingModeController {
     const auto law = [&](int channel, Scalar error, Scalar error_rate, Scalar ref_accel, Scalar& surface) {
       // S = edot + lambda e (+ lambda_I int e);  v = xdd_d + lambda edot (+ lambda_I e) + k sw(S)
       // (eq. (25), sign corrected in MODEL.md; the integral term is off by default)
-      const Scalar ki = g.integral[channel];
+      const Scalar lambda = g.lambda[channel];
+      const Scalar ki = has_integral_ ? g.integral[channel] : Scalar(0);
       Scalar integral_term = Scalar(0);
       if (ki > Scalar(0)) {
         // conditional integration: only near the surface (|S| < Phi, not while reaching it),
@@ -319,9 +324,11 @@ class SlidingModeController {
         integral_[channel] = clamp(integral_[channel], -bound, bound);
         integral_term = ki * integral_[channel];
       }
-      surface = error_rate + g.lambda[channel] * error + integral_term;
-      return ref_accel + g.lambda[channel] * error_rate + ki * error +
-             g.k[channel] * switching(g.switching, surface, g.boundary_layer[channel]);
+      surface = error_rate + lambda * error + integral_term;
+      const Scalar switched = g.switching == SwitchingFunction::saturation
+                                  ? clamp(surface * inv_boundary_layer_[channel], Scalar(-1), Scalar(1))
+                                  : switching(g.switching, surface, g.boundary_layer[channel]);
+      return ref_accel + lambda * error_rate + ki * error + g.k[channel] * switched;
     };
 
     // Position laws, eq. (25): u_x, u_y, U_z = ... + g.
@@ -472,21 +479,27 @@ class SlidingModeController {
   // Mixer, rotor speeds and voltages.
   void finish(ControlOutput<Scalar>& out, Scalar thrust, const Vector3<Scalar>& torque, std::uint32_t status,
               const Vector4<Scalar>* measured_rotor_speed) const {
-    using std::abs;
     const RotorParams<Scalar>& r = vehicle_.rotor;
     // Requests bounded to what the rotors can produce, so the mixer sees finite numbers.
-    const Scalar force_max = force_max_, roll_pitch_max = roll_pitch_max_, yaw_max = yaw_max_;
-    const Vector3<Scalar> bounded(clamp(torque[0], -roll_pitch_max, roll_pitch_max),
-                                  clamp(torque[1], -roll_pitch_max, roll_pitch_max),
-                                  clamp(torque[2], -yaw_max, yaw_max));
-    const bool roll_pitch_clipped = abs(torque[0]) > roll_pitch_max || abs(torque[1]) > roll_pitch_max;
-    const bool yaw_clipped = abs(torque[2]) > yaw_max;
-    const MixerOutput<Scalar> mixed = mix(vehicle_, clamp(thrust, Scalar(0), Scalar(4) * force_max), bounded, force_max);
+    const Scalar roll_pitch_max = roll_pitch_max_, yaw_max = yaw_max_;
+    Vector3<Scalar> bounded;
+    for (int i = 0; i < 3; ++i) {
+      const Scalar bound = i < 2 ? roll_pitch_max : yaw_max;
+      bounded[i] = torque[i];
+      if (torque[i] > bound) {
+        bounded[i] = bound;
+      } else if (torque[i] < -bound) {
+        bounded[i] = -bound;
+      }
+      if (!(bounded[i] <= torque[i] && bounded[i] >= torque[i])) {
+        status |= i < 2 ? status_roll_pitch_saturated : status_yaw_saturated;
+      }
+    }
+    const Scalar thrust_bounded = clamp(thrust, Scalar(0), Scalar(4) * mixer_.force_max);
+    const MixerOutput<Scalar> mixed = mix(mixer_, thrust_bounded, bounded);
     if (mixed.saturation & mixer_thrust_clipped) status |= status_thrust_saturated;
     if (mixed.saturation & mixer_roll_pitch_scaled) status |= status_roll_pitch_saturated;
     if (mixed.saturation & mixer_yaw_scaled) status |= status_yaw_saturated;
-    if (roll_pitch_clipped) status |= status_roll_pitch_saturated;
-    if (yaw_clipped) status |= status_yaw_saturated;
     out.thrust = mixed.wrench.thrust;
     out.torque = mixed.wrench.torque;
     out.rotor_speed = mixed.rotor_speed;
@@ -499,18 +512,16 @@ class SlidingModeController {
       feedback_valid = check.ok();
     }
     if (feedback && !feedback_valid) status |= status_rotor_feedback_invalid;
+    const Scalar speed_gain = feedback_valid ? config_.limits.rotor_speed_gain : Scalar(0);
     for (int i = 0; i < 4; ++i) {
-      Scalar v;
-      if (feedback_valid) {
-        // eq. (14) inverted for wdot = k_w (w_cmd - w): V = (wdot + beta0 + beta1 w + beta2 w^2) / b
-        const Scalar speed = (*measured_rotor_speed)[i] > Scalar(0) ? (*measured_rotor_speed)[i] : Scalar(0);
-        v = (config_.limits.rotor_speed_gain * (out.rotor_speed[i] - speed)) / r.motor_gain +
-            steady_state_voltage(r, speed);
-      } else {
-        v = steady_state_voltage(r, out.rotor_speed[i]);
-      }
-      out.voltage[i] = out.rotor_speed[i] > Scalar(0) || feedback_valid ? clamp(v, Scalar(0), r.voltage_max)
-                                                                         : Scalar(0);
+      // eq. (14) inverted for wdot = k_w (w_cmd - w): V = (k_w (w_cmd - w) + beta0 + beta1 w + beta2 w^2) / b,
+      // with w the measured speed; without a valid reading, w = w_cmd (steady-state feed-forward)
+      const Scalar command = out.rotor_speed[i];
+      Scalar speed = command;
+      if (feedback_valid) speed = (*measured_rotor_speed)[i] > Scalar(0) ? (*measured_rotor_speed)[i] : Scalar(0);
+      const Scalar v = (speed_gain * (command - speed) + r.friction_const + (r.friction_lin + r.friction_quad * speed) * speed) *
+                       inv_motor_gain_;
+      out.voltage[i] = command > Scalar(0) || feedback_valid ? clamp(v, Scalar(0), r.voltage_max) : Scalar(0);
     }
     out.status = status;
   }
@@ -539,6 +550,10 @@ class SlidingModeController {
   bool filter_started_ = false;
   bool integrate_ = true;
   Scalar force_max_ = Scalar(0), speed_max_ = Scalar(0), roll_pitch_max_ = Scalar(0), yaw_max_ = Scalar(0), tan_max_tilt_ = Scalar(0);
+  MixerConstants<Scalar> mixer_{};
+  Scalar inv_motor_gain_ = Scalar(0);
+  Vector6<Scalar> inv_boundary_layer_ = Vector6<Scalar>::Zero();  // 1 / Phi of each channel
+  bool has_integral_ = false;                                      // any lambda_I > 0
   Scalar filter_dt_ = Scalar(-1), filter_decay_ = Scalar(1);  // exp(-wn dt) for the last dt
   Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
   Scalar filter_angle_[2];  // command filter: theta_ref, phi_ref (rad)

@@ -74,18 +74,26 @@ string(REGEX MATCH "([0-9a-f]+) T fw_mark_begin" _ "${run_out}")
 set(begin ${CMAKE_MATCH_1})
 string(REGEX MATCH "([0-9a-f]+) T fw_mark_end" _ "${run_out}")
 set(end ${CMAKE_MATCH_1})
+string(REGEX MATCH "([0-9a-f]+) T fw_update_begin" _ "${run_out}")
+set(update_begin ${CMAKE_MATCH_1})
+string(REGEX MATCH "([0-9a-f]+) T fw_update_end" _ "${run_out}")
+set(update_end ${CMAKE_MATCH_1})
 execute_process(COMMAND ${qemu} -singlestep -d exec,nochain -D ${WORK}/trace.log
                 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET TIMEOUT 600)
-run(${GOLDEN_TOOL} count ${WORK}/trace.log ${begin} ${end} ${ticks})
+run(${GOLDEN_TOOL} count ${WORK}/trace.log ${begin} ${end} ${update_begin} ${update_end} ${ticks})
 string(REGEX MATCH "INSTRUCTIONS_PER_UPDATE ([0-9]+)" _ "${run_out}")
 set(instructions ${CMAKE_MATCH_1})
+string(REGEX MATCH "INSTRUCTIONS_PER_TICK_WITH_WRAPPER ([0-9]+)" _ "${run_out}")
+set(instructions_tick ${CMAKE_MATCH_1})
 file(REMOVE ${WORK}/trace.log)
 
 message(STATUS "quadsmc firmware figures (Cortex-M4F, -O2, float, QEMU mps2-an386):")
 message(STATUS "  controller object: text ${text} B, data ${data} B, bss ${bss} B (libm not included)")
 message(STATUS "  stack of one update: ${stack_measured} B measured (painted stack, wrapper included), "
                "${stack_static} B static sum of the frames on its call chain (-fstack-usage; libm frames not included)")
-message(STATUS "  instructions per update: ${instructions} (wrapper and libm included; ceiling ${MAX_INSTRUCTIONS})")
+message(STATUS "  instructions per update: ${instructions} (SlidingModeController::update with everything it calls, "
+               "libm included; ceiling ${MAX_INSTRUCTIONS}, issue budget 1000); "
+               "${instructions_tick} per tick with the example's copying in and out")
 if(stack_measured GREATER MAX_STACK)
   message(FATAL_ERROR "stack ${stack_measured} B over the ceiling of ${MAX_STACK} B")
 endif()

@@ -3,7 +3,7 @@
 //       closed-loop circle (float controller, as in quad_sim --traj circle) into
 //       DIR/golden_inputs.inc (what the firmware replays) and DIR/golden_expected.txt (host outputs)
 //   quadsmc_fw_golden compare EXPECTED ACTUAL LIMIT   compares the firmware's outputs (LIMIT: of full scale)
-//   quadsmc_fw_golden count TRACE BEGIN END TICKS   instructions per update from a QEMU exec trace
+//   quadsmc_fw_golden count TRACE BEGIN END UPDATE_BEGIN UPDATE_END TICKS   instructions per update from a QEMU exec trace
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -159,27 +159,39 @@ int compare(const std::string& expected_path, const std::string& actual_path, do
   return overall <= limit && status_differs == 0 ? 0 : 1;
 }
 
-int count(const std::string& trace_path, std::uint32_t begin, std::uint32_t end, long ticks) {
+// Instructions from the outer markers (the whole loop over the ticks, the example's copying
+// included) and inside the inner ones (the controller's update alone), per tick.
+int count(const std::string& trace_path, const std::uint32_t markers[4], long ticks) {
   // QEMU -d exec,nochain -singlestep: one "Trace ...: 0x... [xxxxxxxx/ADDR/...]" line per instruction
+  const std::uint32_t outer_begin = markers[0], outer_end = markers[1], inner_begin = markers[2], inner_end = markers[3];
   std::ifstream in(trace_path);
   std::string line;
-  bool inside = false;
-  long executed = 0;
-  while (std::getline(in, line)) {
+  bool outer = false, inner = false, done = false;
+  long executed = 0, in_update = 0, updates = 0;
+  while (!done && std::getline(in, line)) {
     const auto open = line.find('[');
     if (line.rfind("Trace", 0) != 0 || open == std::string::npos) continue;
     const auto slash = line.find('/', open);
     if (slash == std::string::npos) continue;
     const std::uint32_t pc = std::uint32_t(std::strtoul(line.c_str() + slash + 1, nullptr, 16));
-    if (!inside && pc == begin) inside = true;
-    if (inside) ++executed;
-    if (inside && pc == end) break;
+    if (!outer && pc == outer_begin) outer = true;
+    if (!outer) continue;
+    ++executed;
+    if (pc == inner_begin) {
+      inner = true;
+      ++updates;
+    } else if (pc == inner_end) {
+      inner = false;
+    } else if (inner) {
+      ++in_update;
+    }
+    done = pc == outer_end;
   }
-  if (!inside || ticks <= 0) {
-    std::printf("FAIL: marker not found in the trace\n");
+  if (!done || ticks <= 0 || updates != ticks) {
+    std::printf("FAIL: markers not found in the trace (%ld updates seen, %ld expected)\n", updates, ticks);
     return 1;
   }
-  std::printf("INSTRUCTIONS_PER_UPDATE %ld\n", executed / ticks);
+  std::printf("INSTRUCTIONS_PER_UPDATE %ld\nINSTRUCTIONS_PER_TICK_WITH_WRAPPER %ld\n", in_update / ticks, executed / ticks);
   return 0;
 }
 
@@ -189,10 +201,11 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   if (mode == "generate" && argc >= 3) return generate(argv[2], argc > 3 ? std::atoi(argv[3]) : 400);
   if (mode == "compare" && argc == 5) return compare(argv[2], argv[3], std::atof(argv[4]));
-  if (mode == "count" && argc == 6) {
-    return count(argv[2], std::uint32_t(std::strtoul(argv[3], nullptr, 16)), std::uint32_t(std::strtoul(argv[4], nullptr, 16)),
-                 std::atol(argv[5]));
+  if (mode == "count" && argc == 8) {
+    std::uint32_t markers[4];
+    for (int i = 0; i < 4; ++i) markers[i] = std::uint32_t(std::strtoul(argv[3 + i], nullptr, 16));
+    return count(argv[2], markers, std::atol(argv[7]));
   }
-  std::fprintf(stderr, "usage: quadsmc_fw_golden generate DIR [TICKS] | compare EXPECTED ACTUAL LIMIT | count TRACE BEGIN END TICKS\n");
+  std::fprintf(stderr, "usage: quadsmc_fw_golden generate DIR [TICKS] | compare EXPECTED ACTUAL LIMIT | count TRACE BEGIN END UPDATE_BEGIN UPDATE_END TICKS\n");
   return 2;
 }
