@@ -8,6 +8,21 @@
 #error "quadsmc must not be compiled with fast-math or finite-math-only: they delete the NaN/infinity guards of the controller and break bit-reproducibility."
 #endif
 
+// Small functions of the controller's hot path that the compiler must not leave as calls at -O2
+// (the call and its argument shuffling cost as much as the body on a Cortex-M4F).
+#if defined(__GNUC__)
+#define QUADSMC_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define QUADSMC_ALWAYS_INLINE
+#endif
+
+// Fixed-count loops of the hot path, unrolled whatever the optimisation flags.
+#if defined(__GNUC__)
+#define QUADSMC_UNROLL _Pragma("GCC unroll 8")
+#else
+#define QUADSMC_UNROLL
+#endif
+
 #define QUADSMC_VERSION_MAJOR 0
 #define QUADSMC_VERSION_MINOR 1
 #define QUADSMC_VERSION_PATCH 0

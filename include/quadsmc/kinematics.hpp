@@ -14,7 +14,7 @@ namespace quadsmc {
 template <class Scalar>
 struct AttitudeTrig {
   Scalar s_theta, c_theta, s_phi, c_phi;
-  static AttitudeTrig from(Scalar theta, Scalar phi) {
+  static QUADSMC_ALWAYS_INLINE AttitudeTrig from(Scalar theta, Scalar phi) {
     const SinCos<Scalar> t = sin_cos(theta), p = sin_cos(phi);
     return {t.sin, t.cos, p.sin, p.cos};
   }

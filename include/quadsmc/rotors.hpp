@@ -117,7 +117,8 @@ struct MixerConstants {
 /// yaw torque, which is scaled down last. Never a negative thrust.
 /// Non-finite requests must be filtered by the caller (the controller does).
 template <class Scalar>
-MixerOutput<Scalar> mix(const MixerConstants<Scalar>& c, Scalar thrust, const Vector3<Scalar>& torque) {
+inline QUADSMC_ALWAYS_INLINE MixerOutput<Scalar> mix(const MixerConstants<Scalar>& c, Scalar thrust,
+                                                     const Vector3<Scalar>& torque) {
   using std::sqrt;
   const Scalar force_max = c.force_max;
   std::uint32_t flags = mixer_ok;
@@ -166,6 +167,7 @@ MixerOutput<Scalar> mix(const MixerConstants<Scalar>& c, Scalar thrust, const Ve
   }
 
   MixerOutput<Scalar> out;
+  QUADSMC_UNROLL
   for (int i = 0; i < 4; ++i) {
     // clamp guards the last rounding of the sums above
     out.rotor_force[i] = clamp(base[i] + ((i % 2 == 0) ? yaw_applied : -yaw_applied), Scalar(0), force_max);

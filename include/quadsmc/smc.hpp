@@ -308,7 +308,8 @@ class SlidingModeController {
 
     const SmcGains<Scalar>& g = config_.gains;
     const SmcLimits<Scalar>& lim = config_.limits;
-    const auto law = [&](int channel, Scalar error, Scalar error_rate, Scalar ref_accel, Scalar& surface) {
+    const auto law = [&](int channel, Scalar error, Scalar error_rate, Scalar ref_accel,
+                         Scalar& surface) QUADSMC_ALWAYS_INLINE {
       // S = edot + lambda e (+ lambda_I int e);  v = xdd_d + lambda edot (+ lambda_I e) + k sw(S)
       // (eq. (25), sign corrected in MODEL.md; the integral term is off by default)
       const Scalar lambda = g.lambda[channel];
@@ -335,6 +336,7 @@ class SlidingModeController {
     const Vector3<Scalar> pos_error = sp.position - position(state);
     const Vector3<Scalar> vel_error = sp.velocity - velocity(state);
     Vector3<Scalar> accel;
+    QUADSMC_UNROLL
     for (int i = 0; i < 3; ++i) accel[i] = law(Channel::x + i, pos_error[i], vel_error[i], sp.acceleration[i], out.surface[i]);
     accel[2] += vehicle_.gravity;
     if (!(accel[2] >= lim.min_vertical_accel)) {
@@ -395,6 +397,7 @@ class SlidingModeController {
       }
       const Scalar decay = dt_valid ? filter_decay_ : Scalar(1);
       const Scalar elapsed = dt_valid ? dt : Scalar(0);
+      QUADSMC_UNROLL
       for (int i = 0; i < 2; ++i) {
         ref_angle[i] = filter_angle_[i];
         ref_rate[i] = filter_rate_[i];
@@ -437,7 +440,7 @@ class SlidingModeController {
 
     out.thrust_request = thrust;
     out.torque_request = torque;
-    if (!(isfinite(thrust) && all_finite(torque) && all_finite(integral_))) {
+    if (!(isfinite(thrust) && all_finite(torque) && (!has_integral_ || all_finite(integral_)))) {
       integral_.setZero();
       return fallback(out, status | status_internal_nonfinite);
     }
@@ -455,6 +458,7 @@ class SlidingModeController {
   // Finite and within the plausibility limits.
   bool state_in_range(const BodyState<Scalar>& s) const {
     Check check;
+    QUADSMC_UNROLL
     for (int i = 0; i < 3; ++i) {
       check.check(s[2 * i], position_bound_);
       check.check(s[2 * i + 1], speed_bound_);
@@ -468,6 +472,7 @@ class SlidingModeController {
     check.check(s.yaw, angle_bound_);
     check.check(s.yaw_rate, rate_bound_);
     check.check(s.yaw_accel, rate_bound_);
+    QUADSMC_UNROLL
     for (int i = 0; i < 3; ++i) {
       check.check(s.position[i], position_bound_);
       check.check(s.velocity[i], speed_bound_);
@@ -481,18 +486,17 @@ class SlidingModeController {
               const Vector4<Scalar>* measured_rotor_speed) const {
     const RotorParams<Scalar>& r = vehicle_.rotor;
     // Requests bounded to what the rotors can produce, so the mixer sees finite numbers.
-    const Scalar roll_pitch_max = roll_pitch_max_, yaw_max = yaw_max_;
-    Vector3<Scalar> bounded;
+    const Scalar bound[3] = {roll_pitch_max_, roll_pitch_max_, yaw_max_};
+    Vector3<Scalar> bounded = torque;
+    QUADSMC_UNROLL
     for (int i = 0; i < 3; ++i) {
-      const Scalar bound = i < 2 ? roll_pitch_max : yaw_max;
-      bounded[i] = torque[i];
-      if (torque[i] > bound) {
-        bounded[i] = bound;
-      } else if (torque[i] < -bound) {
-        bounded[i] = -bound;
-      }
-      if (!(bounded[i] <= torque[i] && bounded[i] >= torque[i])) {
-        status |= i < 2 ? status_roll_pitch_saturated : status_yaw_saturated;
+      const std::uint32_t saturated = i < 2 ? status_roll_pitch_saturated : status_yaw_saturated;
+      if (torque[i] > bound[i]) {
+        bounded[i] = bound[i];
+        status |= saturated;
+      } else if (torque[i] < -bound[i]) {
+        bounded[i] = -bound[i];
+        status |= saturated;
       }
     }
     const Scalar thrust_bounded = clamp(thrust, Scalar(0), Scalar(4) * mixer_.force_max);
@@ -508,20 +512,25 @@ class SlidingModeController {
     bool feedback_valid = feedback;
     if (feedback) {
       Check check;
+      QUADSMC_UNROLL
       for (int i = 0; i < 4; ++i) check.check((*measured_rotor_speed)[i], rotor_speed_bound_);
       feedback_valid = check.ok();
     }
     if (feedback && !feedback_valid) status |= status_rotor_feedback_invalid;
     const Scalar speed_gain = feedback_valid ? config_.limits.rotor_speed_gain : Scalar(0);
+    // read once: the stores to `out` below could alias them as far as the compiler knows
+    const Scalar friction_const = r.friction_const, friction_lin = r.friction_lin, friction_quad = r.friction_quad;
+    const Scalar voltage_max = r.voltage_max, inv_motor_gain = inv_motor_gain_;
+    QUADSMC_UNROLL
     for (int i = 0; i < 4; ++i) {
       // eq. (14) inverted for wdot = k_w (w_cmd - w): V = (k_w (w_cmd - w) + beta0 + beta1 w + beta2 w^2) / b,
       // with w the measured speed; without a valid reading, w = w_cmd (steady-state feed-forward)
       const Scalar command = out.rotor_speed[i];
       Scalar speed = command;
       if (feedback_valid) speed = (*measured_rotor_speed)[i] > Scalar(0) ? (*measured_rotor_speed)[i] : Scalar(0);
-      const Scalar v = (speed_gain * (command - speed) + r.friction_const + (r.friction_lin + r.friction_quad * speed) * speed) *
-                       inv_motor_gain_;
-      out.voltage[i] = command > Scalar(0) || feedback_valid ? clamp(v, Scalar(0), r.voltage_max) : Scalar(0);
+      const Scalar v =
+          (speed_gain * (command - speed) + friction_const + (friction_lin + friction_quad * speed) * speed) * inv_motor_gain;
+      out.voltage[i] = command > Scalar(0) || feedback_valid ? clamp(v, Scalar(0), voltage_max) : Scalar(0);
     }
     out.status = status;
   }

@@ -31,7 +31,7 @@ struct SinCos {
 namespace detail {
 
 // sin and cos of r in [-pi/4, pi/4] (slightly beyond is fine), and the quadrant.
-inline SinCos<double> sin_cos_kernel(double r) {
+inline QUADSMC_ALWAYS_INLINE SinCos<double> sin_cos_kernel(double r) {
   const double z = r * r;
   // fdlibm __kernel_sin: r + r^3 (S1 + z S2 + ... + z^5 S6)
   const double sin_poly = 8.33333333332248946124e-03 +
@@ -52,7 +52,7 @@ inline SinCos<double> sin_cos_kernel(double r) {
   return {s, c};
 }
 
-inline SinCos<float> sin_cos_kernel(float r) {
+inline QUADSMC_ALWAYS_INLINE SinCos<float> sin_cos_kernel(float r) {
   const float z = r * r;
   // cephes sinf / cosf polynomials on [-pi/4, pi/4]
   const float s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
@@ -102,7 +102,7 @@ constexpr bool fast_trig = std::is_same<Scalar, float>::value || std::is_same<Sc
 
 /// sin(x) and cos(x) with one shared range reduction.
 template <class Scalar>
-SinCos<Scalar> sin_cos(Scalar x) {
+inline QUADSMC_ALWAYS_INLINE SinCos<Scalar> sin_cos(Scalar x) {
   using std::cos;
   using std::sin;
   if constexpr (detail::fast_trig<Scalar>) {
@@ -127,7 +127,7 @@ SinCos<Scalar> sin_cos(Scalar x) {
 
 /// atan(x), in (-pi/2, pi/2).
 template <class Scalar>
-Scalar arctan(Scalar x) {
+inline QUADSMC_ALWAYS_INLINE Scalar arctan(Scalar x) {
   using std::atan;
   if constexpr (std::is_same<Scalar, double>::value) {
     // fdlibm s_atan.c: reduce |x| to [0, 7/16] around atan(0.5), atan(1), atan(1.5), atan(inf)
