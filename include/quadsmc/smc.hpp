@@ -521,16 +521,24 @@ class SlidingModeController {
     // read once: the stores to `out` below could alias them as far as the compiler knows
     const Scalar friction_const = r.friction_const, friction_lin = r.friction_lin, friction_quad = r.friction_quad;
     const Scalar voltage_max = r.voltage_max, inv_motor_gain = inv_motor_gain_;
-    QUADSMC_UNROLL
-    for (int i = 0; i < 4; ++i) {
-      // eq. (14) inverted for wdot = k_w (w_cmd - w): V = (k_w (w_cmd - w) + beta0 + beta1 w + beta2 w^2) / b,
-      // with w the measured speed; without a valid reading, w = w_cmd (steady-state feed-forward)
-      const Scalar command = out.rotor_speed[i];
-      Scalar speed = command;
-      if (feedback_valid) speed = (*measured_rotor_speed)[i] > Scalar(0) ? (*measured_rotor_speed)[i] : Scalar(0);
+    // eq. (14) inverted for wdot = k_w (w_cmd - w): V = (k_w (w_cmd - w) + beta0 + beta1 w + beta2 w^2) / b
+    const auto voltage = [&](Scalar command, Scalar speed) QUADSMC_ALWAYS_INLINE {
       const Scalar v =
           (speed_gain * (command - speed) + friction_const + (friction_lin + friction_quad * speed) * speed) * inv_motor_gain;
-      out.voltage[i] = command > Scalar(0) || feedback_valid ? clamp(v, Scalar(0), voltage_max) : Scalar(0);
+      return clamp(v, Scalar(0), voltage_max);
+    };
+    if (feedback_valid) {  // w measured, negative readings counted as 0
+      QUADSMC_UNROLL
+      for (int i = 0; i < 4; ++i) {
+        const Scalar measured = (*measured_rotor_speed)[i];
+        out.voltage[i] = voltage(out.rotor_speed[i], measured > Scalar(0) ? measured : Scalar(0));
+      }
+    } else {  // steady-state feed-forward, w = w_cmd; a stopped rotor gets 0 V
+      QUADSMC_UNROLL
+      for (int i = 0; i < 4; ++i) {
+        const Scalar command = out.rotor_speed[i];
+        out.voltage[i] = command > Scalar(0) ? voltage(command, command) : Scalar(0);
+      }
     }
     out.status = status;
   }
