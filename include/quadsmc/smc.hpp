@@ -308,13 +308,17 @@ class SlidingModeController {
 
     const SmcGains<Scalar>& g = config_.gains;
     const SmcLimits<Scalar>& lim = config_.limits;
+    // local copies, kept in registers across the stores to `out` below
+    const bool with_integral = has_integral_;
+    const SwitchingFunction switching_kind = g.switching;
     const auto law = [&](int channel, Scalar error, Scalar error_rate, Scalar ref_accel,
                          Scalar& surface) QUADSMC_ALWAYS_INLINE {
       // S = edot + lambda e (+ lambda_I int e);  v = xdd_d + lambda edot (+ lambda_I e) + k sw(S)
       // (eq. (25), sign corrected in MODEL.md; the integral term is off by default)
       const Scalar lambda = g.lambda[channel];
-      const Scalar ki = has_integral_ ? g.integral[channel] : Scalar(0);
-      Scalar integral_term = Scalar(0);
+      Scalar s = error_rate + lambda * error;
+      Scalar v = ref_accel + lambda * error_rate;
+      const Scalar ki = with_integral ? g.integral[channel] : Scalar(0);
       if (ki > Scalar(0)) {
         // conditional integration: only near the surface (|S| < Phi, not while reaching it),
         // and frozen while the last output was saturated or dt is bad
@@ -323,13 +327,14 @@ class SlidingModeController {
         if (integrate_ && dt_valid && near) integral_[channel] += error * dt;
         const Scalar bound = lim.max_integral_accel / ki;
         integral_[channel] = clamp(integral_[channel], -bound, bound);
-        integral_term = ki * integral_[channel];
+        s += ki * integral_[channel];
+        v += ki * error;
       }
-      surface = error_rate + lambda * error + integral_term;
-      const Scalar switched = g.switching == SwitchingFunction::saturation
-                                  ? clamp(surface * inv_boundary_layer_[channel], Scalar(-1), Scalar(1))
-                                  : switching(g.switching, surface, g.boundary_layer[channel]);
-      return ref_accel + lambda * error_rate + ki * error + g.k[channel] * switched;
+      surface = s;
+      const Scalar switched = switching_kind == SwitchingFunction::saturation
+                                  ? clamp(s * inv_boundary_layer_[channel], Scalar(-1), Scalar(1))
+                                  : switching(switching_kind, s, g.boundary_layer[channel]);
+      return v + g.k[channel] * switched;
     };
 
     // Position laws, eq. (25): u_x, u_y, U_z = ... + g.
@@ -499,8 +504,8 @@ class SlidingModeController {
         status |= saturated;
       }
     }
-    const Scalar thrust_bounded = clamp(thrust, Scalar(0), Scalar(4) * mixer_.force_max);
-    const MixerOutput<Scalar> mixed = mix(mixer_, thrust_bounded, bounded);
+    // the mixer fits any finite collective thrust to the rotor range (and says when it had to)
+    const MixerOutput<Scalar> mixed = mix(mixer_, thrust, bounded);
     if (mixed.saturation & mixer_thrust_clipped) status |= status_thrust_saturated;
     if (mixed.saturation & mixer_roll_pitch_scaled) status |= status_roll_pitch_saturated;
     if (mixed.saturation & mixer_yaw_scaled) status |= status_yaw_saturated;
