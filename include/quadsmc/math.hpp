@@ -34,6 +34,22 @@ constexpr Scalar clamp(Scalar value, Scalar lo, Scalar hi) {
   return value < lo ? lo : (value > hi ? hi : value);
 }
 
+/// Square root of an argument that is >= 0 by construction. On an FPU with single precision
+/// (Cortex-M4F and the like) it is the VSQRT instruction alone, without the errno branch a
+/// compiler puts around std::sqrt; elsewhere std::sqrt. The same IEEE result either way.
+template <class Scalar>
+inline QUADSMC_ALWAYS_INLINE Scalar sqrt_nonnegative(Scalar x) {
+#if defined(__GNUC__) && defined(__ARM_FP) && (__ARM_FP & 4)
+  if constexpr (std::is_same<Scalar, float>::value) {
+    float root;
+    __asm__("vsqrt.f32 %0, %1" : "=t"(root) : "t"(x));
+    return root;
+  }
+#endif
+  using std::sqrt;
+  return sqrt(x);
+}
+
 /// Wraps an angle to (-pi, pi]. A non-finite input is returned unchanged.
 template <class Scalar>
 Scalar wrap_pi(Scalar angle) {

@@ -119,7 +119,7 @@ struct MixerConstants {
 template <class Scalar>
 inline QUADSMC_ALWAYS_INLINE MixerOutput<Scalar> mix(const MixerConstants<Scalar>& c, Scalar thrust,
                                                      const Vector3<Scalar>& torque) {
-  using std::sqrt;
+  using std::fabs;
   const Scalar force_max = c.force_max;
   std::uint32_t flags = mixer_ok;
 
@@ -128,8 +128,8 @@ inline QUADSMC_ALWAYS_INLINE MixerOutput<Scalar> mix(const MixerConstants<Scalar
   // a = max(|tau_y|, |tau_x|) / (2 l).
   Scalar pitch = torque[1] * c.half_inv_arm;  // F3 - F1 = 2 pitch
   Scalar roll = torque[0] * c.half_inv_arm;   // F2 - F4 = 2 roll
-  const Scalar pitch_abs = pitch < Scalar(0) ? -pitch : pitch;
-  const Scalar roll_abs = roll < Scalar(0) ? -roll : roll;
+  const Scalar pitch_abs = fabs(pitch);
+  const Scalar roll_abs = fabs(roll);
   Scalar spread = pitch_abs > roll_abs ? pitch_abs : roll_abs;  // half the roll/pitch range
   if (Scalar(2) * spread > force_max) {
     const Scalar scale = force_max / (Scalar(2) * spread);
@@ -153,7 +153,7 @@ inline QUADSMC_ALWAYS_INLINE MixerOutput<Scalar> mix(const MixerConstants<Scalar
   const Scalar yaw = torque[2] * c.inv_yaw_share;
   const Scalar base[4] = {collective - pitch, collective + roll, collective + pitch, collective - roll};
   const bool raises_13 = yaw > Scalar(0);
-  const Scalar yaw_abs = raises_13 ? yaw : -yaw;
+  const Scalar yaw_abs = fabs(yaw);
   const Scalar up_a = force_max - (raises_13 ? base[0] : base[1]), up_b = force_max - (raises_13 ? base[2] : base[3]);
   const Scalar down_a = raises_13 ? base[1] : base[0], down_b = raises_13 ? base[3] : base[2];
   Scalar room = up_a < up_b ? up_a : up_b;
@@ -171,7 +171,7 @@ inline QUADSMC_ALWAYS_INLINE MixerOutput<Scalar> mix(const MixerConstants<Scalar
   for (int i = 0; i < 4; ++i) {
     // clamp guards the last rounding of the sums above
     out.rotor_force[i] = clamp(base[i] + ((i % 2 == 0) ? yaw_applied : -yaw_applied), Scalar(0), force_max);
-    out.rotor_speed[i] = sqrt(out.rotor_force[i] * c.inv_thrust_coeff);
+    out.rotor_speed[i] = sqrt_nonnegative(out.rotor_force[i] * c.inv_thrust_coeff);
   }
   // what these forces produce, eqs. (9)-(12)
   const Vector4<Scalar>& f = out.rotor_force;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "quadsmc/kinematics.hpp"
 #include "quadsmc/math.hpp"
@@ -289,14 +290,21 @@ class SlidingModeController {
     std::uint32_t status = status_ok;
     const bool setpoint_valid = setpoint_in_range(setpoint_in);
     if (!setpoint_valid) status |= setpoint_finite(setpoint_in) ? status_setpoint_out_of_range : status_setpoint_nonfinite;
-    const bool dt_valid = isfinite(dt) && dt > Scalar(0) && dt <= config_.limits.max_dt;
+    // quiet comparisons: false for NaN, and no FP exception for it
+    const bool dt_valid = std::isgreater(dt, Scalar(0)) && std::islessequal(dt, config_.limits.max_dt);
     if (!dt_valid) status |= status_dt_invalid;
     if (!state_in_range(state)) {
       return fallback(out, status | (all_finite(state) ? status_state_out_of_range : status_state_nonfinite));
     }
 
     if (setpoint_valid) {
-      setpoint_ = setpoint_in;
+      // a block copy of each vector (the held setpoint: a later invalid one falls back on it)
+      std::memcpy(setpoint_.position.data(), setpoint_in.position.data(), sizeof(Scalar) * 3);
+      std::memcpy(setpoint_.velocity.data(), setpoint_in.velocity.data(), sizeof(Scalar) * 3);
+      std::memcpy(setpoint_.acceleration.data(), setpoint_in.acceleration.data(), sizeof(Scalar) * 3);
+      setpoint_.yaw = setpoint_in.yaw;
+      setpoint_.yaw_rate = setpoint_in.yaw_rate;
+      setpoint_.yaw_accel = setpoint_in.yaw_accel;
       have_setpoint_ = true;
     } else if (!have_setpoint_) {  // nothing valid yet: hold the current position and heading
       setpoint_ = Setpoint<Scalar>{};
@@ -349,7 +357,7 @@ class SlidingModeController {
       status |= status_vertical_accel_limited;
     }
     // Tilt limit: |(u_x, u_y)| <= U_z tan(max_tilt), direction kept.
-    const Scalar horizontal = sqrt(accel[0] * accel[0] + accel[1] * accel[1]);
+    const Scalar horizontal = sqrt_nonnegative(accel[0] * accel[0] + accel[1] * accel[1]);
     const Scalar horizontal_max = accel[2] * tan_max_tilt_;
     if (horizontal > horizontal_max) {
       const Scalar scale = horizontal_max / horizontal;
@@ -377,7 +385,7 @@ class SlidingModeController {
       const Scalar left = -yaw.sin * accel[0] + yaw.cos * accel[1];
       theta_desired = arctan(forward / accel[2]);
       // atan2(-left, r) with r > 0 (U_z >= min_vertical_accel > 0)
-      phi_desired = arctan(-left / sqrt(forward * forward + accel[2] * accel[2]));
+      phi_desired = arctan(-left / sqrt_nonnegative(forward * forward + accel[2] * accel[2]));
     }
     theta_desired = clamp(theta_desired, -lim.max_tilt, lim.max_tilt);
     phi_desired = clamp(phi_desired, -lim.max_tilt, lim.max_tilt);
@@ -396,7 +404,7 @@ class SlidingModeController {
       const Scalar wn = lim.command_filter_frequency;
       const Scalar target[2] = {theta_desired, phi_desired};
       // Exact step of xdd_f = wn^2 (r - x_f) - 2 wn xd_f with r held: stable for any dt.
-      if (dt_valid && !(dt <= filter_dt_ && dt >= filter_dt_)) {  // exp only when the period changes
+      if (dt_valid && std::islessgreater(dt, filter_dt_)) {  // exp only when the period changes
         filter_dt_ = dt;
         filter_decay_ = exp(-wn * dt);
       }
@@ -463,7 +471,6 @@ class SlidingModeController {
   // Finite and within the plausibility limits.
   bool state_in_range(const BodyState<Scalar>& s) const {
     Check check;
-    QUADSMC_UNROLL
     for (int i = 0; i < 3; ++i) {
       check.check(s[2 * i], position_bound_);
       check.check(s[2 * i + 1], speed_bound_);
@@ -477,7 +484,6 @@ class SlidingModeController {
     check.check(s.yaw, angle_bound_);
     check.check(s.yaw_rate, rate_bound_);
     check.check(s.yaw_accel, rate_bound_);
-    QUADSMC_UNROLL
     for (int i = 0; i < 3; ++i) {
       check.check(s.position[i], position_bound_);
       check.check(s.velocity[i], speed_bound_);
@@ -495,13 +501,9 @@ class SlidingModeController {
     Vector3<Scalar> bounded = torque;
     QUADSMC_UNROLL
     for (int i = 0; i < 3; ++i) {
-      const std::uint32_t saturated = i < 2 ? status_roll_pitch_saturated : status_yaw_saturated;
-      if (torque[i] > bound[i]) {
-        bounded[i] = bound[i];
-        status |= saturated;
-      } else if (torque[i] < -bound[i]) {
-        bounded[i] = -bound[i];
-        status |= saturated;
+      if (std::fabs(torque[i]) > bound[i]) {
+        bounded[i] = std::copysign(bound[i], torque[i]);
+        status |= i < 2 ? status_roll_pitch_saturated : status_yaw_saturated;
       }
     }
     // the mixer fits any finite collective thrust to the rotor range (and says when it had to)

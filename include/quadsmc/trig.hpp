@@ -108,13 +108,14 @@ inline QUADSMC_ALWAYS_INLINE SinCos<Scalar> sin_cos(Scalar x) {
   if constexpr (detail::fast_trig<Scalar>) {
     using R = detail::TrigReduction<Scalar>;
     // !(|x| <= range) is also true for NaN; fabs and the quiet comparison raise no exception for it
-    if (!std::islessequal(std::fabs(x), R::fast_range)) return detail::sin_cos_outside_fast_range(x);
     // on |x|, the sign put back at the end: sin odd and cos even bit for bit, sin(-0) = -0
     const Scalar a = std::fabs(x);
-    if (a <= Scalar(0.7853981633974483)) {  // |x| <= pi/4 (attitude angles): n = 0, the same bits
+    // quiet comparisons: false for NaN, which goes to the slow path
+    if (std::islessequal(a, Scalar(0.7853981633974483))) {  // |x| <= pi/4 (attitude angles): n = 0, the same bits
       const SinCos<Scalar> k = detail::sin_cos_kernel(a);
       return {std::signbit(x) ? -k.sin : k.sin, k.cos};
     }
+    if (!std::islessequal(a, R::fast_range)) return detail::sin_cos_outside_fast_range(x);
     const Scalar n = (a * R::two_over_pi + R::round_shift) - R::round_shift;  // nearest integer to |x| 2/pi
     const Scalar r = ((a - n * R::pio2_1) - n * R::pio2_2) - n * R::pio2_3;   // |x| - n pi/2, |r| <= pi/4
     const SinCos<Scalar> k = detail::sin_cos_kernel(r);
