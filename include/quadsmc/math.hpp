@@ -34,6 +34,15 @@ constexpr Scalar clamp(Scalar value, Scalar lo, Scalar hi) {
   return value < lo ? lo : (value > hi ? hi : value);
 }
 
+/// clamp(value, -bound, bound) for bound >= 0, in one test of |value| (the common case
+/// inside the bound costs one comparison).
+template <class Scalar>
+inline QUADSMC_ALWAYS_INLINE Scalar clamp_abs(Scalar value, Scalar bound) {
+  using std::copysign;
+  using std::fabs;
+  return fabs(value) > bound ? copysign(bound, value) : value;
+}
+
 /// Square root of an argument that is >= 0 by construction. On an FPU with single precision
 /// (Cortex-M4F and the like) it is the VSQRT instruction alone, without the errno branch a
 /// compiler puts around std::sqrt; elsewhere std::sqrt. The same IEEE result either way.

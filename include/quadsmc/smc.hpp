@@ -340,7 +340,7 @@ class SlidingModeController {
       }
       surface = s;
       const Scalar switched = switching_kind == SwitchingFunction::saturation
-                                  ? clamp(s * inv_boundary_layer_[channel], Scalar(-1), Scalar(1))
+                                  ? clamp_abs(s * inv_boundary_layer_[channel], Scalar(1))
                                   : switching(switching_kind, s, g.boundary_layer[channel]);
       return v + g.k[channel] * switched;
     };
@@ -387,8 +387,8 @@ class SlidingModeController {
       // atan2(-left, r) with r > 0 (U_z >= min_vertical_accel > 0)
       phi_desired = arctan(-left / sqrt_nonnegative(forward * forward + accel[2] * accel[2]));
     }
-    theta_desired = clamp(theta_desired, -lim.max_tilt, lim.max_tilt);
-    phi_desired = clamp(phi_desired, -lim.max_tilt, lim.max_tilt);
+    theta_desired = clamp_abs(theta_desired, lim.max_tilt);
+    phi_desired = clamp_abs(phi_desired, lim.max_tilt);
 
     // Desired-angle derivatives (MODEL.md: the paper does not say how).
     Scalar ref_angle[2] = {theta_desired, phi_desired};
@@ -410,11 +410,12 @@ class SlidingModeController {
       }
       const Scalar decay = dt_valid ? filter_decay_ : Scalar(1);
       const Scalar elapsed = dt_valid ? dt : Scalar(0);
+      const Scalar wn_squared = wn * wn, two_wn = Scalar(2) * wn;
       QUADSMC_UNROLL
       for (int i = 0; i < 2; ++i) {
         ref_angle[i] = filter_angle_[i];
         ref_rate[i] = filter_rate_[i];
-        ref_accel[i] = wn * wn * (target[i] - filter_angle_[i]) - Scalar(2) * wn * filter_rate_[i];
+        ref_accel[i] = wn_squared * (target[i] - filter_angle_[i]) - two_wn * filter_rate_[i];
         const Scalar offset = filter_angle_[i] - target[i];
         const Scalar mode = filter_rate_[i] + wn * offset;
         filter_angle_[i] = target[i] + (offset + mode * elapsed) * decay;
