@@ -15,7 +15,8 @@ template <class Scalar>
 struct AttitudeTrig {
   Scalar s_theta, c_theta, s_phi, c_phi;
   static QUADSMC_ALWAYS_INLINE AttitudeTrig from(Scalar theta, Scalar phi) {
-    const SinCos<Scalar> t = sin_cos(theta), p = sin_cos(phi);
+    SinCos<Scalar> t, p;
+    sin_cos(theta, phi, t, p);
     return {t.sin, t.cos, p.sin, p.cos};
   }
 };

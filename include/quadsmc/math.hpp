@@ -65,7 +65,7 @@ Scalar wrap_pi(Scalar angle) {
   using std::floor;
   using std::isfinite;
   // already wrapped: returned as is (the quiet comparisons are false for NaN, and raise nothing)
-  if (std::isgreater(angle, -pi<Scalar>()) && std::islessequal(angle, pi<Scalar>())) return angle;
+  if (std::isless(std::fabs(angle), pi<Scalar>())) return angle;
   if (!isfinite(angle)) return angle;
   const Scalar two_pi = Scalar(2) * pi<Scalar>();
   // angle - 2 pi * floor((pi - angle) / 2 pi) lies in (-pi, pi] up to rounding

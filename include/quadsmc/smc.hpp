@@ -242,6 +242,7 @@ class SlidingModeController {
       angle_bound_ = Check::bound(l.max_angle);
       rate_bound_ = Check::bound(l.max_rate);
       rotor_speed_bound_ = Check::bound(Scalar(2) * speed_max_);
+      max_dt_bound_ = Check::bound(config_.limits.max_dt);
       mixer_ = MixerConstants<Scalar>::from(vehicle_, force_max_);
       inv_motor_gain_ = Scalar(1) / vehicle_.rotor.motor_gain;
       inv_boundary_layer_ = config_.gains.boundary_layer.cwiseInverse();
@@ -290,8 +291,7 @@ class SlidingModeController {
     std::uint32_t status = status_ok;
     const bool setpoint_valid = setpoint_in_range(setpoint_in);
     if (!setpoint_valid) status |= setpoint_finite(setpoint_in) ? status_setpoint_out_of_range : status_setpoint_nonfinite;
-    // quiet comparisons: false for NaN, and no FP exception for it
-    const bool dt_valid = std::isgreater(dt, Scalar(0)) && std::islessequal(dt, config_.limits.max_dt);
+    const bool dt_valid = dt_in_range(dt);
     if (!dt_valid) status |= status_dt_invalid;
     if (!state_in_range(state)) {
       return fallback(out, status | (all_finite(state) ? status_state_out_of_range : status_state_nonfinite));
@@ -459,8 +459,10 @@ class SlidingModeController {
       return fallback(out, status | status_internal_nonfinite);
     }
     finish(out, thrust, torque, status, measured_rotor_speed);
-    integrate_ = (out.status & (status_tilt_limited | status_vertical_accel_limited | status_thrust_saturated |
-                                status_roll_pitch_saturated)) == 0u;
+    if (with_integral) {
+      integrate_ = (out.status & (status_tilt_limited | status_vertical_accel_limited | status_thrust_saturated |
+                                  status_roll_pitch_saturated)) == 0u;
+    }
   }
 
  private:
@@ -468,6 +470,17 @@ class SlidingModeController {
     using std::isfinite;
     return all_finite(s.position) && all_finite(s.velocity) && all_finite(s.acceleration) && isfinite(s.yaw) &&
            isfinite(s.yaw_rate) && isfinite(s.yaw_accel);
+  }
+  // dt in (0, max_dt]. For float and double one unsigned comparison of bit patterns: positive
+  // floats order like their patterns, and +-0, negative numbers, infinity and NaN fall outside.
+  bool dt_in_range(Scalar dt) const {
+    if constexpr (detail::has_magnitude_bits<Scalar>) {
+      typename detail::MagnitudeBits<Scalar>::Bits bits;
+      std::memcpy(&bits, &dt, sizeof bits);
+      return bits - 1u < max_dt_bound_.value;
+    } else {
+      return std::isgreater(dt, Scalar(0)) && std::islessequal(dt, config_.limits.max_dt);
+    }
   }
   // Finite and within the plausibility limits.
   bool state_in_range(const BodyState<Scalar>& s) const {
@@ -579,6 +592,7 @@ class SlidingModeController {
   Scalar inv_motor_gain_ = Scalar(0);
   Vector6<Scalar> inv_boundary_layer_ = Vector6<Scalar>::Zero();  // 1 / Phi of each channel
   bool has_integral_ = false;                                      // any lambda_I > 0
+  typename Check::Bound max_dt_bound_{};                           // limits.max_dt as a bit pattern (float, double)
   Scalar filter_dt_ = Scalar(-1), filter_decay_ = Scalar(1);  // exp(-wn dt) for the last dt
   Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
   Scalar filter_angle_[2];  // command filter: theta_ref, phi_ref (rad)

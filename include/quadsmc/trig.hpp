@@ -130,6 +130,24 @@ inline QUADSMC_ALWAYS_INLINE SinCos<Scalar> sin_cos(Scalar x) {
   }
 }
 
+/// sin_cos of two angles: when both are within pi/4 (pitch and roll in flight) the two kernels
+/// run side by side, sharing their constants; the same bits as two sin_cos calls.
+template <class Scalar>
+inline QUADSMC_ALWAYS_INLINE void sin_cos(Scalar x, Scalar y, SinCos<Scalar>& of_x, SinCos<Scalar>& of_y) {
+  if constexpr (detail::fast_trig<Scalar>) {
+    const Scalar ax = std::fabs(x), ay = std::fabs(y);
+    const Scalar quarter_pi = Scalar(0.7853981633974483);
+    if (std::islessequal(ax, quarter_pi) && std::islessequal(ay, quarter_pi)) {
+      const SinCos<Scalar> kx = detail::sin_cos_kernel(ax), ky = detail::sin_cos_kernel(ay);
+      of_x = {std::signbit(x) ? -kx.sin : kx.sin, kx.cos};
+      of_y = {std::signbit(y) ? -ky.sin : ky.sin, ky.cos};
+      return;
+    }
+  }
+  of_x = sin_cos(x);
+  of_y = sin_cos(y);
+}
+
 /// atan(x), in (-pi/2, pi/2).
 template <class Scalar>
 inline QUADSMC_ALWAYS_INLINE Scalar arctan(Scalar x) {
