@@ -140,7 +140,7 @@ target_compile_options(quadsmc_fw_golden PRIVATE -ffp-contract=off)  # as the fi
 # 2080) is held to a regression ceiling: it is NOT yet the 1000 a flight build aims for, a gap
 # tracked in the project's issues. Lower the ceiling as the code gets leaner, never raise it quietly.
 set(QUADSMC_FW_MAX_STACK 512 CACHE STRING "stack budget of one controller update on the target (bytes)")
-set(QUADSMC_FW_MAX_INSTRUCTIONS 1700 CACHE STRING "instruction ceiling of one controller update on the target (regression guard; the issue budget is 1000)")
+set(QUADSMC_FW_MAX_INSTRUCTIONS 1000 CACHE STRING "instruction budget of one controller update on the target (Cortex-M4F, -O2)")
 find_program(ARM_GCC arm-none-eabi-gcc)
 find_program(QEMU_ARM qemu-system-arm)
 if(ARM_GCC AND QEMU_ARM)

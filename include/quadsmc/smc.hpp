@@ -244,7 +244,13 @@ class SlidingModeController {
       rotor_speed_bound_ = Check::bound(Scalar(2) * speed_max_);
       max_dt_bound_ = Check::bound(config_.limits.max_dt);
       mixer_ = MixerConstants<Scalar>::from(vehicle_, force_max_);
-      inv_motor_gain_ = Scalar(1) / vehicle_.rotor.motor_gain;
+      // eq. (14) solved for V, divided through by b once: V = g/b (w_cmd - w) + beta0/b + (beta1/b + beta2/b w) w
+      const Scalar inv_motor_gain = Scalar(1) / vehicle_.rotor.motor_gain;
+      voltage_coeff_[0] = config_.limits.rotor_speed_gain * inv_motor_gain;
+      voltage_coeff_[1] = vehicle_.rotor.friction_const * inv_motor_gain;
+      voltage_coeff_[2] = vehicle_.rotor.friction_lin * inv_motor_gain;
+      voltage_coeff_[3] = vehicle_.rotor.friction_quad * inv_motor_gain;
+      speed_feedback_enabled_ = config_.limits.rotor_speed_gain > Scalar(0);
       inv_boundary_layer_ = config_.gains.boundary_layer.cwiseInverse();
       has_integral_ = (config_.gains.integral.array() > Scalar(0)).any();
     }
@@ -376,8 +382,9 @@ class SlidingModeController {
     Scalar theta_desired, phi_desired;
     if (config_.extraction == AttitudeExtraction::paper_model) {
       // eq. (33): phi_d = atan(u_y / U_z); eq. (34) corrected: theta_d = atan(-u_x cos(phi) / U_z)
-      phi_desired = arctan(accel[1] / accel[2]);
-      theta_desired = arctan(-accel[0] * trig.c_phi / accel[2]);
+      // (the quotients are finite: |u_x|, |u_y| are bounded and U_z >= min_vertical_accel > 0)
+      phi_desired = detail::arctan_not_nan(accel[1] / accel[2]);
+      theta_desired = detail::arctan_not_nan(-accel[0] * trig.c_phi / accel[2]);
     } else {
       // u R e3 = m a: in the yaw frame R e3 = (s_theta c_phi, -s_phi, c_theta c_phi) (MODEL.md)
       const SinCos<Scalar> yaw = sin_cos(psi);
@@ -528,7 +535,7 @@ class SlidingModeController {
     out.thrust = mixed.wrench.thrust;
     out.torque = mixed.wrench.torque;
     out.rotor_speed = mixed.rotor_speed;
-    const bool feedback = measured_rotor_speed != nullptr && config_.limits.rotor_speed_gain > Scalar(0);
+    const bool feedback = measured_rotor_speed != nullptr && speed_feedback_enabled_;
     // a speed reading must be finite and plausible (|w| <= 2 w_max), else it would overflow eq. (14)
     bool feedback_valid = feedback;
     if (feedback) {
@@ -538,14 +545,13 @@ class SlidingModeController {
       feedback_valid = check.ok();
     }
     if (feedback && !feedback_valid) status |= status_rotor_feedback_invalid;
-    const Scalar speed_gain = feedback_valid ? config_.limits.rotor_speed_gain : Scalar(0);
     // read once: the stores to `out` below could alias them as far as the compiler knows
-    const Scalar friction_const = r.friction_const, friction_lin = r.friction_lin, friction_quad = r.friction_quad;
-    const Scalar voltage_max = r.voltage_max, inv_motor_gain = inv_motor_gain_;
+    const Scalar speed_gain = feedback_valid ? voltage_coeff_[0] : Scalar(0);
+    const Scalar friction_const = voltage_coeff_[1], friction_lin = voltage_coeff_[2], friction_quad = voltage_coeff_[3];
+    const Scalar voltage_max = r.voltage_max;
     // eq. (14) inverted for wdot = k_w (w_cmd - w): V = (k_w (w_cmd - w) + beta0 + beta1 w + beta2 w^2) / b
     const auto voltage = [&](Scalar command, Scalar speed) QUADSMC_ALWAYS_INLINE {
-      const Scalar v =
-          (speed_gain * (command - speed) + friction_const + (friction_lin + friction_quad * speed) * speed) * inv_motor_gain;
+      const Scalar v = speed_gain * (command - speed) + friction_const + (friction_lin + friction_quad * speed) * speed;
       return clamp(v, Scalar(0), voltage_max);
     };
     if (feedback_valid) {  // w measured, negative readings counted as 0
@@ -589,9 +595,10 @@ class SlidingModeController {
   bool integrate_ = true;
   Scalar force_max_ = Scalar(0), speed_max_ = Scalar(0), roll_pitch_max_ = Scalar(0), yaw_max_ = Scalar(0), tan_max_tilt_ = Scalar(0);
   MixerConstants<Scalar> mixer_{};
-  Scalar inv_motor_gain_ = Scalar(0);
+  Scalar voltage_coeff_[4] = {};  // g/b (V s/rad), beta0/b (V), beta1/b (V s/rad), beta2/b (V s^2/rad^2)
   Vector6<Scalar> inv_boundary_layer_ = Vector6<Scalar>::Zero();  // 1 / Phi of each channel
   bool has_integral_ = false;                                      // any lambda_I > 0
+  bool speed_feedback_enabled_ = false;                            // limits.rotor_speed_gain > 0
   typename Check::Bound max_dt_bound_{};                           // limits.max_dt as a bit pattern (float, double)
   Scalar filter_dt_ = Scalar(-1), filter_decay_ = Scalar(1);  // exp(-wn dt) for the last dt
   Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)

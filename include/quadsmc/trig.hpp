@@ -148,9 +148,10 @@ inline QUADSMC_ALWAYS_INLINE void sin_cos(Scalar x, Scalar y, SinCos<Scalar>& of
   of_y = sin_cos(y);
 }
 
-/// atan(x), in (-pi/2, pi/2).
+namespace detail {
+/// atan(x) for x not NaN (infinity is fine).
 template <class Scalar>
-inline QUADSMC_ALWAYS_INLINE Scalar arctan(Scalar x) {
+inline QUADSMC_ALWAYS_INLINE Scalar arctan_not_nan(Scalar x) {
   using std::atan;
   if constexpr (std::is_same<Scalar, double>::value) {
     // fdlibm s_atan.c: reduce |x| to [0, 7/16] around atan(0.5), atan(1), atan(1.5), atan(inf)
@@ -158,7 +159,6 @@ inline QUADSMC_ALWAYS_INLINE Scalar arctan(Scalar x) {
                                           9.82793723247329054082e-01, 1.57079632679489655800e+00};
     static constexpr double atan_lo[4] = {2.26987774529616870924e-17, 3.06161699786838301793e-17,
                                           1.39033110312309984516e-17, 6.12323399573676603587e-17};
-    if (std::isnan(x)) return x;
     const bool negative = std::signbit(x);
     double a = negative ? -x : x;
     int id;
@@ -197,7 +197,6 @@ inline QUADSMC_ALWAYS_INLINE Scalar arctan(Scalar x) {
     return negative ? -result : result;
   } else if constexpr (std::is_same<Scalar, float>::value) {
     // cephes atanf: reduce to |a| <= tan(pi/8) around pi/4 and pi/2
-    if (std::isnan(x)) return x;
     const bool negative = std::signbit(x);
     float a = negative ? -x : x;
     float offset = 0.0f;
@@ -217,6 +216,14 @@ inline QUADSMC_ALWAYS_INLINE Scalar arctan(Scalar x) {
   } else {
     return atan(x);
   }
+}
+}  // namespace detail
+
+/// atan(x), in (-pi/2, pi/2); NaN for NaN.
+template <class Scalar>
+inline QUADSMC_ALWAYS_INLINE Scalar arctan(Scalar x) {
+  if (std::isnan(x)) return x;
+  return detail::arctan_not_nan(x);
 }
 
 }  // namespace quadsmc

@@ -92,7 +92,7 @@ message(STATUS "  controller object: text ${text} B, data ${data} B, bss ${bss} 
 message(STATUS "  stack of one update: ${stack_measured} B measured (painted stack, wrapper included), "
                "${stack_static} B static sum of the frames on its call chain (-fstack-usage; libm frames not included)")
 message(STATUS "  instructions per update: ${instructions} (SlidingModeController::update with everything it calls, "
-               "libm included; ceiling ${MAX_INSTRUCTIONS}, issue budget 1000); "
+               "libm included; budget ${MAX_INSTRUCTIONS}); "
                "${instructions_tick} per tick with the example's copying in and out")
 if(stack_measured GREATER MAX_STACK)
   message(FATAL_ERROR "stack ${stack_measured} B over the ceiling of ${MAX_STACK} B")
