@@ -19,12 +19,14 @@ namespace {
 template <class Scalar>
 struct Bench {
   PlantConfig<Scalar> plant;
+  Plant<Scalar> model;
   SlidingModeController<Scalar> controller;
   Reference<Scalar> reference;
   PlantState<Scalar> x;
-  explicit Bench(PlantModel model)
-      : plant{presets::paper<Scalar>(), model, RotorModel::dc_motor},
-        controller(plant.vehicle, presets::paper_config<Scalar>(model == PlantModel::paper
+  explicit Bench(PlantModel kind)
+      : plant{presets::paper<Scalar>(), kind, RotorModel::dc_motor},
+        model(plant),
+        controller(plant.vehicle, presets::paper_config<Scalar>(kind == PlantModel::paper
                                                                      ? AttitudeExtraction::paper_model
                                                                      : AttitudeExtraction::rigid_body)),
         x(hover_state(plant.vehicle, Vector3<Scalar>(Scalar(0.9), Scalar(0.1), Scalar(1)))) {
@@ -41,7 +43,7 @@ struct Bench {
     const ControlOutput<Scalar> o =
         controller.update(x.template head<StateIndex::body_size>(), reference(t), dt, &speed);
     ActuatorCommand<Scalar> cmd{o.rotor_speed, o.voltage};
-    const auto f = [&](Scalar, const PlantState<Scalar>& y) { return plant_derivative(plant, y, cmd); };
+    const auto f = [&](Scalar, const PlantState<Scalar>& y) { return this->model.derivative(y, cmd); };
     x = project_plant_state(rk4_step(f, t, x, dt));
   }
 };
@@ -84,7 +86,7 @@ void BM_Rk4PlantAndRotors(benchmark::State& state) {
   Bench<Scalar> b(state.range(0) == 0 ? PlantModel::paper : PlantModel::rigid_body);
   ActuatorCommand<Scalar> cmd;
   cmd.voltage.setConstant(Scalar(7.02));
-  const auto f = [&](Scalar, const PlantState<Scalar>& y) { return plant_derivative(b.plant, y, cmd); };
+  const auto f = [&](Scalar, const PlantState<Scalar>& y) { return b.model.derivative(y, cmd); };
   PlantState<Scalar> x = b.x;
   for (auto _ : state) {
     x = rk4_step(f, Scalar(0), x, Scalar(1e-3));

@@ -48,23 +48,25 @@ Vector4<Scalar> acting_rotor_speed(const PlantConfig<Scalar>& c, const PlantStat
                                        : Vector4<Scalar>(x.template segment<4>(StateIndex::rotor_speed_0));
 }
 
-/// d/dt of the plant state (body state of eq. (22) and, for dc_motor, the rotor speeds).
+/// d/dt of the plant state (body state of eq. (22) and, for dc_motor, the rotor speeds), with
+/// k = BodyConstants::from(c.vehicle) worked out once by the caller (Plant does).
 template <class Scalar>
-PlantState<Scalar> plant_derivative(const PlantConfig<Scalar>& c, const PlantState<Scalar>& x,
-                                    const ActuatorCommand<Scalar>& cmd) {
+PlantState<Scalar> plant_derivative(const PlantConfig<Scalar>& c, const BodyConstants<Scalar>& k,
+                                    const PlantState<Scalar>& x, const ActuatorCommand<Scalar>& cmd) {
   const Vector4<Scalar> speed = acting_rotor_speed(c, x, cmd);
   const RotorWrench<Scalar> wrench = rotor_wrench(c.vehicle, speed);
   const BodyState<Scalar> body = x.template head<StateIndex::body_size>();
   PlantState<Scalar> d;
   if (c.model == PlantModel::paper) {
-    d.template head<StateIndex::body_size>() = paper_model_derivative(c.vehicle, body, wrench.thrust, wrench.torque);
+    d.template head<StateIndex::body_size>() = paper_model_derivative(c.vehicle, k, body, wrench.thrust, wrench.torque);
   } else {
     BodyDisturbance<Scalar> extra;
     extra.force = c.wind_force;
     extra.torque = c.disturbance_torque;
     extra.rotor_momentum_speed = c.gyroscopic ? rotor_momentum_speed(speed) : Scalar(0);
     extra.aerodynamic_friction = c.aerodynamic_friction;
-    d.template head<StateIndex::body_size>() = rigid_body_derivative(c.vehicle, body, wrench.thrust, wrench.torque, extra);
+    d.template head<StateIndex::body_size>() =
+        rigid_body_derivative(c.vehicle, k, body, wrench.thrust, wrench.torque, extra);
   }
   for (int i = 0; i < 4; ++i) {
     d[StateIndex::rotor_speed_0 + i] =
@@ -73,6 +75,28 @@ PlantState<Scalar> plant_derivative(const PlantConfig<Scalar>& c, const PlantSta
   }
   return d;
 }
+
+/// The same, working out the constants on each call.
+template <class Scalar>
+PlantState<Scalar> plant_derivative(const PlantConfig<Scalar>& c, const PlantState<Scalar>& x,
+                                    const ActuatorCommand<Scalar>& cmd) {
+  return plant_derivative(c, BodyConstants<Scalar>::from(c.vehicle), x, cmd);
+}
+
+/// A plant configuration with its constants worked out once: what a loop calls at every RK4 stage.
+template <class Scalar>
+class Plant {
+ public:
+  explicit Plant(const PlantConfig<Scalar>& c) : config_(c), constants_(BodyConstants<Scalar>::from(c.vehicle)) {}
+  PlantState<Scalar> derivative(const PlantState<Scalar>& x, const ActuatorCommand<Scalar>& cmd) const {
+    return plant_derivative(config_, constants_, x, cmd);
+  }
+  const PlantConfig<Scalar>& config() const { return config_; }
+
+ private:
+  PlantConfig<Scalar> config_;
+  BodyConstants<Scalar> constants_;
+};
 
 /// Keeps the plant state admissible after a step: rotor speeds >= 0.
 template <class Scalar>
@@ -127,8 +151,9 @@ LoopResult<PlantState<Scalar>> simulate_closed_loop(const PlantConfig<Scalar>& p
     sample.command.voltage = sample.control.voltage;
     return sample;
   };
+  const Plant<Scalar> model(plant);
   const auto derivative = [&](Scalar, const PlantState<Scalar>& x, const ControlSample<Scalar>& s) {
-    return plant_derivative(plant, x, s.command);
+    return model.derivative(x, s.command);
   };
   return run_fixed_step(loop, x0, control, derivative, observe,
                         [](const PlantState<Scalar>& x) { return project_plant_state(x); });

@@ -24,6 +24,17 @@ struct BodyDisturbance {
   bool aerodynamic_friction = true;                  ///< apply Kfa and Kft of VehicleParams
 };
 
+/// Reciprocals of the vehicle's mass and inertia, worked out once for a hot loop (the model
+/// functions that take only VehicleParams compute them on each call).
+template <class Scalar>
+struct BodyConstants {
+  Scalar inv_mass;              ///< 1/m (1/kg)
+  Vector3<Scalar> inv_inertia;  ///< 1/Ixx, 1/Iyy, 1/Izz (1/(kg m^2))
+  static BodyConstants from(const VehicleParams<Scalar>& p) {
+    return {Scalar(1) / p.mass, p.inertia.cwiseInverse()};
+  }
+};
+
 namespace detail {
 template <class Scalar>
 void write_body_derivative(BodyState<Scalar>& d, const BodyState<Scalar>& s, const Vector3<Scalar>& accel,
@@ -46,10 +57,15 @@ void write_body_derivative(BodyState<Scalar>& d, const BodyState<Scalar>& s, con
 /// Translational acceleration of the paper model, eq. (1):
 /// m xdd = -u s_theta, m ydd = u c_theta s_phi, m zdd = u c_theta c_phi - m g.
 template <class Scalar>
+Vector3<Scalar> paper_translational_acceleration(const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
+                                                 const AttitudeTrig<Scalar>& a, Scalar thrust) {
+  const Scalar u_over_m = thrust * k.inv_mass;
+  return {-u_over_m * a.s_theta, u_over_m * a.c_theta * a.s_phi, u_over_m * a.c_theta * a.c_phi - p.gravity};
+}
+template <class Scalar>
 Vector3<Scalar> paper_translational_acceleration(const VehicleParams<Scalar>& p, const AttitudeTrig<Scalar>& a,
                                                  Scalar thrust) {
-  const Scalar u_over_m = thrust / p.mass;
-  return {-u_over_m * a.s_theta, u_over_m * a.c_theta * a.s_phi, u_over_m * a.c_theta * a.c_phi - p.gravity};
+  return paper_translational_acceleration(p, BodyConstants<Scalar>::from(p), a, thrust);
 }
 
 /// Euler-Lagrange rotation (MODEL.md): etadd = J^-1 (T^T tau_b - C etadot), with J = T^T I T
@@ -67,12 +83,18 @@ Vector3<Scalar> euler_lagrange_angular_acceleration(const VehicleParams<Scalar>&
 /// Newton-Euler rotation: I wdot = tau_b - w x I w + tau_extra, then
 /// etadd = T^-1 (wdot - Tdot etadot). Equal to the Euler-Lagrange form (MODEL.md).
 template <class Scalar>
-Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p, const AttitudeTrig<Scalar>& a,
-                                                  const Vector3<Scalar>& eta_dot, const Vector3<Scalar>& torque) {
+Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
+                                                  const AttitudeTrig<Scalar>& a, const Vector3<Scalar>& eta_dot,
+                                                  const Vector3<Scalar>& torque) {
   const Vector3<Scalar> w = body_rates(a, eta_dot);
   const Vector3<Scalar> iw = p.inertia.cwiseProduct(w);
-  const Vector3<Scalar> w_dot = (torque - w.cross(iw)).cwiseQuotient(p.inertia);
+  const Vector3<Scalar> w_dot = (torque - w.cross(iw)).cwiseProduct(k.inv_inertia);
   return solve_euler_rate_matrix(a, Vector3<Scalar>(w_dot - euler_rate_matrix_dot_times(a, eta_dot)));
+}
+template <class Scalar>
+Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p, const AttitudeTrig<Scalar>& a,
+                                                  const Vector3<Scalar>& eta_dot, const Vector3<Scalar>& torque) {
+  return newton_euler_angular_acceleration(p, BodyConstants<Scalar>::from(p), a, eta_dot, torque);
 }
 
 /// Paper model: d/dt of the body state for thrust u (N) and body torque tau_b (N m).
@@ -80,20 +102,26 @@ Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p
 /// (MODEL.md: identical; tests hold euler_lagrange_angular_acceleration to it at 1e-10),
 /// which needs no 3x3 inverse and no Christoffel sums.
 template <class Scalar>
-BodyState<Scalar> paper_model_derivative(const VehicleParams<Scalar>& p, const BodyState<Scalar>& s,
-                                         Scalar thrust, const Vector3<Scalar>& torque) {
+BodyState<Scalar> paper_model_derivative(const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
+                                         const BodyState<Scalar>& s, Scalar thrust, const Vector3<Scalar>& torque) {
   const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
   BodyState<Scalar> d;
-  detail::write_body_derivative(d, s, paper_translational_acceleration(p, a, thrust),
-                                newton_euler_angular_acceleration(p, a, euler_rates(s), torque));
+  detail::write_body_derivative(d, s, paper_translational_acceleration(p, k, a, thrust),
+                                newton_euler_angular_acceleration(p, k, a, euler_rates(s), torque));
   return d;
+}
+template <class Scalar>
+BodyState<Scalar> paper_model_derivative(const VehicleParams<Scalar>& p, const BodyState<Scalar>& s,
+                                         Scalar thrust, const Vector3<Scalar>& torque) {
+  return paper_model_derivative(p, BodyConstants<Scalar>::from(p), s, thrust, torque);
 }
 
 /// Rigid-body model (MODEL.md): m a = u R e3 - m g e3 - Kft v + F_ext, and
 /// I wdot = tau_b - w x I w - Jr Omega_r (w x e3) - Kfa w|w| + tau_ext.
 template <class Scalar>
-BodyState<Scalar> rigid_body_derivative(const VehicleParams<Scalar>& p, const BodyState<Scalar>& s, Scalar thrust,
-                                        const Vector3<Scalar>& torque, const BodyDisturbance<Scalar>& extra) {
+BodyState<Scalar> rigid_body_derivative(const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
+                                        const BodyState<Scalar>& s, Scalar thrust, const Vector3<Scalar>& torque,
+                                        const BodyDisturbance<Scalar>& extra) {
   using std::abs;
   const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
   const SinCos<Scalar> yaw = sin_cos(s[StateIndex::psi]);
@@ -115,9 +143,14 @@ BodyState<Scalar> rigid_body_derivative(const VehicleParams<Scalar>& p, const Bo
     for (int i = 0; i < 3; ++i) body_torque[i] -= p.rotational_friction[i] * w[i] * abs(w[i]);
   }
   BodyState<Scalar> d;
-  detail::write_body_derivative(d, s, Vector3<Scalar>(force / p.mass),
-                                newton_euler_angular_acceleration(p, a, eta_dot, body_torque));
+  detail::write_body_derivative(d, s, Vector3<Scalar>(force * k.inv_mass),
+                                newton_euler_angular_acceleration(p, k, a, eta_dot, body_torque));
   return d;
+}
+template <class Scalar>
+BodyState<Scalar> rigid_body_derivative(const VehicleParams<Scalar>& p, const BodyState<Scalar>& s, Scalar thrust,
+                                        const Vector3<Scalar>& torque, const BodyDisturbance<Scalar>& extra) {
+  return rigid_body_derivative(p, BodyConstants<Scalar>::from(p), s, thrust, torque, extra);
 }
 
 }  // namespace quadsmc

@@ -175,8 +175,9 @@ RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
     last_status = status;
     return s;
   };
+  const Plant<double> model(plant);
   const auto derivative = [&](double, const PlantState<double>& x, const ControlSample<double>& s) {
-    return plant_derivative(plant, x, s.command);
+    return model.derivative(x, s.command);
   };
   const auto observe = [&](std::int64_t k, double t, const PlantState<double>& x, const ControlSample<double>& s) {
     // at a control tick the held setpoint is reference(t) already
