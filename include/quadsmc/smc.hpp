@@ -288,7 +288,6 @@ class SlidingModeController {
     using std::abs;
     using std::exp;
     using std::isfinite;
-    using std::sqrt;
     // On the laws' path every field of `out` is written below; fallback() clears it first.
     if (config_error_ != nullptr) return fallback(out, status_config_invalid);
     // Every input is checked before anything is refused, so the status names each fault.

@@ -107,10 +107,10 @@ inline QUADSMC_ALWAYS_INLINE SinCos<Scalar> sin_cos(Scalar x) {
   using std::sin;
   if constexpr (detail::fast_trig<Scalar>) {
     using R = detail::TrigReduction<Scalar>;
-    // !(|x| <= range) is also true for NaN; fabs and the quiet comparison raise no exception for it
     // on |x|, the sign put back at the end: sin odd and cos even bit for bit, sin(-0) = -0
     const Scalar a = std::fabs(x);
-    // quiet comparisons: false for NaN, which goes to the slow path
+    // fabs and the quiet comparisons raise no FP exception for NaN, which fails both and takes
+    // the slow path
     if (std::islessequal(a, Scalar(0.7853981633974483))) {  // |x| <= pi/4 (attitude angles): n = 0, the same bits
       const SinCos<Scalar> k = detail::sin_cos_kernel(a);
       return {std::signbit(x) ? -k.sin : k.sin, k.cos};
