@@ -110,6 +110,15 @@ Matrix3<Scalar> coriolis_matrix(const AttitudeTrig<Scalar>& a, const Vector3<Sca
   return c;
 }
 
+/// Gyroscopic term w x (I w) for a diagonal inertia, element by element: on x86 the packed code
+/// Eigen makes for 3-vectors loads pairs just stored as scalars, which stalls store forwarding
+/// (the profile of the models showed it); the same sums as Eigen's cross().
+template <class Scalar>
+Vector3<Scalar> gyroscopic_term(const Vector3<Scalar>& w, const Vector3<Scalar>& inertia) {
+  const Scalar iw0 = inertia[0] * w[0], iw1 = inertia[1] * w[1], iw2 = inertia[2] * w[2];
+  return {w[1] * iw2 - w[2] * iw1, w[2] * iw0 - w[0] * iw2, w[0] * iw1 - w[1] * iw0};
+}
+
 /// R = Rz(psi) Ry(theta) Rx(phi): body to inertial (MODEL.md, rigid-body model).
 template <class Scalar>
 Matrix3<Scalar> rotation_matrix(Scalar psi, const AttitudeTrig<Scalar>& a) {

@@ -87,9 +87,13 @@ Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p
                                                   const AttitudeTrig<Scalar>& a, const Vector3<Scalar>& eta_dot,
                                                   const Vector3<Scalar>& torque) {
   const Vector3<Scalar> w = body_rates(a, eta_dot);
-  const Vector3<Scalar> iw = p.inertia.cwiseProduct(w);
-  const Vector3<Scalar> w_dot = (torque - w.cross(iw)).cwiseProduct(k.inv_inertia);
-  return solve_euler_rate_matrix(a, Vector3<Scalar>(w_dot - euler_rate_matrix_dot_times(a, eta_dot)));
+  const Vector3<Scalar> gyro = gyroscopic_term(w, p.inertia);
+  const Vector3<Scalar> tdot = euler_rate_matrix_dot_times(a, eta_dot);
+  // element by element (see gyroscopic_term): wdot - Tdot etadot
+  const Vector3<Scalar> rhs((torque[0] - gyro[0]) * k.inv_inertia[0] - tdot[0],
+                            (torque[1] - gyro[1]) * k.inv_inertia[1] - tdot[1],
+                            (torque[2] - gyro[2]) * k.inv_inertia[2] - tdot[2]);
+  return solve_euler_rate_matrix(a, rhs);
 }
 template <class Scalar>
 Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p, const AttitudeTrig<Scalar>& a,

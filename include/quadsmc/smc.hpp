@@ -455,8 +455,10 @@ class SlidingModeController {
     // Equal to T^-T (J tau~ + C etadot) but needs no inverse of T, so it stays finite at gimbal lock.
     const Vector3<Scalar> w = body_rates(trig, eta_dot);
     const Vector3<Scalar> w_dot = body_rates(trig, angular) + euler_rate_matrix_dot_times(trig, eta_dot);  // T tau~ + ...
-    const Vector3<Scalar> iw = vehicle_.inertia.cwiseProduct(w);
-    Vector3<Scalar> torque = vehicle_.inertia.cwiseProduct(w_dot) + w.cross(iw);
+    const Vector3<Scalar> gyro = gyroscopic_term(w, vehicle_.inertia);
+    const Vector3<Scalar>& inertia = vehicle_.inertia;
+    Vector3<Scalar> torque(inertia[0] * w_dot[0] + gyro[0], inertia[1] * w_dot[1] + gyro[1],
+                           inertia[2] * w_dot[2] + gyro[2]);
 
     out.thrust_request = thrust;
     out.torque_request = torque;
