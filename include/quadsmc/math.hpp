@@ -34,8 +34,8 @@ constexpr Scalar clamp(Scalar value, Scalar lo, Scalar hi) {
   return value < lo ? lo : (value > hi ? hi : value);
 }
 
-/// clamp(value, -bound, bound) for bound >= 0, in one test of |value| (the common case
-/// inside the bound costs one comparison).
+/// clamp(value, -bound, bound) for a finite value and bound >= 0, in one test of |value| (the
+/// common case inside the bound costs one comparison).
 template <class Scalar>
 inline QUADSMC_ALWAYS_INLINE Scalar clamp_abs(Scalar value, Scalar bound) {
   using std::copysign;
@@ -64,7 +64,7 @@ template <class Scalar>
 Scalar wrap_pi(Scalar angle) {
   using std::floor;
   using std::isfinite;
-  // already wrapped: returned as is (the quiet comparisons are false for NaN, and raise nothing)
+  // already wrapped: returned as is (the quiet comparison is false for NaN and raises nothing)
   if (std::isless(std::fabs(angle), pi<Scalar>())) return angle;
   if (!isfinite(angle)) return angle;
   const Scalar two_pi = Scalar(2) * pi<Scalar>();
