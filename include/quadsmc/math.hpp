@@ -93,12 +93,17 @@ struct MagnitudeBits<double> {
   static constexpr Bits abs_mask = 0x7fffffffffffffffull;
   static constexpr int mantissa_bits = 52;
 };
+// The bit pattern of x, sign included.
 template <class Scalar>
-typename MagnitudeBits<Scalar>::Bits magnitude_bits(Scalar x) {
+typename MagnitudeBits<Scalar>::Bits bit_pattern(Scalar x) {
   static_assert(std::numeric_limits<Scalar>::is_iec559, "IEEE 754 floating point expected");
   typename MagnitudeBits<Scalar>::Bits bits;
   std::memcpy(&bits, &x, sizeof bits);
-  return bits & MagnitudeBits<Scalar>::abs_mask;
+  return bits;
+}
+template <class Scalar>
+typename MagnitudeBits<Scalar>::Bits magnitude_bits(Scalar x) {
+  return bit_pattern(x) & MagnitudeBits<Scalar>::abs_mask;
 }
 template <class Scalar>
 constexpr bool has_magnitude_bits = std::is_same<Scalar, float>::value || std::is_same<Scalar, double>::value;
@@ -122,19 +127,6 @@ bool all_finite(const Eigen::MatrixBase<Derived>& m) {
     bool finite = true;
     for (Eigen::Index i = 0; i < m.size(); ++i) finite = finite && isfinite(m.derived().coeff(i));
     return finite;
-  }
-}
-
-/// True when x is finite and |x| <= bound, for a finite bound >= 0 (no exception for NaN or
-/// infinity: an integer comparison of magnitudes for float and double).
-template <class Scalar>
-bool finite_within(Scalar x, Scalar bound) {
-  if constexpr (detail::has_magnitude_bits<Scalar>) {
-    return detail::magnitude_bits(x) <= detail::magnitude_bits(bound);
-  } else {
-    using std::abs;
-    using std::isfinite;
-    return isfinite(x) && abs(x) <= bound;
   }
 }
 
@@ -194,11 +186,20 @@ Scalar switching(SwitchingFunction kind, Scalar surface, Scalar boundary_layer) 
     case SwitchingFunction::sign:
       return surface > Scalar(0) ? Scalar(1) : (surface < Scalar(0) ? Scalar(-1) : Scalar(0));
     case SwitchingFunction::saturation:
-      return clamp(surface / boundary_layer, Scalar(-1), Scalar(1));
+      return clamp_abs(surface / boundary_layer, Scalar(1));
     case SwitchingFunction::tanh:
       return tanh(surface / boundary_layer);
   }
   return Scalar(0);
+}
+
+/// The same with inv_boundary_layer = 1/Phi precomputed: sat multiplies by it, which is what
+/// the controller's hot path wants (sign and tanh as above).
+template <class Scalar>
+inline QUADSMC_ALWAYS_INLINE Scalar switching(SwitchingFunction kind, Scalar surface, Scalar boundary_layer,
+                                              Scalar inv_boundary_layer) {
+  if (kind == SwitchingFunction::saturation) return clamp_abs(surface * inv_boundary_layer, Scalar(1));
+  return switching(kind, surface, boundary_layer);
 }
 
 }  // namespace quadsmc

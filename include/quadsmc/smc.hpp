@@ -231,19 +231,18 @@ class SlidingModeController {
     if (config_error_ == nullptr) {
       using std::tan;
       // constants of the hot path, computed once
-      force_max_ = max_rotor_force(vehicle_.rotor);
-      speed_max_ = max_rotor_speed(vehicle_.rotor);
-      roll_pitch_max_ = vehicle_.arm_length * force_max_;
-      yaw_max_ = Scalar(2) * vehicle_.rotor.drag_coeff / vehicle_.rotor.thrust_coeff * force_max_;
+      const Scalar force_max = max_rotor_force(vehicle_.rotor);
+      roll_pitch_max_ = vehicle_.arm_length * force_max;
+      yaw_max_ = Scalar(2) * vehicle_.rotor.drag_coeff / vehicle_.rotor.thrust_coeff * force_max;
       tan_max_tilt_ = tan(config_.limits.max_tilt);
       const SmcLimits<Scalar>& l = config_.limits;
       position_bound_ = Check::bound(l.max_position);
       speed_bound_ = Check::bound(l.max_speed);
       angle_bound_ = Check::bound(l.max_angle);
       rate_bound_ = Check::bound(l.max_rate);
-      rotor_speed_bound_ = Check::bound(Scalar(2) * speed_max_);
+      rotor_speed_bound_ = Check::bound(Scalar(2) * max_rotor_speed(vehicle_.rotor));
       max_dt_bound_ = Check::bound(config_.limits.max_dt);
-      mixer_ = MixerConstants<Scalar>::from(vehicle_, force_max_);
+      mixer_ = MixerConstants<Scalar>::from(vehicle_, force_max);
       // eq. (14) solved for V, divided through by b once: V = g/b (w_cmd - w) + beta0/b + (beta1/b + beta2/b w) w
       const Scalar inv_motor_gain = Scalar(1) / vehicle_.rotor.motor_gain;
       voltage_coeff_[0] = config_.limits.rotor_speed_gain * inv_motor_gain;
@@ -344,10 +343,7 @@ class SlidingModeController {
         v += ki * error;
       }
       surface = s;
-      const Scalar switched = switching_kind == SwitchingFunction::saturation
-                                  ? clamp_abs(s * inv_boundary_layer_[channel], Scalar(1))
-                                  : switching(switching_kind, s, g.boundary_layer[channel]);
-      return v + g.k[channel] * switched;
+      return v + g.k[channel] * switching(switching_kind, s, g.boundary_layer[channel], inv_boundary_layer_[channel]);
     };
 
     // Position laws, eq. (25): u_x, u_y, U_z = ... + g.
@@ -483,9 +479,7 @@ class SlidingModeController {
   // floats order like their patterns, and +-0, negative numbers, infinity and NaN fall outside.
   bool dt_in_range(Scalar dt) const {
     if constexpr (detail::has_magnitude_bits<Scalar>) {
-      typename detail::MagnitudeBits<Scalar>::Bits bits;
-      std::memcpy(&bits, &dt, sizeof bits);
-      return bits - 1u < max_dt_bound_.value;
+      return detail::bit_pattern(dt) - 1u < max_dt_bound_.value;
     } else {
       return std::isgreater(dt, Scalar(0)) && std::islessequal(dt, config_.limits.max_dt);
     }
@@ -594,7 +588,7 @@ class SlidingModeController {
   bool have_setpoint_ = false;
   bool filter_started_ = false;
   bool integrate_ = true;
-  Scalar force_max_ = Scalar(0), speed_max_ = Scalar(0), roll_pitch_max_ = Scalar(0), yaw_max_ = Scalar(0), tan_max_tilt_ = Scalar(0);
+  Scalar roll_pitch_max_ = Scalar(0), yaw_max_ = Scalar(0), tan_max_tilt_ = Scalar(0);
   MixerConstants<Scalar> mixer_{};
   Scalar voltage_coeff_[4] = {};  // g/b (V s/rad), beta0/b (V), beta1/b (V s/rad), beta2/b (V s^2/rad^2)
   Vector6<Scalar> inv_boundary_layer_ = Vector6<Scalar>::Zero();  // 1 / Phi of each channel
