@@ -9,48 +9,18 @@
 
 #include <quadsmc/quadsmc.hpp>
 
+#include "full_step.hpp"
 #include "reference_step.hpp"
 #include "sim/batch.hpp"
 
 using namespace quadsmc;
+using quadsmc_bench::FullStep;
 
 namespace {
 
 template <class Scalar>
-struct Bench {
-  PlantConfig<Scalar> plant;
-  Plant<Scalar> model;
-  SlidingModeController<Scalar> controller;
-  Reference<Scalar> reference;
-  PlantState<Scalar> x;
-  explicit Bench(PlantModel kind)
-      : plant{presets::paper<Scalar>(), kind, RotorModel::dc_motor},
-        model(plant),
-        controller(plant.vehicle, presets::paper_config<Scalar>(kind == PlantModel::paper
-                                                                     ? AttitudeExtraction::paper_model
-                                                                     : AttitudeExtraction::rigid_body)),
-        x(hover_state(plant.vehicle, Vector3<Scalar>(Scalar(0.9), Scalar(0.1), Scalar(1)))) {
-    reference.yaw.kind = YawKind::sinusoid;
-    x[StateIndex::theta] = Scalar(0.02);
-    x[StateIndex::phi] = Scalar(-0.03);
-    x[StateIndex::psi_dot] = Scalar(0.1);
-  }
-  // reference, controller, mixer, rotors, plant, RK4: one physics step at 1 kHz
-  void step(std::int64_t k) {
-    const Scalar dt = Scalar(1e-3);
-    const Scalar t = Scalar(k % 20000) * dt;
-    const Vector4<Scalar> speed = x.template segment<4>(StateIndex::rotor_speed_0);
-    const ControlOutput<Scalar> o =
-        controller.update(x.template head<StateIndex::body_size>(), reference(t), dt, &speed);
-    ActuatorCommand<Scalar> cmd{o.rotor_speed, o.voltage};
-    const auto f = [&](Scalar, const PlantState<Scalar>& y) { return this->model.derivative(y, cmd); };
-    x = project_plant_state(rk4_step(f, t, x, dt));
-  }
-};
-
-template <class Scalar>
 void BM_ControllerUpdate(benchmark::State& state) {
-  Bench<Scalar> b(PlantModel::rigid_body);
+  FullStep<Scalar> b(PlantModel::rigid_body);
   const BodyState<Scalar> s = b.x.template head<StateIndex::body_size>();
   const Setpoint<Scalar> sp = b.reference(Scalar(1));
   const Vector4<Scalar> speed = b.x.template segment<4>(StateIndex::rotor_speed_0);
@@ -64,7 +34,7 @@ BENCHMARK_TEMPLATE(BM_ControllerUpdate, float);
 template <class Scalar>
 void BM_ModelDerivative(benchmark::State& state) {
   const VehicleParams<Scalar> v = presets::paper<Scalar>();
-  Bench<Scalar> b(PlantModel::paper);
+  FullStep<Scalar> b(PlantModel::paper);
   const BodyState<Scalar> s = b.x.template head<StateIndex::body_size>();
   const Vector3<Scalar> torque(Scalar(0.01), Scalar(-0.02), Scalar(0.001));
   const bool paper = state.range(0) == 0;
@@ -83,7 +53,7 @@ BENCHMARK_TEMPLATE(BM_ModelDerivative, double)->Arg(0)->Arg(1);
 
 template <class Scalar>
 void BM_Rk4PlantAndRotors(benchmark::State& state) {
-  Bench<Scalar> b(state.range(0) == 0 ? PlantModel::paper : PlantModel::rigid_body);
+  FullStep<Scalar> b(state.range(0) == 0 ? PlantModel::paper : PlantModel::rigid_body);
   ActuatorCommand<Scalar> cmd;
   cmd.voltage.setConstant(Scalar(7.02));
   const auto f = [&](Scalar, const PlantState<Scalar>& y) { return b.model.derivative(y, cmd); };
@@ -98,7 +68,7 @@ BENCHMARK_TEMPLATE(BM_Rk4PlantAndRotors, double)->Arg(0)->Arg(1);
 
 template <class Scalar>
 void BM_FullStep(benchmark::State& state) {
-  Bench<Scalar> b(state.range(0) == 0 ? PlantModel::paper : PlantModel::rigid_body);
+  FullStep<Scalar> b(state.range(0) == 0 ? PlantModel::paper : PlantModel::rigid_body);
   std::int64_t k = 0;
   for (auto _ : state) {
     b.step(k++);
@@ -109,16 +79,20 @@ void BM_FullStep(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_FullStep, double)->Arg(0)->Arg(1);
 BENCHMARK_TEMPLATE(BM_FullStep, float)->Arg(0)->Arg(1);
 
+// Arg 0/1: paper model / rigid body; arg 0/1: Euler-Lagrange / Newton-Euler rotation.
 void BM_ReferenceFullStep(benchmark::State& state) {
-  quadsmc_bench::ReferenceStep r(state.range(0) == 0);
+  const bool lagrange = state.range(1) == 0;
+  quadsmc_bench::ReferenceStep r(state.range(0) == 0, lagrange ? quadsmc_bench::Rotation::euler_lagrange
+                                                              : quadsmc_bench::Rotation::newton_euler);
   std::int64_t k = 0;
   for (auto _ : state) {
     r.step(k++);
     benchmark::DoNotOptimize(r.x);
   }
-  state.SetLabel(state.range(0) == 0 ? "straightforward, paper model" : "straightforward, rigid body");
+  state.SetLabel(std::string("straightforward, ") + (state.range(0) == 0 ? "paper model" : "rigid body") +
+                 (lagrange ? ", Euler-Lagrange" : ", Newton-Euler"));
 }
-BENCHMARK(BM_ReferenceFullStep)->Arg(0)->Arg(1);
+BENCHMARK(BM_ReferenceFullStep)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1});
 
 void BM_CircleFlight20s(benchmark::State& state) {
   for (auto _ : state) {
@@ -178,15 +152,17 @@ class RatioReporter : public benchmark::ConsoleReporter {
       }
       return 0.0;
     };
-    for (const char* arg : {"0", "1"}) {
-      const std::string suffix = std::string("/") + arg;
-      const double reference = find("BM_ReferenceFullStep" + suffix);
-      if (reference <= 0) continue;
-      for (const char* scalar : {"double", "float"}) {
-        const double ours = find(std::string("BM_FullStep<") + scalar + ">" + suffix);
-        if (ours > 0) {
-          std::printf("full step %s, %s: %.3g ns, straightforward %.3g ns, ratio %.2f\n", scalar,
-                      arg[0] == '0' ? "paper model" : "rigid body", ours, reference, ours / reference);
+    for (const char* plant : {"0", "1"}) {
+      for (const char* rotation : {"1", "0"}) {
+        const double reference = find(std::string("BM_ReferenceFullStep/") + plant + "/" + rotation);
+        if (reference <= 0) continue;
+        for (const char* scalar : {"double", "float"}) {
+          const double ours = find(std::string("BM_FullStep<") + scalar + ">/" + plant);
+          if (ours > 0) {
+            std::printf("full step %s, %s: %.3g ns; straightforward (%s) %.3g ns; ratio %.2f\n", scalar,
+                        plant[0] == '0' ? "paper model" : "rigid body", ours,
+                        rotation[0] == '0' ? "Euler-Lagrange" : "Newton-Euler", reference, ours / reference);
+          }
         }
       }
     }

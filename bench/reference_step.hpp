@@ -1,7 +1,10 @@
-// A straightforward implementation of the full closed-loop step, written the plain way
-// (double, glibc trig once per function, fixed-size Eigen, J = T^T I T inverted, C from the
-// Christoffel symbols, tau_b = T^-T (J tau~ + C etadot)): the yardstick the benchmark divides
-// quadsmc's step by.
+// Straightforward implementations of the full closed-loop step, written the plain way (double,
+// glibc trig once per function, fixed-size Eigen): the yardsticks the benchmark divides
+// quadsmc's step by. Two ways to write the rotation, both taken from MODEL.md:
+//  - Rotation::euler_lagrange, the equations as MODEL.md states them: J = T^T I T inverted,
+//    C from the Christoffel symbols of J, tau_b = T^-T (J tau~ + C etadot);
+//  - Rotation::newton_euler, MODEL.md's equivalent form: wdot = I^-1 (tau_b - w x I w),
+//    etadd = T^-1 (wdot - Tdot etadot), and tau_b = I wdot + w x I w with wdot = T tau~ + Tdot etadot.
 // Same laws and gains as presets::paper_gains(), DC rotors, paper or rigid-body plant.
 #pragma once
 
@@ -12,13 +15,15 @@
 
 namespace quadsmc_bench {
 
+enum class Rotation { euler_lagrange, newton_euler };
+
 class ReferenceStep {
  public:
   using V3 = Eigen::Vector3d;
   using M3 = Eigen::Matrix3d;
   using State = Eigen::Matrix<double, 16, 1>;  // eq. (22) order + four rotor speeds
 
-  explicit ReferenceStep(bool paper) : paper_(paper) {
+  ReferenceStep(bool paper, Rotation rotation) : paper_(paper), lagrange_(rotation == Rotation::euler_lagrange) {
     x.setZero();
     x[0] = 0.9; x[2] = 0.1; x[4] = 1.0; x[8] = 0.02; x[10] = -0.03; x[7] = 0.1;
     for (int i = 0; i < 4; ++i) x[12 + i] = std::sqrt(m * g / (4 * kf));
@@ -52,6 +57,11 @@ class ReferenceStep {
     d1 << -a.ct, 0, 0, -a.st * a.sp, 0, 0, -a.st * a.cp, 0, 0;
     d2 << 0, 0, 0, a.ct * a.cp, -a.sp, 0, -a.ct * a.sp, -a.cp, 0;
   }
+  static M3 Tdot(const Trig& a, const V3& etad) {
+    M3 d1, d2;
+    dT(a, d1, d2);
+    return d1 * etad[1] + d2 * etad[2];
+  }
   M3 C(const Trig& a, const V3& etad) const {
     M3 dT_[3];
     dT_[0].setZero();
@@ -81,7 +91,13 @@ class ReferenceStep {
     V3 acc, etadd;
     if (paper_) {
       acc = V3(-u * a.st / m, u * a.ct * a.sp / m, u * a.ct * a.cp / m - g);
-      etadd = J(a).inverse() * (T(a).transpose() * tau - C(a, etad) * etad);
+      if (lagrange_) {
+        etadd = J(a).inverse() * (T(a).transpose() * tau - C(a, etad) * etad);
+      } else {
+        const V3 w = T(a) * etad;
+        const V3 wdot = inertia.cwiseInverse().cwiseProduct(tau - w.cross(inertia.cwiseProduct(w)));
+        etadd = T(a).inverse() * (wdot - Tdot(a, etad) * etad);
+      }
     } else {
       const Eigen::Matrix3d R = (Eigen::AngleAxisd(psi, V3::UnitZ()) * Eigen::AngleAxisd(th, V3::UnitY()) *
                                  Eigen::AngleAxisd(ph, V3::UnitX())).toRotationMatrix();
@@ -92,18 +108,15 @@ class ReferenceStep {
       const V3 gyro = -jr * omega_r * w.cross(V3::UnitZ());
       const V3 wdot = inertia.cwiseInverse().cwiseProduct(
           tau + gyro - w.cross(inertia.cwiseProduct(w)) - kfa.cwiseProduct(w.cwiseProduct(w.cwiseAbs())));
-      M3 d1, d2;
-      dT(a, d1, d2);
-      const M3 Tdot = d1 * etad[1] + d2 * etad[2];
-      etadd = T(a).inverse() * (wdot - Tdot * etad);
+      etadd = T(a).inverse() * (wdot - Tdot(a, etad) * etad);
     }
     State d;
     d << s[1], acc[0], s[3], acc[1], s[5], acc[2], s[7], etadd[0], s[9], etadd[1], s[11], etadd[2], 0, 0, 0, 0;
     for (int i = 0; i < 4; ++i) {
       const double V = std::min(std::max(volts[i], 0.0), vmax);
-      double a = b * V - beta0 - beta1 * s[12 + i] - beta2 * s[12 + i] * s[12 + i];
-      if (s[12 + i] <= 0 && a < 0) a = 0;
-      d[12 + i] = a;
+      double accel = b * V - beta0 - beta1 * s[12 + i] - beta2 * s[12 + i] * s[12 + i];
+      if (s[12 + i] <= 0 && accel < 0) accel = 0;
+      d[12 + i] = accel;
     }
     return d;
   }
@@ -153,8 +166,13 @@ class ReferenceStep {
     for (int i = 0; i < 3; ++i) tt[i] = dd3[i] + lambda[3 + i] * ed3[i] + k[3 + i] * sat(ed3[i] + lambda[3 + i] * e3[i], 3 + i);
     const Trig at(x[8], x[10]);
     const double u = m * a[2] / std::max(0.5, at.ct * at.cp);
-    // tau_b = T^-T (J tau~ + C etadot), MODEL.md
-    const V3 tau = T(at).transpose().inverse() * (J(at) * tt + C(at, etad) * etad);
+    V3 tau;
+    if (lagrange_) {  // tau_b = T^-T (J tau~ + C etadot), MODEL.md
+      tau = T(at).transpose().inverse() * (J(at) * tt + C(at, etad) * etad);
+    } else {  // tau_b = I wdot + w x I w, wdot = T tau~ + Tdot etadot, MODEL.md
+      const V3 rates = T(at) * etad;
+      tau = inertia.cwiseProduct(T(at) * tt + Tdot(at, etad) * etad) + rates.cross(inertia.cwiseProduct(rates));
+    }
     // mixer: plain inverse, clamped
     const double fmax = kf * 318.8 * 318.8, c = kd / kf;
     const double F[4] = {u / 4 - tau[1] / (2 * l) + tau[2] / (4 * c), u / 4 + tau[0] / (2 * l) - tau[2] / (4 * c),
@@ -165,7 +183,7 @@ class ReferenceStep {
     }
   }
 
-  bool paper_;
+  bool paper_, lagrange_;
   const double m = 0.52, g = 9.81, l = 0.205, kf = 2.9842e-5, kd = 3.2320e-7, jr = 2.8385e-5;
   const double b = 280.19, beta0 = 189.63, beta1 = 6.0612, beta2 = 0.0122, vmax = 12, dt = 1e-3;
   const V3 inertia = V3(0.52 * 0.205 * 0.205, 0.52 * 0.205 * 0.205, 2 * 0.52 * 0.205 * 0.205);

@@ -106,7 +106,7 @@ Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p
 /// (MODEL.md: identical; tests hold euler_lagrange_angular_acceleration to it at 1e-10),
 /// which needs no 3x3 inverse and no Christoffel sums.
 template <class Scalar>
-BodyState<Scalar> paper_model_derivative(const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
+inline QUADSMC_ALWAYS_INLINE BodyState<Scalar> paper_model_derivative(const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
                                          const BodyState<Scalar>& s, Scalar thrust, const Vector3<Scalar>& torque) {
   const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
   BodyState<Scalar> d;
