@@ -51,28 +51,35 @@ Vector4<Scalar> acting_rotor_speed(const PlantConfig<Scalar>& c, const PlantStat
 /// d/dt of the plant state (body state of eq. (22) and, for dc_motor, the rotor speeds), with
 /// k = BodyConstants::from(c.vehicle) worked out once by the caller (Plant does).
 template <class Scalar>
-PlantState<Scalar> plant_derivative(const PlantConfig<Scalar>& c, const BodyConstants<Scalar>& k,
-                                    const PlantState<Scalar>& x, const ActuatorCommand<Scalar>& cmd) {
+inline QUADSMC_ALWAYS_INLINE PlantState<Scalar> plant_derivative(const PlantConfig<Scalar>& c,
+                                                                 const BodyConstants<Scalar>& k,
+                                                                 const PlantState<Scalar>& x,
+                                                                 const ActuatorCommand<Scalar>& cmd) {
+  const bool dc_motor = c.rotors == RotorModel::dc_motor;
+  // a whole-vector copy: SLP-vectorised code reads it in packets, which element-wise stores
+  // would stall (store forwarding)
   const Vector4<Scalar> speed = acting_rotor_speed(c, x, cmd);
-  const RotorWrench<Scalar> wrench = rotor_wrench(c.vehicle, speed);
-  const BodyState<Scalar> body = x.template head<StateIndex::body_size>();
   PlantState<Scalar> d;
+  QUADSMC_UNROLL
+  for (int i = 0; i < 4; ++i) {
+    d[StateIndex::rotor_speed_0 + i] =
+        dc_motor ? rotor_acceleration(c.vehicle.rotor, x[StateIndex::rotor_speed_0 + i], cmd.voltage[i]) : Scalar(0);
+  }
+  const RotorWrench<Scalar> wrench = rotor_wrench(c.vehicle, speed);
+  // The body state is read from x in place. Its derivative goes through a local and one block
+  // copy: the copy's packet stores are what the RK4 sums then read without a stall.
+  BodyState<Scalar> body;
   if (c.model == PlantModel::paper) {
-    d.template head<StateIndex::body_size>() = paper_model_derivative(c.vehicle, k, body, wrench.thrust, wrench.torque);
+    detail::paper_model_derivative(body, c.vehicle, k, x, wrench.thrust, wrench.torque);
   } else {
     BodyDisturbance<Scalar> extra;
     extra.force = c.wind_force;
     extra.torque = c.disturbance_torque;
     extra.rotor_momentum_speed = c.gyroscopic ? rotor_momentum_speed(speed) : Scalar(0);
     extra.aerodynamic_friction = c.aerodynamic_friction;
-    d.template head<StateIndex::body_size>() =
-        rigid_body_derivative(c.vehicle, k, body, wrench.thrust, wrench.torque, extra);
+    detail::rigid_body_derivative(body, c.vehicle, k, x, wrench.thrust, wrench.torque, extra);
   }
-  for (int i = 0; i < 4; ++i) {
-    d[StateIndex::rotor_speed_0 + i] =
-        c.rotors == RotorModel::dc_motor ? rotor_acceleration(c.vehicle.rotor, x[StateIndex::rotor_speed_0 + i], cmd.voltage[i])
-                                         : Scalar(0);
-  }
+  d.template head<StateIndex::body_size>() = body;
   return d;
 }
 
@@ -88,7 +95,8 @@ template <class Scalar>
 class Plant {
  public:
   explicit Plant(const PlantConfig<Scalar>& c) : config_(c), constants_(BodyConstants<Scalar>::from(c.vehicle)) {}
-  PlantState<Scalar> derivative(const PlantState<Scalar>& x, const ActuatorCommand<Scalar>& cmd) const {
+  QUADSMC_ALWAYS_INLINE PlantState<Scalar> derivative(const PlantState<Scalar>& x,
+                                                      const ActuatorCommand<Scalar>& cmd) const {
     return plant_derivative(config_, constants_, x, cmd);
   }
   const PlantConfig<Scalar>& config() const { return config_; }

@@ -36,9 +36,11 @@ struct BodyConstants {
 };
 
 namespace detail {
-template <class Scalar>
-void write_body_derivative(BodyState<Scalar>& d, const BodyState<Scalar>& s, const Vector3<Scalar>& accel,
-                           const Vector3<Scalar>& eta_ddot) {
+// The body part of a derivative. `s` is a BodyState or a PlantState (the body indices are the
+// same), so the plant reads its state in place, without a copy of the body part.
+template <class State, class Scalar>
+inline QUADSMC_ALWAYS_INLINE void write_body_derivative(BodyState<Scalar>& d, const State& s,
+                                                        const Vector3<Scalar>& accel, const Vector3<Scalar>& eta_ddot) {
   d[StateIndex::x] = s[StateIndex::x_dot];
   d[StateIndex::y] = s[StateIndex::y_dot];
   d[StateIndex::z] = s[StateIndex::z_dot];
@@ -83,9 +85,11 @@ Vector3<Scalar> euler_lagrange_angular_acceleration(const VehicleParams<Scalar>&
 /// Newton-Euler rotation: I wdot = tau_b - w x I w + tau_extra, then
 /// etadd = T^-1 (wdot - Tdot etadot). Equal to the Euler-Lagrange form (MODEL.md).
 template <class Scalar>
-Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
-                                                  const AttitudeTrig<Scalar>& a, const Vector3<Scalar>& eta_dot,
-                                                  const Vector3<Scalar>& torque) {
+inline QUADSMC_ALWAYS_INLINE Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p,
+                                                                               const BodyConstants<Scalar>& k,
+                                                                               const AttitudeTrig<Scalar>& a,
+                                                                               const Vector3<Scalar>& eta_dot,
+                                                                               const Vector3<Scalar>& torque) {
   const Vector3<Scalar> w = body_rates(a, eta_dot);
   const Vector3<Scalar> gyro = gyroscopic_term(w, p.inertia);
   const Vector3<Scalar> tdot = euler_rate_matrix_dot_times(a, eta_dot);
@@ -101,17 +105,25 @@ Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p
   return newton_euler_angular_acceleration(p, BodyConstants<Scalar>::from(p), a, eta_dot, torque);
 }
 
+namespace detail {
+template <class State, class Scalar>
+inline QUADSMC_ALWAYS_INLINE void paper_model_derivative(BodyState<Scalar>& d, const VehicleParams<Scalar>& p,
+                                                         const BodyConstants<Scalar>& k, const State& s, Scalar thrust,
+                                                         const Vector3<Scalar>& torque) {
+  const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
+  write_body_derivative(d, s, paper_translational_acceleration(p, k, a, thrust),
+                        newton_euler_angular_acceleration(p, k, a, euler_rates(s), torque));
+}
+}  // namespace detail
 /// Paper model: d/dt of the body state for thrust u (N) and body torque tau_b (N m).
 /// The rotation J(eta) etadd + C etadot = T^T tau_b is evaluated in its Newton-Euler form
 /// (MODEL.md: identical; tests hold euler_lagrange_angular_acceleration to it at 1e-10),
 /// which needs no 3x3 inverse and no Christoffel sums.
 template <class Scalar>
-inline QUADSMC_ALWAYS_INLINE BodyState<Scalar> paper_model_derivative(const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
+BodyState<Scalar> paper_model_derivative(const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
                                          const BodyState<Scalar>& s, Scalar thrust, const Vector3<Scalar>& torque) {
-  const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
   BodyState<Scalar> d;
-  detail::write_body_derivative(d, s, paper_translational_acceleration(p, k, a, thrust),
-                                newton_euler_angular_acceleration(p, k, a, euler_rates(s), torque));
+  detail::paper_model_derivative(d, p, k, s, thrust, torque);
   return d;
 }
 template <class Scalar>
@@ -120,12 +132,11 @@ BodyState<Scalar> paper_model_derivative(const VehicleParams<Scalar>& p, const B
   return paper_model_derivative(p, BodyConstants<Scalar>::from(p), s, thrust, torque);
 }
 
-/// Rigid-body model (MODEL.md): m a = u R e3 - m g e3 - Kft v + F_ext, and
-/// I wdot = tau_b - w x I w - Jr Omega_r (w x e3) - Kfa w|w| + tau_ext.
-template <class Scalar>
-BodyState<Scalar> rigid_body_derivative(const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
-                                        const BodyState<Scalar>& s, Scalar thrust, const Vector3<Scalar>& torque,
-                                        const BodyDisturbance<Scalar>& extra) {
+namespace detail {
+template <class State, class Scalar>
+void rigid_body_derivative(BodyState<Scalar>& d, const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
+                           const State& s, Scalar thrust, const Vector3<Scalar>& torque,
+                           const BodyDisturbance<Scalar>& extra) {
   using std::abs;
   const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
   const SinCos<Scalar> yaw = sin_cos(s[StateIndex::psi]);
@@ -146,9 +157,18 @@ BodyState<Scalar> rigid_body_derivative(const VehicleParams<Scalar>& p, const Bo
     force -= p.translational_drag.cwiseProduct(velocity(s));
     for (int i = 0; i < 3; ++i) body_torque[i] -= p.rotational_friction[i] * w[i] * abs(w[i]);
   }
+  write_body_derivative(d, s, Vector3<Scalar>(force * k.inv_mass),
+                        newton_euler_angular_acceleration(p, k, a, eta_dot, body_torque));
+}
+}  // namespace detail
+/// Rigid-body model (MODEL.md): m a = u R e3 - m g e3 - Kft v + F_ext, and
+/// I wdot = tau_b - w x I w - Jr Omega_r (w x e3) - Kfa w|w| + tau_ext.
+template <class Scalar>
+BodyState<Scalar> rigid_body_derivative(const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
+                                        const BodyState<Scalar>& s, Scalar thrust, const Vector3<Scalar>& torque,
+                                        const BodyDisturbance<Scalar>& extra) {
   BodyState<Scalar> d;
-  detail::write_body_derivative(d, s, Vector3<Scalar>(force * k.inv_mass),
-                                newton_euler_angular_acceleration(p, k, a, eta_dot, body_torque));
+  detail::rigid_body_derivative(d, p, k, s, thrust, torque, extra);
   return d;
 }
 template <class Scalar>
