@@ -61,6 +61,7 @@ RotorWrench<Scalar> rotor_wrench(const VehicleParams<Scalar>& p, const Vector4<S
     force[i] = p.rotor.thrust_coeff * w * w;
     yaw -= rotor_spin_sign<Scalar>(i) * p.rotor.drag_coeff * w * w;
   }
+  // u summed in a written order, the same bits whether or not Eigen vectorises
   return {(force[0] + force[2]) + (force[1] + force[3]),
           Vector3<Scalar>(p.arm_length * (force[1] - force[3]), p.arm_length * (force[2] - force[0]), yaw)};
 }
