@@ -1,5 +1,5 @@
 // Benchmarks of the controller, the models, one RK4 step and one full closed-loop step, with
-// a straightforward implementation of the same step measured side by side (reference_step.hpp).
+// two straightforward implementations of the same step measured side by side (reference_step.hpp).
 //   build/bench/quadsmc_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
