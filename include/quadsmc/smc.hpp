@@ -582,7 +582,9 @@ class SlidingModeController {
   using Check = RangeCheck<Scalar>;
   VehicleParams<Scalar> vehicle_;
   SmcConfig<Scalar> config_;
+  // limits as range-check bounds (for float and double, bit patterns of magnitudes)
   typename Check::Bound position_bound_{}, speed_bound_{}, angle_bound_{}, rate_bound_{}, rotor_speed_bound_{};
+  typename Check::Bound max_dt_bound_{};
   const char* config_error_ = nullptr;
   Setpoint<Scalar> setpoint_;
   bool have_setpoint_ = false;
@@ -594,7 +596,6 @@ class SlidingModeController {
   Vector6<Scalar> inv_boundary_layer_ = Vector6<Scalar>::Zero();  // 1 / Phi of each channel
   bool has_integral_ = false;                                      // any lambda_I > 0
   bool speed_feedback_enabled_ = false;                            // limits.rotor_speed_gain > 0
-  typename Check::Bound max_dt_bound_{};                           // limits.max_dt as a bit pattern (float, double)
   Scalar filter_dt_ = Scalar(-1), filter_decay_ = Scalar(1);  // exp(-wn dt) for the last dt
   Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
   Scalar filter_angle_[2];  // command filter: theta_ref, phi_ref (rad)

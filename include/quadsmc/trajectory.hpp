@@ -100,14 +100,13 @@ void evaluate_yaw(const YawParams<Scalar>& y, Scalar t, Setpoint<Scalar>& s) {
       s.yaw += y.rate * t;
       s.yaw_rate = y.rate;
       break;
-    case YawKind::sinusoid:
-    {
+    case YawKind::sinusoid: {
       const SinCos<Scalar> phase = sin_cos(y.frequency * t);
       s.yaw += y.amplitude * phase.sin;
       s.yaw_rate = y.amplitude * y.frequency * phase.cos;
       s.yaw_accel = -y.amplitude * y.frequency * y.frequency * phase.sin;
-    }
       break;
+    }
   }
 }
 

@@ -30,7 +30,7 @@ struct SinCos {
 
 namespace detail {
 
-// sin and cos of r in [-pi/4, pi/4] (slightly beyond is fine), and the quadrant.
+// sin and cos of r in [-pi/4, pi/4] (slightly beyond is fine); the caller places the quadrant.
 inline QUADSMC_ALWAYS_INLINE SinCos<double> sin_cos_kernel(double r) {
   const double z = r * r;
   // fdlibm __kernel_sin: r + r^3 (S1 + z S2 + ... + z^5 S6)
