@@ -119,10 +119,11 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
   });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (show) std::fputc('\n', stderr);
-  std::int64_t diverged = 0, steps = 0;
+  std::int64_t diverged = 0, steps = 0, error_samples = 0;
   double worst = 0, sum = 0;
   for (const FlightOutcome& f : outcomes) {
     steps += f.result.summary.steps;
+    error_samples += f.result.summary.error_samples;
     if (f.result.diverged) {
       ++diverged;
     } else {
@@ -148,9 +149,15 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
     if (!output.commit(path)) return kExitError;
   }
   const std::int64_t kept = spec.flights - diverged;
-  std::fprintf(stderr, "quad_sim: batch of %" PRId64 " flights: %" PRId64 " diverged; RMS position error (t >= %s s) mean %s m, worst %s m\n",
-               spec.flights, diverged, format_number(options.settle_time).c_str(),
-               format_number(kept ? sum / double(kept) : 0.0).c_str(), format_number(worst).c_str());
+  if (error_samples > 0) {
+    std::fprintf(stderr, "quad_sim: batch of %" PRId64 " flights: %" PRId64 " diverged; RMS position error (t >= %s s) mean %s m, worst %s m\n",
+                 spec.flights, diverged, format_number(options.settle_time).c_str(),
+                 format_number(kept ? sum / double(kept) : 0.0).c_str(), format_number(worst).c_str());
+  } else {  // a 0 here would read as perfect tracking
+    std::fprintf(stderr, "quad_sim: batch of %" PRId64 " flights: %" PRId64 " diverged; position error: none measured, "
+                 "the flights end before --settle-time %s s\n",
+                 spec.flights, diverged, format_number(options.settle_time).c_str());
+  }
   std::fprintf(stderr, "  %" PRId64 " flight-steps in %.3f s: %.4g flight-steps/s\n", steps, seconds,
                seconds > 0 ? double(steps) / seconds : 0.0);
   if (csv != nullptr && path != "-") std::fprintf(stderr, "  wrote %s\n", path.c_str());

@@ -75,7 +75,11 @@ if(TARGET quad_sim)
   quad_sim_case(help 0 "--help" STDOUT "--dt NUM.*physics step.*default 0.001")
   quad_sim_case(version 0 "--version" STDOUT "quad_sim ${PROJECT_VERSION}")
   quad_sim_case(stdout_output 0 "--duration|0.01|--out|-" STDOUT "t,x,y,z,vx.*# complete: 11 rows")
-  quad_sim_case(no_output 0 "--no-output|--duration|1" STDERR "position error" ABSENT quad_sim_circle.csv)
+  quad_sim_case(no_output 0 "--no-output|--duration|6" STDERR "position error \\(t >= 5 s\\): RMS" ABSENT quad_sim_circle.csv)
+  # a flight shorter than the settle time has no error figure, and must not print 0 as one
+  quad_sim_case(no_error_window 0 "--no-output|--duration|1" STDERR "position and yaw error: none measured, the flight ends before --settle-time 5 s")
+  quad_sim_case(batch_no_error_window 0 "--batch|4|--duration|1|--no-output"
+                STDERR "position error: none measured, the flights end before --settle-time 5 s")
   quad_sim_case(log_every 0 "--duration|1|--log-every|10|--out|sparse.csv"
                 LAST_LINE "^# complete: 101 rows$" LAST_LINE_FILE sparse.csv)
   quad_sim_case(unknown_trajectory 2 "--traj|square"

@@ -246,6 +246,7 @@ RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
   sum.saturation_time = double(saturated_steps) * o.dt;
   sum.tilt_limit_time = double(limited_steps) * o.dt;
   const double samples = double(r.steps_done + 1);
+  sum.error_samples = statistic_count;
   sum.rms_position = statistic_count ? std::sqrt(sum_position / double(statistic_count)) : 0.0;
   sum.rms_yaw = statistic_count ? std::sqrt(sum_yaw / double(statistic_count)) : 0.0;
   sum.mean_thrust = sum_thrust / samples;
@@ -276,10 +277,15 @@ std::string summary_text(const SimOptions& o, const RunResult& r) {
   t << "quad_sim: " << trajectory_name(o.trajectory) << ", " << (o.plant == PlantModel::paper ? "paper" : "rigid")
     << " plant, " << (o.rotors == RotorModel::ideal ? "ideal" : "dc") << " rotors, " << n(double(s.steps) * o.dt)
     << " s flown at dt " << n(o.dt) << " s, control " << n(o.control_rate) << " Hz\n";
-  t << "  position error (t >= " << n(o.settle_time) << " s): RMS " << n(s.rms_position) << " m, max "
-    << n(s.max_position) << " m\n";
-  t << "  yaw error (t >= " << n(o.settle_time) << " s): RMS " << n(s.rms_yaw) << " rad, max " << n(s.max_yaw)
-    << " rad\n";
+  if (s.error_samples > 0) {
+    t << "  position error (t >= " << n(o.settle_time) << " s): RMS " << n(s.rms_position) << " m, max "
+      << n(s.max_position) << " m\n";
+    t << "  yaw error (t >= " << n(o.settle_time) << " s): RMS " << n(s.rms_yaw) << " rad, max " << n(s.max_yaw)
+      << " rad\n";
+  } else {  // a 0 here would read as perfect tracking
+    t << "  position and yaw error: none measured, the flight ends before --settle-time " << n(o.settle_time)
+      << " s\n";
+  }
   t << "  control effort: mean thrust " << n(s.mean_thrust) << " N, RMS torque " << n(s.rms_torque) << " N m\n";
   t << "  chattering: total variation of u " << n(s.thrust_variation_rate) << " N/s\n";
   t << "  saturation: mixer " << n(s.saturation_time) << " s, tilt or U_z limit " << n(s.tilt_limit_time)

@@ -21,6 +21,7 @@ struct Summary {
   double tilt_limit_time = 0;                 // s with the desired tilt or U_z limited
   std::int64_t fallback_updates = 0;          // controller updates that gave the safe output
   std::int64_t steps = 0;                     // physics steps flown
+  std::int64_t error_samples = 0;             // steps at t >= settle_time behind the error figures
   std::int64_t rows = 0;                      // CSV rows written
 };
 
