@@ -96,16 +96,15 @@ BENCHMARK(BM_ReferenceFullStep)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args(
 
 void BM_CircleFlight20s(benchmark::State& state) {
   for (auto _ : state) {
-    PlantConfig<double> plant;
-    plant.vehicle = presets::paper<double>();
-    SlidingModeController<double> controller(plant.vehicle, presets::paper_config<double>());
+    PlantConfig<double> config;
+    config.vehicle = presets::paper<double>();
+    Plant<double> plant(config);
+    SlidingModeController<double> controller(config.vehicle, presets::paper_config<double>());
     Reference<double> reference;
-    LoopConfig<double> loop;
-    make_loop_config(0.0, 1e-3, 1e-3, 20.0, loop);
-    const auto r = simulate_closed_loop(
-        plant, controller, reference, loop, hover_state(plant.vehicle, Vector3<double>::Zero()),
-        PerfectMeasurement<double>{},
-        [](std::int64_t, double, const PlantState<double>&, const ControlSample<double>&) { return true; });
+    ClosedLoopSpec<double> spec;
+    make_loop_config(0.0, 1e-3, 1e-3, 20.0, spec.loop);
+    spec.initial_state = hover_state(config.vehicle, Vector3<double>::Zero());
+    const auto r = simulate_closed_loop(spec, plant, controller, reference, PerfectMeasurement<double>{});
     benchmark::DoNotOptimize(r.final_state);
   }
   state.SetItemsProcessed(state.iterations() * 20000);

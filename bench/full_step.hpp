@@ -25,10 +25,7 @@ struct FullStep {
   explicit FullStep(PlantModel kind)
       : plant{quadsmc::presets::paper<Scalar>(), kind, quadsmc::RotorModel::dc_motor},
         model(plant),
-        controller(plant.vehicle,
-                   quadsmc::presets::paper_config<Scalar>(kind == PlantModel::paper
-                                                              ? quadsmc::AttitudeExtraction::paper_model
-                                                              : quadsmc::AttitudeExtraction::rigid_body)),
+        controller(plant.vehicle, quadsmc::presets::paper_config<Scalar>(quadsmc::extraction_for(kind))),
         x(quadsmc::hover_state(plant.vehicle, Vector3<Scalar>(Scalar(0.9), Scalar(0.1), Scalar(1)))) {
     reference.yaw.kind = quadsmc::YawKind::sinusoid;
     x[StateIndex::theta] = Scalar(0.02);
@@ -42,7 +39,7 @@ struct FullStep {
     const Vector4<Scalar> speed = x.template segment<4>(StateIndex::rotor_speed_0);
     const quadsmc::ControlOutput<Scalar> o =
         controller.update(x.template head<StateIndex::body_size>(), reference(t), dt, &speed);
-    quadsmc::ActuatorCommand<Scalar> cmd{o.rotor_speed, o.voltage};
+    const quadsmc::ActuatorCommand<Scalar> cmd = quadsmc::actuator_command<Scalar>(o);
     const auto f = [&](Scalar, const quadsmc::PlantState<Scalar>& y) { return this->model.derivative(y, cmd); };
     x = quadsmc::project_plant_state(quadsmc::rk4_step(f, t, x, dt));
   }

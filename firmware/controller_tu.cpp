@@ -3,7 +3,7 @@
 #include <cstring>
 #include <new>
 
-#include <quadsmc/controller.hpp>
+#include <quadsmc/firmware.hpp>
 
 #include "fw_io.hpp"
 

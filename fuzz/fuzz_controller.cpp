@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include <quadsmc/controller.hpp>
+#include <quadsmc/firmware.hpp>
 
 namespace {
 
@@ -35,16 +35,16 @@ void check(const std::uint8_t* data, std::size_t size) {
     for (int i = 0; i < 6; ++i) c.gains.lambda[i] = in.next();
     for (int i = 0; i < 6; ++i) c.gains.k[i] = in.next();
     for (int i = 0; i < 6; ++i) c.gains.boundary_layer[i] = in.next();
-    for (int i = 0; i < 6; ++i) c.gains.integral[i] = in.next();
+    for (int i = 0; i < 6; ++i) c.gains.integral_gain[i] = in.next();
     c.limits.max_tilt = in.next();
     c.limits.min_vertical_accel = in.next();
-    c.limits.command_filter_frequency = in.next();
+    c.gains.command_filter_frequency = in.next();
   }
   c.gains.switching = static_cast<SwitchingFunction>((mode >> 1) % 3);
   c.extraction = (mode & 8) ? AttitudeExtraction::rigid_body : AttitudeExtraction::paper_model;
   c.angle_derivatives = (mode & 16) ? DesiredAngleDerivatives::zero : DesiredAngleDerivatives::command_filter;
   SlidingModeController<Scalar> ctl(v, c);
-  const Scalar force_max = max_rotor_force(v.rotor), speed_max = max_rotor_speed(v.rotor);
+  const OutputBounds<Scalar> bounds = OutputBounds<Scalar>::from(v, c.limits);
   for (int update = 0; update < 4 && in.at < size; ++update) {
     BodyState<Scalar> s;
     for (int i = 0; i < 12; ++i) s[i] = in.next();
@@ -63,12 +63,7 @@ void check(const std::uint8_t* data, std::size_t size) {
       if (!(o.status & status_config_invalid) || !o.voltage.isZero()) std::abort();
       continue;
     }
-    if (!(std::isfinite(o.thrust) && all_finite(o.torque) && all_finite(o.rotor_speed) && all_finite(o.voltage))) std::abort();
-    if (!(o.thrust >= Scalar(0) && o.thrust <= Scalar(4.001) * force_max)) std::abort();
-    for (int i = 0; i < 4; ++i) {
-      if (!(o.rotor_speed[i] >= Scalar(0) && o.rotor_speed[i] <= speed_max * Scalar(1.001))) std::abort();
-      if (!(o.voltage[i] >= Scalar(0) && o.voltage[i] <= v.rotor.voltage_max)) std::abort();
-    }
+    if (bounds.violations(o) != 0) std::abort();
     if (!all_finite(s) && !(o.status & status_state_nonfinite)) std::abort();  // the status names the fault
   }
 }

@@ -41,7 +41,7 @@ set_tests_properties(headers_refuse_fast_math PROPERTIES
 
 # The version in config.hpp is the project's version.
 add_test(NAME version_header_matches_project
-  COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_SOURCE_DIR}/include/quadsmc/config.hpp
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_SOURCE_DIR}/include/quadsmc/core/version.hpp
           -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/version_test.cmake)
 
 add_test(NAME package_find_package_and_add_subdirectory
@@ -94,7 +94,7 @@ if(TARGET quad_sim)
   quad_sim_case(out_of_range 2 "--dt|0.5" STDERR "--dt: expected a number in \\(0, 0.1\\] s, got 0.5")
   quad_sim_case(negative_mass 2 "--mass|-1" STDERR "--mass: expected a number in \\(0, ")
   quad_sim_case(bad_vector 2 "--center|1,2" STDERR "--center: expected 3 comma-separated numbers")
-  quad_sim_case(bad_seed 2 "--seed|-4" STDERR "--seed: expected an integer")
+  quad_sim_case(bad_seed 2 "--seed|-4" STDERR "--seed: expected a whole number in \\[0, 18446744073709551615\\], got '-4'")
   quad_sim_case(bad_log_every 2 "--log-every|2.5" STDERR "--log-every: expected a whole number")
   quad_sim_case(control_rate_not_multiple 2 "--control-rate|300"
                 STDERR "--control-rate: the physics rate 1/dt = 1000 Hz must be a whole multiple of the control rate 300 Hz")
@@ -142,8 +142,8 @@ endif()
 add_executable(quadsmc_fw_golden firmware/golden_tool.cpp)
 target_link_libraries(quadsmc_fw_golden PRIVATE quadsmc::quadsmc quadsmc_warnings)
 target_compile_options(quadsmc_fw_golden PRIVATE -ffp-contract=off)  # as the firmware build
-# The budgets of a flight build: 512 B of stack (measured 256 B) and 1000 instructions per
-# update (measured 982, SlidingModeController::update with everything it calls). Never raise
+# The budgets of a flight build: 512 B of stack (measured 312 B) and 1000 instructions per
+# update (measured 983, SlidingModeController::update with everything it calls). Never raise
 # them quietly.
 set(QUADSMC_FW_MAX_STACK 512 CACHE STRING "stack budget of one controller update on the target (bytes)")
 set(QUADSMC_FW_MAX_INSTRUCTIONS 1000 CACHE STRING "instruction budget of one controller update on the target (Cortex-M4F, -O2)")

@@ -1,3 +1,3 @@
 // Compiled with fast-math by a test that expects the build to fail with quadsmc's message.
-#include <quadsmc/controller.hpp>
+#include <quadsmc/firmware.hpp>
 int main() { return 0; }

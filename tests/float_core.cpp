@@ -1,6 +1,6 @@
 // Compiled with -Wdouble-promotion -Wconversion -Werror (tests/CMakeLists.txt): every member
 // of the firmware-facing core instantiated for Scalar = float must stay in float.
-#include <quadsmc/controller.hpp>
+#include <quadsmc/firmware.hpp>
 
 template class quadsmc::SlidingModeController<float>;
 template struct quadsmc::AttitudeTrig<float>;
@@ -13,9 +13,9 @@ float touch_everything(const BodyState<float>& s, const Setpoint<float>& sp) {
   const ControlOutput<float> o = ctl.update(s, sp, 1e-3f);
   const MixerOutput<float> m = mix(v, o.thrust, o.torque);
   const auto a = AttitudeTrig<float>::from(s[StateIndex::theta], s[StateIndex::phi]);
-  const Matrix3<float> c = coriolis_matrix(a, v.inertia, euler_rates(s));
   const Matrix3<float> r = rotation_matrix(s[StateIndex::psi], a);
-  return m.wrench.thrust + c.sum() + r.sum() + wrap_pi(o.theta_ref) +
+  const OutputBounds<float> bounds = OutputBounds<float>::from(v, ctl.config().limits);
+  return m.wrench.thrust + r.sum() + wrap_pi(o.theta_ref) + float(bounds.violations(o)) +
          switching(SwitchingFunction::tanh, o.surface[0], 0.1f) + steady_state_voltage(v.rotor, 200.0f) +
          rotor_acceleration(v.rotor, 200.0f, 7.0f) + (validate(v) == nullptr ? 0.0f : 1.0f);
 }

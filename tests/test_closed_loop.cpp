@@ -58,26 +58,25 @@ struct ErrorStats {
 };
 
 Flight fly(const FlightSetup& setup) {
-  PlantConfig<double> plant;
-  plant.vehicle = presets::paper<double>();
-  plant.model = setup.model;
-  plant.rotors = setup.rotors;
-  const AttitudeExtraction ex =
-      setup.model == PlantModel::paper ? AttitudeExtraction::paper_model : AttitudeExtraction::rigid_body;
-  SlidingModeController<double> ctl(plant.vehicle, presets::paper_config<double>(ex));
+  PlantConfig<double> config;
+  config.vehicle = presets::paper<double>();
+  config.model = setup.model;
+  config.rotors = setup.rotors;
+  Plant<double> plant(config);
+  SlidingModeController<double> ctl(config.vehicle, presets::paper_config<double>(extraction_for(setup.model)));
   const Reference<double> ref = paper_circle(setup.yaw);
-  LoopConfig<double> loop;
-  REQUIRE(make_loop_config(0.0, 1e-3, setup.control_period, 20.0, loop) == LoopConfigError::none);
+  ClosedLoopSpec<double> spec;
+  REQUIRE(make_loop_config(0.0, 1e-3, setup.control_period, 20.0, spec.loop) == LoopConfigError::none);
+  spec.initial_state = hover_state(config.vehicle, Vector3<double>::Zero());
   Flight f;
   ErrorStats stats;
-  const auto result = simulate_closed_loop(
-      plant, ctl, ref, loop, hover_state(plant.vehicle, Vector3<double>::Zero()), PerfectMeasurement<double>{},
-      [&](std::int64_t, double t, const PlantState<double>& x, const ControlSample<double>& s) {
-        f.status |= s.control.status;
-        stats.add(t, ref(t), x);
-        f.finite = f.finite && all_finite(x);
-        return f.finite;
-      });
+  const auto result = simulate_closed_loop(spec, plant, ctl, ref, PerfectMeasurement<double>{},
+                                           [&](const Tick<double>& tick) {
+                                             f.status |= tick.control.status;
+                                             stats.add(tick.time, tick.setpoint, tick.state);
+                                             f.finite = f.finite && all_finite(tick.state);
+                                             return f.finite;
+                                           });
   REQUIRE(result.steps_done == 20000);
   stats.write(f);
   f.final_state = result.final_state;
@@ -126,34 +125,19 @@ TEST_CASE("Same inputs, same bits", "[closed-loop][determinism]") {
 }
 
 TEST_CASE("A float controller flies the double plant as firmware would", "[closed-loop][float]") {
-  PlantConfig<double> plant;
-  plant.vehicle = presets::paper<double>();
-  SlidingModeController<float> ctl(plant.vehicle.cast<float>(), presets::paper_config<float>());
-  const Reference<float> ref_f = [] {
-    Reference<float> r;
-    r.path.kind = PathKind::circle;
-    return r;
-  }();
-  LoopConfig<double> loop;
-  REQUIRE(make_loop_config(0.0, 1e-3, 1e-3, 20.0, loop) == LoopConfigError::none);
+  PlantConfig<double> config;
+  config.vehicle = presets::paper<double>();
+  Plant<double> plant(config);
+  SlidingModeController<float> ctl(config.vehicle.cast<float>(), presets::paper_config<float>());
+  const Reference<double> ref = paper_circle(YawKind::constant);
+  ClosedLoopSpec<double> spec;
+  REQUIRE(make_loop_config(0.0, 1e-3, 1e-3, 20.0, spec.loop) == LoopConfigError::none);
+  spec.initial_state = hover_state(config.vehicle, Vector3<double>::Zero());
   ErrorStats stats;
-  const auto result = run_fixed_step(
-      loop, hover_state(plant.vehicle, Vector3<double>::Zero()),
-      [&](std::int64_t, double t, const PlantState<double>& x) {
-        const Vector4<float> speed = x.segment<4>(StateIndex::rotor_speed_0).cast<float>();
-        const ControlOutput<float> o =
-            ctl.update(x.head<StateIndex::body_size>().cast<float>(), ref_f(float(t)), 1e-3f, &speed);
-        ActuatorCommand<double> cmd;
-        cmd.rotor_speed = o.rotor_speed.cast<double>();
-        cmd.voltage = o.voltage.cast<double>();
-        return cmd;
-      },
-      [&](double, const PlantState<double>& x, const ActuatorCommand<double>& u) { return plant_derivative(plant, x, u); },
-      [&](std::int64_t, double t, const PlantState<double>& x, const ActuatorCommand<double>&) {
-        stats.add(t, paper_circle(YawKind::constant)(t), x);
-        return true;
-      },
-      [](const PlantState<double>& x) { return project_plant_state(x); });
+  const auto result = simulate_closed_loop(spec, plant, ctl, ref, PerfectMeasurement<double>{},
+                                           [&](const Tick<double, float>& tick) {
+                                             stats.add(tick.time, tick.setpoint, tick.state);
+                                           });
   REQUIRE(result.steps_done == 20000);
   Flight f;
   stats.write(f);

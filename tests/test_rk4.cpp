@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include <quadsmc/rk4.hpp>
+#include <quadsmc/sim/rk4.hpp>
 
 #include "support.hpp"
 

@@ -17,7 +17,7 @@ template <class Scalar>
 SmcConfig<Scalar> test_config(SwitchingFunction sw, AttitudeExtraction ex = AttitudeExtraction::paper_model,
                               bool integral = false) {
   SmcConfig<Scalar> c = presets::paper_config<Scalar>(ex);
-  if (integral) c.gains.integral << Scalar(0.5), Scalar(0.7), Scalar(2), Scalar(1.5), Scalar(0.3), Scalar(0.4);
+  if (integral) c.gains.integral_gain << Scalar(0.5), Scalar(0.7), Scalar(2), Scalar(1.5), Scalar(0.3), Scalar(0.4);
   c.gains.switching = sw;
   c.angle_derivatives = DesiredAngleDerivatives::zero;
   return c;
@@ -33,20 +33,10 @@ BodyState<Scalar> near_hover(Rng& rng, const Setpoint<Scalar>& sp) {
                                  rng.vec3<Scalar>(-0.5, 0.5));
 }
 
+// The invariants every output keeps (control/output_invariants.hpp), with the default limits.
 template <class Scalar>
 bool outputs_finite_and_bounded(const VehicleParams<Scalar>& v, const ControlOutput<Scalar>& o) {
-  const Scalar speed_max = max_rotor_speed(v.rotor);
-  const Scalar force_max = v.rotor.thrust_coeff * speed_max * speed_max;
-  if (!(std::isfinite(o.thrust) && all_finite(o.torque) && all_finite(o.rotor_speed) && all_finite(o.voltage) &&
-        all_finite(o.surface) && std::isfinite(o.theta_ref) && std::isfinite(o.phi_ref))) {
-    return false;
-  }
-  if (!(o.thrust >= Scalar(0) && o.thrust <= Scalar(4.0001) * force_max)) return false;
-  for (int i = 0; i < 4; ++i) {
-    if (!(o.rotor_speed[i] >= Scalar(0) && o.rotor_speed[i] <= speed_max * Scalar(1.0001))) return false;
-    if (!(o.voltage[i] >= Scalar(0) && o.voltage[i] <= v.rotor.voltage_max)) return false;
-  }
-  return true;
+  return all_finite(o.surface) && OutputBounds<Scalar>::from(v, SmcLimits<Scalar>{}).violations(o) == 0;
 }
 
 }  // namespace
@@ -93,7 +83,7 @@ TEMPLATE_TEST_CASE("Sliding condition S Sdot < 0 outside the boundary layer, eve
         const Scalar surface = o.surface[c];
         // Sdot = xdd_d - xdd + lambda edot
         const Scalar surface_rate =
-            ref_accel[c] - plant_accel[c] + g.lambda[c] * error_rate[c] + g.integral[c] * error[c];
+            ref_accel[c] - plant_accel[c] + g.lambda[c] * error_rate[c] + g.integral_gain[c] * error[c];
         if (std::abs(surface) > g.boundary_layer[c]) {
           ++outside;
           INFO("integral " << integral << " switching " << int(sw) << " channel " << c << " S " << surface << " Sdot " << surface_rate);
@@ -333,7 +323,7 @@ TEMPLATE_TEST_CASE("Bad numbers give finite, bounded outputs and a status that n
 TEST_CASE("Integral surface: winds up to exactly its anti-windup bound and no further", "[smc]") {
   const VehicleParams<double> v = presets::paper<double>();
   SmcConfig<double> c = presets::paper_config<double>();
-  c.gains.integral[Channel::z] = 2;
+  c.gains.integral_gain[Channel::z] = 2;
   c.limits.max_integral_accel = 0.1;  // |lambda_I int(e)| <= 0.1 m/s^2
   SlidingModeController<double> ctl(v, c);
   Setpoint<double> sp;

@@ -6,7 +6,7 @@
 #include <limits>
 #include <random>
 
-#include <quadsmc/trig.hpp>
+#include <quadsmc/core/trig.hpp>
 
 #include "support.hpp"
 

@@ -6,7 +6,7 @@ project(quadsmc_consumer LANGUAGES CXX)
 if(QUADSMC_SOURCE_DIR)
   add_subdirectory(${QUADSMC_SOURCE_DIR} quadsmc)
 else()
-  find_package(quadsmc 0.1 CONFIG REQUIRED)
+  find_package(quadsmc 0.2 CONFIG REQUIRED)
 endif()
 
 add_executable(hover_check main.cpp)

@@ -5,18 +5,16 @@
 
 int main() {
   using namespace quadsmc;
-  PlantConfig<double> plant;
-  plant.vehicle = presets::paper<double>();
-  SlidingModeController<double> controller(plant.vehicle, presets::paper_config<double>());
+  PlantConfig<double> config;
+  config.vehicle = presets::paper<double>();
+  Plant<double> plant(config);
+  SlidingModeController<double> controller(config.vehicle, presets::paper_config<double>());
   Reference<double> reference;
   reference.path.kind = PathKind::hover;
-  LoopConfig<double> loop;
-  if (make_loop_config(0.0, 1e-3, 1e-3, 5.0, loop) != LoopConfigError::none) return 1;
-  const auto result = simulate_closed_loop(plant, controller, reference, loop,
-                                           hover_state(plant.vehicle, Vector3<double>::Zero()),
-                                           PerfectMeasurement<double>{},
-                                           [](std::int64_t, double, const PlantState<double>&,
-                                              const ControlSample<double>&) { return true; });
+  ClosedLoopSpec<double> spec;
+  if (make_loop_config(0.0, 1e-3, 1e-3, 5.0, spec.loop) != LoopConfigError::none) return 1;
+  spec.initial_state = hover_state(config.vehicle, Vector3<double>::Zero());
+  const auto result = simulate_closed_loop(spec, plant, controller, reference, PerfectMeasurement<double>{});
   const double error = (reference(5.0).position - position(result.final_state)).norm();
   std::printf("quadsmc %s: position error after 5 s: %.3g m\n", QUADSMC_VERSION_STRING, error);
   return error < 0.01 ? 0 : 1;

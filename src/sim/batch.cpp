@@ -3,32 +3,22 @@
 #include <algorithm>
 #include <thread>
 
-#include "noise.hpp"
 
 namespace quadsmc::sim {
 
-namespace {
-std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index) {  // splitmix64 of (seed, index)
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (index + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-}  // namespace
-
 SimOptions batch_flight_options(const BatchSpec& spec, std::int64_t index, FlightOutcome& draws) {
-  GaussianNoise draw(mix_seed(spec.base.seed, std::uint64_t(index)));
+  Random draw(splitmix64(spec.base.seed, std::uint64_t(index)));
   SimOptions o = spec.base;
   draws.index = index;
-  draws.mass_error = spec.base.mass_error + spec.mass_error_sigma * draw.next();
-  draws.inertia_error = spec.base.inertia_error + spec.inertia_error_sigma * draw.next();
+  draws.mass_error = spec.base.mass_error + spec.mass_error_sigma * draw.normal();
+  draws.inertia_error = spec.base.inertia_error + spec.inertia_error_sigma * draw.normal();
   draws.wind = spec.base.wind_force;
-  draws.wind[0] += spec.wind_sigma * draw.next();
-  draws.wind[1] += spec.wind_sigma * draw.next();
+  draws.wind[0] += spec.wind_sigma * draw.normal();
+  draws.wind[1] += spec.wind_sigma * draw.normal();
   // keep the draws physical: a plant with no mass or inertia is not a flight
   draws.mass_error = std::max(draws.mass_error, -0.5);
   draws.inertia_error = std::max(draws.inertia_error, -0.5);
-  draws.seed = mix_seed(spec.base.seed ^ 0x5bd1e995ULL, std::uint64_t(index));
+  draws.seed = splitmix64(spec.base.seed ^ 0x5bd1e995ULL, std::uint64_t(index));
   o.mass_error = draws.mass_error;
   o.inertia_error = draws.inertia_error;
   o.wind_force = draws.wind;

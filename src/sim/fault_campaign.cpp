@@ -9,56 +9,128 @@
 
 #include <quadsmc/quadsmc.hpp>
 
-#include "noise.hpp"
 
 namespace quadsmc::sim {
 
 namespace {
 
-// Uniform and choice draws on top of the portable Gaussian generator's bits.
-class Draw {
- public:
-  explicit Draw(std::uint64_t seed) : g_(seed) {}
-  double uniform(double lo, double hi) {  // from a Gaussian: Phi(x) is uniform
-    const double x = g_.next();
-    return lo + (hi - lo) * 0.5 * std::erfc(-x / std::sqrt(2.0));
-  }
-  bool chance(double p) { return uniform(0, 1) < p; }
-  int index(int n) { return std::min(n - 1, int(uniform(0, n))); }
-
- private:
-  GaussianNoise g_;
+// What was injected into the current update, for the checks of the controller's status.
+struct InjectedFaults {
+  BodyState<double> measured;  // the measured state, before the controller's own precision
+  bool nonfinite = false, out_of_range = false;
 };
 
-std::uint64_t scenario_seed(std::uint64_t seed, std::int64_t index) {
-  std::uint64_t z = seed * 0x9e3779b97f4a7c15ULL + std::uint64_t(index) * 0xd1b54a32d192ed03ULL + 1;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
+// The controller under attack: corrupts the setpoint, dt and the rotor speed readings of some
+// updates, checks every output against the invariants and the status against what was
+// injected, and fails a rotor in what the plant receives.
+template <class Scalar_>
+class FaultInjectingController {
+ public:
+  using Scalar = Scalar_;
+  FaultInjectingController(SlidingModeController<Scalar>& controller, Random& draw, CampaignResult& result,
+                           const InjectedFaults& state_faults, double fault_rate, int failed_rotor, bool stuck_full,
+                           std::int64_t scenario)
+      : controller_(controller), draw_(draw), result_(result), state_faults_(state_faults), fault_rate_(fault_rate),
+        failed_rotor_(failed_rotor), stuck_full_(stuck_full), scenario_(scenario),
+        bounds_(OutputBounds<Scalar>::from(controller.vehicle(), controller.config().limits)) {}
+
+  void update(ControlOutput<Scalar>& out, const BodyState<Scalar>& state, const Setpoint<Scalar>& setpoint_in,
+              Scalar dt_in, const Vector4<Scalar>* rotor_speed_in) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    Random& d = draw_;
+    Setpoint<Scalar> sp = setpoint_in;
+    bool bad_setpoint = false, bad_dt = false, bad_speed = false;
+    if (d.chance(fault_rate_ / 2)) {
+      sp.velocity[d.index(3)] = Scalar(nan);
+      bad_setpoint = true;
+      ++result_.injected[fault_nan_setpoint];
+    }
+    Scalar dt = dt_in;
+    if (d.chance(0.3)) {
+      dt = Scalar(double(dt_in) * d.uniform(0.5, 1.5));
+      ++result_.injected[fault_dt_jitter];
+    }
+    if (d.chance(fault_rate_ / 2)) {
+      const Scalar bad[] = {Scalar(0), Scalar(-1e-3), Scalar(nan), Scalar(inf), Scalar(5)};
+      dt = bad[d.index(5)];
+      bad_dt = true;
+      ++result_.injected[fault_bad_dt];
+    }
+    // a finite measured value can overflow the controller's own precision
+    bool nonfinite = state_faults_.nonfinite, out_of_range = state_faults_.out_of_range;
+    for (int i = 0; i < StateIndex::body_size; ++i) {
+      if (std::isfinite(state_faults_.measured[i]) && !std::isfinite(state[i])) nonfinite = false, out_of_range = true;
+    }
+    Vector4<Scalar> speed = *rotor_speed_in;
+    if (d.chance(fault_rate_ / 2)) {
+      const Scalar bad[] = {Scalar(nan), Scalar(inf), Scalar(1e30), Scalar(-1e30), Scalar(5000)};
+      speed[d.index(4)] = bad[d.index(5)];
+      bad_speed = true;
+      ++result_.injected[fault_bad_rotor_speed];
+    }
+    controller_.update(out, state, sp, dt, &speed);
+
+    bool broke[check_count] = {};
+    const std::uint32_t invariants = bounds_.violations(out);
+    broke[check_output_finite] = (invariants & invariant_finite) != 0;
+    broke[check_thrust_bound] = (invariants & invariant_thrust) != 0;
+    broke[check_torque_bound] = (invariants & invariant_torque) != 0;
+    broke[check_rotor_speed_bound] = (invariants & invariant_rotor_speed) != 0;
+    broke[check_voltage_bound] = (invariants & invariant_voltage) != 0;
+    broke[check_desired_tilt_bound] = (invariants & invariant_desired_tilt) != 0;
+    broke[check_status_names_nonfinite_state] = nonfinite && !(out.status & status_state_nonfinite);
+    broke[check_status_names_out_of_range_state] =
+        !nonfinite && out_of_range && !(out.status & (status_state_out_of_range | status_state_nonfinite));
+    broke[check_status_names_bad_setpoint] = bad_setpoint && !(out.status & status_setpoint_nonfinite);
+    broke[check_status_names_bad_dt] = bad_dt && !(out.status & status_dt_invalid);
+    // a refused state gives the fallback, which ignores the readings: nothing to name then
+    broke[check_status_names_bad_rotor_speed] =
+        bad_speed && !out.is_fallback() && !(out.status & status_rotor_feedback_invalid);
+    for (int c = 0; c < check_count; ++c) {
+      if (!broke[c]) continue;
+      ++result_.violations[std::size_t(c)];
+      if (result_.first_failing_scenario < 0) {
+        result_.first_failing_scenario = scenario_;
+        result_.first_failure = std::string(check_name(c)) + " at update " + std::to_string(updates_);
+      }
+    }
+    ++updates_;
+    ++result_.updates;
+    // the plant flies what the rotors get
+    if (failed_rotor_ >= 0) out.voltage[failed_rotor_] = stuck_full_ ? controller_.vehicle().rotor.voltage_max : Scalar(0);
+  }
+
+ private:
+  SlidingModeController<Scalar>& controller_;
+  Random& draw_;
+  CampaignResult& result_;
+  const InjectedFaults& state_faults_;
+  double fault_rate_;
+  int failed_rotor_;
+  bool stuck_full_;
+  std::int64_t scenario_;
+  OutputBounds<Scalar> bounds_;
+  std::int64_t updates_ = 0;
+};
 
 template <class Scalar>
-void fly(Draw& d, std::int64_t updates, CampaignResult& r, std::int64_t index) {
+void fly(Random& d, std::int64_t updates, CampaignResult& r, std::int64_t index) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   const VehicleParams<double> nominal = presets::paper<double>();
-  PlantConfig<double> plant;
-  plant.vehicle = nominal;
-  plant.model = d.chance(0.5) ? PlantModel::rigid_body : PlantModel::paper;
-  plant.rotors = RotorModel::dc_motor;
+  PlantConfig<double> config;
+  config.vehicle = nominal;
+  config.model = d.chance(0.5) ? PlantModel::rigid_body : PlantModel::paper;
+  config.rotors = RotorModel::dc_motor;
   if (d.chance(0.5)) {
-    plant.vehicle.mass *= d.uniform(0.6, 1.5);
-    plant.vehicle.inertia *= d.uniform(0.5, 2.0);
+    config.vehicle.mass *= d.uniform(0.6, 1.5);
+    config.vehicle.inertia *= d.uniform(0.5, 2.0);
     ++r.injected[fault_mismatch];
   }
-  SmcConfig<Scalar> config = presets::paper_config<Scalar>(
-      plant.model == PlantModel::paper ? AttitudeExtraction::paper_model : AttitudeExtraction::rigid_body);
-  config.gains.switching = static_cast<SwitchingFunction>(d.index(3));
-  SlidingModeController<Scalar> ctl(nominal.cast<Scalar>(), config);
-  const Scalar force_max = max_rotor_force(nominal.rotor.cast<Scalar>());
-  const Scalar speed_max = max_rotor_speed(nominal.rotor.cast<Scalar>());
-  const Scalar torque_xy = Scalar(nominal.arm_length) * force_max;
-  const Scalar torque_z = Scalar(2 * nominal.rotor.drag_coeff / nominal.rotor.thrust_coeff) * force_max;
+  SmcConfig<Scalar> smc = presets::paper_config<Scalar>(extraction_for(config.model));
+  smc.gains.switching = static_cast<SwitchingFunction>(d.index(3));
+  SlidingModeController<Scalar> ctl(nominal.cast<Scalar>(), smc);
 
   Reference<double> ref;
   ref.path.kind = static_cast<PathKind>(d.index(5));
@@ -71,8 +143,10 @@ void fly(Draw& d, std::int64_t updates, CampaignResult& r, std::int64_t index) {
     ref.yaw.yaw0 = d.uniform(-1000, 1000);  // hundreds of turns
     ++r.injected[fault_many_turns_yaw];
   }
-  PlantState<double> x = hover_state(plant.vehicle, Vector3<double>(d.uniform(-5, 5), d.uniform(-5, 5), d.uniform(0, 5)),
-                                     d.uniform(-3, 3));
+  ClosedLoopSpec<double> spec;
+  spec.loop = {0.0, 1e-3, updates - 1, 1};  // one update per physics step at 1 kHz
+  PlantState<double>& x = spec.initial_state;
+  x = hover_state(config.vehicle, Vector3<double>(d.uniform(-5, 5), d.uniform(-5, 5), d.uniform(0, 5)), d.uniform(-3, 3));
   if (d.chance(0.3)) {  // near and past 90 degrees of tilt
     x[StateIndex::theta] = d.uniform(-1.5, 1.5);
     x[StateIndex::phi] = d.uniform(-1.57, 1.57);
@@ -86,111 +160,35 @@ void fly(Draw& d, std::int64_t updates, CampaignResult& r, std::int64_t index) {
   const bool stuck_full = failed_rotor >= 0 && d.chance(0.3);
   if (failed_rotor >= 0) ++r.injected[stuck_full ? fault_rotor_stuck_full : fault_rotor_failure];
   const double fault_rate = d.uniform(0.0, 0.05);
-  Vector3<double> gust = Vector3<double>::Zero();
 
-  for (std::int64_t k = 0; k < updates; ++k) {
-    const double t = double(k) * 1e-3;
-    // measured state, with the faults of this update
-    BodyState<double> measured = x.head<StateIndex::body_size>();
-    bool nonfinite = !all_finite(measured), out_of_range = false, bad_setpoint = false, bad_dt = false;
+  InjectedFaults faults;
+  const auto measure = [&](std::int64_t, double, const PlantState<double>& state) {
+    faults.measured = state.head<StateIndex::body_size>();
+    faults.nonfinite = !all_finite(faults.measured);
+    faults.out_of_range = false;
     if (d.chance(fault_rate)) {
       const int which = d.index(6), channel = d.index(StateIndex::body_size);
+      double& value = faults.measured[channel];
       switch (which) {
-        case 0: measured[channel] = nan; nonfinite = true; ++r.injected[fault_nan_state]; break;
-        case 1: measured[channel] = d.chance(0.5) ? inf : -inf; nonfinite = true; ++r.injected[fault_inf_state]; break;
-        case 2: measured[channel] = (d.chance(0.5) ? 1 : -1) * 1e30; out_of_range = true; ++r.injected[fault_huge_state]; break;
-        case 3: measured[channel] = 1e-40; ++r.injected[fault_tiny_state]; break;
-        case 4: measured[channel] += d.uniform(-50, 50); ++r.injected[fault_spike]; break;
+        case 0: value = nan; faults.nonfinite = true; ++r.injected[fault_nan_state]; break;
+        case 1: value = d.chance(0.5) ? inf : -inf; faults.nonfinite = true; ++r.injected[fault_inf_state]; break;
+        case 2: value = (d.chance(0.5) ? 1 : -1) * 1e30; faults.out_of_range = true; ++r.injected[fault_huge_state]; break;
+        case 3: value = 1e-40; ++r.injected[fault_tiny_state]; break;
+        case 4: value += d.uniform(-50, 50); ++r.injected[fault_spike]; break;
         default: break;
       }
     }
-    Setpoint<double> sp = ref(t);
-    if (d.chance(fault_rate / 2)) {
-      sp.velocity[d.index(3)] = nan;
-      bad_setpoint = true;
-      ++r.injected[fault_nan_setpoint];
-    }
-    Scalar dt = Scalar(1e-3);
-    if (d.chance(0.3)) {
-      dt = Scalar(1e-3 * d.uniform(0.5, 1.5));
-      ++r.injected[fault_dt_jitter];
-    }
-    if (d.chance(fault_rate / 2)) {
-      const Scalar bad[] = {Scalar(0), Scalar(-1e-3), Scalar(nan), Scalar(inf), Scalar(5)};
-      dt = bad[d.index(5)];
-      bad_dt = true;
-      ++r.injected[fault_bad_dt];
-    }
-    // a finite measured value the controller sees in its own precision
-    BodyState<Scalar> m = measured.cast<Scalar>();
-    for (int i = 0; i < StateIndex::body_size; ++i) {
-      if (std::isfinite(measured[i]) && !std::isfinite(m[i])) nonfinite = false, out_of_range = true;
-    }
-    Vector4<Scalar> speed = x.segment<4>(StateIndex::rotor_speed_0).cast<Scalar>();
-    bool bad_speed = false;
-    if (d.chance(fault_rate / 2)) {
-      const Scalar bad[] = {Scalar(nan), Scalar(inf), Scalar(1e30), Scalar(-1e30), Scalar(5000)};
-      speed[d.index(4)] = bad[d.index(5)];
-      bad_speed = true;
-      ++r.injected[fault_bad_rotor_speed];
-    }
-    Setpoint<Scalar> sps;
-    sps.position = sp.position.cast<Scalar>();
-    sps.velocity = sp.velocity.cast<Scalar>();
-    sps.acceleration = sp.acceleration.cast<Scalar>();
-    sps.yaw = Scalar(sp.yaw);
-    sps.yaw_rate = Scalar(sp.yaw_rate);
-    sps.yaw_accel = Scalar(sp.yaw_accel);
-    const ControlOutput<Scalar> o = ctl.update(m, sps, dt, &speed);
-
-    // the checks
-    bool broke[check_count] = {};
-    broke[check_output_finite] = !(std::isfinite(o.thrust) && all_finite(o.torque) && all_finite(o.rotor_speed) &&
-                                   all_finite(o.voltage) && std::isfinite(o.theta_ref) && std::isfinite(o.phi_ref));
-    if (!broke[check_output_finite]) {
-      const Scalar slack = Scalar(1.0001);
-      broke[check_thrust_bound] = !(o.thrust >= Scalar(0) && o.thrust <= Scalar(4) * force_max * slack);
-      broke[check_torque_bound] = !(std::abs(o.torque[0]) <= torque_xy * slack && std::abs(o.torque[1]) <= torque_xy * slack &&
-                                    std::abs(o.torque[2]) <= torque_z * slack);
-      for (int i = 0; i < 4; ++i) {
-        broke[check_rotor_speed_bound] |= !(o.rotor_speed[i] >= Scalar(0) && o.rotor_speed[i] <= speed_max * slack);
-        broke[check_voltage_bound] |= !(o.voltage[i] >= Scalar(0) && o.voltage[i] <= Scalar(nominal.rotor.voltage_max));
-      }
-      broke[check_desired_tilt_bound] =
-          !(std::abs(o.theta_ref) <= config.limits.max_tilt * slack && std::abs(o.phi_ref) <= config.limits.max_tilt * slack);
-    }
-    broke[check_status_names_nonfinite_state] = nonfinite && !(o.status & status_state_nonfinite);
-    broke[check_status_names_out_of_range_state] =
-        !nonfinite && out_of_range && !(o.status & (status_state_out_of_range | status_state_nonfinite));
-    broke[check_status_names_bad_setpoint] = bad_setpoint && !(o.status & status_setpoint_nonfinite);
-    broke[check_status_names_bad_dt] = bad_dt && !(o.status & status_dt_invalid);
-    // a refused state gives the fallback, which ignores the readings: nothing to name then
-    broke[check_status_names_bad_rotor_speed] =
-        bad_speed && !o.is_fallback() && !(o.status & status_rotor_feedback_invalid);
-    for (int c = 0; c < check_count; ++c) {
-      if (!broke[c]) continue;
-      ++r.violations[std::size_t(c)];
-      if (r.first_failing_scenario < 0) {
-        r.first_failing_scenario = index;
-        r.first_failure = std::string(check_name(c)) + " at update " + std::to_string(k);
-      }
-    }
-
-    // the plant flies what the rotors get, with the rotor fault and gusts
-    ActuatorCommand<double> cmd;
-    cmd.voltage = o.voltage.template cast<double>();
-    if (failed_rotor >= 0) cmd.voltage[failed_rotor] = stuck_full ? nominal.rotor.voltage_max : 0.0;
-    if (k % 250 == 0 && d.chance(0.3)) {
-      gust = Vector3<double>(d.uniform(-3, 3), d.uniform(-3, 3), d.uniform(-1, 1));
+    return faults.measured;
+  };
+  FaultInjectingController<Scalar> attacked(ctl, d, r, faults, fault_rate, failed_rotor, stuck_full, index);
+  Plant<double> plant(config);
+  const auto gusts = [&](const Tick<double, Scalar>& tick) {
+    if (tick.step % 250 == 0 && d.chance(0.3)) {
+      plant.set_wind_force(Vector3<double>(d.uniform(-3, 3), d.uniform(-3, 3), d.uniform(-1, 1)));
       ++r.injected[fault_gust];
     }
-    plant.wind_force = gust;
-    if (all_finite(x)) {
-      const auto f = [&](double, const PlantState<double>& y) { return plant_derivative(plant, y, cmd); };
-      x = project_plant_state(rk4_step(f, t, x, 1e-3));
-    }
-  }
-  r.updates += updates;
+  };
+  simulate_closed_loop(spec, plant, attacked, ref, measure, gusts);
 }
 
 }  // namespace
@@ -215,7 +213,7 @@ const char* fault_name(int f) {
 }
 
 void run_campaign_scenario(std::uint64_t seed, std::int64_t index, std::int64_t updates, CampaignResult& r) {
-  Draw d(scenario_seed(seed, index));
+  Random d(splitmix64(seed, std::uint64_t(index)));
   if (index % 2 == 0) {
     ++r.injected[fault_float_controller];
     fly<float>(d, updates, r, index);

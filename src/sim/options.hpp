@@ -1,5 +1,5 @@
-// quad_sim's settings: one table of options drives the command line, the TOML parameter
-// file, --help and the provenance header of the CSV, so they cannot disagree.
+// quad_sim's settings, read from the command line and the TOML parameter file through one table
+// of options (option_table.hpp), so that they, --help and the CSV's provenance cannot disagree.
 #pragma once
 
 #include <cstdint>

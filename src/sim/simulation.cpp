@@ -1,20 +1,11 @@
 #include "simulation.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
-
-#include "noise.hpp"
-#include "waypoints.hpp"
 
 namespace quadsmc::sim {
 
 namespace {
-
-// Aborts the flight: the Euler-angle plant is not valid near gimbal lock, and a vehicle this
-// far from its reference is lost.
-constexpr double kAbortTilt = 1.4;          // rad, |theta| or |phi|
-constexpr double kAbortDistance = 1000.0;   // m from the reference
 
 struct ScenarioReference {
   TrajectoryKind kind;
@@ -50,42 +41,11 @@ VehicleParams<double> plant_vehicle(const SimOptions& o) {
   return v;
 }
 
-class RowWriter {
- public:
-  explicit RowWriter(std::FILE* f) : file_(f) { line_.reserve(1024); }
-  void add(double v) {
-    char buffer[32];
-    const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round-trip form
-    if (!line_.empty()) line_ += ',';
-    line_.append(buffer, ec == std::errc() ? ptr : buffer);
-  }
-  void add_integer(std::uint32_t v) {
-    if (!line_.empty()) line_ += ',';
-    line_ += std::to_string(v);
-  }
-  void end() {
-    line_ += '\n';
-    std::fwrite(line_.data(), 1, line_.size(), file_);
-    line_.clear();
-  }
-
- private:
-  std::FILE* file_;
-  std::string line_;
-};
-
 }  // namespace
 
 Setpoint<double> reference_at(const SimOptions& o, double t) { return make_reference(o)(t); }
 
-const std::vector<std::string>& csv_columns() {
-  static const std::vector<std::string> columns = {
-      "t",       "x",     "y",     "z",     "vx",    "vy",      "vz",      "psi",     "theta",     "phi",
-      "psi_dot", "theta_dot", "phi_dot", "x_ref", "y_ref", "z_ref", "psi_ref", "theta_ref", "phi_ref", "u",
-      "tau_x",   "tau_y", "tau_z", "w1",    "w2",    "w3",      "w4",      "V1",      "V2",        "V3",
-      "V4",      "S_x",   "S_y",   "S_z",   "S_psi", "S_theta", "S_phi",   "status"};
-  return columns;
-}
+const std::vector<std::string>& csv_columns() { return CsvRows::columns(); }
 
 void check_scenario(const SimOptions& o) {
   if (const char* e = validate(o.vehicle)) throw UsageError(std::string("vehicle parameters: ") + e);
@@ -117,142 +77,55 @@ void check_scenario(const SimOptions& o) {
 
 RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
   check_scenario(o);
-  LoopConfig<double> loop;
-  make_loop_config(0.0, o.dt, 1.0 / o.control_rate, o.duration, loop);
-  const double control_period = o.dt * double(loop.control_every);
+  ClosedLoopSpec<double> spec;
+  make_loop_config(0.0, o.dt, 1.0 / o.control_rate, o.duration, spec.loop);
+  spec.rotor_speed_feedback = o.rotor_feedback;
 
-  PlantConfig<double> plant;
-  plant.vehicle = plant_vehicle(o);
-  plant.model = o.plant;
-  plant.rotors = o.rotors;
-  plant.aerodynamic_friction = o.aerodynamic_friction;
-  plant.gyroscopic = o.gyroscopic;
-  plant.wind_force = o.wind_force;
-  plant.disturbance_torque = o.disturbance_torque;
+  PlantConfig<double> config;
+  config.vehicle = plant_vehicle(o);
+  config.model = o.plant;
+  config.rotors = o.rotors;
+  config.aerodynamic_friction = o.aerodynamic_friction;
+  config.gyroscopic = o.gyroscopic;
+  config.wind_force = o.wind_force;
+  config.disturbance_torque = o.disturbance_torque;
+  Plant<double> plant(config);
   SlidingModeController<double> controller(o.vehicle, o.controller);
   const ScenarioReference reference = make_reference(o);
 
-  PlantState<double> x0 = hover_state(plant.vehicle, o.initial_position);
-  x0[StateIndex::x_dot] = o.initial_velocity[0];
-  x0[StateIndex::y_dot] = o.initial_velocity[1];
-  x0[StateIndex::z_dot] = o.initial_velocity[2];
-  x0[StateIndex::psi] = o.initial_attitude[0];
-  x0[StateIndex::theta] = o.initial_attitude[1];
-  x0[StateIndex::phi] = o.initial_attitude[2];
+  spec.initial_state = hover_state(config.vehicle, o.initial_position);
+  spec.initial_state[StateIndex::x_dot] = o.initial_velocity[0];
+  spec.initial_state[StateIndex::y_dot] = o.initial_velocity[1];
+  spec.initial_state[StateIndex::z_dot] = o.initial_velocity[2];
+  spec.initial_state[StateIndex::psi] = o.initial_attitude[0];
+  spec.initial_state[StateIndex::theta] = o.initial_attitude[1];
+  spec.initial_state[StateIndex::phi] = o.initial_attitude[2];
 
-  GaussianNoise noise(o.seed);
+  Random noise(o.seed);
   const bool noisy = o.noise_attitude > 0 || o.noise_rates > 0 || o.noise_position > 0 || o.noise_velocity > 0;
-  const auto measure = [&](const PlantState<double>& x) {
+  const auto measure = [&](std::int64_t, double, const PlantState<double>& x) {
     BodyState<double> m = x.head<StateIndex::body_size>();
     if (!noisy) return m;
-    // draw all twelve every time, in state order, so each channel's noise depends on the seed only
+    // all twelve drawn every time, in state order, so each channel's noise depends on the seed only
     for (int i = 0; i < StateIndex::body_size; ++i) {
       const bool angle = i >= StateIndex::psi;
       const bool rate = (i % 2) == 1;
       const double sigma = angle ? (rate ? o.noise_rates : o.noise_attitude) : (rate ? o.noise_velocity : o.noise_position);
-      m[i] += sigma * noise.next();
+      m[i] += sigma * noise.normal();
     }
     return m;
   };
 
+  FlightStatistics statistics(config, o.settle_time, spec.loop);
+  CsvRows rows(csv, config, o.log_every);
+  DivergenceMonitor monitor;
+  const auto r = simulate_closed_loop(spec, plant, controller, reference, measure, statistics, rows, monitor);
   RunResult result;
-  Summary& sum = result.summary;
-  double sum_position = 0, sum_yaw = 0, sum_thrust = 0, sum_torque = 0, previous_thrust = 0;
-  std::int64_t statistic_count = 0, saturated_steps = 0, limited_steps = 0;
-  std::uint32_t last_status = 0;
-  RowWriter writer(csv);
-
-  const auto control = [&](std::int64_t, double t, const PlantState<double>& x) {
-    ControlSample<double> s;
-    s.setpoint = reference(t);
-    const Vector4<double> rotor_speed = x.segment<4>(StateIndex::rotor_speed_0);
-    const bool feedback = o.rotor_feedback && o.rotors == RotorModel::dc_motor;
-    s.control = controller.update(measure(x), s.setpoint, control_period, feedback ? &rotor_speed : nullptr);
-    s.command.rotor_speed = s.control.rotor_speed;
-    s.command.voltage = s.control.voltage;
-    const std::uint32_t status = s.control.status;
-    if (status & status_fallback_mask) ++sum.fallback_updates;
-    last_status = status;
-    return s;
-  };
-  const Plant<double> model(plant);
-  const auto derivative = [&](double, const PlantState<double>& x, const ControlSample<double>& s) {
-    return model.derivative(x, s.command);
-  };
-  const auto observe = [&](std::int64_t k, double t, const PlantState<double>& x, const ControlSample<double>& s) {
-    // at a control tick the held setpoint is reference(t) already
-    const Setpoint<double> sp = k % loop.control_every == 0 ? s.setpoint : reference(t);
-    const Vector4<double> speed = acting_rotor_speed(plant, x, s.command);
-    const RotorWrench<double> wrench = rotor_wrench(plant.vehicle, speed);
-    const bool finite = all_finite(x);
-    const double distance = (sp.position - position(x)).norm();
-    // statistics over every physics step
-    if (finite) {
-      if (t >= o.settle_time) {
-        const double yaw_error = std::abs(wrap_pi(sp.yaw - x[StateIndex::psi]));
-        sum_position += distance * distance;
-        sum_yaw += yaw_error * yaw_error;
-        sum.max_position = std::max(sum.max_position, distance);
-        sum.max_yaw = std::max(sum.max_yaw, yaw_error);
-        ++statistic_count;
-      }
-      sum_thrust += wrench.thrust;
-      sum_torque += wrench.torque.squaredNorm();
-      if (k > 0) sum.thrust_variation_rate += std::abs(wrench.thrust - previous_thrust);
-      previous_thrust = wrench.thrust;
-      if (k < loop.steps) {
-        if (last_status & (status_thrust_saturated | status_roll_pitch_saturated | status_yaw_saturated)) {
-          ++saturated_steps;
-        }
-        if (last_status & (status_tilt_limited | status_vertical_accel_limited)) ++limited_steps;
-      }
-    }
-    if (csv != nullptr && (k % o.log_every == 0 || !finite)) {
-      for (double v : {t, x[StateIndex::x], x[StateIndex::y], x[StateIndex::z], x[StateIndex::x_dot],
-                       x[StateIndex::y_dot], x[StateIndex::z_dot], x[StateIndex::psi], x[StateIndex::theta],
-                       x[StateIndex::phi], x[StateIndex::psi_dot], x[StateIndex::theta_dot], x[StateIndex::phi_dot],
-                       sp.position[0], sp.position[1], sp.position[2], sp.yaw, s.control.theta_ref, s.control.phi_ref,
-                       wrench.thrust, wrench.torque[0], wrench.torque[1], wrench.torque[2]}) {
-        writer.add(v);
-      }
-      for (int i = 0; i < 4; ++i) writer.add(speed[i]);
-      for (int i = 0; i < 4; ++i) writer.add(s.command.voltage[i]);
-      for (int i = 0; i < 6; ++i) writer.add(s.control.surface[i]);
-      writer.add_integer(s.control.status);
-      writer.end();
-      ++sum.rows;
-    }
-    // divergence
-    std::string why;
-    if (!finite) {
-      why = "the state is no longer finite";
-    } else if (std::abs(x[StateIndex::theta]) > kAbortTilt || std::abs(x[StateIndex::phi]) > kAbortTilt) {
-      why = "tilt beyond " + format_number(kAbortTilt) + " rad (pitch " + format_number(x[StateIndex::theta]) +
-            ", roll " + format_number(x[StateIndex::phi]) + " rad)";
-    } else if (distance > kAbortDistance) {
-      why = "more than " + format_number(kAbortDistance) + " m from the reference";
-    }
-    if (!why.empty()) {
-      result.diverged = true;
-      result.failure = why;
-      result.failure_time = t;
-      return false;
-    }
-    return true;
-  };
-  const auto r = run_fixed_step(loop, x0, control, derivative, observe,
-                                [](const PlantState<double>& x) { return project_plant_state(x); });
-  sum.steps = r.steps_done;
-  sum.saturation_time = double(saturated_steps) * o.dt;
-  sum.tilt_limit_time = double(limited_steps) * o.dt;
-  const double samples = double(r.steps_done + 1);
-  sum.error_samples = statistic_count;
-  sum.rms_position = statistic_count ? std::sqrt(sum_position / double(statistic_count)) : 0.0;
-  sum.rms_yaw = statistic_count ? std::sqrt(sum_yaw / double(statistic_count)) : 0.0;
-  sum.mean_thrust = sum_thrust / samples;
-  sum.rms_torque = std::sqrt(sum_torque / samples);
-  const double flown = double(r.steps_done) * o.dt;
-  sum.thrust_variation_rate = flown > 0 ? sum.thrust_variation_rate / flown : 0.0;
+  result.summary = statistics.summary(r.steps_done);
+  result.summary.rows = rows.rows();
+  result.diverged = monitor.diverged();
+  result.failure = monitor.failure();
+  result.failure_time = monitor.failure_time();
   return result;
 }
 

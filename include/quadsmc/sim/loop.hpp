@@ -7,8 +7,7 @@
 #include <limits>
 #include <type_traits>
 
-#include "quadsmc/config.hpp"
-#include "quadsmc/rk4.hpp"
+#include "quadsmc/sim/rk4.hpp"
 
 namespace quadsmc {
 

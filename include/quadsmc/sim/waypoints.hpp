@@ -1,14 +1,16 @@
-// Smooth path through waypoints: minimum-jerk (quintic) segments of equal duration, with zero
-// velocity and acceleration at every point; the last point is held.
+// quadsmc: a smooth path through waypoints: minimum-jerk (quintic) segments of equal duration,
+// with zero velocity and acceleration at every point; the last point is held.
 #pragma once
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
-#include <quadsmc/trajectory.hpp>
+#include "quadsmc/control/setpoint.hpp"
 
-namespace quadsmc::sim {
+namespace quadsmc {
 
+/// At least two points and segment_time > 0 (quad_sim checks both).
 class WaypointPath {
  public:
   WaypointPath(std::vector<Vector3<double>> points, double segment_time)
@@ -44,4 +46,4 @@ class WaypointPath {
   double segment_time_;
 };
 
-}  // namespace quadsmc::sim
+}  // namespace quadsmc

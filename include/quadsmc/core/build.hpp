@@ -1,4 +1,4 @@
-// quadsmc: build-configuration checks shared by every header.
+// quadsmc: build checks and the two inlining macros, shared by every header.
 #pragma once
 
 // The controller's safety rests on NaN and infinity checks (std::isfinite). Fast math
@@ -8,22 +8,12 @@
 #error "quadsmc must not be compiled with fast-math or finite-math-only: they delete the NaN/infinity guards of the controller and break bit-reproducibility."
 #endif
 
-// Small functions of the controller's hot path that the compiler must not leave as calls at -O2
-// (the call and its argument shuffling cost as much as the body on a Cortex-M4F).
+// Used only on the controller's hot path, where the firmware instruction count shows the
+// gain (docs/performance.md).
 #if defined(__GNUC__)
 #define QUADSMC_ALWAYS_INLINE __attribute__((always_inline))
-#else
-#define QUADSMC_ALWAYS_INLINE
-#endif
-
-// Fixed-count loops of the hot path, unrolled whatever the optimisation flags.
-#if defined(__GNUC__)
 #define QUADSMC_UNROLL _Pragma("GCC unroll 8")
 #else
+#define QUADSMC_ALWAYS_INLINE
 #define QUADSMC_UNROLL
 #endif
-
-#define QUADSMC_VERSION_MAJOR 0
-#define QUADSMC_VERSION_MINOR 1
-#define QUADSMC_VERSION_PATCH 0
-#define QUADSMC_VERSION_STRING "0.1.0"

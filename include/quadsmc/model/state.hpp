@@ -1,8 +1,7 @@
 // quadsmc: the state vector of eq. (22) and named access to it.
-// Firmware-facing.
 #pragma once
 
-#include "quadsmc/math.hpp"
+#include "quadsmc/core/types.hpp"
 
 namespace quadsmc {
 

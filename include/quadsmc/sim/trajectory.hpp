@@ -1,12 +1,13 @@
 // quadsmc: analytic reference trajectories for x, y, z and yaw, with the derivatives the
 // controller uses (position, velocity, acceleration; yaw, rate, acceleration).
-// Allocation-free; usable on the target as well as in the simulator.
+// Allocation-free.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 
-#include "quadsmc/smc.hpp"
+#include "quadsmc/control/setpoint.hpp"
+#include "quadsmc/core/trig.hpp"
 
 namespace quadsmc {
 

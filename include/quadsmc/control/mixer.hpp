@@ -1,79 +1,16 @@
-// quadsmc: rotor model and mixer, eqs. (9)-(14), plus layout (MODEL.md).
-// Firmware-facing: no allocation, no exceptions.
-//
-// Layout: rotor 1 on +x_b, 2 on +y_b, 3 on -x_b, 4 on -y_b, arm length l.
-// Spin: rotors 1 and 3 turn clockwise seen from above (angular velocity along -z_b),
-// 2 and 4 counter-clockwise (+z_b). The drag torque on the body opposes each rotor's
-// spin, so tau_z = kd (w1^2 - w2^2 + w3^2 - w4^2), and the rotors' angular momentum
-// is Jr * (-w1 + w2 - w3 + w4) along z_b.
+// quadsmc: control allocation for the plus airframe: the rotor forces that produce a thrust and
+// body torque, eqs. (9)-(12) inverted, within the rotors' range and with priorities.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 
-#include "quadsmc/params.hpp"
+#include "quadsmc/core/math.hpp"
+#include "quadsmc/model/airframe.hpp"
+#include "quadsmc/model/rotor.hpp"
+#include "quadsmc/model/vehicle.hpp"
 
 namespace quadsmc {
-
-/// Total thrust and body torque of the four rotors, eqs. (9)-(12).
-template <class Scalar>
-struct RotorWrench {
-  Scalar thrust;             ///< u = sum F_i along z_b (N)
-  Vector3<Scalar> torque;    ///< tau_b = (tau_x, tau_y, tau_z) in the body frame (N m)
-};
-
-/// eq. (14): wdot = b V - beta0 - beta1 w - beta2 w^2, with V clamped to [0, V_max].
-/// The rotor cannot turn backwards: at w <= 0 a negative acceleration is cut to 0.
-template <class Scalar>
-Scalar rotor_acceleration(const RotorParams<Scalar>& r, Scalar rotor_speed, Scalar voltage) {
-  const Scalar v = clamp(voltage, Scalar(0), r.voltage_max);
-  const Scalar accel = r.motor_gain * v - r.friction_const - r.friction_lin * rotor_speed -
-                       r.friction_quad * rotor_speed * rotor_speed;
-  return (rotor_speed <= Scalar(0) && accel < Scalar(0)) ? Scalar(0) : accel;
-}
-
-/// Voltage that holds a rotor at a constant speed: eq. (14) with wdot = 0.
-template <class Scalar>
-Scalar steady_state_voltage(const RotorParams<Scalar>& r, Scalar rotor_speed) {
-  return (r.friction_const + r.friction_lin * rotor_speed + r.friction_quad * rotor_speed * rotor_speed) /
-         r.motor_gain;
-}
-
-/// Highest steady rotor speed, at V_max (rad/s).
-template <class Scalar>
-Scalar max_rotor_speed(const RotorParams<Scalar>& r) {
-  return steady_state_rotor_speed(r, r.voltage_max);
-}
-
-/// Sign of each rotor's angular momentum along z_b (see the file comment).
-template <class Scalar>
-constexpr Scalar rotor_spin_sign(int rotor) {
-  return (rotor % 2 == 0) ? Scalar(-1) : Scalar(1);
-}
-
-/// Thrust and torques from rotor speeds, eqs. (9)-(12). Negative speeds count as 0.
-template <class Scalar>
-RotorWrench<Scalar> rotor_wrench(const VehicleParams<Scalar>& p, const Vector4<Scalar>& rotor_speed) {
-  Vector4<Scalar> force;
-  Scalar yaw = Scalar(0);
-  for (int i = 0; i < 4; ++i) {
-    const Scalar w = rotor_speed[i] > Scalar(0) ? rotor_speed[i] : Scalar(0);
-    force[i] = p.rotor.thrust_coeff * w * w;
-    yaw -= rotor_spin_sign<Scalar>(i) * p.rotor.drag_coeff * w * w;
-  }
-  // u summed in a written order, the same bits whether or not Eigen vectorises
-  return {(force[0] + force[2]) + (force[1] + force[3]),
-          Vector3<Scalar>(p.arm_length * (force[1] - force[3]), p.arm_length * (force[2] - force[0]), yaw)};
-}
-
-/// Signed sum of rotor speeds, Omega_r = -w1 + w2 - w3 + w4: the rotors' angular momentum
-/// is Jr Omega_r along z_b (gyroscopic term of the rigid-body model).
-template <class Scalar>
-Scalar rotor_momentum_speed(const Vector4<Scalar>& rotor_speed) {
-  Scalar sum = Scalar(0);
-  for (int i = 0; i < 4; ++i) sum += rotor_spin_sign<Scalar>(i) * rotor_speed[i];
-  return sum;
-}
 
 /// What the mixer had to give up, as bit flags.
 enum MixerSaturation : std::uint32_t {
@@ -91,28 +28,33 @@ struct MixerOutput {
   std::uint32_t saturation;     ///< MixerSaturation flags
 };
 
-/// Constants of the mixer, computed once from the vehicle (divisions off the hot path).
+/// The mixer's constants, worked out once from the vehicle.
 template <class Scalar>
 struct MixerConstants {
-  Scalar force_max;        ///< kf w_max^2 (N)
-  Scalar half_inv_arm;     ///< 1 / (2 l) (1/m)
-  Scalar drag_per_thrust;  ///< kd / kf = tau_Mi / F_i (m)
-  Scalar inv_yaw_share;    ///< 1 / (4 kd / kf): yaw torque to per-rotor force (1/m)
-  Scalar inv_thrust_coeff; ///< 1 / kf (s^2/rad^2 per N)
-  Scalar arm_length;       ///< l (m)
+  Scalar force_max;         ///< F_max = kf w_max^2 (N)
+  Scalar half_inv_arm;      ///< 1 / (2 l) (1/m)
+  Scalar drag_per_thrust;   ///< kd / kf = tau_Mi / F_i (m)
+  Scalar inv_yaw_share;     ///< 1 / (4 kd / kf): yaw torque to per-rotor force (1/m)
+  Scalar inv_thrust_coeff;  ///< 1 / kf (s^2/rad^2 per N)
+  Scalar arm_length;        ///< l (m)
+  Scalar roll_pitch_max;    ///< l F_max: the largest roll or pitch torque (N m)
+  Scalar yaw_max;           ///< 2 kd / kf F_max: the largest yaw torque (N m)
 
-  static MixerConstants from(const VehicleParams<Scalar>& p, Scalar force_max) {
+  static MixerConstants from(const VehicleParams<Scalar>& p) {
+    const Scalar force_max = max_rotor_force(p.rotor);
     const Scalar drag_per_thrust = p.rotor.drag_coeff / p.rotor.thrust_coeff;
     return {force_max,
             Scalar(0.5) / p.arm_length,
             drag_per_thrust,
             Scalar(1) / (Scalar(4) * drag_per_thrust),
             Scalar(1) / p.rotor.thrust_coeff,
-            p.arm_length};
+            p.arm_length,
+            p.arm_length * force_max,
+            Scalar(2) * p.rotor.drag_coeff / p.rotor.thrust_coeff * force_max};
   }
 };
 
-/// Inverts eqs. (9)-(12) for the rotor forces and saturates them to [0, kf w_max^2].
+/// Inverts eqs. (9)-(12) for the rotor forces and saturates them to [0, F_max].
 /// Priority: roll and pitch torque first (collective thrust moves to keep them; if their
 /// spread alone exceeds the range they are scaled together), then collective thrust, then
 /// yaw torque, which is scaled down last. Never a negative thrust.
@@ -183,23 +125,30 @@ inline QUADSMC_ALWAYS_INLINE MixerOutput<Scalar> mix(const MixerConstants<Scalar
   return out;
 }
 
-/// The same for a vehicle; `force_max` = kf w_max^2 (N).
+/// The controller's allocation: torque requests first bounded to what the rotors can produce
+/// (each axis alone), so the mixer sees finite numbers, then mixed.
 template <class Scalar>
-MixerOutput<Scalar> mix(const VehicleParams<Scalar>& p, Scalar thrust, const Vector3<Scalar>& torque,
-                        Scalar force_max) {
-  return mix(MixerConstants<Scalar>::from(p, force_max), thrust, torque);
+inline QUADSMC_ALWAYS_INLINE MixerOutput<Scalar> allocate(const MixerConstants<Scalar>& c, Scalar thrust,
+                                                          const Vector3<Scalar>& torque) {
+  const Scalar bound[3] = {c.roll_pitch_max, c.roll_pitch_max, c.yaw_max};
+  std::uint32_t flags = mixer_ok;
+  Vector3<Scalar> bounded = torque;
+  QUADSMC_UNROLL
+  for (int i = 0; i < 3; ++i) {
+    if (std::fabs(torque[i]) > bound[i]) {
+      bounded[i] = std::copysign(bound[i], torque[i]);
+      flags |= i < 2 ? mixer_roll_pitch_scaled : mixer_yaw_scaled;
+    }
+  }
+  MixerOutput<Scalar> mixed = mix(c, thrust, bounded);
+  mixed.saturation |= flags;
+  return mixed;
 }
 
-/// Largest thrust of one rotor, kf w_max^2 (N).
-template <class Scalar>
-Scalar max_rotor_force(const RotorParams<Scalar>& r) {
-  const Scalar speed_max = max_rotor_speed(r);
-  return r.thrust_coeff * speed_max * speed_max;
-}
-
+/// mix() for a vehicle, its constants worked out on the call.
 template <class Scalar>
 MixerOutput<Scalar> mix(const VehicleParams<Scalar>& p, Scalar thrust, const Vector3<Scalar>& torque) {
-  return mix(p, thrust, torque, max_rotor_force(p.rotor));
+  return mix(MixerConstants<Scalar>::from(p), thrust, torque);
 }
 
 }  // namespace quadsmc

@@ -1,5 +1,5 @@
-// quadsmc: classical fourth-order Runge-Kutta step over any callable.
-// Firmware-facing: no allocation for fixed-size states.
+// quadsmc: classical fourth-order Runge-Kutta step over any callable. No allocation for
+// fixed-size states.
 #pragma once
 
 namespace quadsmc {

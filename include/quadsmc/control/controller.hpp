@@ -1,0 +1,325 @@
+// quadsmc: the sliding-mode controller of the paper, eqs. (15)-(34), as corrected in MODEL.md.
+// Tracks x, y, z and yaw; deduces the desired roll and pitch.
+// No allocation, no exceptions, no virtual calls, no I/O, no globals.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "quadsmc/control/attitude_extraction.hpp"
+#include "quadsmc/control/command_filter.hpp"
+#include "quadsmc/control/mixer.hpp"
+#include "quadsmc/control/motor_voltage.hpp"
+#include "quadsmc/control/setpoint.hpp"
+#include "quadsmc/control/sliding_law.hpp"
+#include "quadsmc/control/smc_config.hpp"
+#include "quadsmc/control/status.hpp"
+#include "quadsmc/core/math.hpp"
+#include "quadsmc/model/kinematics.hpp"
+#include "quadsmc/model/state.hpp"
+#include "quadsmc/model/vehicle.hpp"
+
+namespace quadsmc {
+
+/// The sliding-mode controller. One update() per control tick.
+template <class Scalar_>
+class SlidingModeController {
+ public:
+  using Scalar = Scalar_;
+
+  SlidingModeController(const VehicleParams<Scalar>& vehicle, const SmcConfig<Scalar>& config)
+      : vehicle_(vehicle), config_(config), command_filter_(config.gains.command_filter_frequency) {
+    config_error_ = validate(vehicle_);
+    if (config_error_ == nullptr) config_error_ = validate(config_);
+    if (config_error_ == nullptr) precompute();
+    reset();
+  }
+
+  /// nullptr when the vehicle and configuration are valid, else what is wrong.
+  const char* config_error() const { return config_error_; }
+  const VehicleParams<Scalar>& vehicle() const { return vehicle_; }
+  const SmcConfig<Scalar>& config() const { return config_; }
+
+  /// Forgets the command filter, the integrals and the held setpoint.
+  void reset() {
+    command_filter_.reset();
+    have_setpoint_ = false;
+    integral_.setZero();
+    integrate_ = true;
+  }
+
+  /// One control tick. `dt` is the time since the previous update (s), used by the command
+  /// filter. `measured_rotor_speed` (rad/s), when given, closes a rotor speed loop on the
+  /// voltages; otherwise the voltages are the steady-state feed-forward of eq. (14).
+  ControlOutput<Scalar> update(const BodyState<Scalar>& state, const Setpoint<Scalar>& setpoint, Scalar dt,
+                               const Vector4<Scalar>* measured_rotor_speed = nullptr) {
+    ControlOutput<Scalar> out;
+    update(out, state, setpoint, dt, measured_rotor_speed);
+    return out;
+  }
+
+  /// The same, writing into `out` in place (a firmware task keeps it in static storage).
+  void update(ControlOutput<Scalar>& out, const BodyState<Scalar>& state, const Setpoint<Scalar>& setpoint, Scalar dt,
+              const Vector4<Scalar>* measured_rotor_speed = nullptr) {
+    if (config_error_ != nullptr) return safe_output(out, status_config_invalid);
+    std::uint32_t status = check_setpoint_and_dt(setpoint, dt);
+    if (!state_in_range(state)) return safe_output(out, status | state_fault(state));
+    const Tick tick{dt, (status & status_dt_invalid) == 0, has_integral_, config_.gains.switching};
+    const Setpoint<Scalar>& sp = hold_setpoint(setpoint, state, status);
+    const AttitudeTrig<Scalar> trig = AttitudeTrig<Scalar>::from(state[StateIndex::theta], state[StateIndex::phi]);
+
+    const Vector3<Scalar> accel = position_laws(out, sp, state, tick, status);
+    const Vector3<Scalar> angular = attitude_laws(out, sp, state, trig, accel, tick);
+    const Scalar thrust = collective_thrust(accel[2], trig, status);
+    const Vector3<Scalar> torque = inverse_dynamics(trig, euler_rates(state), angular);
+
+    out.thrust_request = thrust;
+    out.torque_request = torque;
+    if (!(std::isfinite(thrust) && all_finite(torque) && (!has_integral_ || all_finite(integral_)))) {
+      integral_.setZero();
+      return safe_output(out, status | status_internal_nonfinite);
+    }
+    drive_rotors(out, thrust, torque, status, measured_rotor_speed);
+    // anti-windup: no integration while the command was limited or saturated
+    if (has_integral_) {
+      integrate_ = (out.status & (status_tilt_limited | status_vertical_accel_limited | status_thrust_saturated |
+                                  status_roll_pitch_saturated)) == 0u;
+    }
+  }
+
+ private:
+  using Check = RangeCheck<Scalar>;
+  // What every law of one update needs, read once.
+  struct Tick {
+    Scalar dt;
+    bool dt_valid;
+    bool with_integral;
+    SwitchingFunction switching;
+  };
+
+  // Constants of the hot path, worked out once from a valid vehicle and configuration.
+  void precompute() {
+    using std::tan;
+    const SmcGains<Scalar>& g = config_.gains;
+    for (int c = 0; c < Channel::count; ++c) {
+      laws_[c] = {g.lambda[c], g.k[c], g.boundary_layer[c], Scalar(1) / g.boundary_layer[c], g.integral_gain[c]};
+    }
+    has_integral_ = (g.integral_gain.array() > Scalar(0)).any();
+    const SmcLimits<Scalar>& l = config_.limits;
+    tan_max_tilt_ = tan(l.max_tilt);
+    position_bound_ = Check::bound(l.max_position);
+    speed_bound_ = Check::bound(l.max_speed);
+    angle_bound_ = Check::bound(l.max_angle);
+    rate_bound_ = Check::bound(l.max_rate);
+    max_dt_bound_ = Check::bound(l.max_dt);
+    mixer_ = MixerConstants<Scalar>::from(vehicle_);
+    voltage_map_ = MotorVoltageMap<Scalar>::from(vehicle_.rotor, g.rotor_speed_gain);
+  }
+
+  // Status bits of a bad setpoint and a bad dt (both are checked before a bad state is refused,
+  // so that the status names every fault).
+  QUADSMC_ALWAYS_INLINE std::uint32_t check_setpoint_and_dt(const Setpoint<Scalar>& setpoint, Scalar dt) const {
+    std::uint32_t status = status_ok;
+    if (!setpoint_in_range(setpoint)) {
+      status |= setpoint_finite(setpoint) ? status_setpoint_out_of_range : status_setpoint_nonfinite;
+    }
+    if (!dt_in_range(dt)) status |= status_dt_invalid;
+    return status;
+  }
+  static std::uint32_t state_fault(const BodyState<Scalar>& state) {
+    return all_finite(state) ? status_state_out_of_range : status_state_nonfinite;
+  }
+
+  // The setpoint the laws track: this one if valid, else the last valid one, else the current
+  // position and heading.
+  const Setpoint<Scalar>& hold_setpoint(const Setpoint<Scalar>& setpoint, const BodyState<Scalar>& state,
+                                        std::uint32_t status) {
+    if ((status & (status_setpoint_nonfinite | status_setpoint_out_of_range)) == 0) {
+      setpoint_ = setpoint;
+      have_setpoint_ = true;
+    } else if (!have_setpoint_) {
+      setpoint_ = Setpoint<Scalar>{};
+      setpoint_.position = position(state);
+      setpoint_.yaw = state[StateIndex::psi];
+      have_setpoint_ = true;
+    }
+    return setpoint_;
+  }
+
+  // One law of eq. (25), with its integral surface where that channel has one.
+  QUADSMC_ALWAYS_INLINE Scalar law(int channel, ChannelError<Scalar> e, const Tick& tick, Scalar& surface) {
+    const SlidingLaw<Scalar>& l = laws_[channel];
+    if (!(tick.with_integral && l.integral_gain > Scalar(0))) return sliding_law(l, tick.switching, e, surface);
+    integral_[channel] = integrate_error(l, e, integral_[channel], tick.dt, integrate_ && tick.dt_valid,
+                                         config_.limits.max_integral_accel);
+    return integral_sliding_law(l, tick.switching, e, integral_[channel], surface);
+  }
+
+  // Position laws, eq. (25): (u_x, u_y, U_z) with U_z floored (no commanded free fall) and the
+  // horizontal part limited to U_z tan(max_tilt), its direction kept.
+  QUADSMC_ALWAYS_INLINE Vector3<Scalar> position_laws(ControlOutput<Scalar>& out, const Setpoint<Scalar>& sp, const BodyState<Scalar>& state,
+                                const Tick& tick, std::uint32_t& status) {
+    const Vector3<Scalar> pos_error = sp.position - position(state);
+    const Vector3<Scalar> vel_error = sp.velocity - velocity(state);
+    Vector3<Scalar> accel;
+    QUADSMC_UNROLL
+    for (int i = 0; i < 3; ++i) {
+      accel[i] = law(Channel::x + i, {pos_error[i], vel_error[i], sp.acceleration[i]}, tick, out.surface[i]);
+    }
+    accel[2] += vehicle_.gravity;
+    if (!(accel[2] >= config_.limits.min_vertical_accel)) {
+      accel[2] = config_.limits.min_vertical_accel;
+      status |= status_vertical_accel_limited;
+    }
+    const Scalar horizontal = sqrt_nonnegative(accel[0] * accel[0] + accel[1] * accel[1]);
+    const Scalar horizontal_max = accel[2] * tan_max_tilt_;
+    if (horizontal > horizontal_max) {
+      const Scalar scale = horizontal_max / horizontal;
+      accel[0] *= scale;
+      accel[1] *= scale;
+      status |= status_tilt_limited;
+    }
+    out.accel_command = accel;
+    return accel;
+  }
+
+  // Attitude laws, eq. (25) with their own gains (MODEL.md): yaw on the setpoint (error
+  // wrapped), pitch and roll on the desired tilt through the command filter.
+  Vector3<Scalar> attitude_laws(ControlOutput<Scalar>& out, const Setpoint<Scalar>& sp, const BodyState<Scalar>& state,
+                                const AttitudeTrig<Scalar>& trig, const Vector3<Scalar>& accel, const Tick& tick) {
+    const DesiredTilt<Scalar> tilt =
+        desired_tilt(config_.extraction, accel, state[StateIndex::psi], trig.c_phi, config_.limits.max_tilt);
+    AngleReference<Scalar> ref[2] = {{tilt.pitch, Scalar(0), Scalar(0)}, {tilt.roll, Scalar(0), Scalar(0)}};
+    if (config_.angle_derivatives == DesiredAngleDerivatives::command_filter) {
+      const Scalar target[2] = {tilt.pitch, tilt.roll};
+      command_filter_.update(target, tick.dt, tick.dt_valid, ref);
+    }
+    out.theta_ref = ref[0].angle;
+    out.phi_ref = ref[1].angle;
+    const Vector3<Scalar> eta_dot = euler_rates(state);
+    const Scalar psi = state[StateIndex::psi], theta = state[StateIndex::theta], phi = state[StateIndex::phi];
+    Vector3<Scalar> angular;  // tau~ = (psidd, thetadd, phidd)
+    angular[0] = law(Channel::psi, {wrap_pi(sp.yaw - psi), sp.yaw_rate - eta_dot[0], sp.yaw_accel}, tick,
+                     out.surface[Channel::psi]);
+    angular[1] = law(Channel::theta, {ref[0].angle - theta, ref[0].rate - eta_dot[1], ref[0].accel}, tick,
+                     out.surface[Channel::theta]);
+    angular[2] = law(Channel::phi, {ref[1].angle - phi, ref[1].rate - eta_dot[2], ref[1].accel}, tick,
+                     out.surface[Channel::phi]);
+    out.angular_accel_command = angular;
+    return angular;
+  }
+
+  // Thrust, eq. (25): u = m U_z / (cos theta cos phi), ramped to 0 past min_thrust_cosine.
+  Scalar collective_thrust(Scalar vertical_accel, const AttitudeTrig<Scalar>& trig, std::uint32_t& status) const {
+    const Scalar min_cosine = config_.limits.min_thrust_cosine;
+    const Scalar tilt_cosine = trig.c_theta * trig.c_phi;
+    Scalar thrust;
+    if (tilt_cosine >= min_cosine) {
+      thrust = vehicle_.mass * vertical_accel / tilt_cosine;
+    } else {
+      const Scalar ramp = tilt_cosine > Scalar(0) ? tilt_cosine / min_cosine : Scalar(0);
+      thrust = vehicle_.mass * vertical_accel * ramp / min_cosine;
+      status |= status_thrust_tilt_limited;
+    }
+    if (std::fabs(trig.c_theta) < Scalar(1e-3)) status |= status_attitude_singular;
+    return thrust;
+  }
+
+  // Inverse dynamics (MODEL.md): wdot = T tau~ + Tdot etadot, tau_b = I wdot + w x I w. Equal to
+  // T^-T (J tau~ + C etadot), but needs no inverse of T, so it stays finite at gimbal lock.
+  QUADSMC_ALWAYS_INLINE Vector3<Scalar> inverse_dynamics(const AttitudeTrig<Scalar>& trig, const Vector3<Scalar>& eta_dot,
+                                   const Vector3<Scalar>& angular) const {
+    const Vector3<Scalar> w = body_rates(trig, eta_dot);
+    const Vector3<Scalar> w_dot = body_rates(trig, angular) + euler_rate_matrix_dot_times(trig, eta_dot);
+    const Vector3<Scalar> gyro = gyroscopic_term(w, vehicle_.inertia);
+    const Vector3<Scalar>& inertia = vehicle_.inertia;
+    return {inertia[0] * w_dot[0] + gyro[0], inertia[1] * w_dot[1] + gyro[1], inertia[2] * w_dot[2] + gyro[2]};
+  }
+
+  // Allocation to the rotors (mixer), their voltages (eq. (14) inverted), and the final status.
+  void drive_rotors(ControlOutput<Scalar>& out, Scalar thrust, const Vector3<Scalar>& torque, std::uint32_t status,
+                    const Vector4<Scalar>* measured_rotor_speed) const {
+    const MixerOutput<Scalar> mixed = allocate(mixer_, thrust, torque);
+    if (mixed.saturation & mixer_thrust_clipped) status |= status_thrust_saturated;
+    if (mixed.saturation & mixer_roll_pitch_scaled) status |= status_roll_pitch_saturated;
+    if (mixed.saturation & mixer_yaw_scaled) status |= status_yaw_saturated;
+    out.thrust = mixed.wrench.thrust;
+    out.torque = mixed.wrench.torque;
+    out.rotor_speed = mixed.rotor_speed;
+    if (!voltage_map_.voltages(out.rotor_speed, measured_rotor_speed, out.voltage)) {
+      status |= status_rotor_feedback_invalid;
+    }
+    out.status = status;
+  }
+
+  // Safe output when the laws cannot run on this input: hover thrust m g, no torque, rotors at
+  // the matching speed. With an invalid vehicle or configuration nothing is trusted: all-zero
+  // output (motors off); the caller checks config_error() before flying.
+  void safe_output(ControlOutput<Scalar>& out, std::uint32_t status) const {
+    out.clear();
+    if (config_error_ != nullptr) {
+      out.status = status | status_config_invalid;
+      return;
+    }
+    const Scalar hover = vehicle_.mass * vehicle_.gravity;
+    out.thrust_request = hover;
+    drive_rotors(out, hover, Vector3<Scalar>::Zero(), status, nullptr);
+  }
+
+  static bool setpoint_finite(const Setpoint<Scalar>& s) {
+    using std::isfinite;
+    return all_finite(s.position) && all_finite(s.velocity) && all_finite(s.acceleration) && isfinite(s.yaw) &&
+           isfinite(s.yaw_rate) && isfinite(s.yaw_accel);
+  }
+  // dt in (0, max_dt]. For float and double one unsigned comparison of bit patterns: positive
+  // floats order like their patterns, and +-0, negative numbers, infinity and NaN fall outside.
+  bool dt_in_range(Scalar dt) const {
+    if constexpr (detail::has_magnitude_bits<Scalar>) {
+      return detail::bit_pattern(dt) - 1u < max_dt_bound_.value;
+    } else {
+      return std::isgreater(dt, Scalar(0)) && std::islessequal(dt, config_.limits.max_dt);
+    }
+  }
+  // Finite and within the plausibility limits.
+  bool state_in_range(const BodyState<Scalar>& s) const {
+    Check check;
+    for (int i = 0; i < 3; ++i) {
+      check.check(s[2 * i], position_bound_);
+      check.check(s[2 * i + 1], speed_bound_);
+      check.check(s[StateIndex::psi + 2 * i], angle_bound_);
+      check.check(s[StateIndex::psi + 2 * i + 1], rate_bound_);
+    }
+    return check.ok();
+  }
+  bool setpoint_in_range(const Setpoint<Scalar>& s) const {
+    Check check;
+    check.check(s.yaw, angle_bound_);
+    check.check(s.yaw_rate, rate_bound_);
+    check.check(s.yaw_accel, rate_bound_);
+    for (int i = 0; i < 3; ++i) {
+      check.check(s.position[i], position_bound_);
+      check.check(s.velocity[i], speed_bound_);
+      check.check(s.acceleration[i], speed_bound_);
+    }
+    return check.ok();
+  }
+
+  VehicleParams<Scalar> vehicle_;
+  SmcConfig<Scalar> config_;
+  const char* config_error_ = nullptr;
+  // worked out once (precompute)
+  SlidingLaw<Scalar> laws_[Channel::count] = {};
+  bool has_integral_ = false;  // any lambda_I > 0
+  Scalar tan_max_tilt_ = Scalar(0);
+  typename Check::Bound position_bound_{}, speed_bound_{}, angle_bound_{}, rate_bound_{}, max_dt_bound_{};
+  MixerConstants<Scalar> mixer_{};
+  MotorVoltageMap<Scalar> voltage_map_{};
+  // state between updates
+  CommandFilter<Scalar, 2> command_filter_;  // desired pitch, roll
+  Setpoint<Scalar> setpoint_;
+  bool have_setpoint_ = false;
+  Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
+  bool integrate_ = true;
+};
+
+}  // namespace quadsmc

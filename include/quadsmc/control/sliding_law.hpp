@@ -1,0 +1,91 @@
+// quadsmc: one channel's sliding-mode law, eq. (25) with the switching-term sign corrected in
+// MODEL.md, and the conditional integration of its optional integral surface.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "quadsmc/core/math.hpp"
+
+namespace quadsmc {
+
+/// Switching function of the sliding-mode laws: sign(S) in the paper (eq. 25), or a
+/// boundary layer of half-width Phi to remove chattering (MODEL.md, "Laws").
+enum class SwitchingFunction : std::uint8_t {
+  sign,        ///< sign(S): ideal sliding mode, chatters under sampling
+  saturation,  ///< sat(S / Phi): linear inside |S| < Phi
+  tanh,        ///< tanh(S / Phi): smooth
+};
+
+template <class Scalar>
+Scalar switching(SwitchingFunction kind, Scalar surface, Scalar boundary_layer) {
+  using std::tanh;
+  switch (kind) {
+    case SwitchingFunction::sign:
+      return surface > Scalar(0) ? Scalar(1) : (surface < Scalar(0) ? Scalar(-1) : Scalar(0));
+    case SwitchingFunction::saturation:
+      return clamp_abs(surface / boundary_layer, Scalar(1));
+    case SwitchingFunction::tanh:
+      return tanh(surface / boundary_layer);
+  }
+  return Scalar(0);
+}
+
+/// The gains of one channel, with 1/Phi worked out once.
+template <class Scalar>
+struct SlidingLaw {
+  Scalar lambda;              ///< surface slope (1/s)
+  Scalar k;                   ///< switching gain: m/s^2 (x, y, z), rad/s^2 (angles)
+  Scalar boundary_layer;      ///< Phi: m/s (x, y, z), rad/s (angles)
+  Scalar inv_boundary_layer;  ///< 1/Phi
+  Scalar integral_gain;       ///< lambda_I of the integral surface (1/s^2); 0: the paper's law
+
+  /// sw(S); sat multiplies by the stored 1/Phi.
+  QUADSMC_ALWAYS_INLINE Scalar switch_term(SwitchingFunction kind, Scalar surface) const {
+    if (kind == SwitchingFunction::saturation) return clamp_abs(surface * inv_boundary_layer, Scalar(1));
+    return switching(kind, surface, boundary_layer);
+  }
+};
+
+/// What one law is told: the error e = reference - measured, its rate, and the reference's
+/// second derivative.
+template <class Scalar>
+struct ChannelError {
+  Scalar error;
+  Scalar error_rate;
+  Scalar reference_accel;
+};
+
+/// S = edot + lambda e;  v = xdd_d + lambda edot + k sw(S). Writes S, returns v.
+template <class Scalar>
+inline QUADSMC_ALWAYS_INLINE Scalar sliding_law(const SlidingLaw<Scalar>& law, SwitchingFunction kind,
+                                                ChannelError<Scalar> e, Scalar& surface) {
+  const Scalar s = e.error_rate + law.lambda * e.error;
+  surface = s;
+  return e.reference_accel + law.lambda * e.error_rate + law.k * law.switch_term(kind, s);
+}
+
+/// With the integral surface I = int(e): S = edot + lambda e + lambda_I I;
+/// v = xdd_d + lambda edot + lambda_I e + k sw(S).
+template <class Scalar>
+Scalar integral_sliding_law(const SlidingLaw<Scalar>& law, SwitchingFunction kind, ChannelError<Scalar> e,
+                            Scalar integral, Scalar& surface) {
+  const Scalar s = e.error_rate + law.lambda * e.error + law.integral_gain * integral;
+  surface = s;
+  return e.reference_accel + law.lambda * e.error_rate + law.integral_gain * e.error + law.k * law.switch_term(kind, s);
+}
+
+/// One step of I = int(e) dt with conditional integration (data/README.md): only near the
+/// surface (|S| < Phi, not while reaching it) and while `enabled`; then |lambda_I I| is bounded
+/// by max_integral_accel.
+template <class Scalar>
+Scalar integrate_error(const SlidingLaw<Scalar>& law, ChannelError<Scalar> e, Scalar integral, Scalar dt,
+                       bool enabled, Scalar max_integral_accel) {
+  const Scalar reaching = e.error_rate + law.lambda * e.error + law.integral_gain * integral;
+  const bool near = reaching < law.boundary_layer && reaching > -law.boundary_layer;
+  if (enabled && near) integral += e.error * dt;
+  const Scalar bound = max_integral_accel / law.integral_gain;
+  return clamp(integral, -bound, bound);
+}
+
+}  // namespace quadsmc

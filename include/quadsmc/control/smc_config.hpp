@@ -1,0 +1,162 @@
+// quadsmc: the controller's configuration: the gains of the six laws and the choices the paper
+// leaves open (tuning), the safety limits and plausibility bounds (limits), their valid ranges,
+// and the paper's presets.
+#pragma once
+
+#include <cstdint>
+
+#include "quadsmc/control/attitude_extraction.hpp"
+#include "quadsmc/control/command_filter.hpp"
+#include "quadsmc/control/sliding_law.hpp"
+#include "quadsmc/core/range.hpp"
+#include "quadsmc/core/types.hpp"
+
+namespace quadsmc {
+
+/// Channel order of gains and surfaces: x, y, z, psi, theta, phi (eq. (25)).
+struct Channel {
+  enum : int { x = 0, y, z, psi, theta, phi, count };
+};
+
+/// Tuning: the gains of the six laws, surfaces S = edot + lambda e with e = reference - measured,
+/// and of the two loops the paper leaves open (command filter, rotor speed loop).
+template <class Scalar>
+struct SmcGains {
+  Vector6<Scalar> lambda;          ///< lambda_1..6, surface slopes (1/s)
+  Vector6<Scalar> k;               ///< k_1..6, switching gains: m/s^2 (x, y, z), rad/s^2 (psi, theta, phi)
+  Vector6<Scalar> boundary_layer;  ///< Phi_1..6, half-width of sat/tanh: m/s (x, y, z), rad/s (angles)
+  /// lambda_I,1..6 of an integral sliding surface S = edot + lambda e + lambda_I int(e) (1/s^2).
+  /// 0 (the default) is the paper's law. With a boundary layer a constant disturbance d
+  /// leaves e = Phi d / (k lambda); the integral removes it (see data/README.md).
+  Vector6<Scalar> integral_gain = Vector6<Scalar>::Zero();
+  SwitchingFunction switching = SwitchingFunction::saturation;
+  Scalar command_filter_frequency = Scalar(50);  ///< natural frequency of the command filter (rad/s)
+  Scalar rotor_speed_gain = Scalar(40);          ///< rotor speed loop bandwidth when speeds are measured (1/s)
+
+  template <class Other>
+  SmcGains<Other> cast() const {
+    return {lambda.template cast<Other>(),        k.template cast<Other>(),
+            boundary_layer.template cast<Other>(), integral_gain.template cast<Other>(),
+            switching,                             Other(command_filter_frequency),
+            Other(rotor_speed_gain)};
+  }
+};
+
+/// Safety limits and the plausibility bounds of the inputs.
+template <class Scalar>
+struct SmcLimits {
+  Scalar max_tilt = Scalar(0.6);             ///< bound on desired roll/pitch tilt (rad)
+  Scalar min_vertical_accel = Scalar(2.0);   ///< lower bound on U_z, against commanded free fall (m/s^2)
+  Scalar min_thrust_cosine = Scalar(0.5);    ///< below this cos(theta)cos(phi), thrust ramps to 0 (-)
+  Scalar max_dt = Scalar(0.1);               ///< a longer controller period is refused (s)
+  Scalar max_integral_accel = Scalar(3);     ///< anti-windup: |lambda_I int(e)| bound, m/s^2 or rad/s^2
+  // Beyond these a state is refused as a sensor fault and a setpoint is replaced by the last
+  // valid one. They also keep every law far from overflow.
+  Scalar max_position = Scalar(1e5);  ///< |x|, |y|, |z| and setpoint positions (m)
+  Scalar max_speed = Scalar(1e3);     ///< velocities and setpoint velocities (m/s), setpoint accelerations (m/s^2)
+  Scalar max_angle = Scalar(1e4);     ///< |psi|, |theta|, |phi| and setpoint yaw (rad): many turns allowed
+  Scalar max_rate = Scalar(1e3);      ///< Euler rates, setpoint yaw rate (rad/s) and yaw acceleration (rad/s^2)
+
+  template <class Other>
+  SmcLimits<Other> cast() const {
+    return {Other(max_tilt),     Other(min_vertical_accel), Other(min_thrust_cosine),
+            Other(max_dt),       Other(max_integral_accel), Other(max_position),
+            Other(max_speed),    Other(max_angle),          Other(max_rate)};
+  }
+};
+
+template <class Scalar>
+struct SmcConfig {
+  SmcGains<Scalar> gains;
+  SmcLimits<Scalar> limits;
+  AttitudeExtraction extraction = AttitudeExtraction::paper_model;
+  DesiredAngleDerivatives angle_derivatives = DesiredAngleDerivatives::command_filter;
+
+  template <class Other>
+  SmcConfig<Other> cast() const {
+    return {gains.template cast<Other>(), limits.template cast<Other>(), extraction, angle_derivatives};
+  }
+};
+
+/// The valid range of every field; validate() and quad_sim both read them. The bounds keep
+/// every product of the laws far from overflow, even in float.
+namespace ranges {
+constexpr Range lambda = positive(1e4);
+constexpr Range switching_gain = non_negative(1e4);
+constexpr Range boundary_layer = {1e-6, 1e4, false, false};
+constexpr Range integral_gain = non_negative(1e4);
+constexpr Range command_filter_frequency = positive(1e4);
+constexpr Range rotor_speed_gain = non_negative(1e4);
+constexpr Range max_tilt = {0, 1.5, true, true};
+constexpr Range min_vertical_accel = positive(1e9);
+constexpr Range min_thrust_cosine = positive(1);
+constexpr Range max_dt = positive(1e9);
+constexpr Range max_integral_accel = non_negative(1e4);
+constexpr Range max_position = positive(1e7);
+constexpr Range max_speed = positive(1e5);
+constexpr Range max_angle = positive(1e6);
+constexpr Range max_rate = positive(1e5);
+}  // namespace ranges
+
+/// Names the first invalid entry of a controller configuration, or nullptr.
+template <class Scalar>
+const char* validate(const SmcConfig<Scalar>& c) {
+  const SmcGains<Scalar>& g = c.gains;
+  for (int i = 0; i < Channel::count; ++i) {
+    if (!ranges::lambda.contains(g.lambda[i])) return "gains.lambda must be in (0, 1e4]";
+    if (!ranges::switching_gain.contains(g.k[i])) return "gains.k must be in [0, 1e4]";
+    if (!ranges::boundary_layer.contains(g.boundary_layer[i])) return "gains.boundary_layer must be in [1e-6, 1e4]";
+    if (!ranges::integral_gain.contains(g.integral_gain[i])) return "gains.integral_gain must be in [0, 1e4]";
+  }
+  if (!ranges::command_filter_frequency.contains(g.command_filter_frequency)) return "gains.command_filter_frequency must be in (0, 1e4] rad/s";
+  if (!ranges::rotor_speed_gain.contains(g.rotor_speed_gain)) return "gains.rotor_speed_gain must be in [0, 1e4] 1/s";
+  const SmcLimits<Scalar>& l = c.limits;
+  if (!ranges::max_tilt.contains(l.max_tilt)) return "limits.max_tilt must be in (0, 1.5) rad";
+  if (!ranges::min_vertical_accel.contains(l.min_vertical_accel)) return "limits.min_vertical_accel must be in (0, 1e9] m/s^2";
+  if (!ranges::min_thrust_cosine.contains(l.min_thrust_cosine)) return "limits.min_thrust_cosine must be in (0, 1]";
+  if (!ranges::max_dt.contains(l.max_dt)) return "limits.max_dt must be in (0, 1e9] s";
+  if (!ranges::max_integral_accel.contains(l.max_integral_accel)) return "limits.max_integral_accel must be in [0, 1e4]";
+  if (!ranges::max_position.contains(l.max_position)) return "limits.max_position must be in (0, 1e7] m";
+  if (!ranges::max_speed.contains(l.max_speed)) return "limits.max_speed must be in (0, 1e5] m/s";
+  if (!ranges::max_angle.contains(l.max_angle)) return "limits.max_angle must be in (0, 1e6] rad";
+  if (!ranges::max_rate.contains(l.max_rate)) return "limits.max_rate must be in (0, 1e5] rad/s";
+  return nullptr;
+}
+
+namespace presets {
+/// Gains tuned on the paper's vehicle for the paper's circle with the DC rotors in the
+/// loop (data/README.md: how they were chosen, what they achieve, where they stop working).
+/// Cascade: position (k/Phi = 4/s, lambda 3/s) slower than attitude (k/Phi = 16/s,
+/// lambda 8/s), slower than the rotor speed loop (40/s). Yaw is gentle: the yaw torque
+/// authority of this airframe is small (about 1.5 rad/s^2).
+template <class Scalar>
+SmcGains<Scalar> paper_gains() {
+  SmcGains<Scalar> g;
+  //          x          y          z          psi        theta      phi
+  g.lambda << Scalar(3), Scalar(3), Scalar(3), Scalar(5), Scalar(8), Scalar(8);
+  g.k << Scalar(2), Scalar(2), Scalar(2), Scalar(4), Scalar(16), Scalar(16);
+  g.boundary_layer << Scalar(0.5), Scalar(0.5), Scalar(0.5), Scalar(0.5), Scalar(1), Scalar(1);
+  g.switching = SwitchingFunction::saturation;
+  return g;
+}
+/// paper_gains() with an integral surface on z and k_3 = 4: holds altitude against a mass
+/// error (the boundary layer alone leaves e_z = Phi_3 (m_true/m - 1) g / (k_3 lambda_3), 8 cm
+/// for +10 % at paper_gains). Horizontal integrals remove a wind offset too, at the cost of
+/// a slower start transient, so they are left at 0 here (data/README.md has the figures).
+template <class Scalar>
+SmcGains<Scalar> robust_gains() {
+  SmcGains<Scalar> g = paper_gains<Scalar>();
+  g.integral_gain[Channel::z] = Scalar(2);
+  g.k[Channel::z] = Scalar(4);
+  return g;
+}
+template <class Scalar>
+SmcConfig<Scalar> paper_config(AttitudeExtraction extraction = AttitudeExtraction::paper_model) {
+  SmcConfig<Scalar> c;
+  c.gains = paper_gains<Scalar>();
+  c.extraction = extraction;
+  return c;
+}
+}  // namespace presets
+
+}  // namespace quadsmc

@@ -1,0 +1,99 @@
+// quadsmc: the vehicle's parameters, the paper's preset, and their validation.
+#pragma once
+
+#include <cmath>
+
+#include "quadsmc/core/range.hpp"
+#include "quadsmc/core/types.hpp"
+#include "quadsmc/model/rotor.hpp"
+
+namespace quadsmc {
+
+/// Rigid airframe in the plus layout (MODEL.md, "Rotors and forces").
+template <class Scalar>
+struct VehicleParams {
+  Scalar mass;                         ///< m (kg)
+  Scalar arm_length;                   ///< l: centre of mass to rotor axis (m)
+  Scalar gravity;                      ///< g (m/s^2)
+  Vector3<Scalar> inertia;             ///< (Ixx, Iyy, Izz) principal inertia (kg m^2)
+  Vector3<Scalar> rotational_friction; ///< Kfa: body torque -Kfa w|w| (N m s^2), rigid-body model
+  Vector3<Scalar> translational_drag;  ///< Kft: force -Kft v (N s/m), rigid-body model
+  RotorParams<Scalar> rotor;
+
+  template <class Other>
+  VehicleParams<Other> cast() const {
+    return {Other(mass),
+            Other(arm_length),
+            Other(gravity),
+            inertia.template cast<Other>(),
+            rotational_friction.template cast<Other>(),
+            translational_drag.template cast<Other>(),
+            rotor.template cast<Other>()};
+  }
+};
+
+namespace ranges {
+constexpr Range mass = positive(1e9);
+constexpr Range arm_length = positive(1e9);
+constexpr Range gravity = positive(1e9);
+constexpr Range inertia = positive(1e9);              ///< each principal moment
+constexpr Range rotational_friction = non_negative(1e9);  ///< each component
+constexpr Range translational_drag = non_negative(1e9);   ///< each component
+}  // namespace ranges
+
+namespace presets {
+
+/// The paper's vehicle, Table 1: m = 0.52 kg, l = 0.205 m (printed "kg"), g = 9.81 m/s^2,
+/// Ixx = Iyy = m l^2, Izz = 2 m l^2 (text under eq. (8)); rotors from literature_rotor();
+/// friction and drag constants of MODEL.md (used by the rigid-body model only).
+template <class Scalar>
+VehicleParams<Scalar> paper() {
+  const Scalar mass = Scalar(0.52);
+  const Scalar arm = Scalar(0.205);
+  const Scalar ixx = mass * arm * arm;
+  return {mass,
+          arm,
+          Scalar(9.81),
+          Vector3<Scalar>(ixx, ixx, Scalar(2) * ixx),
+          Vector3<Scalar>(Scalar(5.567e-4), Scalar(5.567e-4), Scalar(6.354e-4)),
+          Vector3<Scalar>(Scalar(0.032), Scalar(0.032), Scalar(0.048)),
+          literature_rotor<Scalar>()};
+}
+
+/// As paper(), with the identified inertia of MODEL.md (Ix = Iy = 3.8278e-3,
+/// Iz = 7.1345e-3 kg m^2) instead of the paper's m l^2 approximation.
+template <class Scalar>
+VehicleParams<Scalar> paper_identified_inertia() {
+  VehicleParams<Scalar> p = paper<Scalar>();
+  p.inertia = Vector3<Scalar>(Scalar(3.8278e-3), Scalar(3.8278e-3), Scalar(7.1345e-3));
+  return p;
+}
+
+}  // namespace presets
+
+/// Names the first non-physical parameter, or returns nullptr when all are valid.
+template <class Scalar>
+const char* validate(const VehicleParams<Scalar>& p) {
+  if (!ranges::mass.contains(p.mass)) return "mass must be in (0, 1e9] kg";
+  if (!ranges::arm_length.contains(p.arm_length)) return "arm_length must be in (0, 1e9] m";
+  if (!ranges::gravity.contains(p.gravity)) return "gravity must be in (0, 1e9] m/s^2";
+  for (int i = 0; i < 3; ++i) {
+    if (!ranges::inertia.contains(p.inertia[i])) return "inertia components must be in (0, 1e9] kg m^2";
+  }
+  // A rigid body's principal moments obey the triangle inequality.
+  if (p.inertia[0] + p.inertia[1] < p.inertia[2] || p.inertia[1] + p.inertia[2] < p.inertia[0] ||
+      p.inertia[0] + p.inertia[2] < p.inertia[1]) {
+    return "inertia violates the triangle inequality (Ixx + Iyy >= Izz, ...)";
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (!ranges::rotational_friction.contains(p.rotational_friction[i])) return "rotational_friction components must be in [0, 1e9] N m s^2";
+    if (!ranges::translational_drag.contains(p.translational_drag[i])) return "translational_drag components must be in [0, 1e9] N s/m";
+  }
+  if (const char* rotor_error = validate(p.rotor)) return rotor_error;
+  if (!(Scalar(4) * max_rotor_force(p.rotor) > p.mass * p.gravity)) {
+    return "rotors cannot lift the vehicle: 4 kf w_max^2 <= m g at rotor.voltage_max";
+  }
+  return nullptr;
+}
+
+}  // namespace quadsmc

@@ -1,0 +1,112 @@
+#include "observers.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include "options.hpp"
+
+namespace quadsmc::sim {
+
+RotorWrench<double> acting_wrench(const PlantConfig<double>& plant, const FlightTick& tick) {
+  return rotor_wrench(plant.vehicle, acting_rotor_speed(plant, tick.state, tick.command));
+}
+
+void FlightStatistics::operator()(const FlightTick& tick) {
+  const PlantState<double>& x = tick.state;
+  if (tick.control_tick && tick.control.is_fallback()) ++sum_.fallback_updates;
+  if (!all_finite(x)) return;
+  if (tick.time >= settle_time_) {
+    const double distance = (tick.setpoint.position - position(x)).norm();
+    const double yaw_error = std::abs(wrap_pi(tick.setpoint.yaw - x[StateIndex::psi]));
+    sum_position_ += distance * distance;
+    sum_yaw_ += yaw_error * yaw_error;
+    sum_.max_position = std::max(sum_.max_position, distance);
+    sum_.max_yaw = std::max(sum_.max_yaw, yaw_error);
+    ++sum_.error_samples;
+  }
+  const RotorWrench<double> wrench = acting_wrench(plant_, tick);
+  sum_thrust_ += wrench.thrust;
+  sum_torque_ += wrench.torque.squaredNorm();
+  if (tick.step > 0) variation_ += std::abs(wrench.thrust - previous_thrust_);
+  previous_thrust_ = wrench.thrust;
+  if (tick.step < loop_.steps) {  // the status holds over the step that follows
+    if (tick.control.status & status_mixer_saturated_mask) ++saturated_steps_;
+    if (tick.control.status & (status_tilt_limited | status_vertical_accel_limited)) ++limited_steps_;
+  }
+}
+
+Summary FlightStatistics::summary(std::int64_t steps_done) const {
+  Summary s = sum_;
+  const double dt = loop_.dt;
+  s.steps = steps_done;
+  s.saturation_time = double(saturated_steps_) * dt;
+  s.tilt_limit_time = double(limited_steps_) * dt;
+  const double count = double(s.error_samples);
+  s.rms_position = s.error_samples ? std::sqrt(sum_position_ / count) : 0.0;
+  s.rms_yaw = s.error_samples ? std::sqrt(sum_yaw_ / count) : 0.0;
+  const double samples = double(steps_done + 1);
+  s.mean_thrust = sum_thrust_ / samples;
+  s.rms_torque = std::sqrt(sum_torque_ / samples);
+  const double flown = double(steps_done) * dt;
+  s.thrust_variation_rate = flown > 0 ? variation_ / flown : 0.0;
+  return s;
+}
+
+const std::vector<std::string>& CsvRows::columns() {
+  static const std::vector<std::string> names = {
+      "t",       "x",     "y",     "z",     "vx",    "vy",      "vz",      "psi",     "theta",     "phi",
+      "psi_dot", "theta_dot", "phi_dot", "x_ref", "y_ref", "z_ref", "psi_ref", "theta_ref", "phi_ref", "u",
+      "tau_x",   "tau_y", "tau_z", "w1",    "w2",    "w3",      "w4",      "V1",      "V2",        "V3",
+      "V4",      "S_x",   "S_y",   "S_z",   "S_psi", "S_theta", "S_phi",   "status"};
+  return names;
+}
+
+void CsvRows::add(double v) {
+  char buffer[32];
+  const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round-trip form
+  if (!line_.empty()) line_ += ',';
+  line_.append(buffer, ec == std::errc() ? ptr : buffer);
+}
+
+void CsvRows::operator()(const FlightTick& tick) {
+  const PlantState<double>& x = tick.state;
+  if (file_ == nullptr || !(tick.step % log_every_ == 0 || !all_finite(x))) return;
+  const RotorWrench<double> wrench = acting_wrench(plant_, tick);
+  const Vector4<double> speed = acting_rotor_speed(plant_, x, tick.command);
+  const Setpoint<double>& sp = tick.setpoint;
+  const ControlOutput<double>& c = tick.control;
+  for (double v : {tick.time, x[StateIndex::x], x[StateIndex::y], x[StateIndex::z], x[StateIndex::x_dot],
+                   x[StateIndex::y_dot], x[StateIndex::z_dot], x[StateIndex::psi], x[StateIndex::theta],
+                   x[StateIndex::phi], x[StateIndex::psi_dot], x[StateIndex::theta_dot], x[StateIndex::phi_dot],
+                   sp.position[0], sp.position[1], sp.position[2], sp.yaw, c.theta_ref, c.phi_ref, wrench.thrust,
+                   wrench.torque[0], wrench.torque[1], wrench.torque[2]}) {
+    add(v);
+  }
+  for (int i = 0; i < 4; ++i) add(speed[i]);
+  for (int i = 0; i < 4; ++i) add(tick.command.voltage[i]);
+  for (int i = 0; i < 6; ++i) add(c.surface[i]);
+  line_ += ',' + std::to_string(c.status) + '\n';
+  std::fwrite(line_.data(), 1, line_.size(), file_);
+  line_.clear();
+  ++rows_;
+}
+
+bool DivergenceMonitor::operator()(const FlightTick& tick) {
+  const PlantState<double>& x = tick.state;
+  std::string why;
+  if (!all_finite(x)) {
+    why = "the state is no longer finite";
+  } else if (std::abs(x[StateIndex::theta]) > abort_tilt || std::abs(x[StateIndex::phi]) > abort_tilt) {
+    why = "tilt beyond " + format_number(abort_tilt) + " rad (pitch " + format_number(x[StateIndex::theta]) +
+          ", roll " + format_number(x[StateIndex::phi]) + " rad)";
+  } else if ((tick.setpoint.position - position(x)).norm() > abort_distance) {
+    why = "more than " + format_number(abort_distance) + " m from the reference";
+  }
+  if (why.empty()) return true;
+  failure_ = why;
+  failure_time_ = tick.time;
+  return false;
+}
+
+}  // namespace quadsmc::sim

@@ -1,0 +1,87 @@
+// The observers of a quad_sim flight, each called at every physics step of the closed loop:
+// the error and effort statistics, the CSV rows, and the divergence monitor.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <quadsmc/quadsmc.hpp>
+
+namespace quadsmc::sim {
+
+using FlightTick = Tick<double>;
+
+struct Summary {
+  double rms_position = 0, max_position = 0;  // m, over t >= settle_time
+  double rms_yaw = 0, max_yaw = 0;            // rad, over t >= settle_time
+  double mean_thrust = 0;                     // N
+  double rms_torque = 0;                      // N m, |tau_b|
+  double thrust_variation_rate = 0;           // N/s: total variation of u over the flight, per second
+  double saturation_time = 0;                 // s with the mixer saturated
+  double tilt_limit_time = 0;                 // s with the desired tilt or U_z limited
+  std::int64_t fallback_updates = 0;          // controller updates that gave the safe output
+  std::int64_t steps = 0;                     // physics steps flown
+  std::int64_t error_samples = 0;             // steps at t >= settle_time behind the error figures
+  std::int64_t rows = 0;                      // CSV rows written
+};
+
+/// Thrust and torque the rotors produce at this step.
+RotorWrench<double> acting_wrench(const PlantConfig<double>& plant, const FlightTick& tick);
+
+/// Tracking error from settle_time on, control effort, chattering and saturation.
+class FlightStatistics {
+ public:
+  FlightStatistics(const PlantConfig<double>& plant, double settle_time, const LoopConfig<double>& loop)
+      : plant_(plant), settle_time_(settle_time), loop_(loop) {}
+  void operator()(const FlightTick& tick);
+  /// The figures after `steps_done` physics steps.
+  Summary summary(std::int64_t steps_done) const;
+
+ private:
+  const PlantConfig<double>& plant_;
+  double settle_time_;
+  LoopConfig<double> loop_;
+  Summary sum_;
+  double sum_position_ = 0, sum_yaw_ = 0, sum_thrust_ = 0, sum_torque_ = 0, variation_ = 0, previous_thrust_ = 0;
+  std::int64_t saturated_steps_ = 0, limited_steps_ = 0;
+};
+
+/// The CSV rows: one every `log_every` steps, and the step that is no longer finite.
+class CsvRows {
+ public:
+  CsvRows(std::FILE* file, const PlantConfig<double>& plant, std::int64_t log_every)
+      : file_(file), plant_(plant), log_every_(log_every) {
+    line_.reserve(1024);
+  }
+  void operator()(const FlightTick& tick);
+  std::int64_t rows() const { return rows_; }
+  static const std::vector<std::string>& columns();
+
+ private:
+  void add(double v);
+  std::FILE* file_;
+  const PlantConfig<double>& plant_;
+  std::int64_t log_every_;
+  std::int64_t rows_ = 0;
+  std::string line_;
+};
+
+/// Stops the flight when the state is no longer finite, the tilt leaves the Euler-angle
+/// plant's range, or the vehicle is lost far from its reference.
+class DivergenceMonitor {
+ public:
+  static constexpr double abort_tilt = 1.4;        // rad, |theta| or |phi|
+  static constexpr double abort_distance = 1000.0; // m from the reference
+  bool operator()(const FlightTick& tick);
+  bool diverged() const { return !failure_.empty(); }
+  double failure_time() const { return failure_time_; }
+  const std::string& failure() const { return failure_; }
+
+ private:
+  std::string failure_;
+  double failure_time_ = 0;
+};
+
+}  // namespace quadsmc::sim

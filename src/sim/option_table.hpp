@@ -1,0 +1,35 @@
+// quad_sim's options as one table of rows: each names its command-line option, its key in the
+// TOML parameter file, its valid range (the library's own for vehicle and controller fields),
+// its help, and how to read and print its value. The command line, the parameter file, --help
+// and the CSV's provenance header all read it.
+#pragma once
+
+#include <string>
+
+#include "options.hpp"
+
+namespace quadsmc::sim {
+
+struct Option {
+  const char* name;     ///< --name on the command line
+  const char* section;  ///< TOML table
+  const char* key;      ///< TOML key
+  const char* metavar;  ///< what the value looks like
+  const char* unit;
+  const char* help;
+  const Range* range;   ///< numbers and vectors: each value's range; nullptr for the others
+  /// Reads `text` into the options; throws std::invalid_argument naming the range.
+  void (*set)(SimOptions& options, const std::string& text, const Option& self);
+  /// The current value in TOML syntax; empty for an unset value.
+  std::string (*get)(const SimOptions& options, const Option& self);
+  bool flag;            ///< takes no value on the command line
+};
+
+/// Every option, in the order of --help.
+const Option* option_table_begin();
+const Option* option_table_end();
+
+/// "(0, 0.1]": a range as --help and the messages print it.
+std::string range_text(const Range& r);
+
+}  // namespace quadsmc::sim
