@@ -8,8 +8,8 @@ set(QUADSMC_CATCH_PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran|No test cases
 target_link_libraries(quadsmc_test_main PUBLIC Catch2::Catch2)
 
 add_executable(quadsmc_tests
-  test_rk4.cpp test_trig.cpp test_dynamics.cpp test_rotors.cpp test_smc.cpp test_closed_loop.cpp
-  test_bench_reference.cpp)
+  test_trig.cpp test_dynamics.cpp test_rotors.cpp test_config.cpp test_smc.cpp test_command_filter.cpp
+  test_rk4.cpp test_loop.cpp test_trajectory.cpp test_closed_loop.cpp test_bench_reference.cpp)
 target_link_libraries(quadsmc_tests PRIVATE quadsmc::quadsmc quadsmc_warnings quadsmc_test_main)
 target_include_directories(quadsmc_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # the benchmark's yardsticks
 catch_discover_tests(quadsmc_tests PROPERTIES ${QUADSMC_CATCH_PROPERTIES})
@@ -39,7 +39,12 @@ add_test(NAME headers_refuse_fast_math
 set_tests_properties(headers_refuse_fast_math PROPERTIES
   PASS_REGULAR_EXPRESSION "quadsmc must not be compiled with fast-math")
 
-# The version in config.hpp is the project's version.
+# The include tree is the layer diagram, and the firmware part pulls in no stream or stdio.
+add_test(NAME headers_stay_in_their_layers
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+          -DEIGEN_DIR=${EIGEN3_INCLUDE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.cmake)
+
+# The version in core/version.hpp is the project's version.
 add_test(NAME version_header_matches_project
   COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_SOURCE_DIR}/include/quadsmc/core/version.hpp
           -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/version_test.cmake)

@@ -85,37 +85,46 @@ Flight fly(const FlightSetup& setup) {
 
 }  // namespace
 
-TEST_CASE("Paper model, ideal actuators: RMS position error over t > 5 s at most 3 mm", "[closed-loop]") {
+// The bounds are about twice what was measured, so that a regression shows.
+TEST_CASE("Paper model, ideal actuators: RMS position error over t > 5 s at most 0.6 mm", "[closed-loop]") {
+  // measured 0.31 mm RMS, 0.34 mm max, yaw 1e-9 rad RMS
   const Flight f = fly({PlantModel::paper, RotorModel::ideal, YawKind::constant});
-  INFO("RMS " << f.rms_position * 1e3 << " mm, max " << f.max_position * 1e3 << " mm");
-  CHECK(f.rms_position <= 3e-3);
-  CHECK(f.rms_yaw <= 1e-6);
+  INFO("RMS " << f.rms_position * 1e3 << " mm, max " << f.max_position * 1e3 << " mm, yaw RMS " << f.rms_yaw);
+  CHECK(f.rms_position <= 0.6e-3);
+  CHECK(f.max_position <= 0.7e-3);
+  CHECK(f.rms_yaw <= 2e-9);
 }
 
-TEST_CASE("Paper model, DC rotors in the loop: RMS position error over t > 5 s at most 10 mm", "[closed-loop]") {
+TEST_CASE("Paper model, DC rotors in the loop: RMS position error over t > 5 s at most 0.6 mm", "[closed-loop]") {
+  // measured 0.31 mm RMS, 0.34 mm max, yaw 6e-8 rad RMS
   const Flight f = fly({PlantModel::paper, RotorModel::dc_motor, YawKind::constant});
-  INFO("RMS " << f.rms_position * 1e3 << " mm, max " << f.max_position * 1e3 << " mm");
-  CHECK(f.rms_position <= 10e-3);
+  INFO("RMS " << f.rms_position * 1e3 << " mm, max " << f.max_position * 1e3 << " mm, yaw RMS " << f.rms_yaw);
+  CHECK(f.rms_position <= 0.6e-3);
+  CHECK(f.max_position <= 0.7e-3);
+  CHECK(f.rms_yaw <= 1.2e-7);
   for (int i = 0; i < 4; ++i) CHECK(f.final_state[StateIndex::rotor_speed_0 + i] > 150);
 }
 
-TEST_CASE("Rigid-body model, DC rotors, sinusoidal yaw reference: tracks within 3 mm RMS and 1e-4 rad of yaw",
+TEST_CASE("Rigid-body model, DC rotors, sinusoidal yaw reference: tracks within 4 mm RMS and 3e-5 rad of yaw",
           "[closed-loop]") {
-  // Measured at the paper gains: 2.2 mm RMS, 1.5e-5 rad RMS of yaw.
+  // measured at the paper gains: 2.2 mm RMS (the boundary layer's offset under drag), 2.3 mm
+  // max, 1.5e-5 rad RMS of yaw; with a yaw ramp 2.3 mm and 3.6e-6 rad
   const Flight f = fly({PlantModel::rigid_body, RotorModel::dc_motor, YawKind::sinusoid});
   INFO("RMS " << f.rms_position * 1e3 << " mm, max " << f.max_position * 1e3 << " mm, yaw RMS " << f.rms_yaw);
-  CHECK(f.rms_position <= 3e-3);
-  CHECK(f.rms_yaw <= 1e-4);
+  CHECK(f.rms_position <= 4e-3);
+  CHECK(f.max_position <= 4.5e-3);
+  CHECK(f.rms_yaw <= 3e-5);
   const Flight ramp = fly({PlantModel::rigid_body, RotorModel::dc_motor, YawKind::ramp});
   INFO("yaw ramp: RMS " << ramp.rms_position * 1e3 << " mm, yaw RMS " << ramp.rms_yaw);
-  CHECK(ramp.rms_position <= 3e-3);
-  CHECK(ramp.rms_yaw <= 1e-4);
+  CHECK(ramp.rms_position <= 4.5e-3);
+  CHECK(ramp.rms_yaw <= 8e-6);
 }
 
 TEST_CASE("Multi-rate: controller at 200 Hz over 1 kHz physics, zero-order hold, still tracks", "[closed-loop]") {
+  // measured 0.10 mm RMS
   const Flight f = fly({PlantModel::paper, RotorModel::dc_motor, YawKind::constant, 5e-3});
   INFO("RMS " << f.rms_position * 1e3 << " mm");
-  CHECK(f.rms_position <= 10e-3);
+  CHECK(f.rms_position <= 0.2e-3);
 }
 
 TEST_CASE("Same inputs, same bits", "[closed-loop][determinism]") {
@@ -142,7 +151,7 @@ TEST_CASE("A float controller flies the double plant as firmware would", "[close
   Flight f;
   stats.write(f);
   INFO("float controller: RMS " << f.rms_position * 1e3 << " mm");
-  CHECK(f.rms_position <= 10e-3);
+  CHECK(f.rms_position <= 0.6e-3);  // measured 0.31 mm, as the double controller
 }
 
 namespace {
@@ -198,7 +207,7 @@ TEST_CASE("The paper's printed signs diverge while MODEL.md's corrected ones tra
   const double printed_pitch = fly_printed(false, true);
   INFO("max position error after 10 s: corrected " << corrected << " m, printed switching sign " << printed_switching
                                         << " m, printed eq. (34) " << printed_pitch << " m");
-  CHECK(corrected < 0.01);
+  CHECK(corrected < 4e-3);  // measured 1.9 mm
   CHECK(printed_switching > 10);
   CHECK(printed_pitch > 10);
 }

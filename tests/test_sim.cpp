@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/options.hpp"
@@ -74,16 +75,23 @@ int run_quad_sim(const std::string& args) {
 
 TEST_CASE("Every trajectory ends with the tracking figures the core promises", "[sim]") {
   // DC rotors, paper plant, 20 s; RMS position error over t >= 5 s (6 s for the step at 1 s).
+  // Bounds about twice what was measured (in the comment), so that a regression shows.
   struct Case {
     const char* traj;
-    double rms_bound;  // m
+    double rms_bound;      // m
+    double yaw_rms_bound;  // rad
     std::vector<std::string> extra;
   };
   const std::vector<Case> cases = {
-      {"hover", 1e-3, {}},       {"step", 1e-3, {"--settle-time", "6"}}, {"circle", 3e-3, {}},
-      {"helix", 3e-3, {}},       {"figure8", 3e-3, {}},                  {"waypoints", 5e-3, {}},
-      {"circle", 3e-3, {"--plant", "rigid", "--yaw", "sinusoid"}},       {"circle", 3e-3, {"--rotors", "ideal"}},
-      {"helix", 3e-3, {"--plant", "rigid", "--yaw", "ramp", "--control-rate", "500"}},
+      {"hover", 6e-6, 1e-8, {}},                              // 2.7e-6 m, 0 rad
+      {"step", 2e-5, 1e-8, {"--settle-time", "6"}},           // 9.2e-6 m, 1e-9 rad
+      {"circle", 0.6e-3, 1.3e-7, {}},                         // 0.31 mm, 6.3e-8 rad
+      {"helix", 0.6e-3, 1.3e-7, {}},                          // 0.31 mm, 6.3e-8 rad
+      {"figure8", 1.8e-3, 5.5e-7, {}},                        // 0.87 mm, 2.7e-7 rad
+      {"waypoints", 1.4e-3, 5e-6, {}},                        // 0.69 mm, 2.4e-6 rad
+      {"circle", 4.5e-3, 3e-5, {"--plant", "rigid", "--yaw", "sinusoid"}},  // 2.2 mm, 1.5e-5 rad
+      {"circle", 0.6e-3, 1e-8, {"--rotors", "ideal"}},        // 0.31 mm, 1e-9 rad
+      {"helix", 5e-3, 7.5e-6, {"--plant", "rigid", "--yaw", "ramp", "--control-rate", "500"}},  // 2.5 mm, 3.6e-6 rad
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"--traj", c.traj};
@@ -94,7 +102,7 @@ TEST_CASE("Every trajectory ends with the tracking figures the core promises", "
     CHECK_FALSE(r.diverged);
     CHECK(r.summary.steps == 20000);
     CHECK(r.summary.rms_position <= c.rms_bound);
-    CHECK(r.summary.rms_yaw <= 1e-4);
+    CHECK(r.summary.rms_yaw <= c.yaw_rms_bound);
   }
 }
 
@@ -107,12 +115,14 @@ TEST_CASE("A mass error leaves the boundary layer's predicted offset, the integr
   INFO("hover offset " << offset.summary.rms_position << " m, predicted " << predicted << " m");
   CHECK(offset.summary.rms_position == Approx(predicted).epsilon(0.01));
   // robust_gains(): integral on z, k_3 = 4 (the flags below), on the rigid plant
-  for (const char* error : {"-0.2", "0.2", "0.4"}) {
+  // measured 4.9, 4.7 and 8.8 mm RMS
+  const std::pair<const char*, double> errors[] = {{"-0.2", 10e-3}, {"0.2", 10e-3}, {"0.4", 18e-3}};
+  for (const auto& [error, bound] : errors) {
     const RunResult r = fly({"--plant", "rigid", "--mass-error", error, "--integral", "0,0,2,0,0,0", "--k",
                              "2,2,4,4,16,16"});
     INFO("mass error " << error << ": RMS " << r.summary.rms_position << " m");
     CHECK_FALSE(r.diverged);
-    CHECK(r.summary.rms_position <= 10e-3);
+    CHECK(r.summary.rms_position <= bound);
   }
 }
 
@@ -123,10 +133,12 @@ TEST_CASE("Wind, disturbance torque and noise degrade tracking without breaking 
   const RunResult noisy = fly({"--plant", "rigid", "--noise-attitude", "0.01", "--seed", "3"});
   INFO("RMS nominal " << nominal.summary.rms_position << ", wind " << wind.summary.rms_position << ", torque "
                       << torque.summary.rms_position << ", noise " << noisy.summary.rms_position);
-  for (const RunResult* r : {&wind, &torque, &noisy}) {
+  // measured 2.2 mm nominal; 58 mm with wind, 4.5 mm with the torque, 24 mm with the noise
+  const std::pair<const RunResult*, double> degraded[] = {{&wind, 0.12}, {&torque, 9e-3}, {&noisy, 50e-3}};
+  for (const auto& [r, bound] : degraded) {
     CHECK_FALSE(r->diverged);
     CHECK(r->summary.rms_position > nominal.summary.rms_position);
-    CHECK(r->summary.rms_position < 0.1);
+    CHECK(r->summary.rms_position < bound);
   }
   // the noise shows in the chattering figure
   CHECK(noisy.summary.thrust_variation_rate > 10 * nominal.summary.thrust_variation_rate);

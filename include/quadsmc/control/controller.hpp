@@ -68,7 +68,7 @@ class SlidingModeController {
     const Setpoint<Scalar>& sp = hold_setpoint(setpoint, state, status);
     const AttitudeTrig<Scalar> trig = AttitudeTrig<Scalar>::from(state[StateIndex::theta], state[StateIndex::phi]);
 
-    const Vector3<Scalar> accel = position_laws(out, sp, state, tick, status);
+    const Vector3<Scalar>& accel = position_laws(out, sp, state, tick, status);
     const Vector3<Scalar> angular = attitude_laws(out, sp, state, trig, accel, tick);
     const Scalar thrust = collective_thrust(accel[2], trig, status);
     const Vector3<Scalar> torque = inverse_dynamics(trig, euler_rates(state), angular);
@@ -155,13 +155,14 @@ class SlidingModeController {
     return integral_sliding_law(l, tick.switching, e, integral_[channel], surface);
   }
 
-  // Position laws, eq. (25): (u_x, u_y, U_z) with U_z floored (no commanded free fall) and the
-  // horizontal part limited to U_z tan(max_tilt), its direction kept.
-  QUADSMC_ALWAYS_INLINE Vector3<Scalar> position_laws(ControlOutput<Scalar>& out, const Setpoint<Scalar>& sp, const BodyState<Scalar>& state,
-                                const Tick& tick, std::uint32_t& status) {
+  // Position laws, eq. (25): out.accel_command = (u_x, u_y, U_z), with U_z floored (no commanded
+  // free fall) and the horizontal part limited to U_z tan(max_tilt), its direction kept.
+  QUADSMC_ALWAYS_INLINE const Vector3<Scalar>& position_laws(ControlOutput<Scalar>& out, const Setpoint<Scalar>& sp,
+                                                             const BodyState<Scalar>& state, const Tick& tick,
+                                                             std::uint32_t& status) {
     const Vector3<Scalar> pos_error = sp.position - position(state);
     const Vector3<Scalar> vel_error = sp.velocity - velocity(state);
-    Vector3<Scalar> accel;
+    Vector3<Scalar>& accel = out.accel_command;
     QUADSMC_UNROLL
     for (int i = 0; i < 3; ++i) {
       accel[i] = law(Channel::x + i, {pos_error[i], vel_error[i], sp.acceleration[i]}, tick, out.surface[i]);
@@ -179,7 +180,6 @@ class SlidingModeController {
       accel[1] *= scale;
       status |= status_tilt_limited;
     }
-    out.accel_command = accel;
     return accel;
   }
 

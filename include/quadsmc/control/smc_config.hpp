@@ -81,46 +81,64 @@ struct SmcConfig {
 /// The valid range of every field; validate() and quad_sim both read them. The bounds keep
 /// every product of the laws far from overflow, even in float.
 namespace ranges {
-constexpr Range lambda = positive(1e4);
-constexpr Range switching_gain = non_negative(1e4);
+// gains
+constexpr Range lambda = positive(1e4), command_filter_frequency = positive(1e4);
+constexpr Range switching_gain = non_negative(1e4), integral_gain = non_negative(1e4),
+                rotor_speed_gain = non_negative(1e4);
 constexpr Range boundary_layer = {1e-6, 1e4, false, false};
-constexpr Range integral_gain = non_negative(1e4);
-constexpr Range command_filter_frequency = positive(1e4);
-constexpr Range rotor_speed_gain = non_negative(1e4);
-constexpr Range max_tilt = {0, 1.5, true, true};
-constexpr Range min_vertical_accel = positive(1e9);
-constexpr Range min_thrust_cosine = positive(1);
-constexpr Range max_dt = positive(1e9);
-constexpr Range max_integral_accel = non_negative(1e4);
-constexpr Range max_position = positive(1e7);
-constexpr Range max_speed = positive(1e5);
-constexpr Range max_angle = positive(1e6);
-constexpr Range max_rate = positive(1e5);
+// limits
+constexpr Range max_tilt = {0, 1.5, true, true}, min_thrust_cosine = positive(1), max_dt = positive(1e9);
+constexpr Range min_vertical_accel = positive(1e9), max_integral_accel = non_negative(1e4);
+constexpr Range max_position = positive(1e7), max_speed = positive(1e5), max_angle = positive(1e6),
+                max_rate = positive(1e5);
 }  // namespace ranges
 
-/// Names the first invalid entry of a controller configuration, or nullptr.
+/// Names the first invalid gain, or nullptr.
 template <class Scalar>
-const char* validate(const SmcConfig<Scalar>& c) {
-  const SmcGains<Scalar>& g = c.gains;
+const char* validate(const SmcGains<Scalar>& g) {
   for (int i = 0; i < Channel::count; ++i) {
     if (!ranges::lambda.contains(g.lambda[i])) return "gains.lambda must be in (0, 1e4]";
     if (!ranges::switching_gain.contains(g.k[i])) return "gains.k must be in [0, 1e4]";
     if (!ranges::boundary_layer.contains(g.boundary_layer[i])) return "gains.boundary_layer must be in [1e-6, 1e4]";
     if (!ranges::integral_gain.contains(g.integral_gain[i])) return "gains.integral_gain must be in [0, 1e4]";
   }
-  if (!ranges::command_filter_frequency.contains(g.command_filter_frequency)) return "gains.command_filter_frequency must be in (0, 1e4] rad/s";
+  if (!ranges::command_filter_frequency.contains(g.command_filter_frequency)) {
+    return "gains.command_filter_frequency must be in (0, 1e4] rad/s";
+  }
   if (!ranges::rotor_speed_gain.contains(g.rotor_speed_gain)) return "gains.rotor_speed_gain must be in [0, 1e4] 1/s";
-  const SmcLimits<Scalar>& l = c.limits;
-  if (!ranges::max_tilt.contains(l.max_tilt)) return "limits.max_tilt must be in (0, 1.5) rad";
-  if (!ranges::min_vertical_accel.contains(l.min_vertical_accel)) return "limits.min_vertical_accel must be in (0, 1e9] m/s^2";
-  if (!ranges::min_thrust_cosine.contains(l.min_thrust_cosine)) return "limits.min_thrust_cosine must be in (0, 1]";
-  if (!ranges::max_dt.contains(l.max_dt)) return "limits.max_dt must be in (0, 1e9] s";
-  if (!ranges::max_integral_accel.contains(l.max_integral_accel)) return "limits.max_integral_accel must be in [0, 1e4]";
+  return nullptr;
+}
+
+/// Names the first invalid plausibility bound of the inputs, or nullptr.
+template <class Scalar>
+const char* validate_input_bounds(const SmcLimits<Scalar>& l) {
   if (!ranges::max_position.contains(l.max_position)) return "limits.max_position must be in (0, 1e7] m";
   if (!ranges::max_speed.contains(l.max_speed)) return "limits.max_speed must be in (0, 1e5] m/s";
   if (!ranges::max_angle.contains(l.max_angle)) return "limits.max_angle must be in (0, 1e6] rad";
   if (!ranges::max_rate.contains(l.max_rate)) return "limits.max_rate must be in (0, 1e5] rad/s";
   return nullptr;
+}
+
+/// Names the first invalid limit, or nullptr.
+template <class Scalar>
+const char* validate(const SmcLimits<Scalar>& l) {
+  if (!ranges::max_tilt.contains(l.max_tilt)) return "limits.max_tilt must be in (0, 1.5) rad";
+  if (!ranges::min_vertical_accel.contains(l.min_vertical_accel)) {
+    return "limits.min_vertical_accel must be in (0, 1e9] m/s^2";
+  }
+  if (!ranges::min_thrust_cosine.contains(l.min_thrust_cosine)) return "limits.min_thrust_cosine must be in (0, 1]";
+  if (!ranges::max_dt.contains(l.max_dt)) return "limits.max_dt must be in (0, 1e9] s";
+  if (!ranges::max_integral_accel.contains(l.max_integral_accel)) {
+    return "limits.max_integral_accel must be in [0, 1e4]";
+  }
+  return validate_input_bounds(l);
+}
+
+/// Names the first invalid entry of a controller configuration, or nullptr.
+template <class Scalar>
+const char* validate(const SmcConfig<Scalar>& c) {
+  if (const char* error = validate(c.gains)) return error;
+  return validate(c.limits);
 }
 
 namespace presets {

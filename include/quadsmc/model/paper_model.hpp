@@ -16,8 +16,9 @@ Vector3<Scalar> paper_translational_acceleration(const VehicleParams<Scalar>& p,
 }
 
 template <class State, class Scalar>
-void paper_model_derivative(BodyState<Scalar>& d, const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
-                            const State& s, Scalar thrust, const Vector3<Scalar>& torque) {
+inline QUADSMC_ALWAYS_INLINE void paper_model_derivative(BodyState<Scalar>& d, const VehicleParams<Scalar>& p,
+                                                         const BodyConstants<Scalar>& k, const State& s, Scalar thrust,
+                                                         const Vector3<Scalar>& torque) {
   const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(s[StateIndex::theta], s[StateIndex::phi]);
   write_body_derivative(d, s, paper_translational_acceleration(p, k, a, thrust),
                         newton_euler_angular_acceleration(p, k, a, euler_rates(s), torque));

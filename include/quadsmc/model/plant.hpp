@@ -50,11 +50,14 @@ Vector4<Scalar> acting_rotor_speed(const PlantConfig<Scalar>& c, const PlantStat
 
 namespace detail {
 template <class Scalar>
-PlantState<Scalar> plant_derivative(const PlantConfig<Scalar>& c, const BodyConstants<Scalar>& k,
-                                    const PlantState<Scalar>& x, const ActuatorCommand<Scalar>& cmd) {
+inline QUADSMC_ALWAYS_INLINE PlantState<Scalar> plant_derivative(const PlantConfig<Scalar>& c,
+                                                                 const BodyConstants<Scalar>& k,
+                                                                 const PlantState<Scalar>& x,
+                                                                 const ActuatorCommand<Scalar>& cmd) {
   const bool dc_motor = c.rotors == RotorModel::dc_motor;
   const Vector4<Scalar> speed = acting_rotor_speed(c, x, cmd);
   PlantState<Scalar> d;
+  QUADSMC_UNROLL
   for (int i = 0; i < 4; ++i) {
     d[StateIndex::rotor_speed_0 + i] =
         dc_motor ? rotor_acceleration(c.vehicle.rotor, x[StateIndex::rotor_speed_0 + i], cmd.voltage[i]) : Scalar(0);
@@ -90,7 +93,8 @@ class Plant {
  public:
   explicit Plant(const PlantConfig<Scalar>& c)
       : config_(c), constants_(detail::BodyConstants<Scalar>::from(c.vehicle)) {}
-  PlantState<Scalar> derivative(const PlantState<Scalar>& x, const ActuatorCommand<Scalar>& cmd) const {
+  QUADSMC_ALWAYS_INLINE PlantState<Scalar> derivative(const PlantState<Scalar>& x,
+                                                      const ActuatorCommand<Scalar>& cmd) const {
     return detail::plant_derivative(config_, constants_, x, cmd);
   }
   const PlantConfig<Scalar>& config() const { return config_; }

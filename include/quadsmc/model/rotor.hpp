@@ -30,14 +30,10 @@ struct RotorParams {
 };
 
 namespace ranges {
-constexpr Range thrust_coeff = positive(1e9);
-constexpr Range drag_coeff = positive(1e9);
-constexpr Range rotor_inertia = non_negative(1e9);
-constexpr Range motor_gain = positive(1e9);
-constexpr Range friction_const = non_negative(1e9);
-constexpr Range friction_lin = non_negative(1e9);
-constexpr Range friction_quad = non_negative(1e9);
-constexpr Range voltage_max = positive(1e9);
+constexpr Range thrust_coeff = positive(1e9), drag_coeff = positive(1e9), motor_gain = positive(1e9),
+                voltage_max = positive(1e9);
+constexpr Range rotor_inertia = non_negative(1e9), friction_const = non_negative(1e9),
+                friction_lin = non_negative(1e9), friction_quad = non_negative(1e9);
 }  // namespace ranges
 
 namespace presets {
@@ -96,16 +92,23 @@ Scalar max_rotor_force(const RotorParams<Scalar>& r) {
 /// The strings are static: usable in firmware for a log line.
 template <class Scalar>
 const char* validate(const RotorParams<Scalar>& r) {
+  // propeller
   if (!ranges::thrust_coeff.contains(r.thrust_coeff)) return "rotor.thrust_coeff must be in (0, 1e9] N s^2";
   if (!ranges::drag_coeff.contains(r.drag_coeff)) return "rotor.drag_coeff must be in (0, 1e9] N m s^2";
   if (!ranges::rotor_inertia.contains(r.rotor_inertia)) return "rotor.rotor_inertia must be in [0, 1e9] kg m^2";
-  if (!ranges::motor_gain.contains(r.motor_gain)) return "rotor.motor_gain must be in (0, 1e9] rad/s^2/V";
+  // motor friction, eq. (14): a finite steady speed needs beta1 or beta2
   if (!ranges::friction_const.contains(r.friction_const)) return "rotor.friction_const must be in [0, 1e9] rad/s^2";
   if (!ranges::friction_lin.contains(r.friction_lin)) return "rotor.friction_lin must be in [0, 1e9] 1/s";
   if (!ranges::friction_quad.contains(r.friction_quad)) return "rotor.friction_quad must be in [0, 1e9] 1/rad";
-  if (!(r.friction_lin > Scalar(0) || r.friction_quad > Scalar(0))) return "rotor.friction_lin and rotor.friction_quad cannot both be 0 (no finite steady speed)";
+  if (!(r.friction_lin > Scalar(0) || r.friction_quad > Scalar(0))) {
+    return "rotor.friction_lin and rotor.friction_quad cannot both be 0 (no finite steady speed)";
+  }
+  // drive
+  if (!ranges::motor_gain.contains(r.motor_gain)) return "rotor.motor_gain must be in (0, 1e9] rad/s^2/V";
   if (!ranges::voltage_max.contains(r.voltage_max)) return "rotor.voltage_max must be in (0, 1e9] V";
-  if (!(r.motor_gain * r.voltage_max > r.friction_const)) return "rotor.voltage_max too low: the motor cannot overcome friction_const (b V_max <= beta0)";
+  if (!(r.motor_gain * r.voltage_max > r.friction_const)) {
+    return "rotor.voltage_max too low: the motor cannot overcome friction_const (b V_max <= beta0)";
+  }
   return nullptr;
 }
 

@@ -24,24 +24,19 @@ using BodyState = Eigen::Matrix<Scalar, StateIndex::body_size, 1>;
 template <class Scalar>
 using PlantState = Eigen::Matrix<Scalar, StateIndex::plant_size, 1>;
 
+namespace detail {
+// The three entries first, first + 2, first + 4: eq. (22) interleaves each value with its rate.
 template <class Derived>
-Vector3<typename Derived::Scalar> position(const Eigen::MatrixBase<Derived>& s) {
-  return {s[StateIndex::x], s[StateIndex::y], s[StateIndex::z]};
+Vector3<typename Derived::Scalar> every_other(const Eigen::MatrixBase<Derived>& s, int first) {
+  return {s[first], s[first + 2], s[first + 4]};
 }
-template <class Derived>
-Vector3<typename Derived::Scalar> velocity(const Eigen::MatrixBase<Derived>& s) {
-  return {s[StateIndex::x_dot], s[StateIndex::y_dot], s[StateIndex::z_dot]};
-}
-/// eta = (psi, theta, phi)
-template <class Derived>
-Vector3<typename Derived::Scalar> euler_angles(const Eigen::MatrixBase<Derived>& s) {
-  return {s[StateIndex::psi], s[StateIndex::theta], s[StateIndex::phi]};
-}
-/// etadot = (psidot, thetadot, phidot)
-template <class Derived>
-Vector3<typename Derived::Scalar> euler_rates(const Eigen::MatrixBase<Derived>& s) {
-  return {s[StateIndex::psi_dot], s[StateIndex::theta_dot], s[StateIndex::phi_dot]};
-}
+}  // namespace detail
+
+/// (x, y, z), (xdot, ydot, zdot), eta = (psi, theta, phi) and etadot of a body or plant state.
+template <class D> Vector3<typename D::Scalar> position(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::x); }
+template <class D> Vector3<typename D::Scalar> velocity(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::x_dot); }
+template <class D> Vector3<typename D::Scalar> euler_angles(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::psi); }
+template <class D> Vector3<typename D::Scalar> euler_rates(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::psi_dot); }
 
 /// Builds a body state from position, velocity, eta = (psi, theta, phi) and etadot.
 template <class Scalar>

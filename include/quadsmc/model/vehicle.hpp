@@ -33,12 +33,9 @@ struct VehicleParams {
 };
 
 namespace ranges {
-constexpr Range mass = positive(1e9);
-constexpr Range arm_length = positive(1e9);
-constexpr Range gravity = positive(1e9);
-constexpr Range inertia = positive(1e9);              ///< each principal moment
-constexpr Range rotational_friction = non_negative(1e9);  ///< each component
-constexpr Range translational_drag = non_negative(1e9);   ///< each component
+constexpr Range mass = positive(1e9), arm_length = positive(1e9), gravity = positive(1e9);
+constexpr Range inertia = positive(1e9);  ///< each principal moment
+constexpr Range rotational_friction = non_negative(1e9), translational_drag = non_negative(1e9);  ///< each component
 }  // namespace ranges
 
 namespace presets {

@@ -89,70 +89,77 @@ SinCos<Scalar> sin_cos_outside_fast_range(Scalar x) {
 template <class Scalar>
 constexpr bool fast_trig = std::is_same<Scalar, float>::value || std::is_same<Scalar, double>::value;
 
+// atan(x) for x not NaN (infinity is fine), fdlibm s_atan.c: |x| reduced to [0, 7/16] around
+// atan(0.5), atan(1), atan(1.5) and atan(inf).
+inline QUADSMC_ALWAYS_INLINE double arctan_kernel(double x) {
+  static constexpr double atan_hi[4] = {4.63647609000806093515e-01, 7.85398163397448278999e-01,
+                                        9.82793723247329054082e-01, 1.57079632679489655800e+00};
+  static constexpr double atan_lo[4] = {2.26987774529616870924e-17, 3.06161699786838301793e-17,
+                                        1.39033110312309984516e-17, 6.12323399573676603587e-17};
+  const bool negative = std::signbit(x);
+  double a = negative ? -x : x;
+  int id;
+  if (a < 0.4375) {
+    id = -1;
+  } else if (a < 0.6875) {
+    id = 0;
+    a = (2.0 * a - 1.0) / (2.0 + a);
+  } else if (a < 1.1875) {
+    id = 1;
+    a = (a - 1.0) / (a + 1.0);
+  } else if (a < 2.4375) {
+    id = 2;
+    a = (a - 1.5) / (1.0 + 1.5 * a);
+  } else {
+    id = 3;
+    a = -1.0 / a;
+  }
+  const double z = a * a;
+  const double w = z * z;
+  const double odd = z * (3.33333333333329318027e-01 +
+                          w * (1.42857142725034663711e-01 +
+                               w * (9.09088713343650656196e-02 +
+                                    w * (6.66107313738753120669e-02 +
+                                         w * (4.97687799461593236017e-02 + w * 1.62858201153657823623e-02)))));
+  const double even = w * (-1.99999999998764832476e-01 +
+                           w * (-1.11111104054623557880e-01 +
+                                w * (-7.69187620504482999495e-02 +
+                                     w * (-5.83357013379057348645e-02 + w * -3.65315727442169155270e-02))));
+  double result;
+  if (id < 0) {
+    result = a - a * (odd + even);
+  } else {
+    result = atan_hi[id] - ((a * (odd + even) - atan_lo[id]) - a);
+  }
+  return negative ? -result : result;
+}
+
+// The same in float, cephes atanf: reduced to |a| <= tan(pi/8) around pi/4 and pi/2.
+inline QUADSMC_ALWAYS_INLINE float arctan_kernel(float x) {
+  const bool negative = std::signbit(x);
+  float a = negative ? -x : x;
+  float offset = 0.0f;
+  if (a > 2.414213562373095f) {
+    offset = 1.5707963267948966f;
+    a = -1.0f / a;
+  } else if (a > 0.4142135623730950f) {
+    offset = 0.7853981633974483f;
+    a = (a - 1.0f) / (a + 1.0f);
+  }
+  const float z = a * a;
+  const float result =
+      offset + ((((8.05374449538e-2f * z - 1.38776856032e-1f) * z + 1.99777106478e-1f) * z - 3.33329491539e-1f) *
+                    z * a +
+                a);
+  return negative ? -result : result;
+}
+
 /// atan(x) for x not NaN (infinity is fine).
 template <class Scalar>
 inline QUADSMC_ALWAYS_INLINE Scalar arctan_not_nan(Scalar x) {
   using std::atan;
-  if constexpr (std::is_same<Scalar, double>::value) {
-    // fdlibm s_atan.c: reduce |x| to [0, 7/16] around atan(0.5), atan(1), atan(1.5), atan(inf)
-    static constexpr double atan_hi[4] = {4.63647609000806093515e-01, 7.85398163397448278999e-01,
-                                          9.82793723247329054082e-01, 1.57079632679489655800e+00};
-    static constexpr double atan_lo[4] = {2.26987774529616870924e-17, 3.06161699786838301793e-17,
-                                          1.39033110312309984516e-17, 6.12323399573676603587e-17};
-    const bool negative = std::signbit(x);
-    double a = negative ? -x : x;
-    int id;
-    if (a < 0.4375) {
-      id = -1;
-    } else if (a < 0.6875) {
-      id = 0;
-      a = (2.0 * a - 1.0) / (2.0 + a);
-    } else if (a < 1.1875) {
-      id = 1;
-      a = (a - 1.0) / (a + 1.0);
-    } else if (a < 2.4375) {
-      id = 2;
-      a = (a - 1.5) / (1.0 + 1.5 * a);
-    } else {
-      id = 3;
-      a = -1.0 / a;
-    }
-    const double z = a * a;
-    const double w = z * z;
-    const double odd = z * (3.33333333333329318027e-01 +
-                            w * (1.42857142725034663711e-01 +
-                                 w * (9.09088713343650656196e-02 +
-                                      w * (6.66107313738753120669e-02 +
-                                           w * (4.97687799461593236017e-02 + w * 1.62858201153657823623e-02)))));
-    const double even = w * (-1.99999999998764832476e-01 +
-                             w * (-1.11111104054623557880e-01 +
-                                  w * (-7.69187620504482999495e-02 +
-                                       w * (-5.83357013379057348645e-02 + w * -3.65315727442169155270e-02))));
-    double result;
-    if (id < 0) {
-      result = a - a * (odd + even);
-    } else {
-      result = atan_hi[id] - ((a * (odd + even) - atan_lo[id]) - a);
-    }
-    return negative ? -result : result;
-  } else if constexpr (std::is_same<Scalar, float>::value) {
-    // cephes atanf: reduce to |a| <= tan(pi/8) around pi/4 and pi/2
-    const bool negative = std::signbit(x);
-    float a = negative ? -x : x;
-    float offset = 0.0f;
-    if (a > 2.414213562373095f) {
-      offset = 1.5707963267948966f;
-      a = -1.0f / a;
-    } else if (a > 0.4142135623730950f) {
-      offset = 0.7853981633974483f;
-      a = (a - 1.0f) / (a + 1.0f);
-    }
-    const float z = a * a;
-    const float result =
-        offset + ((((8.05374449538e-2f * z - 1.38776856032e-1f) * z + 1.99777106478e-1f) * z - 3.33329491539e-1f) *
-                      z * a +
-                  a);
-    return negative ? -result : result;
+  if constexpr (fast_trig<Scalar>) {
+    return arctan_kernel(x);
   } else {
     return atan(x);
   }

@@ -19,9 +19,9 @@ struct BodyConstants {
 
 /// Newton-Euler rotation (MODEL.md): I wdot = tau_b - w x I w, etadd = T^-1 (wdot - Tdot etadot).
 template <class Scalar>
-Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k,
-                                                  const AttitudeTrig<Scalar>& a, const Vector3<Scalar>& eta_dot,
-                                                  const Vector3<Scalar>& torque) {
+inline QUADSMC_ALWAYS_INLINE Vector3<Scalar> newton_euler_angular_acceleration(
+    const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k, const AttitudeTrig<Scalar>& a,
+    const Vector3<Scalar>& eta_dot, const Vector3<Scalar>& torque) {
   const Vector3<Scalar> w = body_rates(a, eta_dot);
   const Vector3<Scalar> gyro = gyroscopic_term(w, p.inertia);
   const Vector3<Scalar> tdot = euler_rate_matrix_dot_times(a, eta_dot);
@@ -34,8 +34,8 @@ Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p
 /// d/dt of the body state in the order of eq. (22). `s` is a BodyState or a PlantState (the
 /// body indices are the same), read in place.
 template <class State, class Scalar>
-void write_body_derivative(BodyState<Scalar>& d, const State& s, const Vector3<Scalar>& accel,
-                           const Vector3<Scalar>& eta_ddot) {
+inline QUADSMC_ALWAYS_INLINE void write_body_derivative(BodyState<Scalar>& d, const State& s,
+                                                        const Vector3<Scalar>& accel, const Vector3<Scalar>& eta_ddot) {
   d[StateIndex::x] = s[StateIndex::x_dot];
   d[StateIndex::y] = s[StateIndex::y_dot];
   d[StateIndex::z] = s[StateIndex::z_dot];
