@@ -64,12 +64,12 @@ class SlidingModeController {
     if (config_error_ != nullptr) return safe_output(out, status_config_invalid);
     std::uint32_t status = check_setpoint_and_dt(setpoint, dt);
     if (!state_in_range(state)) return safe_output(out, status | state_fault(state));
-    const Tick tick{dt, (status & status_dt_invalid) == 0, has_integral_, config_.gains.switching};
+    const LawContext context{dt, (status & status_dt_invalid) == 0, has_integral_, config_.gains.switching};
     const Setpoint<Scalar>& sp = hold_setpoint(setpoint, state, status);
     const AttitudeTrig<Scalar> trig = AttitudeTrig<Scalar>::from(state[StateIndex::theta], state[StateIndex::phi]);
 
-    const Vector3<Scalar>& accel = position_laws(out, sp, state, tick, status);
-    const Vector3<Scalar> angular = attitude_laws(out, sp, state, trig, accel, tick);
+    const Vector3<Scalar>& accel = position_laws(out, sp, state, context, status);
+    const Vector3<Scalar> angular = attitude_laws(out, sp, state, trig, accel, context);
     const Scalar thrust = collective_thrust(accel[2], trig, status);
     const Vector3<Scalar> torque = inverse_dynamics(trig, euler_rates(state), angular);
 
@@ -90,7 +90,7 @@ class SlidingModeController {
  private:
   using Check = RangeCheck<Scalar>;
   // What every law of one update needs, read once.
-  struct Tick {
+  struct LawContext {
     Scalar dt;
     bool dt_valid;
     bool with_integral;
@@ -147,25 +147,25 @@ class SlidingModeController {
   }
 
   // One law of eq. (25), with its integral surface where that channel has one.
-  QUADSMC_ALWAYS_INLINE Scalar law(int channel, ChannelError<Scalar> e, const Tick& tick, Scalar& surface) {
+  QUADSMC_ALWAYS_INLINE Scalar law(int channel, ChannelError<Scalar> e, const LawContext& context, Scalar& surface) {
     const SlidingLaw<Scalar>& l = laws_[channel];
-    if (!(tick.with_integral && l.integral_gain > Scalar(0))) return sliding_law(l, tick.switching, e, surface);
-    integral_[channel] = integrate_error(l, e, integral_[channel], tick.dt, integrate_ && tick.dt_valid,
+    if (!(context.with_integral && l.integral_gain > Scalar(0))) return sliding_law(l, context.switching, e, surface);
+    integral_[channel] = integrate_error(l, e, integral_[channel], context.dt, integrate_ && context.dt_valid,
                                          config_.limits.max_integral_accel);
-    return integral_sliding_law(l, tick.switching, e, integral_[channel], surface);
+    return integral_sliding_law(l, context.switching, e, integral_[channel], surface);
   }
 
   // Position laws, eq. (25): out.accel_command = (u_x, u_y, U_z), with U_z floored (no commanded
   // free fall) and the horizontal part limited to U_z tan(max_tilt), its direction kept.
   QUADSMC_ALWAYS_INLINE const Vector3<Scalar>& position_laws(ControlOutput<Scalar>& out, const Setpoint<Scalar>& sp,
-                                                             const BodyState<Scalar>& state, const Tick& tick,
+                                                             const BodyState<Scalar>& state, const LawContext& context,
                                                              std::uint32_t& status) {
     const Vector3<Scalar> pos_error = sp.position - position(state);
     const Vector3<Scalar> vel_error = sp.velocity - velocity(state);
     Vector3<Scalar>& accel = out.accel_command;
     QUADSMC_UNROLL
     for (int i = 0; i < 3; ++i) {
-      accel[i] = law(Channel::x + i, {pos_error[i], vel_error[i], sp.acceleration[i]}, tick, out.surface[i]);
+      accel[i] = law(Channel::x + i, {pos_error[i], vel_error[i], sp.acceleration[i]}, context, out.surface[i]);
     }
     accel[2] += vehicle_.gravity;
     if (!(accel[2] >= config_.limits.min_vertical_accel)) {
@@ -186,24 +186,24 @@ class SlidingModeController {
   // Attitude laws, eq. (25) with their own gains (MODEL.md): yaw on the setpoint (error
   // wrapped), pitch and roll on the desired tilt through the command filter.
   Vector3<Scalar> attitude_laws(ControlOutput<Scalar>& out, const Setpoint<Scalar>& sp, const BodyState<Scalar>& state,
-                                const AttitudeTrig<Scalar>& trig, const Vector3<Scalar>& accel, const Tick& tick) {
+                                const AttitudeTrig<Scalar>& trig, const Vector3<Scalar>& accel, const LawContext& context) {
     const DesiredTilt<Scalar> tilt =
         desired_tilt(config_.extraction, accel, state[StateIndex::psi], trig.c_phi, config_.limits.max_tilt);
     AngleReference<Scalar> ref[2] = {{tilt.pitch, Scalar(0), Scalar(0)}, {tilt.roll, Scalar(0), Scalar(0)}};
     if (config_.angle_derivatives == DesiredAngleDerivatives::command_filter) {
       const Scalar target[2] = {tilt.pitch, tilt.roll};
-      command_filter_.update(target, tick.dt, tick.dt_valid, ref);
+      command_filter_.update(target, context.dt, context.dt_valid, ref);
     }
     out.theta_ref = ref[0].angle;
     out.phi_ref = ref[1].angle;
     const Vector3<Scalar> eta_dot = euler_rates(state);
     const Scalar psi = state[StateIndex::psi], theta = state[StateIndex::theta], phi = state[StateIndex::phi];
     Vector3<Scalar> angular;  // tau~ = (psidd, thetadd, phidd)
-    angular[0] = law(Channel::psi, {wrap_pi(sp.yaw - psi), sp.yaw_rate - eta_dot[0], sp.yaw_accel}, tick,
+    angular[0] = law(Channel::psi, {wrap_pi(sp.yaw - psi), sp.yaw_rate - eta_dot[0], sp.yaw_accel}, context,
                      out.surface[Channel::psi]);
-    angular[1] = law(Channel::theta, {ref[0].angle - theta, ref[0].rate - eta_dot[1], ref[0].accel}, tick,
+    angular[1] = law(Channel::theta, {ref[0].angle - theta, ref[0].rate - eta_dot[1], ref[0].accel}, context,
                      out.surface[Channel::theta]);
-    angular[2] = law(Channel::phi, {ref[1].angle - phi, ref[1].rate - eta_dot[2], ref[1].accel}, tick,
+    angular[2] = law(Channel::phi, {ref[1].angle - phi, ref[1].rate - eta_dot[2], ref[1].accel}, context,
                      out.surface[Channel::phi]);
     out.angular_accel_command = angular;
     return angular;

@@ -33,10 +33,11 @@ Vector3<typename Derived::Scalar> every_other(const Eigen::MatrixBase<Derived>& 
 }  // namespace detail
 
 /// (x, y, z), (xdot, ydot, zdot), eta = (psi, theta, phi) and etadot of a body or plant state.
-template <class D> Vector3<typename D::Scalar> position(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::x); }
-template <class D> Vector3<typename D::Scalar> velocity(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::x_dot); }
-template <class D> Vector3<typename D::Scalar> euler_angles(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::psi); }
-template <class D> Vector3<typename D::Scalar> euler_rates(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::psi_dot); }
+template <class D> using Vector3Of = Vector3<typename D::Scalar>;
+template <class D> Vector3Of<D> position(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::x); }
+template <class D> Vector3Of<D> velocity(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::x_dot); }
+template <class D> Vector3Of<D> euler_angles(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::psi); }
+template <class D> Vector3Of<D> euler_rates(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::psi_dot); }
 
 /// Builds a body state from position, velocity, eta = (psi, theta, phi) and etadot.
 template <class Scalar>
