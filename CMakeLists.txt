@@ -49,6 +49,12 @@ if(QUADSMC_TOP_LEVEL)
     add_compile_options(${sanitize})
     add_link_options(${sanitize})
   endif()
+  # QUADSMC_TSAN=ON (CI): quad_sim and its tests under ThreadSanitizer (the batch's threads).
+  option(QUADSMC_TSAN "Build quadsmc's own targets with ThreadSanitizer" OFF)
+  if(QUADSMC_TSAN)
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=thread)
+  endif()
   # QUADSMC_FUZZ=ON (clang): libFuzzer targets in fuzz/, our code instrumented for coverage.
   option(QUADSMC_FUZZ "Build the libFuzzer targets (clang)" OFF)
   if(QUADSMC_FUZZ)

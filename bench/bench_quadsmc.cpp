@@ -121,8 +121,7 @@ void BM_Batch(benchmark::State& state) {
   spec.wind_sigma = 0.05;
   std::int64_t steps = 0;
   for (auto _ : state) {
-    const auto outcomes = quadsmc::sim::run_batch(spec);
-    for (const auto& f : outcomes) steps += f.result.summary.steps;
+    quadsmc::sim::run_batch(spec, 0, [&](const quadsmc::sim::FlightOutcome& f) { steps += f.result.summary.steps; });
   }
   state.SetItemsProcessed(steps);
   state.counters["ns_per_flight_step"] =

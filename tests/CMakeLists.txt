@@ -92,11 +92,30 @@ if(TARGET quad_sim)
   quad_sim_case(unknown_option 2 "--frobnicate|3" STDERR "--frobnicate: unknown option")
   quad_sim_case(stray_argument 2 "circle" STDERR "unexpected argument 'circle'")
   quad_sim_case(missing_value 2 "--dt" STDERR "--dt: missing value")
-  quad_sim_case(not_a_number 2 "--dt|abc" STDERR "--dt: expected a number in \\(0, 0.1\\] s, got 'abc'")
+  quad_sim_case(not_a_number 2 "--dt|abc" STDERR "--dt: expected a number in \\[1e-09, 0.1\\] s, got 'abc'")
   quad_sim_case(nan 2 "--radius|nan" STDERR "--radius: expected a number in \\(0, 1000\\] m, got 'nan'")
   quad_sim_case(infinity 2 "--duration|inf" STDERR "--duration: expected a number")
   quad_sim_case(trailing_garbage 2 "--dt=0.001s" STDERR "--dt: expected a number in .*got '0.001s'")
-  quad_sim_case(out_of_range 2 "--dt|0.5" STDERR "--dt: expected a number in \\(0, 0.1\\] s, got 0.5")
+  quad_sim_case(out_of_range 2 "--dt|0.5" STDERR "--dt: expected a number in \\[1e-09, 0.1\\] s, got 0.5")
+  quad_sim_case(denormal_dt 2 "--dt|4.9e-324" STDERR "--dt: expected a number in \\[1e-09, 0.1\\] s, got 4.9e-324")
+  # resource budgets, each named in its message
+  quad_sim_case(too_many_steps 2 "--duration|1e6|--dt|1e-9|--no-output"
+                STDERR "--max-steps: the run needs 1e\\+15 physics steps .*raise --max-steps")
+  quad_sim_case(too_much_output 2 "--duration|1e5|--out|big.csv"
+                STDERR "--max-output: the CSV could reach [0-9]+ bytes .*more than --max-output 2000000000")
+  quad_sim_case(batch_too_many_steps 2 "--batch|100000|--duration|20|--no-output"
+                STDERR "--max-steps: .*times --batch 100000")
+  quad_sim_case(budget_raised 0 "--duration|2|--max-steps|2000|--max-output|2000000|--out|o.csv"
+                LAST_LINE "^# complete: 2001 rows$" LAST_LINE_FILE o.csv)
+  # one policy for repeated options: refused, --config's keys overridden by the command line
+  quad_sim_case(repeated_option 2 "--dt|0.001|--dt|0.002" STDERR "--dt: given twice")
+  quad_sim_case(repeated_out 2 "--out|a.csv|--out|b.csv" STDERR "--out: given twice" ABSENT "a.csv|b.csv")
+  # the ranges --help prints are the library's, and messages name the option
+  quad_sim_case(library_range 2 "--boundary-layer|1e-7,1,1,1,1,1"
+                STDERR "--boundary-layer: expected a number in \\[1e-06, 10000\\] m/s \\| rad/s, got 1e-7")
+  quad_sim_case(help_library_range 0 "--help" STDOUT "boundary layer half-widths Phi_1..6, each in \\[1e-06, 10000\\]")
+  quad_sim_case(long_value_cut 2 "--radius|99999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999x"
+                STDERR "got '9+\\.\\.\\.' \\(93 characters\\)")
   quad_sim_case(negative_mass 2 "--mass|-1" STDERR "--mass: expected a number in \\(0, ")
   quad_sim_case(bad_vector 2 "--center|1,2" STDERR "--center: expected 3 comma-separated numbers")
   quad_sim_case(bad_seed 2 "--seed|-4" STDERR "--seed: expected a whole number in \\[0, 18446744073709551615\\], got '-4'")
@@ -114,13 +133,24 @@ if(TARGET quad_sim)
   quad_sim_case(config_malformed 2 "--config|config.toml" CONFIG_TEXT "[scenario]\ndt = 0.001\nduration = = 3\n"
                 STDERR "--config: config.toml:3:")
   quad_sim_case(config_unknown_key 2 "--config|config.toml" CONFIG_TEXT "[scenario]\n\nspeed = 3\n"
-                STDERR "--config: config.toml:3: scenario.speed: unknown key")
+                STDERR "--config: config.toml:3:9: scenario.speed: unknown key")
   quad_sim_case(config_out_of_range 2 "--config|config.toml" CONFIG_TEXT "[vehicle]\nmass = -0.5\n"
-                STDERR "--config: config.toml:2: vehicle.mass: expected a number in \\(0, ")
+                STDERR "--config: config.toml:2:8: vehicle.mass: expected a number in \\(0, ")
   quad_sim_case(config_nan 2 "--config|config.toml" CONFIG_TEXT "[scenario]\nradius = nan\n"
-                STDERR "--config: config.toml:2: scenario.radius: expected a number")
+                STDERR "--config: config.toml:2:10: scenario.radius: expected a number")
   quad_sim_case(config_wrong_type 2 "--config|config.toml" CONFIG_TEXT "[scenario]\ntraj = 3\n"
-                STDERR "scenario.traj: expected one of")
+                STDERR "config.toml:2:8: scenario.traj: expected a string \\(hover\\|step.*got an integer")
+  # every key has a type: no number as a string, no scalar as an array, no flag as a string
+  quad_sim_case(config_number_as_string 2 "--config|config.toml" CONFIG_TEXT "[scenario]\nduration = \"1.0\"\n"
+                STDERR "config.toml:2:12: scenario.duration: expected a number, got a string")
+  quad_sim_case(config_array_for_number 2 "--config|config.toml" CONFIG_TEXT "[vehicle]\nmass = [0.5]\n"
+                STDERR "config.toml:2:8: vehicle.mass: expected a number, got an array")
+  quad_sim_case(config_flag_as_string 2 "--config|config.toml" CONFIG_TEXT "[plant]\nrotor_feedback = \"false\"\n"
+                STDERR "config.toml:2:18: plant.rotor_feedback: expected true or false \\(a boolean\\), got a string")
+  quad_sim_case(config_vector_as_string 2 "--config|config.toml" CONFIG_TEXT "[scenario]\ncenter = \"0,0,2\"\n"
+                STDERR "config.toml:2:10: scenario.center: expected an array of numbers \\[X,Y,Z\\], got a string")
+  quad_sim_case(config_float_for_integer 2 "--config|config.toml" CONFIG_TEXT "[noise]\nseed = 3.0\n"
+                STDERR "noise.seed: expected a whole number \\(an integer\\), got a floating-point number")
   quad_sim_case(config_overridden 0 "--config|config.toml|--duration|0.5|--out|o.csv" CONFIG_TEXT "[scenario]\nduration = 2.0\n"
                 LAST_LINE "^# complete: 501 rows$" LAST_LINE_FILE o.csv)
   quad_sim_case(locale_ignored 0 "--dt|0.002|--duration|0.5|--out|o.csv" ENV "LC_ALL=de_DE.UTF-8"
@@ -130,6 +160,15 @@ if(TARGET quad_sim)
                 LAST_LINE "^# FAILED at t = " LAST_LINE_FILE run.FAILED.csv)
   quad_sim_case(plot 0 "--duration|2|--out|p.csv|--plot|figs"
                 PRESENT "figs/fig3_path.png|figs/fig4_tracking.png|figs/fig5_errors.png|figs/fig6_attitude.png|figs/rotors.png|figs/surfaces.png")
+
+  # Output files, signals and resumed batches (bash: signals, FIFOs, device nodes).
+  foreach(case device_node dev_full_stdout dev_stdout fifo symlink readonly umask signal_INT signal_TERM signal_HUP sigpipe
+               orphan batch_resume batch_signal)
+    add_test(NAME quad_sim_output_${case}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/output_safety.sh $<TARGET_FILE:quad_sim> ${cli_work}/output_${case} ${case})
+    set_tests_properties(quad_sim_output_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+  set_tests_properties(quad_sim_output_batch_resume PROPERTIES RUN_SERIAL ON)
 
   add_test(NAME quad_sim_batch_same_whatever_the_threads
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/batch

@@ -1,5 +1,7 @@
 // Compiled with -Wdouble-promotion -Wconversion -Werror (tests/CMakeLists.txt): every member
 // of the firmware-facing core instantiated for Scalar = float must stay in float.
+#include <utility>
+
 #include <quadsmc/firmware.hpp>
 
 template class quadsmc::SlidingModeController<float>;
@@ -19,4 +21,18 @@ float touch_everything(const BodyState<float>& s, const Setpoint<float>& sp) {
          switching(SwitchingFunction::tanh, o.surface[0], 0.1f) + steady_state_voltage(v.rotor, 200.0f) +
          rotor_acceleration(v.rotor, 200.0f, 7.0f) + (validate(v) == nullptr ? 0.0f : 1.0f);
 }
+}  // namespace quadsmc_float_core
+
+// The update never throws: a firmware built with exceptions on can call it from an interrupt.
+namespace quadsmc_float_core {
+template <class Scalar>
+constexpr bool update_is_noexcept() {
+  using namespace quadsmc;
+  return noexcept(std::declval<SlidingModeController<Scalar>&>().update(
+             std::declval<ControlOutput<Scalar>&>(), std::declval<const BodyState<Scalar>&>(),
+             std::declval<const Setpoint<Scalar>&>(), Scalar(0), nullptr)) &&
+         noexcept(std::declval<SlidingModeController<Scalar>&>().update(
+             std::declval<const BodyState<Scalar>&>(), std::declval<const Setpoint<Scalar>&>(), Scalar(0), nullptr));
+}
+static_assert(update_is_noexcept<float>() && update_is_noexcept<double>(), "SlidingModeController::update is noexcept");
 }  // namespace quadsmc_float_core

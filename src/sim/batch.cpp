@@ -1,8 +1,11 @@
 #include "batch.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <map>
+#include <mutex>
 #include <thread>
-
+#include <vector>
 
 namespace quadsmc::sim {
 
@@ -26,14 +29,16 @@ SimOptions batch_flight_options(const BatchSpec& spec, std::int64_t index, Fligh
   return o;
 }
 
-std::vector<FlightOutcome> run_batch(const BatchSpec& spec, const std::function<void(std::int64_t)>& progress) {
-  std::vector<FlightOutcome> outcomes(static_cast<std::size_t>(spec.flights));
-  std::atomic<std::int64_t> next{0}, done{0};
+void run_batch(const BatchSpec& spec, std::int64_t first, const std::function<void(const FlightOutcome&)>& finished) {
+  std::atomic<std::int64_t> next{first};
+  std::mutex order;
+  std::map<std::int64_t, FlightOutcome> waiting;  // done, but a flight before them is not
+  std::int64_t next_to_hand = first;
   const auto worker = [&] {
     for (;;) {
       const std::int64_t i = next.fetch_add(1);
       if (i >= spec.flights) return;
-      FlightOutcome& out = outcomes[static_cast<std::size_t>(i)];
+      FlightOutcome out;
       const SimOptions o = batch_flight_options(spec, i, out);
       try {
         out.result = run_simulation(o, nullptr);
@@ -41,17 +46,20 @@ std::vector<FlightOutcome> run_batch(const BatchSpec& spec, const std::function<
         out.result.diverged = true;
         out.result.failure = e.what();
       }
-      const std::int64_t finished = done.fetch_add(1) + 1;
-      if (progress) progress(finished);
+      const std::lock_guard<std::mutex> lock(order);
+      waiting.emplace(i, std::move(out));
+      for (auto it = waiting.begin(); it != waiting.end() && it->first == next_to_hand; it = waiting.erase(it)) {
+        finished(it->second);
+        ++next_to_hand;
+      }
     }
   };
   unsigned threads = spec.threads ? spec.threads : std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<std::int64_t>(threads, std::max<std::int64_t>(spec.flights, 1)));
+  threads = static_cast<unsigned>(std::min<std::int64_t>(threads, std::max<std::int64_t>(spec.flights - first, 1)));
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
-  return outcomes;
 }
 
 }  // namespace quadsmc::sim

@@ -1,12 +1,11 @@
 // Monte-Carlo batches: N independent flights of one scenario with seeded draws of mass and
 // inertia error, wind and noise seed, on all cores. Each flight's draws depend on the base
-// seed and its index only, so the results are the same whatever the thread count.
+// seed and its index only, and the results reach the caller in flight order, so they are the
+// same whatever the thread count.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
-#include <vector>
 
 #include "simulation.hpp"
 
@@ -32,7 +31,8 @@ struct FlightOutcome {
 /// The options of flight `index` of the batch: pure function of (spec, index).
 SimOptions batch_flight_options(const BatchSpec& spec, std::int64_t index, FlightOutcome& draws);
 
-/// Flies every flight; `progress(done)` is called from the workers (keep it cheap and thread-safe).
-std::vector<FlightOutcome> run_batch(const BatchSpec& spec, const std::function<void(std::int64_t)>& progress = {});
+/// Flies flights first..spec.flights-1 and hands each outcome to `finished` in flight order, as
+/// soon as it and every flight before it are done (one call at a time, from the workers).
+void run_batch(const BatchSpec& spec, std::int64_t first, const std::function<void(const FlightOutcome&)>& finished);
 
 }  // namespace quadsmc::sim

@@ -14,6 +14,11 @@ std::string range_text(const Range& r) {
   return std::string(r.lo_open ? "(" : "[") + format_number(r.lo) + ", " + format_number(r.hi) + (r.hi_open ? ")" : "]");
 }
 
+std::string echo(const std::string& text) {
+  if (text.size() <= 80) return "'" + text + "'";
+  return "'" + text.substr(0, 72) + "...' (" + std::to_string(text.size()) + " characters)";
+}
+
 namespace {
 
 // ---- value codecs: text to value (throwing std::invalid_argument with the range) and back ----
@@ -30,7 +35,7 @@ double checked_number(const std::string& text, const Range& r, const char* unit)
   try {
     v = parse_number(text);
   } catch (const std::invalid_argument&) {
-    bad_value(expected + ", got '" + text + "'");
+    bad_value(expected + ", got " + echo(text));
   }
   if (!r.contains(v)) bad_value(expected + ", got " + text);
   return v;
@@ -56,7 +61,7 @@ Eigen::Matrix<double, N, 1> checked_vector(const std::string& text, const Range&
   const std::vector<std::string> parts = split(text, ',');
   if (parts.size() != std::size_t(N)) {
     bad_value(with_unit("expected " + std::to_string(N) + " comma-separated numbers in " + range_text(r), unit) +
-              ", got '" + text + "'");
+              ", got " + echo(text));
   }
   Eigen::Matrix<double, N, 1> v;
   for (int i = 0; i < N; ++i) v[i] = checked_number(parts[std::size_t(i)], r, unit);
@@ -76,7 +81,7 @@ Int checked_integer(const std::string& text, Int lo, Int hi) {
   const std::string expected = "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   Int n = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) bad_value(expected + ", got '" + text + "'");
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) bad_value(expected + ", got " + echo(text));
   if (n < lo || n > hi) bad_value(expected + ", got " + text);
   return n;
 }
@@ -84,7 +89,7 @@ Int checked_integer(const std::string& text, Int lo, Int hi) {
 bool checked_bool(const std::string& text) {
   if (text == "true" || text == "on" || text == "1") return true;
   if (text == "false" || text == "off" || text == "0") return false;
-  bad_value("expected true or false, got '" + text + "'");
+  bad_value("expected true or false, got " + echo(text));
 }
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
@@ -102,7 +107,7 @@ Enum checked_choice(const std::string& text, const Choice<Enum> (&choices)[N]) {
   }
   std::string list;
   for (const Choice<Enum>& c : choices) list += (list.empty() ? "" : ", ") + std::string(c.name);
-  bad_value("expected one of " + list + ", got '" + text + "'");
+  bad_value("expected one of " + list + ", got " + echo(text));
 }
 
 constexpr Choice<TrajectoryKind> kTrajectories[] = {
@@ -129,16 +134,19 @@ struct Field {
 
 template <class F>
 struct Number {
+  static constexpr ValueKind kind = ValueKind::number;
   static void set(SimOptions& s, const std::string& v, const Option& o) { F::of(s) = checked_number(v, *o.range, o.unit); }
   static std::string get(const SimOptions& s, const Option&) { return format_number(F::of(s)); }
 };
 template <class F, int N>
 struct Vector {
+  static constexpr ValueKind kind = ValueKind::numbers;
   static void set(SimOptions& s, const std::string& v, const Option& o) { F::of(s) = checked_vector<N>(v, *o.range, o.unit); }
   static std::string get(const SimOptions& s, const Option&) { return vector_text<N>(F::of(s)); }
 };
 template <class F>
 struct Whole {  // a whole number within the row's range
+  static constexpr ValueKind kind = ValueKind::integer;
   static void set(SimOptions& s, const std::string& v, const Option& o) {
     F::of(s) = checked_integer<std::int64_t>(v, std::int64_t(o.range->lo), std::int64_t(o.range->hi));
   }
@@ -146,11 +154,13 @@ struct Whole {  // a whole number within the row's range
 };
 template <class F>
 struct Boolean {
+  static constexpr ValueKind kind = ValueKind::boolean;
   static void set(SimOptions& s, const std::string& v, const Option&) { F::of(s) = checked_bool(v); }
   static std::string get(const SimOptions& s, const Option&) { return F::of(s) ? "true" : "false"; }
 };
 template <class F, const auto& Choices>
 struct OneOf {
+  static constexpr ValueKind kind = ValueKind::text;
   static void set(SimOptions& s, const std::string& v, const Option&) { F::of(s) = checked_choice(v, Choices); }
   static std::string get(const SimOptions& s, const Option&) {
     for (const auto& c : Choices) {
@@ -161,6 +171,7 @@ struct OneOf {
 };
 template <class F>
 struct Text {  // a non-empty string; unset (empty) is left out of the provenance
+  static constexpr ValueKind kind = ValueKind::text;
   static void set(SimOptions& s, const std::string& v, const Option&) {
     if (v.empty()) bad_value("expected a non-empty value, got an empty string");
     F::of(s) = v;
@@ -170,27 +181,29 @@ struct Text {  // a non-empty string; unset (empty) is left out of the provenanc
 
 // The options whose reading does more than store a value.
 struct Waypoints {
+  static constexpr ValueKind kind = ValueKind::points;
   static void set(SimOptions& s, const std::string& v, const Option& o) {
     std::vector<Vec3> points;
     for (const std::string& p : split(v, ';')) points.push_back(checked_vector<3>(p, *o.range, o.unit));
-    if (points.size() < 2) bad_value("expected at least 2 points X,Y,Z;X,Y,Z, got '" + v + "'");
+    if (points.size() < 2) bad_value("expected at least 2 points X,Y,Z;X,Y,Z, got " + echo(v));
     s.waypoints = points;
   }
-  static std::string get(const SimOptions& s, const Option&) {
+  static std::string get(const SimOptions& s, const Option&) {  // [[x, y, z], ...]
     std::string text;
-    for (const Vec3& p : s.waypoints) {
-      text += (text.empty() ? "" : ";") + format_number(p[0]) + "," + format_number(p[1]) + "," + format_number(p[2]);
-    }
-    return quoted(text);
+    for (const Vec3& p : s.waypoints) text += (text.empty() ? "" : ", ") + vector_text<3>(p);
+    return "[" + text + "]";
   }
 };
+
 struct Seed {
+  static constexpr ValueKind kind = ValueKind::integer;
   static void set(SimOptions& s, const std::string& v, const Option&) {
     s.seed = checked_integer<std::uint64_t>(v, 0, ~std::uint64_t(0));
   }
   static std::string get(const SimOptions& s, const Option&) { return std::to_string(s.seed); }
 };
 struct Output {  // the CSV path; its default depends on the trajectory
+  static constexpr ValueKind kind = ValueKind::text;
   static void set(SimOptions& s, const std::string& v, const Option&) {
     if (v.empty()) bad_value("expected a file path or -, got an empty string");
     s.out = v;
@@ -199,6 +212,7 @@ struct Output {  // the CSV path; its default depends on the trajectory
 };
 struct Extraction {  // remembers that it was chosen, else the plant's own is used
   using Base = OneOf<Field<&SimOptions::controller, &SmcConfig<double>::extraction>, kExtraction>;
+  static constexpr ValueKind kind = ValueKind::text;
   static void set(SimOptions& s, const std::string& v, const Option& o) {
     Base::set(s, v, o);
     s.extraction_set = true;
@@ -209,7 +223,13 @@ struct Extraction {  // remembers that it was chosen, else the plant's own is us
 template <class Codec>
 constexpr Option row(const char* name, const char* section, const char* key, const char* metavar, const char* unit,
                      const Range* range, const char* help, bool flag = false) {
-  return {name, section, key, metavar, unit, help, range, &Codec::set, &Codec::get, flag};
+  return {name, section, key, metavar, unit, help, range, &Codec::set, &Codec::get, flag, true, Codec::kind};
+}
+// An option that says how to run, not what to fly: left out of the provenance's parameters.
+template <class Codec>
+constexpr Option how_to_run(const char* name, const char* section, const char* key, const char* metavar,
+                            const Range* range, const char* help, bool flag = false) {
+  return {name, section, key, metavar, "", help, range, &Codec::set, &Codec::get, flag, false, Codec::kind};
 }
 
 using S = SimOptions;
@@ -227,7 +247,7 @@ template <auto... Path>
 using RotorField = Field<&S::vehicle, &Vehicle::rotor, Path...>;
 
 // Ranges of the simulator's own options (the vehicle's and controller's are the library's).
-constexpr Range kDuration{0, 1e6, true, false}, kDt{0, 0.1, true, false}, kControlRate{0, 1e6, false, false};
+constexpr Range kDuration{0, 1e6, true, false}, kDt{1e-9, 0.1, false, false}, kControlRate{0, 1e6, false, false};
 constexpr Range kAnywhere{-1e9, 1e9, false, false}, kRadius{0, 1000, true, false}, kPathRate{0, 20, true, false};
 constexpr Range kClimbRate{-10, 10, false, false}, kStepOffset{-1000, 1000, false, false};
 constexpr Range kTime{0, 1e9, false, false}, kWaypoint{-1e4, 1e4, false, false}, kSegmentTime{0, 1e5, true, false};
@@ -238,6 +258,7 @@ constexpr Range kTorque{-10, 10, false, false}, kMismatch{-0.9, 10, false, false
 constexpr Range kNoiseAngle{0, 1, false, false}, kNoise{0, 10, false, false}, kLogEvery{1, 1e9, false, false};
 constexpr Range kFlights{0, 1e8, false, false}, kThreads{0, 1024, false, false}, kSigma{0, 1, false, false};
 constexpr Range kWindSigma{0, 10, false, false};
+constexpr Range kMaxSteps{1, 9e15, false, false}, kMaxOutput{0, 9e15, false, false};
 
 constexpr const char* kChannels = "X,Y,Z,PSI,THETA,PHI";
 
@@ -353,17 +374,24 @@ const Option kOptions[] = {
     row<Number<Field<&S::settle_time>>>("settle-time", "output", "settle_time", "NUM", "s", &kTime, "error statistics start at this time"),
     row<Text<Field<&S::plot_dir>>>("plot", "output", "plot", "DIR", "", nullptr, "render the PNG figures of the run into DIR (gnuplot)"),
     row<Boolean<Field<&S::no_output>>>("no-output", "output", "no_output", "", "", nullptr, "run and print the summary only, write no CSV", true),
+    row<Whole<Field<&S::max_steps>>>("max-steps", "output", "max_steps", "N", "", &kMaxSteps, "refuse a run of more physics steps (a batch: all flights)"),
+    row<Whole<Field<&S::max_output>>>("max-output", "output", "max_output", "BYTES", "", &kMaxOutput, "refuse a run whose CSV could grow larger"),
     // batch
     row<Whole<Field<&S::batch_flights>>>("batch", "batch", "flights", "N", "", &kFlights,
                                          "Monte-Carlo: fly N independent flights, write one summary row each (0: one flight)"),
-    row<Whole<Field<&S::threads>>>("threads", "batch", "threads", "N", "", &kThreads, "batch worker threads, 0 for every core"),
+    how_to_run<Whole<Field<&S::threads>>>("threads", "batch", "threads", "N", &kThreads,
+                                          "batch worker threads, 0 for every core (the results do not depend on it)"),
     row<Number<Field<&S::mc_mass_error>>>("mc-mass-error", "batch", "mass_error_sigma", "NUM", "", &kSigma,
                                           "std dev of each flight's relative mass error"),
     row<Number<Field<&S::mc_inertia_error>>>("mc-inertia-error", "batch", "inertia_error_sigma", "NUM", "", &kSigma,
                                              "std dev of each flight's relative inertia error"),
     row<Number<Field<&S::mc_wind>>>("mc-wind", "batch", "wind_sigma", "NUM", "N", &kWindSigma,
                                     "std dev of each flight's horizontal wind force components"),
-    row<Boolean<Field<&S::progress>>>("progress", "batch", "progress", "", "", nullptr, "show batch progress on standard error", true),
+    how_to_run<Boolean<Field<&S::progress>>>("progress", "batch", "progress", "", nullptr,
+                                             "show batch progress on standard error", true),
+    how_to_run<Boolean<Field<&S::resume>>>(
+        "resume", "batch", "resume", "", nullptr,
+        "complete the batch a killed run left in OUT.partial, without flying its finished flights again", true),
 };
 
 }  // namespace

@@ -10,6 +10,9 @@
 
 namespace quadsmc::sim {
 
+/// What a value is, as the parameter file must spell it.
+enum class ValueKind { number, numbers, integer, boolean, text, points };
+
 struct Option {
   const char* name;     ///< --name on the command line
   const char* section;  ///< TOML table
@@ -23,6 +26,8 @@ struct Option {
   /// The current value in TOML syntax; empty for an unset value.
   std::string (*get)(const SimOptions& options, const Option& self);
   bool flag;            ///< takes no value on the command line
+  bool recorded;        ///< in the provenance's parameters (false: how to run, not what to fly)
+  ValueKind kind;       ///< the TOML type the parameter file must give
 };
 
 /// Every option, in the order of --help.
@@ -31,5 +36,8 @@ const Option* option_table_end();
 
 /// "(0, 0.1]": a range as --help and the messages print it.
 std::string range_text(const Range& r);
+
+/// A value as messages quote it: 'text', cut to about 80 characters.
+std::string echo(const std::string& text);
 
 }  // namespace quadsmc::sim

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -33,6 +34,8 @@ std::string format_number(double value) {
 
 namespace {
 
+constexpr std::size_t kMaxConfigBytes = 1 << 20;
+
 const Option* find_option(const std::string& name) {
   for (const Option* o = option_table_begin(); o != option_table_end(); ++o) {
     if (name == o->name) return o;
@@ -53,6 +56,49 @@ void apply(SimOptions& s, const Option& o, const std::string& value, const std::
   } catch (const std::invalid_argument& e) {
     throw UsageError(where + e.what());
   }
+}
+
+// The TOML type a value has, as a message names it.
+const char* type_name(const toml::node& node) {
+  if (node.is_string()) return "a string";
+  if (node.is_integer()) return "an integer";
+  if (node.is_floating_point()) return "a floating-point number";
+  if (node.is_boolean()) return "a boolean";
+  if (node.is_array()) return "an array";
+  if (node.is_table()) return "a table";
+  return "a date or time";
+}
+
+bool numbers_only(const toml::array& a) {
+  for (const toml::node& e : a) {
+    if (!e.is_number()) return false;
+  }
+  return true;
+}
+
+// Every value must have its option's type: a number is not "1.0", a flag is not "false", a
+// vector is an array, not "0,0,2".
+void check_type(const Option& o, const toml::node& node, const std::string& where) {
+  bool ok = false;
+  std::string expected;
+  switch (o.kind) {
+    case ValueKind::number: ok = node.is_number(); expected = "a number"; break;
+    case ValueKind::integer: ok = node.is_integer(); expected = "a whole number (an integer)"; break;
+    case ValueKind::boolean: ok = node.is_boolean(); expected = "true or false (a boolean)"; break;
+    case ValueKind::text: ok = node.is_string(); expected = std::string("a string (") + o.metavar + ")"; break;
+    case ValueKind::numbers:
+      ok = node.is_array() && numbers_only(*node.as_array());
+      expected = std::string("an array of numbers [") + o.metavar + "]";
+      break;
+    case ValueKind::points:
+      ok = node.is_array() && node.as_array()->size() > 0;
+      if (ok) {
+        for (const toml::node& p : *node.as_array()) ok = ok && p.is_array() && numbers_only(*p.as_array());
+      }
+      expected = "an array of points [[x, y, z], ...]";
+      break;
+  }
+  if (!ok) throw UsageError(where + "expected " + expected + ", got " + type_name(node));
 }
 
 // TOML scalar or array as the text the command line would give.
@@ -81,10 +127,15 @@ std::string toml_text(const toml::node& node, const std::string& where) {
 void read_config_file(SimOptions& s, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UsageError("--config: cannot read " + path + ": " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text(kMaxConfigBytes + 1, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw UsageError("--config: cannot read " + path);
-  apply_config_text(s, text.str(), path);
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxConfigBytes) {
+    throw UsageError("--config: " + path + " is larger than " + std::to_string(kMaxConfigBytes) +
+                     " bytes: not a parameter file");
+  }
+  apply_config_text(s, text, path);
 }
 
 // The file named by --config (given once, wherever it stands), read first so that the command
@@ -123,7 +174,9 @@ void apply_config_text(SimOptions& s, const std::string& text, const std::string
   }
   for (const auto& [section_key, section_node] : root) {
     const std::string section(section_key.str());
-    const auto line_of = [&](const toml::node& n) { return path + ":" + std::to_string(n.source().begin.line) + ": "; };
+    const auto line_of = [&](const toml::node& n) {
+      return path + ":" + std::to_string(n.source().begin.line) + ":" + std::to_string(n.source().begin.column) + ": ";
+    };
     const toml::table* table = section_node.as_table();
     if (table == nullptr) {
       throw UsageError("--config: " + line_of(section_node) + "'" + section +
@@ -133,6 +186,7 @@ void apply_config_text(SimOptions& s, const std::string& text, const std::string
       const Option* option = find_key(section, std::string(key.str()));
       const std::string where = "--config: " + line_of(node) + section + "." + std::string(key.str()) + ": ";
       if (option == nullptr) throw UsageError(where + "unknown key (see quad_sim --help for the keys)");
+      check_type(*option, node, where);
       apply(s, *option, toml_text(node, where), where);
     }
   }
@@ -146,6 +200,7 @@ std::string default_output_path(const SimOptions& o) {
 SimOptions parse_options(const std::vector<std::string>& args) {
   SimOptions s;
   apply_config_option(s, args);
+  std::set<std::string> given;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (arg == "--help" || arg == "-h") {
@@ -157,7 +212,7 @@ SimOptions parse_options(const std::vector<std::string>& args) {
       continue;
     }
     if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
-      throw UsageError("unexpected argument '" + arg + "' (options start with --; see quad_sim --help)");
+      throw UsageError("unexpected argument " + echo(arg) + " (options start with --; see quad_sim --help)");
     }
     std::string name = arg.substr(2), value;
     bool has_value = false;
@@ -171,7 +226,11 @@ SimOptions parse_options(const std::vector<std::string>& args) {
       continue;
     }
     const Option* o = find_option(name);
-    if (o == nullptr) throw UsageError("--" + name + ": unknown option (see quad_sim --help)");
+    if (o == nullptr) throw UsageError("--" + (name.size() > 60 ? name.substr(0, 57) + "..." : name) +
+                                       ": unknown option (see quad_sim --help)");
+    if (!given.insert(name).second) {
+      throw UsageError("--" + name + ": given twice (each option at most once; the command line overrides --config)");
+    }
     if (o->flag && !has_value) {
       value = "true";
     } else if (!has_value) {
@@ -194,7 +253,8 @@ std::vector<std::string> describe_options(const SimOptions& s) {
       lines.push_back("[" + section + "]");
     }
     const std::string value = o->get(s, *o);
-    if (!value.empty()) lines.push_back(std::string(o->key) + " = " + value);  // unset options (--plot) are left out
+    // unset options (--plot) and how-to-run ones (--threads) are left out
+    if (!value.empty() && o->recorded) lines.push_back(std::string(o->key) + " = " + value);
   }
   return lines;
 }
@@ -227,7 +287,12 @@ std::string help_text() {
     h << "\n" << std::string(25, ' ') << "default " << (value.empty() ? "none" : value) << "; file key " << o->section
       << "." << o->key << "\n";
   }
-  h << "\nExit status: 0 done, 2 bad input, 3 the flight diverged (rows kept in *.FAILED.csv), 1 other errors.\n";
+  h << "\nEach option at most once; options on the command line override the --config file.\n"
+       "Output: a regular file is written as OUT.partial and renamed when complete; a device, FIFO or\n"
+       "/dev/stdout is written directly; a symbolic link is followed; a read-only file is refused.\n"
+       "Exit status: 0 done, 2 bad input, 3 the flight diverged (rows kept in *.FAILED.csv), 1 other\n"
+       "errors (writing the output), 128 + N after signal N (INT, TERM, HUP, PIPE: the temporary is\n"
+       "removed; a batch keeps its finished flights in OUT.partial for --resume).\n";
   return h.str();
 }
 

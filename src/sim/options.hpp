@@ -57,11 +57,15 @@ struct SimOptions {
   bool no_output = false;
   double settle_time = 5.0;           // s, start of the error statistics
   std::string config_file;
+  // resource budgets: a run beyond them is refused unless they are raised
+  std::int64_t max_steps = 1000000000;      // physics steps of the run (all flights of a batch)
+  std::int64_t max_output = 2000000000;     // bytes of CSV, predicted from the rows and their widest form
   // batch (Monte-Carlo) mode: batch_flights > 0
   std::int64_t batch_flights = 0;
   std::int64_t threads = 0;           // 0: every core
   double mc_mass_error = 0, mc_inertia_error = 0, mc_wind = 0;  // standard deviations
   bool progress = false;
+  bool resume = false;                // complete a killed batch from its temporary
   // actions
   bool help = false, version = false;
 };

@@ -47,6 +47,32 @@ Setpoint<double> reference_at(const SimOptions& o, double t) { return make_refer
 
 const std::vector<std::string>& csv_columns() { return CsvRows::columns(); }
 
+namespace {
+// The widest rows: every number in its longest shortest-round-trip form (24 characters).
+constexpr double kFlightRowBytes = 37 * 25 + 11;
+constexpr double kBatchRowBytes = 12 * 25 + 2 * 21;
+constexpr double kHeaderBytes = 16384;
+
+void check_budgets(const SimOptions& o, const LoopConfig<double>& loop) {
+  const double flights = o.batch_flights > 0 ? double(o.batch_flights) : 1.0;
+  const double steps = double(loop.steps) * flights;
+  if (steps > double(o.max_steps)) {
+    throw UsageError("--max-steps: the run needs " + format_number(steps) + " physics steps (--duration " +
+                     format_number(o.duration) + " s at --dt " + format_number(o.dt) + " s" +
+                     (o.batch_flights > 0 ? ", times --batch " + std::to_string(o.batch_flights) : std::string()) +
+                     "), more than --max-steps " + std::to_string(o.max_steps) + "; raise --max-steps to fly it");
+  }
+  if (o.no_output) return;
+  const double rows = o.batch_flights > 0 ? flights : double(loop.steps / o.log_every + 2);
+  const double bytes = kHeaderBytes + rows * (o.batch_flights > 0 ? kBatchRowBytes : kFlightRowBytes);
+  if (bytes > double(o.max_output)) {
+    throw UsageError("--max-output: the CSV could reach " + format_number(std::ceil(bytes)) + " bytes (" +
+                     format_number(rows) + " rows), more than --max-output " + std::to_string(o.max_output) +
+                     "; raise --max-output, write fewer rows with --log-every, or use --no-output");
+  }
+}
+}  // namespace
+
 void check_scenario(const SimOptions& o) {
   if (const char* e = validate(o.vehicle)) throw UsageError(std::string("vehicle parameters: ") + e);
   if (const char* e = validate(plant_vehicle(o))) {
@@ -69,10 +95,15 @@ void check_scenario(const SimOptions& o) {
     default:
       throw UsageError(std::string("--duration/--dt: ") + describe(e));
   }
+  check_budgets(o, loop);
   if (o.plot_dir.size() && (o.no_output || default_output_path(o) == "-")) {
     throw UsageError("--plot: needs a CSV file (not --out - nor --no-output)");
   }
   if (o.plot_dir.size() && o.batch_flights > 0) throw UsageError("--plot: not with --batch (plot one flight)");
+  if (o.resume && o.batch_flights == 0) throw UsageError("--resume: only a --batch can be resumed (a flight is flown again)");
+  if (o.resume && (o.no_output || default_output_path(o) == "-")) {
+    throw UsageError("--resume: needs the batch's CSV file (not --out - nor --no-output)");
+  }
 }
 
 RunResult run_simulation(const SimOptions& o, std::FILE* csv) {

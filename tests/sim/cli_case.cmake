@@ -26,7 +26,7 @@ if(DEFINED STDOUT AND NOT out MATCHES "${STDOUT}")
 endif()
 if(rc EQUAL 2)
   # a usage error leaves no file behind that could pass for a result
-  file(GLOB left ${WORK}/*.csv ${WORK}/*.partial-* ${WORK}/*.FAILED*)
+  file(GLOB left ${WORK}/*.csv ${WORK}/*.partial ${WORK}/*.FAILED*)
   if(left)
     message(FATAL_ERROR "a rejected run left files behind: ${left}")
   endif()

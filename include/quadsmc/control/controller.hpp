@@ -41,7 +41,7 @@ class SlidingModeController {
   const SmcConfig<Scalar>& config() const { return config_; }
 
   /// Forgets the command filter, the integrals and the held setpoint.
-  void reset() {
+  void reset() noexcept {
     command_filter_.reset();
     have_setpoint_ = false;
     integral_.setZero();
@@ -52,7 +52,7 @@ class SlidingModeController {
   /// filter. `measured_rotor_speed` (rad/s), when given, closes a rotor speed loop on the
   /// voltages; otherwise the voltages are the steady-state feed-forward of eq. (14).
   ControlOutput<Scalar> update(const BodyState<Scalar>& state, const Setpoint<Scalar>& setpoint, Scalar dt,
-                               const Vector4<Scalar>* measured_rotor_speed = nullptr) {
+                               const Vector4<Scalar>* measured_rotor_speed = nullptr) noexcept {
     ControlOutput<Scalar> out;
     update(out, state, setpoint, dt, measured_rotor_speed);
     return out;
@@ -60,7 +60,7 @@ class SlidingModeController {
 
   /// The same, writing into `out` in place (a firmware task keeps it in static storage).
   void update(ControlOutput<Scalar>& out, const BodyState<Scalar>& state, const Setpoint<Scalar>& setpoint, Scalar dt,
-              const Vector4<Scalar>* measured_rotor_speed = nullptr) {
+              const Vector4<Scalar>* measured_rotor_speed = nullptr) noexcept {
     if (config_error_ != nullptr) return safe_output(out, status_config_invalid);
     std::uint32_t status = check_setpoint_and_dt(setpoint, dt);
     if (!state_in_range(state)) return safe_output(out, status | state_fault(state));

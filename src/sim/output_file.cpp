@@ -1,0 +1,164 @@
+#include "output_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <climits>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+
+#include "options.hpp"
+
+namespace quadsmc::sim {
+
+std::string partial_path(const std::string& path) { return path + ".partial"; }
+
+namespace {
+
+std::string reason() { return std::strerror(errno); }
+
+// Where a regular file named by `path` is: a symbolic link's target (its own links resolved),
+// or the path itself. A dangling link is refused.
+std::string resolve_links(const std::string& path, const std::string& option) {
+  struct stat link {};
+  if (::lstat(path.c_str(), &link) != 0 || !S_ISLNK(link.st_mode)) return path;
+  char resolved[PATH_MAX];
+  if (::realpath(path.c_str(), resolved) == nullptr) {
+    throw UsageError(option + ": " + path + " is a symbolic link to a missing or unreachable file (" + reason() + ")");
+  }
+  return resolved;
+}
+
+// The handlers' state: the temporary to remove, in storage a signal handler may read.
+char g_temporary[PATH_MAX + 16];
+std::atomic<bool> g_remove{false};
+std::atomic<bool> g_keep{false};
+
+void write_all(const char* text) {
+  const std::size_t n = std::strlen(text);
+  ssize_t ignored = ::write(2, text, n);
+  static_cast<void>(ignored);
+}
+
+extern "C" void on_signal(int signal) {
+  if (g_remove.load()) {
+    if (g_keep.load()) {
+      write_all("\nquad_sim: interrupted; the finished flights are kept in ");
+      write_all(g_temporary);
+      write_all(" (run the same command with --resume to complete it)\n");
+    } else {
+      ::unlink(g_temporary);
+      write_all("\nquad_sim: interrupted; removed ");
+      write_all(g_temporary);
+      write_all("\n");
+    }
+  } else {
+    write_all("\nquad_sim: interrupted\n");
+  }
+  ::_exit(128 + signal);
+}
+
+}  // namespace
+
+void remove_on_signal(const std::string& temporary, bool keep) {
+  g_remove.store(false);
+  std::strncpy(g_temporary, temporary.c_str(), sizeof g_temporary - 1);
+  g_keep.store(keep);
+  g_remove.store(!temporary.empty());
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) ::sigaction(s, &action, nullptr);
+}
+
+void forget_on_signal() { g_remove.store(false); }
+
+OutputFile::~OutputFile() {
+  if (file_ != nullptr && file_ != stdout) std::fclose(file_);
+  if (file_ != nullptr && atomic_) {
+    forget_on_signal();
+    ::unlink(written_.c_str());
+  }
+}
+
+void OutputFile::open(const std::string& path, const std::string& option, bool resume) {
+  option_ = option;
+  if (path == "-") {
+    file_ = stdout;
+    target_ = written_ = "standard output";
+    return;
+  }
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    // a device, a FIFO, a socket or /dev/stdout (through its links): written as it is, never replaced
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) throw UsageError(option + ": cannot write " + path + ": " + reason());
+    file_ = ::fdopen(fd, "w");
+    target_ = written_ = path;
+    return;
+  }
+  target_ = resolve_links(path, option);
+  const bool exists = ::stat(target_.c_str(), &st) == 0;
+  if (exists && (::access(target_.c_str(), W_OK) != 0 || (st.st_mode & 0222) == 0)) {
+    throw UsageError(option + ": " + path + " exists and is read-only: it is left as it is");
+  }
+  written_ = partial_path(target_);
+  const int flags = resume ? (O_RDWR | O_APPEND | O_CLOEXEC) : (O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC);
+  const int fd = ::open(written_.c_str(), flags, 0666);  // the umask gives the mode
+  if (fd < 0 && errno == EEXIST) {
+    throw UsageError(option + ": " + written_ + " is there: another run is writing " + path +
+                     ", or one was killed; remove it (a killed --batch continues with --resume)");
+  }
+  if (fd < 0 && resume && errno == ENOENT) {
+    throw UsageError("--resume: no " + written_ + " to resume (the batch is complete, or never started)");
+  }
+  if (fd < 0) throw UsageError(option + ": cannot write " + path + ": " + reason());
+  file_ = ::fdopen(fd, resume ? "a+" : "w");
+  atomic_ = true;
+  remove_on_signal(written_, false);
+}
+
+void OutputFile::fail(const std::string& what) {
+  const std::string message = option_ + ": " + what + " " + target_ + " failed: " + reason();
+  if (file_ != nullptr && file_ != stdout) std::fclose(file_);
+  if (atomic_) {
+    forget_on_signal();
+    ::unlink(written_.c_str());
+  }
+  file_ = nullptr;
+  throw OutputError(message);
+}
+
+void OutputFile::flush() {
+  if (std::fflush(file_) != 0 || std::ferror(file_)) fail("writing");
+}
+
+void OutputFile::commit(const std::string& final_path) {
+  flush();
+  if (file_ == stdout) {
+    file_ = nullptr;
+    return;
+  }
+  errno = 0;
+  if (atomic_ && ::fsync(::fileno(file_)) != 0) fail("writing");
+  if (std::fclose(file_) != 0) {
+    file_ = nullptr;
+    fail("writing");
+  }
+  file_ = nullptr;
+  if (!atomic_) return;
+  if (std::rename(written_.c_str(), final_path.c_str()) != 0) {
+    const std::string message = option_ + ": renaming " + written_ + " to " + final_path + " failed: " + reason();
+    forget_on_signal();
+    ::unlink(written_.c_str());
+    throw OutputError(message);
+  }
+  forget_on_signal();
+  atomic_ = false;
+}
+
+}  // namespace quadsmc::sim

@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# quad_sim's outputs as a user meets them: what is not a regular file is written and never
+# replaced, a symbolic link is followed, a read-only file is left alone, a signal leaves no
+# temporary, a killed batch resumes to the same bytes.
+#   output_safety.sh QUAD_SIM WORK_DIR CASE      exit 0 passed, 77 skipped, else failed
+set -u
+exe=$1 work=$2 case=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail() { echo "FAILED: $*"; exit 1; }
+skip() { echo "SKIPPED: $*"; exit 77; }
+short=(--duration 1)
+long=(--traj circle --duration 600 --log-every 1)   # about 20 s of flying: long enough to be killed
+
+# Waits until FILE exists and holds at least BYTES bytes (at most 20 s).
+wait_for() {
+  for _ in $(seq 200); do
+    [ -f "$1" ] && [ "$(stat -c %s "$1")" -ge "${2:-1}" ] && return 0
+    sleep 0.1
+  done
+  fail "$1 never reached ${2:-1} bytes"
+}
+
+case $case in
+device_node)
+  [ "$(id -u)" = 0 ] || skip "making a device node needs root"
+  mknod null c 1 3 || skip "mknod refused here"
+  "$exe" "${short[@]}" --out null 2>err.txt || fail "exit $?: $(cat err.txt)"
+  [ -c null ] || fail "the device node was replaced: $(ls -l null)"
+  [ "$(ls -A | sort | tr '\n' ' ')" = "err.txt null " ] || fail "files left: $(ls -A)" ;;
+dev_full_stdout)
+  [ -w /dev/full ] || skip "no /dev/full"
+  "$exe" "${short[@]}" --out - >/dev/full 2>err.txt
+  rc=$?
+  [ $rc = 1 ] || fail "exit $rc, expected 1"
+  grep -q -- "--out: writing standard output failed: No space left on device" err.txt || fail "message: $(cat err.txt)" ;;
+fifo)
+  mkfifo pipe || skip "mkfifo refused here"
+  cat pipe >received.txt &
+  reader=$!
+  "$exe" "${short[@]}" --out pipe 2>err.txt || fail "exit $?: $(cat err.txt)"
+  wait $reader
+  [ -p pipe ] || fail "the FIFO was replaced"
+  tail -n 1 received.txt | grep -q "^# complete: 1001 rows$" || fail "the reader did not get the rows" ;;
+dev_stdout)
+  [ -e /dev/stdout ] || skip "no /dev/stdout"
+  "$exe" "${short[@]}" --out /dev/stdout 2>err.txt | tail -n 1 >piped.txt
+  grep -q "^# complete: 1001 rows$" piped.txt || fail "through a pipe: $(cat piped.txt err.txt)"
+  "$exe" "${short[@]}" --out /dev/stdout >redirected.txt 2>err.txt || fail "exit $?: $(cat err.txt)"
+  tail -n 1 redirected.txt | grep -q "^# complete: 1001 rows$" || fail "redirected to a file: $(tail -n 1 redirected.txt)"
+  [ "$(ls -A | sort | tr '\n' ' ')" = "err.txt piped.txt redirected.txt " ] || fail "files left: $(ls -A)" ;;
+symlink)
+  echo old >target.csv
+  ln -s target.csv link.csv
+  "$exe" "${short[@]}" --out link.csv 2>err.txt || fail "exit $?: $(cat err.txt)"
+  [ -L link.csv ] || fail "the link was replaced by a file"
+  tail -n 1 target.csv | grep -q "^# complete: 1001 rows$" || fail "the link's target does not hold the run" ;;
+readonly)
+  echo precious >kept.csv
+  chmod 444 kept.csv
+  "$exe" "${short[@]}" --out kept.csv 2>err.txt
+  rc=$?
+  [ $rc = 2 ] || fail "exit $rc, expected 2"
+  grep -q -- "--out: kept.csv exists and is read-only" err.txt || fail "message: $(cat err.txt)"
+  [ "$(cat kept.csv)" = precious ] || fail "the read-only file was changed"
+  [ ! -e kept.csv.partial ] || fail "a temporary was left" ;;
+umask)
+  (umask 027 && "$exe" "${short[@]}" --out run.csv 2>err.txt) || fail "exit $?"
+  [ "$(stat -c %a run.csv)" = 640 ] || fail "mode $(stat -c %a run.csv), expected 640 from umask 027" ;;
+signal_INT | signal_TERM | signal_HUP)
+  sig=${case#signal_}
+  "$exe" "${long[@]}" --out run.csv 2>err.txt &
+  pid=$!
+  wait_for run.csv.partial 100000
+  kill -s "$sig" $pid
+  wait $pid
+  rc=$?
+  [ $rc = $((128 + $(kill -l "$sig"))) ] || fail "exit $rc after SIG$sig"
+  [ ! -e run.csv.partial ] && [ ! -e run.csv ] || fail "files left after SIG$sig: $(ls)" ;;
+sigpipe)
+  "$exe" "${short[@]}" --out - 2>err.txt | head -n 1 >/dev/null
+  rc=${PIPESTATUS[0]}
+  [ $rc = 141 ] || [ $rc = 0 ] || fail "exit $rc, expected 141 (SIGPIPE) or 0 (all written before head closed)"
+  "$exe" "${long[@]}" --out - 2>err.txt | head -n 1 >/dev/null
+  rc=${PIPESTATUS[0]}
+  [ $rc = 141 ] || fail "exit $rc after the reader closed, expected 141" ;;
+orphan)
+  echo "cut mid-li" >run.csv.partial
+  "$exe" "${short[@]}" --out run.csv 2>err.txt
+  rc=$?
+  [ $rc = 2 ] || fail "exit $rc, expected 2"
+  grep -q "run.csv.partial is there: another run is writing run.csv, or one was killed" err.txt || fail "message: $(cat err.txt)"
+  [ "$(cat run.csv.partial)" = "cut mid-li" ] || fail "the orphan was changed" ;;
+batch_resume)
+  batch=(--batch 4000 --duration 2 --mc-mass-error 0.1 --mc-wind 0.1 --seed 3 --out b.csv)
+  mkdir whole && (cd whole && "$exe" "${batch[@]}" --threads 2 2>err.txt) || fail "uninterrupted batch failed"
+  "$exe" "${batch[@]}" --threads 2 2>err.txt &
+  pid=$!
+  wait_for b.csv.partial 60000
+  kill -KILL $pid
+  wait $pid 2>/dev/null
+  rows=$(grep -c '^[0-9]' b.csv.partial)
+  [ -n "$(tail -c 1 b.csv.partial)" ] && rows=$((rows - 1))  # a row the kill cut is flown again
+  [ "$rows" -gt 0 ] && [ "$rows" -lt 4000 ] || fail "$rows rows kept by the killed batch"
+  "$exe" "${batch[@]}" 2>err.txt
+  [ $? = 2 ] || fail "a new run over the killed one's temporary must be refused"
+  grep -q "continues with --resume" err.txt || fail "message: $(cat err.txt)"
+  "$exe" "${batch[@]}" --threads 1 --resume 2>err.txt || fail "resume failed: $(cat err.txt)"
+  grep -q "resumed: $rows flights were kept, $((4000 - rows)) flown now" err.txt || fail "resume summary: $(cat err.txt)"
+  cmp b.csv whole/b.csv || fail "the resumed batch differs from the uninterrupted one"
+  [ ! -e b.csv.partial ] || fail "the temporary is left after the resume" ;;
+batch_signal)
+  "$exe" --batch 4000 --duration 2 --out b.csv 2>err.txt &
+  pid=$!
+  wait_for b.csv.partial 60000
+  kill -TERM $pid
+  wait $pid
+  rc=$?
+  [ $rc = 143 ] || fail "exit $rc after SIGTERM"
+  grep -q "the finished flights are kept in .*b.csv.partial" err.txt || fail "message: $(cat err.txt)"
+  [ ! -e b.csv ] || fail "an interrupted batch left a file that looks complete"
+  grep -q '^[0-9]' b.csv.partial || fail "no finished flight was kept" ;;
+*) fail "unknown case $case" ;;
+esac
+echo "passed: $case"
