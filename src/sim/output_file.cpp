@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "option_table.hpp"
 #include "options.hpp"
 
 namespace quadsmc::sim {
@@ -21,6 +22,9 @@ namespace {
 
 std::string reason() { return std::strerror(errno); }
 
+// A path as messages show it: whole unless absurdly long.
+std::string shown(const std::string& path) { return path.size() <= 200 ? path : echo(path); }
+
 // Where a regular file named by `path` is: a symbolic link's target (its own links resolved),
 // or the path itself. A dangling link is refused.
 std::string resolve_links(const std::string& path, const std::string& option) {
@@ -28,7 +32,8 @@ std::string resolve_links(const std::string& path, const std::string& option) {
   if (::lstat(path.c_str(), &link) != 0 || !S_ISLNK(link.st_mode)) return path;
   char resolved[PATH_MAX];
   if (::realpath(path.c_str(), resolved) == nullptr) {
-    throw UsageError(option + ": " + path + " is a symbolic link to a missing or unreachable file (" + reason() + ")");
+    throw UsageError(option + ": " + shown(path) + " is a symbolic link to a missing or unreachable file (" + reason() +
+                     ")");
   }
   return resolved;
 }
@@ -96,7 +101,7 @@ void OutputFile::open(const std::string& path, const std::string& option, bool r
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
     // a device, a FIFO, a socket or /dev/stdout (through its links): written as it is, never replaced
     const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-    if (fd < 0) throw UsageError(option + ": cannot write " + path + ": " + reason());
+    if (fd < 0) throw UsageError(option + ": cannot write " + shown(path) + ": " + reason());
     file_ = ::fdopen(fd, "w");
     target_ = written_ = path;
     return;
@@ -104,19 +109,19 @@ void OutputFile::open(const std::string& path, const std::string& option, bool r
   target_ = resolve_links(path, option);
   const bool exists = ::stat(target_.c_str(), &st) == 0;
   if (exists && (::access(target_.c_str(), W_OK) != 0 || (st.st_mode & 0222) == 0)) {
-    throw UsageError(option + ": " + path + " exists and is read-only: it is left as it is");
+    throw UsageError(option + ": " + shown(path) + " exists and is read-only: it is left as it is");
   }
   written_ = partial_path(target_);
   const int flags = resume ? (O_RDWR | O_APPEND | O_CLOEXEC) : (O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC);
   const int fd = ::open(written_.c_str(), flags, 0666);  // the umask gives the mode
   if (fd < 0 && errno == EEXIST) {
-    throw UsageError(option + ": " + written_ + " is there: another run is writing " + path +
+    throw UsageError(option + ": " + shown(written_) + " is there: another run is writing " + shown(path) +
                      ", or one was killed; remove it (a killed --batch continues with --resume)");
   }
   if (fd < 0 && resume && errno == ENOENT) {
-    throw UsageError("--resume: no " + written_ + " to resume (the batch is complete, or never started)");
+    throw UsageError("--resume: no " + shown(written_) + " to resume (the batch is complete, or never started)");
   }
-  if (fd < 0) throw UsageError(option + ": cannot write " + path + ": " + reason());
+  if (fd < 0) throw UsageError(option + ": cannot write " + shown(path) + ": " + reason());
   file_ = ::fdopen(fd, resume ? "a+" : "w");
   atomic_ = true;
   remove_on_signal(written_, false);
