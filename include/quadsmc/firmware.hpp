@@ -1,7 +1,9 @@
 // quadsmc: everything a flight firmware includes: the scalar core, the vehicle's parameters and
-// kinematics, and the controller. No plant models, no simulator, no I/O.
+// kinematics, the conversion of an estimator's state, and the controller. No plant models, no
+// simulator, no I/O.
 #pragma once
 
 #include "quadsmc/control/controller.hpp"
 #include "quadsmc/control/output_invariants.hpp"
 #include "quadsmc/core/version.hpp"
+#include "quadsmc/model/estimator_state.hpp"
