@@ -179,6 +179,7 @@ int run(const std::vector<std::string>& args) {
       return kExitError;
     }
     check_scenario(options);
+    if (const char* w = quadsmc::warning(options.vehicle)) std::fprintf(stderr, "quad_sim: warning: vehicle: %s\n", w);
     const std::string command_line = recorded_command(args);
     return options.batch_flights > 0 ? run_batch_mode(options, command_line) : run_flight(options, command_line);
   } catch (const UsageError& e) {

@@ -126,7 +126,10 @@ if(TARGET quad_sim)
   quad_sim_case(control_rate_above_physics 2 "--control-rate|2000" STDERR "--control-rate: the physics rate")
   quad_sim_case(duration_not_whole_steps 2 "--duration|1.0005" STDERR "--duration: 1.0005 s is not a whole number of --dt steps")
   quad_sim_case(cannot_lift 2 "--mass|5" STDERR "vehicle parameters: rotors cannot lift the vehicle")
-  quad_sim_case(inertia_triangle 2 "--inertia|0.001,0.001,0.01" STDERR "vehicle parameters: inertia violates the triangle inequality")
+  quad_sim_case(inertia_triangle 2 "--inertia|0.001,0.001,0.01" STDERR "vehicle parameters: inertia violates the triangle inequality .* by more than 5 %")
+  # a measured inertia 1 % off the triangle inequality (as the Crazyflie 2.0's) flies, with a warning
+  quad_sim_case(inertia_measured 0 "--inertia|0.0054,0.0054,0.0109|--duration|1|--no-output"
+                STDERR "warning: vehicle: inertia violates the triangle inequality by less than 5 %")
   quad_sim_case(plant_mismatch_not_physical 2 "--mass-error|10" STDERR "--mass-error/--inertia-error: .*cannot lift")
   quad_sim_case(unwritable_output 2 "--out|/nonexistent/dir/run.csv" STDERR "--out: cannot write /nonexistent/dir/run.csv")
   quad_sim_case(plot_needs_file 2 "--out|-|--plot|figs" STDERR "--plot: needs a CSV file")

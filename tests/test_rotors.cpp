@@ -115,6 +115,24 @@ TEST_CASE("Parameter validation names the first non-physical value", "[params]")
   p = presets::paper<double>();
   p.inertia = Vector3<double>(0.001, 0.001, 0.01);
   CHECK(std::string(validate(p)).find("triangle") != std::string::npos);
+  // a measured inertia: up to 5 % beyond the triangle inequality on any axis is accepted, with a warning
+  CHECK(warning(presets::paper<double>()) == nullptr);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double excess : {0.01, 0.049, 0.051, 0.2}) {
+      p = presets::paper<double>();
+      p.inertia = Vector3<double>(0.01, 0.01, 0.01);
+      p.inertia[axis] = 0.02 * (1 + excess);
+      INFO("axis " << axis << ", excess " << excess);
+      if (excess < 0.05) {
+        CHECK(validate(p) == nullptr);
+        REQUIRE(warning(p) != nullptr);
+        CHECK(std::string(warning(p)).find("triangle") != std::string::npos);
+      } else {
+        REQUIRE(validate(p) != nullptr);
+        CHECK(std::string(validate(p)).find("by more than 5 %") != std::string::npos);
+      }
+    }
+  }
   p = presets::paper<double>();
   p.rotor.voltage_max = -1;
   CHECK(std::string(validate(p)).find("voltage_max") != std::string::npos);

@@ -38,6 +38,21 @@ constexpr Range inertia = positive(1e9);  ///< each principal moment
 constexpr Range rotational_friction = non_negative(1e9), translational_drag = non_negative(1e9);  ///< each component
 }  // namespace ranges
 
+/// A principal moment may exceed the sum of the other two by this fraction of that sum and still
+/// be accepted (with a warning): identified inertias of real vehicles often do by about 1 %, e.g.
+/// the Crazyflie 2.0's, whose Izz is 1 % above Ixx + Iyy. A rigid body cannot, so beyond it the
+/// inertia is refused.
+constexpr double inertia_triangle_tolerance = 0.05;
+
+namespace detail {
+// How far the inertia is from the triangle inequality: max over the axes of I_k / (I_i + I_j) - 1.
+template <class Scalar>
+Scalar triangle_excess(const Vector3<Scalar>& i) {
+  const Scalar a = i[2] / (i[0] + i[1]), b = i[0] / (i[1] + i[2]), c = i[1] / (i[0] + i[2]);
+  return (a > b ? (a > c ? a : c) : (b > c ? b : c)) - Scalar(1);
+}
+}  // namespace detail
+
 namespace presets {
 
 /// The paper's vehicle, Table 1: m = 0.52 kg, l = 0.205 m (printed "kg"), g = 9.81 m/s^2,
@@ -77,10 +92,9 @@ const char* validate(const VehicleParams<Scalar>& p) {
   for (int i = 0; i < 3; ++i) {
     if (!ranges::inertia.contains(p.inertia[i])) return "inertia components must be in (0, 1e9] kg m^2";
   }
-  // A rigid body's principal moments obey the triangle inequality.
-  if (p.inertia[0] + p.inertia[1] < p.inertia[2] || p.inertia[1] + p.inertia[2] < p.inertia[0] ||
-      p.inertia[0] + p.inertia[2] < p.inertia[1]) {
-    return "inertia violates the triangle inequality (Ixx + Iyy >= Izz, ...)";
+  // A rigid body's principal moments obey the triangle inequality; a measured one, nearly.
+  if (detail::triangle_excess(p.inertia) > Scalar(inertia_triangle_tolerance)) {
+    return "inertia violates the triangle inequality (Ixx + Iyy >= Izz, ...) by more than 5 %";
   }
   for (int i = 0; i < 3; ++i) {
     if (!ranges::rotational_friction.contains(p.rotational_friction[i])) return "rotational_friction components must be in [0, 1e9] N m s^2";
@@ -89,6 +103,15 @@ const char* validate(const VehicleParams<Scalar>& p) {
   if (const char* rotor_error = validate(p.rotor)) return rotor_error;
   if (!(Scalar(4) * max_rotor_force(p.rotor) > p.mass * p.gravity)) {
     return "rotors cannot lift the vehicle: 4 kf w_max^2 <= m g at rotor.voltage_max";
+  }
+  return nullptr;
+}
+
+/// What is accepted but worth a look in valid parameters, or nullptr.
+template <class Scalar>
+const char* warning(const VehicleParams<Scalar>& p) {
+  if (detail::triangle_excess(p.inertia) > Scalar(0)) {
+    return "inertia violates the triangle inequality by less than 5 %: accepted as a measured inertia";
   }
   return nullptr;
 }
