@@ -68,10 +68,14 @@ Eigen::Matrix<double, N, 1> checked_vector(const std::string& text, const Range&
   return v;
 }
 
+// A number as TOML reads it back to the same double: "3" is TOML's integer 3, which is fine,
+// but "-0" would be the integer 0, so negative zero is written "-0.0".
+std::string toml_number(double v) { return std::fpclassify(v) == FP_ZERO && std::signbit(v) ? "-0.0" : format_number(v); }
+
 template <int N>
 std::string vector_text(const Eigen::Matrix<double, N, 1>& v) {
   std::string s = "[";
-  for (int i = 0; i < N; ++i) s += (i ? ", " : "") + format_number(v[i]);
+  for (int i = 0; i < N; ++i) s += (i ? ", " : "") + toml_number(v[i]);
   return s + "]";
 }
 
@@ -136,7 +140,7 @@ template <class F>
 struct Number {
   static constexpr ValueKind kind = ValueKind::number;
   static void set(SimOptions& s, const std::string& v, const Option& o) { F::of(s) = checked_number(v, *o.range, o.unit); }
-  static std::string get(const SimOptions& s, const Option&) { return format_number(F::of(s)); }
+  static std::string get(const SimOptions& s, const Option&) { return toml_number(F::of(s)); }
 };
 template <class F, int N>
 struct Vector {
