@@ -75,8 +75,10 @@ class SlidingModeController {
 
     out.thrust_request = thrust;
     out.torque_request = torque;
-    if (!(std::isfinite(thrust) && all_finite(torque) && (!has_integral_ || all_finite(integral_)))) {
+    if (!(all_finite_scalars(thrust, torque[0], torque[1], torque[2], out.theta_ref, out.phi_ref) &&
+          (!has_integral_ || all_finite(integral_)))) {
       integral_.setZero();
+      command_filter_.reset();
       return safe_output(out, status | status_internal_nonfinite);
     }
     drive_rotors(out, thrust, torque, status, measured_rotor_speed);

@@ -88,7 +88,8 @@ constexpr Range switching_gain = non_negative(1e4), integral_gain = non_negative
 constexpr Range boundary_layer = {1e-6, 1e4, false, false};
 // limits
 constexpr Range max_tilt = {0, 1.5, true, true}, min_thrust_cosine = positive(1), max_dt = positive(1e9);
-constexpr Range min_vertical_accel = positive(1e9), max_integral_accel = non_negative(1e4);
+// U_z >= min_vertical_accel: its square must not underflow, even in float (the desired tilt divides by it)
+constexpr Range min_vertical_accel = {1e-3, 1e9, false, false}, max_integral_accel = non_negative(1e4);
 constexpr Range max_position = positive(1e7), max_speed = positive(1e5), max_angle = positive(1e6),
                 max_rate = positive(1e5);
 }  // namespace ranges
@@ -124,7 +125,7 @@ template <class Scalar>
 const char* validate(const SmcLimits<Scalar>& l) {
   if (!ranges::max_tilt.contains(l.max_tilt)) return "limits.max_tilt must be in (0, 1.5) rad";
   if (!ranges::min_vertical_accel.contains(l.min_vertical_accel)) {
-    return "limits.min_vertical_accel must be in (0, 1e9] m/s^2";
+    return "limits.min_vertical_accel must be in [1e-3, 1e9] m/s^2";
   }
   if (!ranges::min_thrust_cosine.contains(l.min_thrust_cosine)) return "limits.min_thrust_cosine must be in (0, 1]";
   if (!ranges::max_dt.contains(l.max_dt)) return "limits.max_dt must be in (0, 1e9] s";

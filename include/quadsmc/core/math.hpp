@@ -78,6 +78,21 @@ bool all_finite(const Eigen::MatrixBase<Derived>& m) {
   }
 }
 
+/// True when every one of the scalars is finite, as all_finite (no floating-point exception).
+template <class Scalar, class... Rest>
+bool all_finite_scalars(Scalar first, Rest... rest) {
+  static_assert((std::is_same<Scalar, Rest>::value && ...), "one scalar type");
+  if constexpr (detail::has_magnitude_bits<Scalar>) {
+    using Bits = typename detail::MagnitudeBits<Scalar>::Bits;
+    constexpr Bits exponent_unit = Bits(1) << detail::MagnitudeBits<Scalar>::mantissa_bits;
+    const Bits any = ((detail::magnitude_bits(first) + exponent_unit) | ... | (detail::magnitude_bits(rest) + exponent_unit));
+    return (any >> (sizeof(Bits) * 8 - 1)) == 0;
+  } else {
+    using std::isfinite;
+    return isfinite(first) && (isfinite(rest) && ...);
+  }
+}
+
 /// Accumulates |x| <= bound tests over many values, for finite bounds >= 0; NaN and infinity
 /// fail. No floating-point exception for any input. For float and double each test is an
 /// integer subtraction of magnitudes (both below the sign bit: the difference wraps past it
