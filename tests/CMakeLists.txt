@@ -191,7 +191,7 @@ add_executable(quadsmc_fw_golden firmware/golden_tool.cpp)
 target_link_libraries(quadsmc_fw_golden PRIVATE quadsmc::quadsmc quadsmc_warnings)
 target_compile_options(quadsmc_fw_golden PRIVATE -ffp-contract=off)  # as the firmware build
 # The budgets of a flight build: 512 B of stack (measured 312 B) and 1000 instructions per
-# update (measured 983, SlidingModeController::update with everything it calls). Never raise
+# update (measured 990, SlidingModeController::update with everything it calls). Never raise
 # them quietly.
 set(QUADSMC_FW_MAX_STACK 512 CACHE STRING "stack budget of one controller update on the target (bytes)")
 set(QUADSMC_FW_MAX_INSTRUCTIONS 1000 CACHE STRING "instruction budget of one controller update on the target (Cortex-M4F, -O2)")
