@@ -84,7 +84,7 @@ void forget_on_signal() { g_remove.store(false); }
 
 OutputFile::~OutputFile() {
   if (file_ != nullptr && file_ != stdout) std::fclose(file_);
-  if (file_ != nullptr && atomic_) {
+  if (file_ != nullptr && owned_) {
     forget_on_signal();
     ::unlink(written_.c_str());
   }
@@ -124,13 +124,14 @@ void OutputFile::open(const std::string& path, const std::string& option, bool r
   if (fd < 0) throw UsageError(option + ": cannot write " + shown(path) + ": " + reason());
   file_ = ::fdopen(fd, resume ? "a+" : "w");
   atomic_ = true;
-  remove_on_signal(written_, false);
+  owned_ = !resume;
+  remove_on_signal(written_, resume);
 }
 
 void OutputFile::fail(const std::string& what) {
   const std::string message = option_ + ": " + what + " " + target_ + " failed: " + reason();
   if (file_ != nullptr && file_ != stdout) std::fclose(file_);
-  if (atomic_) {
+  if (owned_) {
     forget_on_signal();
     ::unlink(written_.c_str());
   }
@@ -159,11 +160,11 @@ void OutputFile::commit(const std::string& final_path) {
   if (std::rename(written_.c_str(), final_path.c_str()) != 0) {
     const std::string message = option_ + ": renaming " + written_ + " to " + final_path + " failed: " + reason();
     forget_on_signal();
-    ::unlink(written_.c_str());
+    if (owned_) ::unlink(written_.c_str());
     throw OutputError(message);
   }
   forget_on_signal();
-  atomic_ = false;
+  atomic_ = owned_ = false;
 }
 
 }  // namespace quadsmc::sim

@@ -34,7 +34,8 @@ class OutputFile {
 
   /// Opens the output named by `option` (for messages), before the run. With `resume` the
   /// temporary of an earlier, killed run is opened for appending instead of a new one (its
-  /// content is the caller's to check). Throws UsageError (exit 2) when it cannot.
+  /// content is the caller's to check); it holds that run's finished flights, so it is never
+  /// removed, only renamed by commit(). Throws UsageError (exit 2) when it cannot.
   void open(const std::string& path, const std::string& option, bool resume = false);
 
   std::FILE* file() const { return file_; }
@@ -57,6 +58,7 @@ class OutputFile {
   std::string option_, target_, written_;
   std::FILE* file_ = nullptr;
   bool atomic_ = false;
+  bool owned_ = false;  // the temporary is this run's: removed when the run fails
 };
 
 /// Installs the handlers of SIGINT, SIGTERM, SIGHUP and SIGPIPE: they remove `temporary`

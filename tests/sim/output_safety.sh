@@ -104,6 +104,10 @@ batch_resume)
   "$exe" "${batch[@]}" 2>err.txt
   [ $? = 2 ] || fail "a new run over the killed one's temporary must be refused"
   grep -q "continues with --resume" err.txt || fail "message: $(cat err.txt)"
+  cp b.csv.partial kept.partial
+  "$exe" "${batch[@]}" --mc-inertia-error 0.1 --resume 2>err.txt
+  [ $? = 2 ] && grep -q "not a batch of these parameters" err.txt || fail "a resume with other parameters must be refused: $(cat err.txt)"
+  cmp b.csv.partial kept.partial || fail "a refused resume changed or removed the killed batch's flights"
   "$exe" "${batch[@]}" --threads 1 --resume 2>err.txt || fail "resume failed: $(cat err.txt)"
   grep -q "resumed: $rows flights were kept, $((4000 - rows)) flown now" err.txt || fail "resume summary: $(cat err.txt)"
   cmp b.csv whole/b.csv || fail "the resumed batch differs from the uninterrupted one"
