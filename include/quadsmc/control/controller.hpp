@@ -114,8 +114,12 @@ class SlidingModeController {
     angle_bound_ = Check::bound(l.max_angle);
     rate_bound_ = Check::bound(l.max_rate);
     max_dt_bound_ = Check::bound(l.max_dt);
+    tracking_error_squared_ = l.max_tracking_error * l.max_tracking_error;
+    cos_tracking_tilt_ = std::cos(l.max_tracking_tilt);
     mixer_ = MixerConstants<Scalar>::from(vehicle_);
-    voltage_map_ = MotorVoltageMap<Scalar>::from(vehicle_.rotor, g.rotor_speed_gain);
+    drives_voltage_ = vehicle_.rotor.model == RotorModel::dc_motor;
+    if (drives_voltage_) voltage_map_ = MotorVoltageMap<Scalar>::from(vehicle_.rotor, g.rotor_speed_gain);
+    motor_command_ = MotorCommandMap<Scalar>::from(vehicle_.rotor, mixer_);
   }
 
   // Status bits of a bad setpoint and a bad dt (both are checked before a bad state is refused,
@@ -164,6 +168,7 @@ class SlidingModeController {
                                                              std::uint32_t& status) {
     const Vector3<Scalar> pos_error = sp.position - position(state);
     const Vector3<Scalar> vel_error = sp.velocity - velocity(state);
+    if (pos_error.squaredNorm() > tracking_error_squared_) status |= status_tracking_lost;
     Vector3<Scalar>& accel = out.accel_command;
     QUADSMC_UNROLL
     for (int i = 0; i < 3; ++i) {
@@ -224,6 +229,7 @@ class SlidingModeController {
       status |= status_thrust_tilt_limited;
     }
     if (std::fabs(trig.c_theta) < Scalar(1e-3)) status |= status_attitude_singular;
+    if (tilt_cosine < cos_tracking_tilt_) status |= status_tracking_lost;
     return thrust;
   }
 
@@ -248,8 +254,13 @@ class SlidingModeController {
     out.thrust = mixed.wrench.thrust;
     out.torque = mixed.wrench.torque;
     out.rotor_speed = mixed.rotor_speed;
-    if (!voltage_map_.voltages(out.rotor_speed, measured_rotor_speed, out.voltage)) {
-      status |= status_rotor_feedback_invalid;
+    motor_command_.commands(mixed.rotor_force, mixed.rotor_speed, out.motor_command);
+    if (drives_voltage_) {
+      if (!voltage_map_.voltages(out.rotor_speed, measured_rotor_speed, out.voltage)) {
+        status |= status_rotor_feedback_invalid;
+      }
+    } else {
+      out.voltage.setZero();
     }
     out.status = status;
   }
@@ -316,6 +327,9 @@ class SlidingModeController {
   typename Check::Bound position_bound_{}, speed_bound_{}, angle_bound_{}, rate_bound_{}, max_dt_bound_{};
   MixerConstants<Scalar> mixer_{};
   MotorVoltageMap<Scalar> voltage_map_{};
+  bool drives_voltage_ = false;  // the rotor has eq. (14)'s DC motor
+  MotorCommandMap<Scalar> motor_command_{};
+  Scalar tracking_error_squared_ = Scalar(0), cos_tracking_tilt_ = Scalar(0);
   // state between updates
   CommandFilter<Scalar, 2> command_filter_;  // desired pitch, roll
   Setpoint<Scalar> setpoint_;

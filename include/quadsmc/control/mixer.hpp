@@ -1,9 +1,10 @@
-// quadsmc: control allocation for the plus airframe: the rotor forces that produce a thrust and
-// body torque, eqs. (9)-(12) inverted, within the rotors' range and with priorities.
+// quadsmc: control allocation: the rotor forces that produce a thrust and body torque, eqs.
+// (9)-(12) inverted on the vehicle's airframe, within the rotors' range and with priorities.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "quadsmc/core/math.hpp"
 #include "quadsmc/model/airframe.hpp"
@@ -31,6 +32,7 @@ struct MixerOutput {
 /// The mixer's constants, worked out once from the vehicle.
 template <class Scalar>
 struct MixerConstants {
+  // the plus layout with identical rotors (the paper's), solved in closed form
   Scalar force_max;         ///< F_max = kf w_max^2 (N)
   Scalar half_inv_arm;      ///< 1 / (2 l) (1/m)
   Scalar drag_per_thrust;   ///< kd / kf = tau_Mi / F_i (m)
@@ -39,22 +41,125 @@ struct MixerConstants {
   Scalar arm_length;        ///< l (m)
   Scalar roll_pitch_max;    ///< l F_max: the largest roll or pitch torque (N m)
   Scalar yaw_max;           ///< 2 kd / kf F_max: the largest yaw torque (N m)
+  // any airframe: F = B^-1 (u, tau) column by column, B = allocation_matrix()
+  bool paper_plus;                    ///< use the closed form above
+  Vector4<Scalar> thrust_share;       ///< B^-1 column 0: each rotor's share of u (-)
+  Vector4<Scalar> inv_thrust_share;   ///< 1 / thrust_share (-)
+  Vector4<Scalar> roll_share;         ///< B^-1 column 1 (1/m)
+  Vector4<Scalar> pitch_share;        ///< B^-1 column 2 (1/m)
+  Vector4<Scalar> yaw_share;          ///< B^-1 column 3 (1/m)
+  Vector4<Scalar> rotor_force_min;    ///< kf_i w_min^2 (N)
+  Vector4<Scalar> rotor_force_max;    ///< kf_i w_max^2 (N)
+  Vector4<Scalar> inv_rotor_thrust_coeff;  ///< 1 / kf_i
+  Eigen::Matrix<Scalar, 4, 4> allocation;  ///< B: (u, tau) = B F
+  Vector3<Scalar> torque_max;         ///< the largest |tau_x|, |tau_y|, |tau_z| each alone (N m)
+  Scalar share_min, share_max;        ///< min_i F_max,i / a_i - max_i F_min,i / a_i > 0: the u range at zero torque
 
   static MixerConstants from(const VehicleParams<Scalar>& p) {
     const Scalar force_max = max_rotor_force(p.rotor);
     const Scalar drag_per_thrust = p.rotor.drag_coeff / p.rotor.thrust_coeff;
-    return {force_max,
-            Scalar(0.5) / p.arm_length,
-            drag_per_thrust,
-            Scalar(1) / (Scalar(4) * drag_per_thrust),
-            Scalar(1) / p.rotor.thrust_coeff,
-            p.arm_length,
-            p.arm_length * force_max,
-            Scalar(2) * p.rotor.drag_coeff / p.rotor.thrust_coeff * force_max};
+    MixerConstants c;
+    c.force_max = force_max;
+    c.half_inv_arm = Scalar(0.5) / p.arm_length;
+    c.drag_per_thrust = drag_per_thrust;
+    c.inv_yaw_share = Scalar(1) / (Scalar(4) * drag_per_thrust);
+    c.inv_thrust_coeff = Scalar(1) / p.rotor.thrust_coeff;
+    c.arm_length = p.arm_length;
+    c.roll_pitch_max = p.arm_length * force_max;
+    c.yaw_max = Scalar(2) * p.rotor.drag_coeff / p.rotor.thrust_coeff * force_max;
+    const RotorGeometry<Scalar> g = rotor_geometry(p);
+    const Scalar speed_min = min_rotor_speed(p.rotor), speed_max = max_rotor_speed(p.rotor);
+    c.paper_plus = g.paper_plus && !(speed_min > Scalar(0));
+    c.allocation = allocation_matrix(g);
+    const Eigen::Matrix<Scalar, 4, 4> inverse = c.allocation.inverse();
+    c.thrust_share = inverse.col(0);
+    c.inv_thrust_share = c.thrust_share.cwiseInverse();
+    c.roll_share = inverse.col(1);
+    c.pitch_share = inverse.col(2);
+    c.yaw_share = inverse.col(3);
+    c.rotor_force_min = g.thrust_coeff * (speed_min * speed_min);
+    c.rotor_force_max = g.thrust_coeff * (speed_max * speed_max);
+    c.inv_rotor_thrust_coeff = g.thrust_coeff.cwiseInverse();
+    // each torque alone: the rotors on one side of its axis at F_max, the others at F_min
+    for (int axis = 0; axis < 3; ++axis) {
+      Scalar positive = Scalar(0), negative = Scalar(0);
+      for (int i = 0; i < 4; ++i) {
+        const Scalar arm = c.allocation(axis + 1, i);
+        const Scalar range = c.rotor_force_max[i] - c.rotor_force_min[i];
+        (arm > Scalar(0) ? positive : negative) += std::fabs(arm) * range;
+      }
+      c.torque_max[axis] = positive < negative ? positive : negative;
+    }
+    if (c.paper_plus) c.torque_max = Vector3<Scalar>(c.roll_pitch_max, c.roll_pitch_max, c.yaw_max);
+    c.share_min = (c.rotor_force_min.cwiseProduct(c.inv_thrust_share)).maxCoeff();
+    c.share_max = (c.rotor_force_max.cwiseProduct(c.inv_thrust_share)).minCoeff();
+    return c;
   }
 };
 
-/// Inverts eqs. (9)-(12) for the rotor forces and saturates them to [0, F_max].
+namespace detail {
+// Any airframe: the same priorities as the closed form below, in force space with per-rotor
+// bounds F_min,i <= F_i <= F_max,i and shares a_i = B^-1 column 0 (all > 0, validate()).
+template <class Scalar>
+MixerOutput<Scalar> mix_any_airframe(const MixerConstants<Scalar>& c, Scalar thrust, const Vector3<Scalar>& torque) {
+  std::uint32_t flags = mixer_ok;
+  // 1. roll and pitch: their part r_i, scaled together when no collective thrust fits it
+  Vector4<Scalar> roll_pitch = c.roll_share * torque[0] + c.pitch_share * torque[1];
+  Scalar need_up = Scalar(0), need_down = Scalar(0);  // max_i r_i / a_i, max_i -r_i / a_i
+  for (int i = 0; i < 4; ++i) {
+    const Scalar r = roll_pitch[i] * c.inv_thrust_share[i];
+    need_up = r > need_up ? r : need_up;
+    need_down = -r > need_down ? -r : need_down;
+  }
+  const Scalar room = c.share_max - c.share_min;
+  if (need_up + need_down > room) {
+    roll_pitch *= room / (need_up + need_down);
+    flags |= mixer_roll_pitch_scaled;
+  }
+  // 2. collective thrust: the u that keeps every rotor in range with r
+  Scalar lo = -std::numeric_limits<Scalar>::infinity(), hi = std::numeric_limits<Scalar>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    const Scalar low = (c.rotor_force_min[i] - roll_pitch[i]) * c.inv_thrust_share[i];
+    const Scalar high = (c.rotor_force_max[i] - roll_pitch[i]) * c.inv_thrust_share[i];
+    lo = low > lo ? low : lo;
+    hi = high < hi ? high : hi;
+  }
+  hi = hi > lo ? hi : lo;  // rounding after the scaling
+  Scalar collective = thrust;
+  if (!(collective >= lo)) {
+    collective = lo;
+    flags |= mixer_thrust_clipped;
+  } else if (collective > hi) {
+    collective = hi;
+    flags |= mixer_thrust_clipped;
+  }
+  const Vector4<Scalar> base = c.thrust_share * collective + roll_pitch;
+  // 3. yaw: the largest fraction in [0, 1] that keeps every rotor in range
+  const Vector4<Scalar> yaw = c.yaw_share * torque[2];
+  Scalar fraction = Scalar(1);
+  for (int i = 0; i < 4; ++i) {
+    const Scalar limit = yaw[i] > Scalar(0) ? c.rotor_force_max[i] - base[i] : c.rotor_force_min[i] - base[i];
+    if ((yaw[i] > Scalar(0) || yaw[i] < Scalar(0)) && limit / yaw[i] < fraction) fraction = limit / yaw[i];
+  }
+  if (fraction < Scalar(1)) {
+    fraction = fraction > Scalar(0) ? fraction : Scalar(0);
+    flags |= mixer_yaw_scaled;
+  }
+  MixerOutput<Scalar> out;
+  for (int i = 0; i < 4; ++i) {
+    out.rotor_force[i] = clamp(base[i] + fraction * yaw[i], c.rotor_force_min[i], c.rotor_force_max[i]);
+    out.rotor_speed[i] = sqrt_nonnegative(out.rotor_force[i] * c.inv_rotor_thrust_coeff[i]);
+  }
+  const Vector4<Scalar> wrench = c.allocation * out.rotor_force;
+  out.wrench.thrust = wrench[0];
+  out.wrench.torque = wrench.template tail<3>();
+  out.saturation = flags;
+  return out;
+}
+}  // namespace detail
+
+/// Inverts eqs. (9)-(12) for the rotor forces and saturates them to [F_min, F_max] (F_min = 0
+/// but for an idle speed). The plus layout with identical rotors is solved in closed form below.
 /// Priority: roll and pitch torque first (collective thrust moves to keep them; if their
 /// spread alone exceeds the range they are scaled together), then collective thrust, then
 /// yaw torque, which is scaled down last. Never a negative thrust.
@@ -63,6 +168,7 @@ template <class Scalar>
 inline QUADSMC_ALWAYS_INLINE MixerOutput<Scalar> mix(const MixerConstants<Scalar>& c, Scalar thrust,
                                                      const Vector3<Scalar>& torque) {
   using std::fabs;
+  if (!c.paper_plus) return detail::mix_any_airframe(c, thrust, torque);
   const Scalar force_max = c.force_max;
   std::uint32_t flags = mixer_ok;
 
@@ -130,7 +236,7 @@ inline QUADSMC_ALWAYS_INLINE MixerOutput<Scalar> mix(const MixerConstants<Scalar
 template <class Scalar>
 inline QUADSMC_ALWAYS_INLINE MixerOutput<Scalar> allocate(const MixerConstants<Scalar>& c, Scalar thrust,
                                                           const Vector3<Scalar>& torque) {
-  const Scalar bound[3] = {c.roll_pitch_max, c.roll_pitch_max, c.yaw_max};
+  const Scalar bound[3] = {c.torque_max[0], c.torque_max[1], c.torque_max[2]};
   std::uint32_t flags = mixer_ok;
   Vector3<Scalar> bounded = torque;
   QUADSMC_UNROLL

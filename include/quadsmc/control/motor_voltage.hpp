@@ -1,7 +1,9 @@
-// quadsmc: the motor voltages that drive the rotors to their commanded speeds: eq. (14) inverted,
-// with a rotor speed loop when the speeds are measured.
+// quadsmc: what drives the motors: the voltages that bring the rotors to their commanded speeds
+// (eq. (14) inverted, with a rotor speed loop when the speeds are measured), and the normalised
+// command of a throttle-driven ESC through the rotor's thrust curve.
 #pragma once
 
+#include "quadsmc/control/mixer.hpp"
 #include "quadsmc/core/math.hpp"
 #include "quadsmc/model/rotor.hpp"
 
@@ -57,6 +59,44 @@ struct MotorVoltageMap {
       for (int i = 0; i < 4; ++i) voltage[i] = command[i] > Scalar(0) ? drive(command[i], command[i]) : Scalar(0);
     }
     return !feedback || feedback_valid;
+  }
+};
+
+/// The normalised command u in [0, 1] of each rotor: the thrust curve F / F_max = (1 - a) u + a u^2
+/// (rotor.thrust_curve = a) solved for u, u = (sqrt((1 - a)^2 + 4 a f) - (1 - a)) / (2 a) with
+/// f = F / F_max, and u = f at a = 0.
+template <class Scalar>
+struct MotorCommandMap {
+  Vector4<Scalar> inv_force_max;  ///< 1 / F_max,i (1/N)
+  Scalar inv_speed_max;           ///< 1 / w_max (s/rad): u = w / w_max at a = 1
+  Scalar linear;                  ///< 1 - a
+  Scalar four_a;                  ///< 4 a
+  Scalar inv_two_a;               ///< 1 / (2 a), 0 at a = 0
+  bool speed_proportional;        ///< a = 1
+
+  static MotorCommandMap from(const RotorParams<Scalar>& r, const MixerConstants<Scalar>& mixer) {
+    const Scalar a = r.thrust_curve;
+    return {mixer.rotor_force_max.cwiseInverse(),
+            Scalar(1) / max_rotor_speed(r),
+            Scalar(1) - a,
+            Scalar(4) * a,
+            a > Scalar(0) ? Scalar(1) / (Scalar(2) * a) : Scalar(0),
+            exactly(a, Scalar(1))};
+  }
+
+  QUADSMC_ALWAYS_INLINE void commands(const Vector4<Scalar>& rotor_force, const Vector4<Scalar>& rotor_speed,
+                                      Vector4<Scalar>& command) const {
+    if (speed_proportional) {  // F / F_max = u^2: u = sqrt(F / F_max) = w / w_max
+      QUADSMC_UNROLL
+      for (int i = 0; i < 4; ++i) command[i] = clamp(rotor_speed[i] * inv_speed_max, Scalar(0), Scalar(1));
+      return;
+    }
+    QUADSMC_UNROLL
+    for (int i = 0; i < 4; ++i) {
+      const Scalar f = clamp(rotor_force[i] * inv_force_max[i], Scalar(0), Scalar(1));
+      const Scalar u = inv_two_a > Scalar(0) ? (sqrt_nonnegative(linear * linear + four_a * f) - linear) * inv_two_a : f;
+      command[i] = clamp(u, Scalar(0), Scalar(1));
+    }
   }
 };
 

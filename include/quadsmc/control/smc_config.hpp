@@ -50,6 +50,9 @@ struct SmcLimits {
   Scalar min_thrust_cosine = Scalar(0.5);    ///< below this cos(theta)cos(phi), thrust ramps to 0 (-)
   Scalar max_dt = Scalar(0.1);               ///< a longer controller period is refused (s)
   Scalar max_integral_accel = Scalar(3);     ///< anti-windup: |lambda_I int(e)| bound, m/s^2 or rad/s^2
+  // The tracking envelope: beyond it status_tracking_lost is set (the output is unchanged).
+  Scalar max_tracking_error = Scalar(2);     ///< |setpoint position - position| (m)
+  Scalar max_tracking_tilt = Scalar(1.2);    ///< tilt of the body from the vertical, acos(cos(theta) cos(phi)) (rad)
   // Beyond these a state is refused as a sensor fault and a setpoint is replaced by the last
   // valid one. They also keep every law far from overflow.
   Scalar max_position = Scalar(1e5);  ///< |x|, |y|, |z| and setpoint positions (m)
@@ -59,9 +62,10 @@ struct SmcLimits {
 
   template <class Other>
   SmcLimits<Other> cast() const {
-    return {Other(max_tilt),     Other(min_vertical_accel), Other(min_thrust_cosine),
-            Other(max_dt),       Other(max_integral_accel), Other(max_position),
-            Other(max_speed),    Other(max_angle),          Other(max_rate)};
+    return {Other(max_tilt),           Other(min_vertical_accel), Other(min_thrust_cosine),
+            Other(max_dt),             Other(max_integral_accel), Other(max_tracking_error),
+            Other(max_tracking_tilt),  Other(max_position),       Other(max_speed),
+            Other(max_angle),          Other(max_rate)};
   }
 };
 
@@ -69,7 +73,9 @@ template <class Scalar>
 struct SmcConfig {
   SmcGains<Scalar> gains;
   SmcLimits<Scalar> limits;
-  AttitudeExtraction extraction = AttitudeExtraction::paper_model;
+  /// rigid_body for every physical vehicle; paper_model only for the paper's plant of eq. (1),
+  /// whose tilt signs differ from a ZYX rigid body's (data/README.md).
+  AttitudeExtraction extraction = AttitudeExtraction::rigid_body;
   DesiredAngleDerivatives angle_derivatives = DesiredAngleDerivatives::command_filter;
 
   template <class Other>
@@ -90,6 +96,7 @@ constexpr Range boundary_layer = {1e-6, 1e4, false, false};
 constexpr Range max_tilt = {0, 1.5, true, true}, min_thrust_cosine = positive(1), max_dt = positive(1e9);
 // U_z >= min_vertical_accel: its square must not underflow, even in float (the desired tilt divides by it)
 constexpr Range min_vertical_accel = {1e-3, 1e9, false, false}, max_integral_accel = non_negative(1e4);
+constexpr Range max_tracking_error = positive(1e6), max_tracking_tilt = {0, 3.1416, true, false};
 constexpr Range max_position = positive(1e7), max_speed = positive(1e5), max_angle = positive(1e6),
                 max_rate = positive(1e5);
 }  // namespace ranges
@@ -132,6 +139,8 @@ const char* validate(const SmcLimits<Scalar>& l) {
   if (!ranges::max_integral_accel.contains(l.max_integral_accel)) {
     return "limits.max_integral_accel must be in [0, 1e4]";
   }
+  if (!ranges::max_tracking_error.contains(l.max_tracking_error)) return "limits.max_tracking_error must be in (0, 1e6] m";
+  if (!ranges::max_tracking_tilt.contains(l.max_tracking_tilt)) return "limits.max_tracking_tilt must be in (0, 3.1416] rad";
   return validate_input_bounds(l);
 }
 

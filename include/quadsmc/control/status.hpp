@@ -26,6 +26,7 @@ enum ControlStatus : std::uint32_t {
   status_internal_nonfinite = 1u << 12,    ///< a law overflowed: safe output
   status_state_out_of_range = 1u << 13,    ///< finite state beyond the plausibility limits: safe output
   status_setpoint_out_of_range = 1u << 14, ///< finite setpoint beyond the limits: last valid one held
+  status_tracking_lost = 1u << 15,         ///< |position error| > limits.max_tracking_error or tilt > limits.max_tracking_tilt
 };
 
 /// Status bits after which the output is the safe fallback rather than the laws' result.
@@ -43,7 +44,8 @@ struct ControlOutput {
   Scalar thrust_request = Scalar(0);                     ///< u asked by the laws, before the mixer (N)
   Vector3<Scalar> torque_request = Vector3<Scalar>::Zero();  ///< tau_b asked, before the mixer (N m)
   Vector4<Scalar> rotor_speed = Vector4<Scalar>::Zero(); ///< commanded w_i (rad/s)
-  Vector4<Scalar> voltage = Vector4<Scalar>::Zero();     ///< commanded V_i in [0, V_max] (V)
+  Vector4<Scalar> voltage = Vector4<Scalar>::Zero();     ///< commanded V_i in [0, V_max] (V); 0 without a DC-motor model
+  Vector4<Scalar> motor_command = Vector4<Scalar>::Zero();  ///< normalised command u_i in [0, 1]: rotor.thrust_curve of F_i / F_max
   Vector6<Scalar> surface = Vector6<Scalar>::Zero();     ///< S_x, S_y, S_z, S_psi, S_theta, S_phi
   Vector3<Scalar> accel_command = Vector3<Scalar>::Zero();   ///< (u_x, u_y, U_z) of eq. (25) (m/s^2)
   Vector3<Scalar> angular_accel_command = Vector3<Scalar>::Zero();  ///< tau~ = (psidd, thetadd, phidd) (rad/s^2)
@@ -60,6 +62,7 @@ struct ControlOutput {
     torque_request.setZero();
     rotor_speed.setZero();
     voltage.setZero();
+    motor_command.setZero();
     surface.setZero();
     accel_command.setZero();
     angular_accel_command.setZero();

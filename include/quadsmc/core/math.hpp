@@ -18,6 +18,21 @@ constexpr Scalar clamp(Scalar value, Scalar lo, Scalar hi) {
   return value < lo ? lo : (value > hi ? hi : value);
 }
 
+/// a == b, where an exact comparison is meant (a configured 1 or 0, not a computed value).
+template <class Scalar>
+constexpr bool exactly(Scalar a, Scalar b) {
+  return a <= b && a >= b;  // false for NaN
+}
+
+/// Every entry of v is exactly `value`.
+template <class Derived, class Scalar>
+bool all_exactly(const Eigen::MatrixBase<Derived>& v, Scalar value) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!exactly(Scalar(v(i)), value)) return false;
+  }
+  return true;
+}
+
 /// clamp(value, -bound, bound) for a finite value and bound >= 0, in one test of |value|.
 template <class Scalar>
 inline QUADSMC_ALWAYS_INLINE Scalar clamp_abs(Scalar value, Scalar bound) {

@@ -1,5 +1,6 @@
-// quadsmc: the rigid-body model (MODEL.md): m a = u R e3 - m g e3 - Kft v + F_ext, and
-// I wdot = tau_b - w x I w - Jr Omega_r (w x e3) - Kfa w|w| + tau_ext, with R = Rz Ry Rx (ZYX).
+// quadsmc: the rigid-body model (MODEL.md): m a = R (u e3 + F_H) - m g e3 - Kft (v - v_wind) + F_ext,
+// and I wdot = tau_b - w x I w - Jr Omega_r (w x e3) - Kfa w|w| + tau_ext, with R = Rz Ry Rx (ZYX);
+// F_H the rotors' in-plane drag (rotor_aerodynamics.hpp), 0 without it.
 #pragma once
 
 #include <cmath>
@@ -13,8 +14,11 @@ template <class Scalar>
 struct BodyDisturbance {
   Vector3<Scalar> force = Vector3<Scalar>::Zero();   ///< external force, inertial frame (N): wind, push
   Vector3<Scalar> torque = Vector3<Scalar>::Zero();  ///< external torque, body frame (N m)
-  Scalar rotor_momentum_speed = Scalar(0);           ///< Omega_r = -w1 + w2 - w3 + w4 (rad/s), gyroscopic term
+  Scalar rotor_momentum_speed = Scalar(0);           ///< Omega_r = sum s_i w_i (rad/s), gyroscopic term
   bool aerodynamic_friction = true;                  ///< apply Kfa and Kft of VehicleParams
+  Vector3<Scalar> wind_velocity = Vector3<Scalar>::Zero();  ///< air velocity, inertial frame (m/s): Kft acts on v - v_wind
+  Vector3<Scalar> plane_force = Vector3<Scalar>::Zero();    ///< F_H: rotor forces in the rotor plane, body frame (N)
+  bool has_plane_force = false;                             ///< apply plane_force
 };
 
 namespace detail {
@@ -30,6 +34,7 @@ void rigid_body_derivative(BodyState<Scalar>& d, const VehicleParams<Scalar>& p,
   const Vector3<Scalar> thrust_axis(c_psi * a.s_theta * a.c_phi + s_psi * a.s_phi,
                                     s_psi * a.s_theta * a.c_phi - c_psi * a.s_phi, a.c_theta * a.c_phi);
   Vector3<Scalar> force = thrust * thrust_axis + extra.force;
+  if (extra.has_plane_force) force += rotation_matrix(s[StateIndex::psi], a) * extra.plane_force;
   force[2] -= p.mass * p.gravity;
   const Vector3<Scalar> eta_dot = euler_rates(s);
   const Vector3<Scalar> w = body_rates(a, eta_dot);
@@ -39,7 +44,7 @@ void rigid_body_derivative(BodyState<Scalar>& d, const VehicleParams<Scalar>& p,
   body_torque[0] -= gyro * w[1];
   body_torque[1] += gyro * w[0];
   if (extra.aerodynamic_friction) {
-    force -= p.translational_drag.cwiseProduct(velocity(s));
+    force -= p.translational_drag.cwiseProduct(Vector3<Scalar>(velocity(s) - extra.wind_velocity));
     for (int i = 0; i < 3; ++i) body_torque[i] -= p.rotational_friction[i] * w[i] * abs(w[i]);
   }
   write_body_derivative(d, s, Vector3<Scalar>(force * k.inv_mass),

@@ -5,11 +5,12 @@
 
 #include "quadsmc/core/range.hpp"
 #include "quadsmc/core/types.hpp"
+#include "quadsmc/model/airframe_layout.hpp"
 #include "quadsmc/model/rotor.hpp"
 
 namespace quadsmc {
 
-/// Rigid airframe in the plus layout (MODEL.md, "Rotors and forces").
+/// The rigid vehicle: body, rotors and their layout (MODEL.md, "Rotors and forces").
 template <class Scalar>
 struct VehicleParams {
   Scalar mass;                         ///< m (kg)
@@ -18,7 +19,8 @@ struct VehicleParams {
   Vector3<Scalar> inertia;             ///< (Ixx, Iyy, Izz) principal inertia (kg m^2)
   Vector3<Scalar> rotational_friction; ///< Kfa: body torque -Kfa w|w| (N m s^2), rigid-body model
   Vector3<Scalar> translational_drag;  ///< Kft: force -Kft v (N s/m), rigid-body model
-  RotorParams<Scalar> rotor;
+  RotorParams<Scalar> rotor;           ///< every rotor's motor and propeller (airframe scales kf, kd per rotor)
+  Airframe<Scalar> airframe = {};      ///< rotor layout: plus (the paper's), X or given rotor by rotor
 
   template <class Other>
   VehicleParams<Other> cast() const {
@@ -28,7 +30,8 @@ struct VehicleParams {
             inertia.template cast<Other>(),
             rotational_friction.template cast<Other>(),
             translational_drag.template cast<Other>(),
-            rotor.template cast<Other>()};
+            rotor.template cast<Other>(),
+            airframe.template cast<Other>()};
   }
 };
 
@@ -81,6 +84,63 @@ VehicleParams<Scalar> paper_identified_inertia() {
   return p;
 }
 
+/// Crazyflie 2.x nano quadrotor, X layout, first-order motors. Body and propeller figures of
+/// J. Foerster, "System Identification of the Crazyflie 2.0 Nano Quadrocopter" (ETH Zurich, 2015),
+/// as compiled in gym-pybullet-drones' cf2x.urdf (Panerati et al., IROS 2021): m = 0.027 kg,
+/// arm 0.0397 m, I = (1.4e-5, 1.4e-5, 2.17e-5) kg m^2, kf = 3.16e-10 N/rpm^2 = 2.8816e-8 N s^2,
+/// km = 7.94e-12 N m/rpm^2 = 7.2404e-10 N m s^2, thrust-to-weight 2.25 (w_max = 2274 rad/s),
+/// rotor drag 9.1785e-7 N s^2/m in the rotor plane and 10.311e-7 along z_b (per rotor and rad/s,
+/// the inflow coefficient here). Not identified there: the motor time constant (72 ms here, a
+/// deliberately slow lag for brushed motors: measure yours) and Jr (0: no gyroscopic term).
+template <class Scalar>
+VehicleParams<Scalar> crazyflie() {
+  VehicleParams<Scalar> p;
+  p.mass = Scalar(0.027);
+  p.arm_length = Scalar(0.0397);
+  p.gravity = Scalar(9.81);
+  p.inertia = Vector3<Scalar>(Scalar(1.4e-5), Scalar(1.4e-5), Scalar(2.17e-5));
+  p.rotational_friction.setZero();
+  p.translational_drag.setZero();
+  p.rotor = RotorParams<Scalar>{Scalar(2.8816e-8), Scalar(7.2404e-10), Scalar(0), Scalar(0), Scalar(0),
+                                Scalar(0),         Scalar(0),          Scalar(0)};
+  p.rotor.model = RotorModel::first_order;
+  p.rotor.time_constant = Scalar(0.072);
+  p.rotor.speed_min = Scalar(0);
+  p.rotor.speed_max = Scalar(2274);
+  p.rotor.thrust_curve = Scalar(1);
+  p.rotor.rotor_drag_coeff = Scalar(9.1785e-7);
+  p.rotor.inflow_coeff = Scalar(10.311e-7);
+  p.airframe = presets::x_airframe<Scalar>();
+  return p;
+}
+
+/// A 0.68 kg quadrotor with the AscTec Hummingbird's figures of the RotorS simulator
+/// (rotors_description/urdf/hummingbird.xacro, ETH Zurich ASL): arm 0.17 m, I = (0.007, 0.007,
+/// 0.012) kg m^2, kf = 8.54858e-6 N s^2, kd = 0.016 m x kf, w_max = 838 rad/s, rotor drag
+/// 8.06428e-5 N s^2/m, time constant 25 ms (RotorS: 12.5 ms up, 25 ms down; the slower is kept),
+/// rotors 10 mm above the centre of mass, Jr = 7.67e-6 kg m^2 (RotorS's 9 g rotor as a
+/// 0.1 m x 15 mm plate), flown here in X layout. RotorS models no inflow.
+template <class Scalar>
+VehicleParams<Scalar> hummingbird() {
+  VehicleParams<Scalar> p;
+  p.mass = Scalar(0.68);
+  p.arm_length = Scalar(0.17);
+  p.gravity = Scalar(9.81);
+  p.inertia = Vector3<Scalar>(Scalar(0.007), Scalar(0.007), Scalar(0.012));
+  p.rotational_friction.setZero();
+  p.translational_drag.setZero();
+  p.rotor = RotorParams<Scalar>{Scalar(8.54858e-6), Scalar(0.016 * 8.54858e-6), Scalar(7.67e-6), Scalar(0), Scalar(0),
+                                Scalar(0),          Scalar(0),                  Scalar(0)};
+  p.rotor.model = RotorModel::first_order;
+  p.rotor.time_constant = Scalar(0.025);
+  p.rotor.speed_min = Scalar(0);
+  p.rotor.speed_max = Scalar(838);
+  p.rotor.rotor_drag_coeff = Scalar(8.06428e-5);
+  p.airframe = presets::x_airframe<Scalar>();
+  p.airframe.rotor_height = Scalar(0.01);
+  return p;
+}
+
 }  // namespace presets
 
 /// Names the first non-physical parameter, or returns nullptr when all are valid.
@@ -101,8 +161,9 @@ const char* validate(const VehicleParams<Scalar>& p) {
     if (!ranges::translational_drag.contains(p.translational_drag[i])) return "translational_drag components must be in [0, 1e9] N s/m";
   }
   if (const char* rotor_error = validate(p.rotor)) return rotor_error;
-  if (!(Scalar(4) * max_rotor_force(p.rotor) > p.mass * p.gravity)) {
-    return "rotors cannot lift the vehicle: 4 kf w_max^2 <= m g at rotor.voltage_max";
+  if (const char* airframe_error = validate(p.airframe, p.arm_length, p.rotor)) return airframe_error;
+  if (!(p.airframe.thrust_scale.sum() * max_rotor_force(p.rotor) > p.mass * p.gravity)) {
+    return "rotors cannot lift the vehicle: sum kf_i w_max^2 <= m g";
   }
   return nullptr;
 }

@@ -8,13 +8,17 @@
 
 namespace quadsmc::detail {
 
-/// 1/m and 1/I of a vehicle. The plant multiplies by them at every RK4 stage; the models'
-/// public functions work them out per call (the same bits).
+/// 1/m and 1/I of a vehicle, and its rotor geometry. The plant uses them at every RK4 stage; the
+/// models' public functions work them out per call (the same bits).
 template <class Scalar>
 struct BodyConstants {
   Scalar inv_mass;              ///< 1/m (1/kg)
   Vector3<Scalar> inv_inertia;  ///< 1/Ixx, 1/Iyy, 1/Izz (1/(kg m^2))
-  static BodyConstants from(const VehicleParams<Scalar>& p) { return {Scalar(1) / p.mass, p.inertia.cwiseInverse()}; }
+  RotorGeometry<Scalar> rotors;
+  static BodyConstants from(const VehicleParams<Scalar>& p) {
+    return {Scalar(1) / p.mass, p.inertia.cwiseInverse(),
+            RotorGeometry<Scalar>::from(p.airframe, p.arm_length, p.rotor)};
+  }
 };
 
 /// Newton-Euler rotation (MODEL.md): I wdot = tau_b - w x I w, etadd = T^-1 (wdot - Tdot etadot).
