@@ -107,6 +107,8 @@ class SlidingModeController {
       laws_[c] = {g.lambda[c], g.k[c], g.boundary_layer[c], Scalar(1) / g.boundary_layer[c], g.integral_gain[c]};
     }
     has_integral_ = (g.integral_gain.array() > Scalar(0)).any();
+    thrust_scale_from_integral_ = config_.integral_thrust_scaling && g.integral_gain[Channel::z] > Scalar(0) &&
+                                  g.switching == SwitchingFunction::saturation;
     const SmcLimits<Scalar>& l = config_.limits;
     tan_max_tilt_ = tan(l.max_tilt);
     position_bound_ = Check::bound(l.max_position);
@@ -115,6 +117,12 @@ class SlidingModeController {
     rate_bound_ = Check::bound(l.max_rate);
     max_dt_bound_ = Check::bound(l.max_dt);
     tracking_error_squared_ = l.max_tracking_error * l.max_tracking_error;
+    // the rotors' H-forces at hover, -4 c_h w_h v: the drag rate they give the vehicle (1/s)
+    drag_feedforward_ = Scalar(0);
+    if (config_.rotor_drag_feedforward) {
+      const Scalar hover_speed = std::sqrt(vehicle_.mass * vehicle_.gravity / (Scalar(4) * vehicle_.rotor.thrust_coeff));
+      drag_feedforward_ = Scalar(4) * vehicle_.rotor.rotor_drag_coeff * hover_speed / vehicle_.mass;
+    }
     cos_tracking_tilt_ = std::cos(l.max_tracking_tilt);
     mixer_ = MixerConstants<Scalar>::from(vehicle_);
     drives_voltage_ = vehicle_.rotor.model == RotorModel::dc_motor;
@@ -174,11 +182,16 @@ class SlidingModeController {
     for (int i = 0; i < 3; ++i) {
       accel[i] = law(Channel::x + i, {pos_error[i], vel_error[i], sp.acceleration[i]}, context, out.surface[i]);
     }
+    if (drag_feedforward_ > Scalar(0)) {  // rotor drag at the reference velocity (rotor_aerodynamics.hpp)
+      accel[0] += drag_feedforward_ * sp.velocity[0];
+      accel[1] += drag_feedforward_ * sp.velocity[1];
+    }
     accel[2] += vehicle_.gravity;
     if (!(accel[2] >= config_.limits.min_vertical_accel)) {
       accel[2] = config_.limits.min_vertical_accel;
       status |= status_vertical_accel_limited;
     }
+    if (thrust_scale_from_integral_) scale_horizontal_by_thrust_error(accel);
     const Scalar horizontal = sqrt_nonnegative(accel[0] * accel[0] + accel[1] * accel[1]);
     const Scalar horizontal_max = accel[2] * tan_max_tilt_;
     if (horizontal > horizontal_max) {
@@ -188,6 +201,20 @@ class SlidingModeController {
       status |= status_tilt_limited;
     }
     return accel;
+  }
+
+  // The z integral's share of U_z, k sat(lambda_I I_z / Phi) (its steady contribution), is read as
+  // a thrust error (mass, thrust coefficient, battery: all multiplicative), rho = U_z / (U_z - share);
+  // u_x and u_y are scaled by it so that the tilt gives the horizontal acceleration the laws asked
+  // for (data/README.md, "Integral surfaces"). rho is kept in [1/2, 2].
+  QUADSMC_ALWAYS_INLINE void scale_horizontal_by_thrust_error(Vector3<Scalar>& accel) const {
+    const SlidingLaw<Scalar>& l = laws_[Channel::z];
+    const Scalar share = l.k * l.switch_term(SwitchingFunction::saturation, l.integral_gain * integral_[Channel::z]);
+    const Scalar nominal = accel[2] - share;
+    const Scalar floor = config_.limits.min_vertical_accel;
+    const Scalar ratio = clamp(accel[2] / (nominal > floor ? nominal : floor), Scalar(0.5), Scalar(2));
+    accel[0] *= ratio;
+    accel[1] *= ratio;
   }
 
   // Attitude laws, eq. (25) with their own gains (MODEL.md): yaw on the setpoint (error
@@ -200,6 +227,15 @@ class SlidingModeController {
     if (config_.angle_derivatives == DesiredAngleDerivatives::command_filter) {
       const Scalar target[2] = {tilt.pitch, tilt.roll};
       command_filter_.update(target, context.dt, context.dt_valid, ref);
+      if (config_.command_filter_lead) {
+        // the filter lags its input by 2/wn at low frequency: x_f + (2/wn) xd_f cancels that first
+        // order, (w^2 + 2 w s)/(s^2 + 2 w s + w^2) instead of w^2/(...)
+        const Scalar lead = Scalar(2) / config_.gains.command_filter_frequency;
+        for (AngleReference<Scalar>& r : ref) {
+          r.angle += lead * r.rate;
+          r.rate += lead * r.accel;
+        }
+      }
     }
     out.theta_ref = ref[0].angle;
     out.phi_ref = ref[1].angle;
@@ -323,6 +359,7 @@ class SlidingModeController {
   // worked out once (precompute)
   SlidingLaw<Scalar> laws_[Channel::count] = {};
   bool has_integral_ = false;  // any lambda_I > 0
+  bool thrust_scale_from_integral_ = false;  // integral_thrust_scaling with lambda_I,z > 0 and sat
   Scalar tan_max_tilt_ = Scalar(0);
   typename Check::Bound position_bound_{}, speed_bound_{}, angle_bound_{}, rate_bound_{}, max_dt_bound_{};
   MixerConstants<Scalar> mixer_{};
@@ -330,6 +367,7 @@ class SlidingModeController {
   bool drives_voltage_ = false;  // the rotor has eq. (14)'s DC motor
   MotorCommandMap<Scalar> motor_command_{};
   Scalar tracking_error_squared_ = Scalar(0), cos_tracking_tilt_ = Scalar(0);
+  Scalar drag_feedforward_ = Scalar(0);  // 4 c_h w_h / m (1/s)
   // state between updates
   CommandFilter<Scalar, 2> command_filter_;  // desired pitch, roll
   Setpoint<Scalar> setpoint_;

@@ -77,10 +77,23 @@ struct SmcConfig {
   /// whose tilt signs differ from a ZYX rigid body's (data/README.md).
   AttitudeExtraction extraction = AttitudeExtraction::rigid_body;
   DesiredAngleDerivatives angle_derivatives = DesiredAngleDerivatives::command_filter;
+  /// Adds the rotors' drag at the reference velocity, 4 c_h w_h v_ref / m, to the horizontal
+  /// acceleration command (the drag-aware feed-forward of Faessler et al.). Acts only when the
+  /// vehicle's rotor.rotor_drag_coeff > 0. Off by default (data/README.md, "Designed gains").
+  bool rotor_drag_feedforward = false;
+  /// Removes the command filter's low-frequency lag of 2/wn from the desired roll and pitch:
+  /// angle + (2/wn) rate, rate + (2/wn) accel. Off in the paper's presets; the designed
+  /// configurations turn it on (data/README.md).
+  bool command_filter_lead = false;
+  /// Reads the z integral as a thrust error (mass, kf, battery) and scales u_x, u_y by it, so that
+  /// a mass error leaves no horizontal gain error (needs gains.integral_gain[z] > 0 and sat).
+  /// On in the designed configurations; off in the paper's presets.
+  bool integral_thrust_scaling = false;
 
   template <class Other>
   SmcConfig<Other> cast() const {
-    return {gains.template cast<Other>(), limits.template cast<Other>(), extraction, angle_derivatives};
+    return {gains.template cast<Other>(), limits.template cast<Other>(), extraction, angle_derivatives,
+            rotor_drag_feedforward, command_filter_lead, integral_thrust_scaling};
   }
 };
 

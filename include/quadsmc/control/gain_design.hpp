@@ -1,0 +1,244 @@
+// quadsmc: gains designed from the vehicle, and the check that names the design rule a
+// configuration breaks. The rules and their derivation are in data/README.md ("Designed gains").
+//
+// In its boundary layer each law of eq. (25) closes (s + lambda)(s + k/Phi) on its channel: two
+// real poles. The design places them per loop, slowest outside:
+//   motor      w_m = 1/tau (first order), eq. (14) linearised at hover (DC), infinite (ideal)
+//   attitude   w_a = min(w_m / 2, pi f_c / 10): lambda = w_a, k/Phi = 2 w_a
+//   filter     min(2 w_a, w_m, 5 w_p)
+//   position   w_p = min(w_a / 2.33, 6 / b_max): lambda = k/Phi = w_p, lambda_I = w_p^2 / 4
+//   yaw        w_y = min(w_a, sqrt(k_y)), k_y = 0.3 of the airframe's yaw authority
+// b_max = 1 / (1 - mass budget) is the largest gain a mass error gives the position loop.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "quadsmc/control/mixer.hpp"
+#include "quadsmc/control/smc_config.hpp"
+#include "quadsmc/model/vehicle.hpp"
+
+namespace quadsmc {
+
+/// What the gains must tolerate: relative errors of the controller's model, and wind.
+template <class Scalar>
+struct UncertaintyBudget {
+  Scalar mass = Scalar(0.5);        ///< |true mass / model mass - 1| up to this (-), in [0, 0.8]
+  Scalar inertia = Scalar(0.3);     ///< the same for each principal inertia (-), in [0, 0.8]
+  Scalar wind_speed = Scalar(2);    ///< steady wind up to this (m/s)
+};
+
+template <class Scalar>
+struct DesignSpec {
+  Scalar control_rate = Scalar(500);  ///< controller rate f_c (Hz)
+  UncertaintyBudget<Scalar> budget;
+};
+
+/// The loop bandwidths of a configuration, the poles its gains place (rad/s).
+template <class Scalar>
+struct LoopBandwidths {
+  Scalar motor;     ///< w_m: the rotors' speed response (infinite for ideal rotors)
+  Scalar attitude;  ///< slower pole min(lambda, k/Phi) of the roll and pitch laws
+  Scalar position;  ///< slower pole of the x, y, z laws
+  Scalar yaw;       ///< slower pole of the yaw law
+  Scalar nyquist;   ///< pi f_c
+};
+
+/// The rotors' speed bandwidth w_m (rad/s): 1/tau for first-order motors; for eq. (14) its
+/// linearisation at hover, beta1 + 2 beta2 w_h, plus the rotor speed loop's gain; infinite for
+/// ideal rotors.
+template <class Scalar>
+Scalar motor_bandwidth(const VehicleParams<Scalar>& v, Scalar rotor_speed_gain) {
+  const RotorParams<Scalar>& r = v.rotor;
+  if (r.model == RotorModel::first_order) return Scalar(1) / r.time_constant;
+  if (r.model == RotorModel::ideal) return std::numeric_limits<Scalar>::infinity();
+  const Scalar hover = std::sqrt(v.mass * v.gravity / (Scalar(4) * r.thrust_coeff));
+  return r.friction_lin + Scalar(2) * r.friction_quad * hover + rotor_speed_gain;
+}
+
+/// The bandwidths a configuration places on this vehicle at this control rate.
+template <class Scalar>
+LoopBandwidths<Scalar> loop_bandwidths(const VehicleParams<Scalar>& v, const SmcConfig<Scalar>& c, Scalar control_rate) {
+  const SmcGains<Scalar>& g = c.gains;
+  // a loop's bandwidth: its slower pole, min(lambda, k/Phi); the largest over its channels
+  const auto slower = [&](int channel) {
+    const Scalar slope = g.lambda[channel], reaching = g.k[channel] / g.boundary_layer[channel];
+    return slope < reaching ? slope : reaching;
+  };
+  const auto largest = [&](int first, int last) {
+    Scalar w = slower(first);
+    for (int i = first + 1; i <= last; ++i) w = slower(i) > w ? slower(i) : w;
+    return w;
+  };
+  return {motor_bandwidth(v, g.rotor_speed_gain), largest(Channel::theta, Channel::phi), largest(Channel::x, Channel::z),
+          slower(Channel::psi), Scalar(3.14159265358979323846) * control_rate};
+}
+
+namespace design {
+constexpr double motor_fraction = 0.5;         ///< w_a <= w_m / 2
+constexpr double nyquist_fraction = 0.1;       ///< w_a <= pi f_c / 10
+constexpr double cascade_ratio = 2.33;         ///< w_p <= w_a / 2.33
+constexpr double position_gain_limit = 6.0;    ///< b_max w_p <= 6 rad/s
+constexpr double yaw_authority_fraction = 0.3; ///< k_psi <= 0.3 of the yaw authority
+constexpr double filter_ratio = 2.0;           ///< command filter at most 2 w_a ...
+constexpr double filter_position_ratio = 5.0;  ///< ... and at most 5 w_p, at least 2 w_p
+constexpr double switching_margin = 1.5;       ///< k >= 1.5 x the matched uncertainty
+constexpr double hover_authority_fraction = 0.5;  ///< k_theta, k_phi <= half the hover authority
+}  // namespace design
+
+/// Largest matched acceleration the position laws must reject (m/s^2): the thrust error of a
+/// mass error at hover, delta/(1 - delta) g, and the wind's drag on the lightest vehicle.
+template <class Scalar>
+Scalar matched_position_uncertainty(const VehicleParams<Scalar>& v, const UncertaintyBudget<Scalar>& b) {
+  const Scalar hover = std::sqrt(v.mass * v.gravity / (Scalar(4) * v.rotor.thrust_coeff));
+  const Scalar body_drag = v.translational_drag[0] > v.translational_drag[1] ? v.translational_drag[0] : v.translational_drag[1];
+  const Scalar drag = Scalar(4) * v.rotor.rotor_drag_coeff * hover + body_drag;  // N per m/s of wind
+  const Scalar lightest = v.mass * (Scalar(1) - b.mass);
+  return b.mass / (Scalar(1) - b.mass) * v.gravity + drag * b.wind_speed / lightest;
+}
+
+/// Roll/pitch angular acceleration around the hover of the lightest, most inert vehicle of the
+/// budget (rad/s^2): each rotor swings by its hover force F_h,i = a_i m (1 - delta_m) g either
+/// way, tau = sum |B_axis,i| F_h,i, over I (1 + delta_I). The smaller of roll and pitch.
+template <class Scalar>
+Scalar hover_attitude_authority(const VehicleParams<Scalar>& v, const UncertaintyBudget<Scalar>& b,
+                                const MixerConstants<Scalar>& mixer) {
+  const Scalar weight = v.mass * (Scalar(1) - b.mass) * v.gravity;
+  Scalar authority[2];
+  for (int axis = 0; axis < 2; ++axis) {
+    Scalar torque = Scalar(0);
+    for (int i = 0; i < 4; ++i) torque += std::fabs(mixer.allocation(axis + 1, i)) * mixer.thrust_share[i] * weight;
+    authority[axis] = torque / (v.inertia[axis] * (Scalar(1) + b.inertia));
+  }
+  return authority[0] < authority[1] ? authority[0] : authority[1];
+}
+
+/// Names the first design rule (data/README.md) the configuration breaks on this vehicle at this
+/// control rate and budget, or nullptr. Static strings.
+template <class Scalar>
+const char* check_design(const VehicleParams<Scalar>& v, const SmcConfig<Scalar>& c, const DesignSpec<Scalar>& spec) {
+  if (validate(v) || validate(c)) return "the vehicle or configuration is invalid (validate())";
+  if (!(spec.control_rate > Scalar(0)) || !(spec.budget.mass >= Scalar(0) && spec.budget.mass <= Scalar(0.8)) ||
+      !(spec.budget.inertia >= Scalar(0) && spec.budget.inertia <= Scalar(0.8)) ||
+      !(spec.budget.wind_speed >= Scalar(0) && spec.budget.wind_speed <= Scalar(100))) {
+    return "design spec: control_rate must be > 0, budget.mass and budget.inertia in [0, 0.8], wind_speed in [0, 100] m/s";
+  }
+  const LoopBandwidths<Scalar> w = loop_bandwidths(v, c, spec.control_rate);
+  const Scalar slack = Scalar(1.001);  // the designer's own numbers pass
+  if (w.attitude > Scalar(design::motor_fraction) * w.motor * slack) {
+    return "attitude bandwidth above half the motor bandwidth (w_a <= w_m / 2): slower attitude gains or faster motors";
+  }
+  if (w.attitude > Scalar(design::nyquist_fraction) * w.nyquist * slack) {
+    return "attitude bandwidth above a tenth of the control rate's Nyquist limit (w_a <= pi f_c / 10): raise the control rate";
+  }
+  if (w.position * Scalar(design::cascade_ratio) > w.attitude * slack) {
+    return "position bandwidth not separated from the attitude's (w_p <= w_a / 2.33)";
+  }
+  const Scalar b_max = Scalar(1) / (Scalar(1) - spec.budget.mass);
+  if (b_max * w.position > Scalar(design::position_gain_limit) * slack) {
+    return "position bandwidth too high for the mass budget (w_p / (1 - mass budget) <= 6 rad/s)";
+  }
+  const Scalar f = c.gains.command_filter_frequency;
+  if (c.angle_derivatives == DesiredAngleDerivatives::command_filter &&
+      (f < Scalar(2) * w.position / slack || f > Scalar(design::filter_ratio) * w.attitude * slack || f > w.motor * slack)) {
+    return "command filter frequency outside [2 w_p, min(2 w_a, w_m)]";
+  }
+  const MixerConstants<Scalar> mixer = MixerConstants<Scalar>::from(v);
+  const Scalar yaw_authority = mixer.torque_max[2] / v.inertia[2];
+  if (c.gains.k[Channel::psi] > Scalar(design::yaw_authority_fraction) * yaw_authority * slack) {
+    return "yaw switching gain above 0.3 of the airframe's yaw authority (k_psi <= 0.3 tau_z,max / Izz)";
+  }
+  const Scalar authority = hover_attitude_authority(v, spec.budget, mixer);
+  for (int i : {Channel::theta, Channel::phi}) {
+    if (c.gains.k[i] > Scalar(design::hover_authority_fraction) * authority * slack) {
+      return "roll/pitch switching gain above half the authority around the lightest hover of the budget";
+    }
+  }
+  const Scalar matched = matched_position_uncertainty(v, spec.budget);
+  for (int i = Channel::x; i <= Channel::z; ++i) {
+    const bool integral = c.gains.integral_gain[i] > Scalar(0);
+    if (!integral && c.gains.k[i] * slack < matched) {
+      return "position switching gain below the matched uncertainty of the budget, and no integral surface";
+    }
+  }
+  if (c.gains.integral_gain[Channel::z] > Scalar(0) &&
+      c.limits.max_integral_accel * slack < spec.budget.mass / (Scalar(1) - spec.budget.mass) * v.gravity) {
+    return "limits.max_integral_accel below the thrust error of the mass budget (delta / (1 - delta) g)";
+  }
+  return nullptr;
+}
+
+/// A configuration for this vehicle, control rate and budget by the rules above: the rigid-body
+/// extraction, the command filter, integral surfaces on x, y and z.
+template <class Scalar>
+SmcConfig<Scalar> design_config(const VehicleParams<Scalar>& v, const DesignSpec<Scalar>& spec) {
+  SmcConfig<Scalar> c;
+  c.extraction = AttitudeExtraction::rigid_body;
+  c.angle_derivatives = DesiredAngleDerivatives::command_filter;
+  c.integral_thrust_scaling = true;
+  SmcGains<Scalar>& g = c.gains;
+  const Scalar motor = motor_bandwidth(v, g.rotor_speed_gain);
+  const Scalar nyquist = Scalar(3.14159265358979323846) * spec.control_rate;
+  Scalar attitude = Scalar(design::motor_fraction) * motor;
+  const Scalar sampled = Scalar(design::nyquist_fraction) * nyquist;
+  attitude = sampled < attitude ? sampled : attitude;
+  const Scalar b_max = Scalar(1) / (Scalar(1) - spec.budget.mass);
+  Scalar position = attitude / Scalar(design::cascade_ratio);
+  const Scalar gain_limited = Scalar(design::position_gain_limit) / b_max;
+  position = gain_limited < position ? gain_limited : position;
+  const MixerConstants<Scalar> mixer = MixerConstants<Scalar>::from(v);
+  const Scalar yaw_gain = Scalar(design::yaw_authority_fraction) * mixer.torque_max[2] / v.inertia[2];
+  Scalar yaw = std::sqrt(yaw_gain);
+  yaw = attitude < yaw ? attitude : yaw;
+
+  const Scalar matched = matched_position_uncertainty(v, spec.budget);
+  const Scalar position_k = Scalar(design::switching_margin) * matched;
+  // rad/s^2: w_a^2, but at most half the roll/pitch acceleration the rotors give around the
+  // lightest vehicle's hover (each rotor swinging between 0 and twice its hover force)
+  const Scalar attitude_k_max = Scalar(design::hover_authority_fraction) * hover_attitude_authority(v, spec.budget, mixer);
+  const Scalar attitude_k = attitude * attitude < attitude_k_max ? attitude * attitude : attitude_k_max;
+  const Scalar yaw_k = yaw_gain < yaw * yaw ? yaw_gain : yaw * yaw;
+  for (int i = Channel::x; i <= Channel::z; ++i) {
+    g.lambda[i] = position;
+    g.k[i] = position_k;
+    g.boundary_layer[i] = position_k / position;
+    g.integral_gain[i] = position * position / Scalar(4);  // (s + w_p/2)^2 with the surface's slope
+  }
+  g.lambda[Channel::psi] = yaw;
+  g.k[Channel::psi] = yaw_k;
+  g.boundary_layer[Channel::psi] = yaw_k / (Scalar(2) * yaw);
+  for (int i : {Channel::theta, Channel::phi}) {
+    g.lambda[i] = attitude;
+    g.k[i] = attitude_k;
+    g.boundary_layer[i] = attitude_k / (Scalar(2) * attitude);
+  }
+  g.switching = SwitchingFunction::saturation;
+  // 2 w_a, below the motor bandwidth, and at most 5 w_p: there its lag at the path's frequencies
+  // offsets the rotors' unmodelled drag (data/README.md)
+  Scalar filter = Scalar(design::filter_ratio) * attitude;
+  filter = motor < filter ? motor : filter;
+  const Scalar drag_matched = Scalar(design::filter_position_ratio) * position;
+  g.command_filter_frequency = drag_matched < filter ? drag_matched : filter;
+  c.limits.max_integral_accel = Scalar(1.3) * (spec.budget.mass / (Scalar(1) - spec.budget.mass) * v.gravity) + Scalar(0.5);
+  return c;
+}
+
+namespace presets {
+/// The Crazyflie 2.x preset's configuration: designed at `control_rate` (the firmware's 500 Hz by
+/// default) for mass +-50 %, inertia +-30 % and 2 m/s of wind.
+template <class Scalar>
+SmcConfig<Scalar> crazyflie_config(Scalar control_rate = Scalar(500)) {
+  DesignSpec<Scalar> spec;
+  spec.control_rate = control_rate;
+  return design_config(crazyflie<Scalar>(), spec);
+}
+/// The same for the 0.68 kg preset.
+template <class Scalar>
+SmcConfig<Scalar> hummingbird_config(Scalar control_rate = Scalar(500)) {
+  DesignSpec<Scalar> spec;
+  spec.control_rate = control_rate;
+  return design_config(hummingbird<Scalar>(), spec);
+}
+}  // namespace presets
+
+}  // namespace quadsmc
