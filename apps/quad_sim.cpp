@@ -149,8 +149,9 @@ int run_flight(const SimOptions& options, const std::string& command_line) {
     }
   }
   if (result.diverged) {
-    std::fprintf(stderr, "quad_sim: the flight diverged at t = %s s: %s\n", format_number(result.failure_time).c_str(),
-                 result.failure.c_str());
+    const bool lost = result.failure.rfind("tracking lost", 0) == 0;
+    std::fprintf(stderr, lost ? "quad_sim: tracking lost at t = %s s: %s\n" : "quad_sim: the flight diverged at t = %s s: %s\n",
+                 format_number(result.failure_time).c_str(), lost ? result.failure.c_str() + 15 : result.failure.c_str());
     return kExitDiverged;
   }
   if (!options.plot_dir.empty()) {
@@ -180,6 +181,14 @@ int run(const std::vector<std::string>& args) {
     }
     check_scenario(options);
     if (const char* w = quadsmc::warning(options.vehicle)) std::fprintf(stderr, "quad_sim: warning: vehicle: %s\n", w);
+    if (options.vehicle_preset != "paper" || options.design_gains) {  // the paper's gains are the paper's
+      quadsmc::DesignSpec<double> spec;
+      spec.control_rate = options.control_rate;
+      spec.budget = options.budget;
+      if (const char* w = quadsmc::check_design(options.vehicle, options.controller, spec)) {
+        std::fprintf(stderr, "quad_sim: warning: gains: %s (--design-gains designs them from the vehicle)\n", w);
+      }
+    }
     const std::string command_line = recorded_command(args);
     return options.batch_flights > 0 ? run_batch_mode(options, command_line) : run_flight(options, command_line);
   } catch (const UsageError& e) {

@@ -159,9 +159,21 @@ if(TARGET quad_sim)
                 LAST_LINE "^# complete: 501 rows$" LAST_LINE_FILE o.csv)
   quad_sim_case(locale_ignored 0 "--dt|0.002|--duration|0.5|--out|o.csv" ENV "LC_ALL=de_DE.UTF-8"
                 LAST_LINE "^# complete: 251 rows$" LAST_LINE_FILE o.csv)
-  quad_sim_case(diverged 3 "--plant|rigid|--disturbance-torque|2,0,0|--out|run.csv"
+  quad_sim_case(diverged 3 "--plant|rigid|--disturbance-torque|2,0,0|--max-tracking-tilt|3|--out|run.csv"
                 STDERR "diverged at t = [0-9.]+ s: tilt beyond 1.4 rad" ABSENT run.csv PRESENT run.FAILED.csv
                 LAST_LINE "^# FAILED at t = " LAST_LINE_FILE run.FAILED.csv)
+  # twice the modelled mass: the vehicle sinks until it leaves the 2 m envelope
+  quad_sim_case(tracking_lost 3 "--traj|hover|--plant|rigid|--mass-error|1|--out|run.csv"
+                STDERR "tracking lost at t = 0.8[0-9]+ s: error 2.00[0-9]+ m" PRESENT run.FAILED.csv
+                LAST_LINE "^# FAILED at t = " LAST_LINE_FILE run.FAILED.csv)
+  quad_sim_case(designed_gains 0 "--vehicle|crazyflie|--design-gains|--control-rate|500|--duration|2|--out|cf.csv"
+                STDERR "crazyflie vehicle, designed gains" PRESENT cf.csv)
+  quad_sim_case(gains_warning 0 "--vehicle|crazyflie|--control-rate|500|--duration|1|--no-output"
+                STDERR "warning: gains: attitude bandwidth above half the motor bandwidth")
+  quad_sim_case(budget_range 2 "--budget-mass|0.9|--no-output"
+                STDERR "--budget-mass: expected a number in \\[0, 0.8\\], got 0.9")
+  quad_sim_case(dc_rotors_need_dc_motor 2 "--vehicle|crazyflie|--rotors|dc|--no-output"
+                STDERR "--rotors: plant rotors dc_motor: the vehicle's rotor has no DC-motor constants")
   quad_sim_case(plot 0 "--duration|2|--out|p.csv|--plot|figs"
                 PRESENT "figs/fig3_path.png|figs/fig4_tracking.png|figs/fig5_errors.png|figs/fig6_attitude.png|figs/rotors.png|figs/surfaces.png")
 

@@ -252,7 +252,7 @@ TEST_CASE("Rotor drag and inflow match their closed forms", "[aerodynamics]") {
   }
 }
 
-TEST_CASE("The designed configuration passes its own check; a broken one names the rule", "[design]") {
+TEST_CASE("The designed configuration passes its own check and a broken one names the rule", "[design]") {
   const VehicleParams<double> v = presets::crazyflie<double>();
   DesignSpec<double> spec;
   spec.control_rate = 500;

@@ -119,7 +119,9 @@ constexpr Choice<TrajectoryKind> kTrajectories[] = {
     {"helix", TrajectoryKind::helix},   {"figure8", TrajectoryKind::figure8}, {"waypoints", TrajectoryKind::waypoints}};
 constexpr Choice<YawKind> kYaw[] = {{"constant", YawKind::constant}, {"ramp", YawKind::ramp}, {"sinusoid", YawKind::sinusoid}};
 constexpr Choice<PlantModel> kPlants[] = {{"paper", PlantModel::paper}, {"rigid", PlantModel::rigid_body}};
-constexpr Choice<RotorModel> kRotors[] = {{"ideal", RotorModel::ideal}, {"dc", RotorModel::dc_motor}};
+constexpr Choice<RotorModel> kRotors[] = {
+    {"ideal", RotorModel::ideal}, {"dc", RotorModel::dc_motor}, {"first-order", RotorModel::first_order}};
+constexpr Choice<AirframeLayout> kAirframes[] = {{"plus", AirframeLayout::plus}, {"x", AirframeLayout::x}};
 constexpr Choice<SwitchingFunction> kSwitching[] = {
     {"sign", SwitchingFunction::sign}, {"sat", SwitchingFunction::saturation}, {"tanh", SwitchingFunction::tanh}};
 constexpr Choice<DesiredAngleDerivatives> kDerivatives[] = {{"zero", DesiredAngleDerivatives::zero},
@@ -224,6 +226,34 @@ struct Extraction {  // remembers that it was chosen, else the plant's own is us
   static std::string get(const SimOptions& s, const Option& o) { return Base::get(s, o); }
 };
 
+// The vehicle preset: parse_options() and apply_config_text() apply it before every other option,
+// so that the vehicle's fields given anywhere override it.
+struct VehiclePreset {
+  static constexpr ValueKind kind = ValueKind::text;
+  static void set(SimOptions& s, const std::string& v, const Option&) {
+    if (v == "paper") {
+      s.vehicle = presets::paper<double>();
+    } else if (v == "crazyflie") {
+      s.vehicle = presets::crazyflie<double>();
+    } else if (v == "hummingbird") {
+      s.vehicle = presets::hummingbird<double>();
+    } else {
+      bad_value("expected one of paper, crazyflie, hummingbird, got " + echo(v));
+    }
+    s.vehicle_preset = v;
+  }
+  static std::string get(const SimOptions& s, const Option&) { return quoted(s.vehicle_preset); }
+};
+template <class Base, bool SimOptions::*Set>
+struct Remembered {  // a choice that records that it was made
+  static constexpr ValueKind kind = Base::kind;
+  static void set(SimOptions& s, const std::string& v, const Option& o) {
+    Base::set(s, v, o);
+    s.*Set = true;
+  }
+  static std::string get(const SimOptions& s, const Option& o) { return Base::get(s, o); }
+};
+
 template <class Codec>
 constexpr Option row(const char* name, const char* section, const char* key, const char* metavar, const char* unit,
                      const Range* range, const char* help, bool flag = false) {
@@ -262,6 +292,7 @@ constexpr Range kTorque{-10, 10, false, false}, kMismatch{-0.9, 10, false, false
 constexpr Range kNoiseAngle{0, 1, false, false}, kNoise{0, 10, false, false}, kLogEvery{1, 1e9, false, false};
 constexpr Range kFlights{0, 1e8, false, false}, kThreads{0, 1024, false, false}, kSigma{0, 1, false, false};
 constexpr Range kWindSigma{0, 10, false, false};
+constexpr Range kBudget{0, 0.8, false, false}, kBudgetWind{0, 100, false, false}, kWindSpeed{-100, 100, false, false};
 constexpr Range kMaxSteps{1, 9e15, false, false}, kMaxOutput{0, 9e15, false, false};
 
 constexpr const char* kChannels = "X,Y,Z,PSI,THETA,PHI";
@@ -302,10 +333,18 @@ const Option kOptions[] = {
     row<Vector<Field<&S::initial_attitude>, 3>>("initial-attitude", "scenario", "initial_attitude", "PSI,THETA,PHI", "rad",
                                                 &kInitialAttitude, "start yaw, pitch, roll"),
     // plant
-    row<OneOf<Field<&S::plant>, kPlants>>("plant", "plant", "model", "paper|rigid", "", nullptr,
-                                          "paper: eq. (1) and Euler-Lagrange; rigid: u R e3 with yaw, Newton-Euler, drag"),
-    row<OneOf<Field<&S::rotors>, kRotors>>("rotors", "plant", "rotors", "ideal|dc", "", nullptr,
-                                           "ideal: speeds follow the command; dc: eq. (14) driven by voltages"),
+    row<Remembered<OneOf<Field<&S::plant>, kPlants>, &S::plant_set>>(
+        "plant", "plant", "model", "paper|rigid", "", nullptr,
+        "paper: eq. (1) and Euler-Lagrange; rigid: u R e3 with yaw, Newton-Euler, drag (default: paper for the paper vehicle, else rigid)"),
+    row<Remembered<OneOf<Field<&S::rotors>, kRotors>, &S::rotors_set>>(
+        "rotors", "plant", "rotors", "ideal|dc|first-order", "", nullptr,
+        "ideal: speeds follow the command; dc: eq. (14) driven by voltages; first-order: speed lag (default: the vehicle's)"),
+    row<Boolean<Field<&S::rotor_drag>>>("rotor-drag", "plant", "rotor_drag", "true|false", "", nullptr,
+                                        "rigid plant: the rotors' H-forces (vehicle rotor_drag_coeff)"),
+    row<Boolean<Field<&S::inflow>>>("inflow", "plant", "inflow", "true|false", "", nullptr,
+                                    "rigid plant: thrust lost in climb (vehicle inflow_coeff)"),
+    row<Vector<Field<&S::wind_velocity>, 3>>("wind-speed", "plant", "wind_velocity", "VX,VY,VZ", "m/s", &kWindSpeed,
+                                             "steady wind, inertial frame: drag acts on the air-relative velocity (rigid plant)"),
     row<Boolean<Field<&S::rotor_feedback>>>("rotor-feedback", "plant", "rotor_feedback", "true|false", "", nullptr,
                                             "close the rotor speed loop on measured speeds (dc rotors)"),
     row<Boolean<Field<&S::aerodynamic_friction>>>("aero", "plant", "aerodynamic_friction", "true|false", "", nullptr,
@@ -319,6 +358,14 @@ const Option kOptions[] = {
     row<Number<Field<&S::inertia_error>>>("inertia-error", "plant", "inertia_error", "NUM", "", &kMismatch,
                                           "plant inertia = vehicle inertia x (1 + this)"),
     // vehicle (the controller's model; the plant's before mismatch)
+    row<VehiclePreset>("vehicle", "vehicle", "preset", "paper|crazyflie|hummingbird", "", nullptr,
+                       "vehicle preset (data/README.md: sources); the vehicle options below override it"),
+    row<OneOf<VehicleField<&Vehicle::airframe, &Airframe<double>::layout>, kAirframes>>(
+        "airframe", "vehicle", "airframe", "plus|x", "", nullptr, "rotor layout"),
+    row<Number<RotorField<&Rotor::time_constant>>>("motor-time-constant", "vehicle", "time_constant", "NUM", "s",
+                                                   &ranges::time_constant, "first-order motors: time constant"),
+    row<Number<RotorField<&Rotor::speed_max>>>("speed-max", "vehicle", "speed_max", "NUM", "rad/s", &ranges::speed_max,
+                                               "first-order and ideal motors: highest rotor speed"),
     row<Number<VehicleField<&Vehicle::mass>>>("mass", "vehicle", "mass", "NUM", "kg", &ranges::mass, "mass m"),
     row<Number<VehicleField<&Vehicle::arm_length>>>("arm", "vehicle", "arm_length", "NUM", "m", &ranges::arm_length, "arm length l"),
     row<Number<VehicleField<&Vehicle::gravity>>>("gravity", "vehicle", "gravity", "NUM", "m/s^2", &ranges::gravity, "gravity g"),
@@ -348,6 +395,19 @@ const Option kOptions[] = {
     row<OneOf<Gain<&Gains::switching>, kSwitching>>("switching", "gains", "switching", "sign|sat|tanh", "", nullptr,
                                                     "sign(S), sat(S/Phi) or tanh(S/Phi)"),
     // controller choices, tuning and limits
+    row<Boolean<Field<&S::design_gains>>>("design-gains", "controller", "design_gains", "", "", nullptr,
+                                          "replace gains, filter and integrals by the ones designed from the vehicle, "
+                                          "--control-rate and the budget (data/README.md)", true),
+    row<Number<Field<&S::budget, &UncertaintyBudget<double>::mass>>>("budget-mass", "controller", "budget_mass", "NUM", "",
+                                                                     &kBudget, "design budget: relative mass error"),
+    row<Number<Field<&S::budget, &UncertaintyBudget<double>::inertia>>>("budget-inertia", "controller", "budget_inertia",
+                                                                        "NUM", "", &kBudget, "design budget: relative inertia error"),
+    row<Number<Field<&S::budget, &UncertaintyBudget<double>::wind_speed>>>("budget-wind", "controller", "budget_wind", "NUM",
+                                                                           "m/s", &kBudgetWind, "design budget: steady wind"),
+    row<Number<Limit<&Limits::max_tracking_error>>>("max-tracking-error", "controller", "max_tracking_error", "NUM", "m",
+                                                    &ranges::max_tracking_error, "tracking envelope: position error"),
+    row<Number<Limit<&Limits::max_tracking_tilt>>>("max-tracking-tilt", "controller", "max_tracking_tilt", "NUM", "rad",
+                                                   &ranges::max_tracking_tilt, "tracking envelope: tilt"),
     row<Extraction>("extraction", "controller", "extraction", "paper|rigid", "", nullptr,
                     "desired roll/pitch formula (default: the plant's)"),
     row<OneOf<Field<&S::controller, &SmcConfig<double>::angle_derivatives>, kDerivatives>>(

@@ -172,6 +172,13 @@ void apply_config_text(SimOptions& s, const std::string& text, const std::string
     m << ": " << e.description();
     throw UsageError(m.str());
   }
+  // the vehicle preset first, so that the vehicle's fields override it wherever they stand
+  if (const toml::node* preset = root.at_path("vehicle.preset").node()) {
+    const Option* option = find_key("vehicle", "preset");
+    const std::string where = "--config: " + path + ":" + std::to_string(preset->source().begin.line) + ": vehicle.preset: ";
+    check_type(*option, *preset, where);
+    apply(s, *option, toml_text(*preset, where), where);
+  }
   for (const auto& [section_key, section_node] : root) {
     const std::string section(section_key.str());
     const auto line_of = [&](const toml::node& n) {
@@ -186,6 +193,7 @@ void apply_config_text(SimOptions& s, const std::string& text, const std::string
       const Option* option = find_key(section, std::string(key.str()));
       const std::string where = "--config: " + line_of(node) + section + "." + std::string(key.str()) + ": ";
       if (option == nullptr) throw UsageError(where + "unknown key (see quad_sim --help for the keys)");
+      if (section == "vehicle" && key.str() == "preset") continue;  // applied above
       check_type(*option, node, where);
       apply(s, *option, toml_text(node, where), where);
     }
@@ -200,6 +208,19 @@ std::string default_output_path(const SimOptions& o) {
 SimOptions parse_options(const std::vector<std::string>& args) {
   SimOptions s;
   apply_config_option(s, args);
+  // the vehicle preset first, so that the vehicle's fields override it wherever they stand
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string value;
+    if (args[i] == "--vehicle" && i + 1 < args.size()) {
+      value = args[i + 1];
+    } else if (args[i].rfind("--vehicle=", 0) == 0) {
+      value = args[i].substr(10);
+    } else {
+      continue;
+    }
+    apply(s, *find_option("vehicle"), value, "--vehicle: ");
+    break;
+  }
   std::set<std::string> given;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
@@ -240,7 +261,23 @@ SimOptions parse_options(const std::vector<std::string>& args) {
     apply(s, *o, value, "--" + name + ": ");
   }
   if (!(s.control_rate > 0)) s.control_rate = 1.0 / s.dt;
-  if (!s.extraction_set) s.controller.extraction = extraction_for(s.plant);
+  const bool paper_vehicle = s.vehicle_preset == "paper";
+  if (!s.plant_set) s.plant = paper_vehicle ? PlantModel::paper : PlantModel::rigid_body;
+  if (!s.rotors_set) s.rotors = s.vehicle.rotor.model;
+  if (s.design_gains) {
+    DesignSpec<double> spec;
+    spec.control_rate = s.control_rate;
+    spec.budget = s.budget;
+    const SmcLimits<double> limits = s.controller.limits;
+    const double max_integral = s.controller.limits.max_integral_accel;
+    s.controller = design_config(s.vehicle, spec);
+    const double designed_integral = s.controller.limits.max_integral_accel;
+    s.controller.limits = limits;  // the safety limits stay the user's, the integral bound is the design's
+    s.controller.limits.max_integral_accel = designed_integral > max_integral ? designed_integral : max_integral;
+  } else if (!paper_vehicle && !s.extraction_set) {
+    s.controller.extraction = AttitudeExtraction::rigid_body;
+  }
+  if (!s.extraction_set && !s.design_gains) s.controller.extraction = extraction_for(s.plant);
   return s;
 }
 

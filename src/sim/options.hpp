@@ -35,10 +35,16 @@ struct SimOptions {
   bool rotor_feedback = true;
   bool aerodynamic_friction = true;
   bool gyroscopic = true;
+  bool rotor_drag = true, inflow = true;
+  Vec3 wind_velocity = Vec3::Zero();  // m/s, inertial
   // vehicle and controller (the controller's model of the vehicle; the plant may differ)
   VehicleParams<double> vehicle = presets::paper<double>();
   SmcConfig<double> controller = presets::paper_config<double>();
   bool extraction_set = false;        // else chosen from the plant
+  std::string vehicle_preset = "paper";  // paper, crazyflie or hummingbird: applied before the vehicle's fields
+  bool plant_set = false, rotors_set = false;  // else the preset's (paper: paper plant, DC rotors)
+  bool design_gains = false;          // replace the gains by design_config() of the vehicle
+  UncertaintyBudget<double> budget;   // for --design-gains and the design check
   // initial state
   Vec3 initial_position = Vec3::Zero();
   Vec3 initial_velocity = Vec3::Zero();

@@ -79,6 +79,12 @@ void check_scenario(const SimOptions& o) {
     throw UsageError(std::string("--mass-error/--inertia-error: the plant's vehicle is not physical: ") + e);
   }
   if (const char* e = validate(o.controller)) throw UsageError(std::string("controller parameters: ") + e);
+  {
+    PlantConfig<double> plant;
+    plant.vehicle = o.vehicle;
+    plant.rotors = o.rotors;
+    if (const char* e = validate(plant)) throw UsageError(std::string("--rotors: ") + e);
+  }
   const double control_period = 1.0 / o.control_rate;
   LoopConfig<double> loop;
   const LoopConfigError e = make_loop_config(0.0, o.dt, control_period, o.duration, loop);
@@ -120,6 +126,9 @@ RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
   config.gyroscopic = o.gyroscopic;
   config.wind_force = o.wind_force;
   config.disturbance_torque = o.disturbance_torque;
+  config.wind_velocity = o.wind_velocity;
+  config.aerodynamics.rotor_drag = o.rotor_drag;
+  config.aerodynamics.inflow = o.inflow;
   Plant<double> plant(config);
   SlidingModeController<double> controller(o.vehicle, o.controller);
   const ScenarioReference reference = make_reference(o);
@@ -179,7 +188,9 @@ std::string summary_text(const SimOptions& o, const RunResult& r) {
   std::ostringstream t;
   const auto n = [](double v) { return format_number(std::round(v * 1e9) / 1e9); };
   t << "quad_sim: " << trajectory_name(o.trajectory) << ", " << (o.plant == PlantModel::paper ? "paper" : "rigid")
-    << " plant, " << (o.rotors == RotorModel::ideal ? "ideal" : "dc") << " rotors, " << n(double(s.steps) * o.dt)
+    << " plant, "
+    << (o.rotors == RotorModel::ideal ? "ideal" : o.rotors == RotorModel::dc_motor ? "dc" : "first-order") << " rotors, "
+    << o.vehicle_preset << " vehicle" << (o.design_gains ? ", designed gains" : "") << ", " << n(double(s.steps) * o.dt)
     << " s flown at dt " << n(o.dt) << " s, control " << n(o.control_rate) << " Hz\n";
   if (s.error_samples > 0) {
     t << "  position error (t >= " << n(o.settle_time) << " s): RMS " << n(s.rms_position) << " m, max "

@@ -58,7 +58,9 @@ constexpr Range thrust_coeff = positive(1e9), drag_coeff = positive(1e9), motor_
                 voltage_max = positive(1e9);
 constexpr Range rotor_inertia = non_negative(1e9), friction_const = non_negative(1e9),
                 friction_lin = non_negative(1e9), friction_quad = non_negative(1e9);
-constexpr Range time_constant = positive(10), speed_min = non_negative(1e6), speed_max = positive(1e6),
+// 0 where the model has none (a DC motor's time constant and speed range); validate() asks for > 0
+// where it has
+constexpr Range time_constant = non_negative(10), speed_min = non_negative(1e6), speed_max = non_negative(1e6),
                 thrust_curve = non_negative(1), rotor_drag_coeff = non_negative(1e3), inflow_coeff = non_negative(1e3);
 }  // namespace ranges
 
@@ -148,10 +150,10 @@ const char* validate_dc_motor(const RotorParams<Scalar>& r) {
 /// Names the first invalid first-order (or ideal) motor constant, or nullptr.
 template <class Scalar>
 const char* validate_speed_range(const RotorParams<Scalar>& r, bool with_time_constant) {
-  if (with_time_constant && !ranges::time_constant.contains(r.time_constant)) {
+  if (with_time_constant && !(ranges::time_constant.contains(r.time_constant) && r.time_constant > Scalar(0))) {
     return "rotor.time_constant must be in (0, 10] s";
   }
-  if (!ranges::speed_max.contains(r.speed_max)) return "rotor.speed_max must be in (0, 1e6] rad/s";
+  if (!(ranges::speed_max.contains(r.speed_max) && r.speed_max > Scalar(0))) return "rotor.speed_max must be in (0, 1e6] rad/s";
   if (!ranges::speed_min.contains(r.speed_min)) return "rotor.speed_min must be in [0, 1e6] rad/s";
   if (!(r.speed_min < r.speed_max)) return "rotor.speed_min must be below rotor.speed_max";
   return nullptr;
