@@ -27,6 +27,16 @@ target_include_directories(quadsmc INTERFACE
 target_link_libraries(quadsmc INTERFACE Eigen3::Eigen)
 target_compile_features(quadsmc INTERFACE cxx_std_17)
 
+# The C API (include/quadsmc/c/quadsmc.h): its one C++ source is compiled into whatever links
+# quadsmc::c, with that target's compiler and flags.
+add_library(quadsmc_c INTERFACE)
+add_library(quadsmc::c ALIAS quadsmc_c)
+target_sources(quadsmc_c INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/c_api/quadsmc_c.cpp>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_DATADIR}/quadsmc/c_api/quadsmc_c.cpp>)
+target_link_libraries(quadsmc_c INTERFACE quadsmc)
+set_target_properties(quadsmc_c PROPERTIES EXPORT_NAME c)
+
 if(QUADSMC_TOP_LEVEL)
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -92,7 +102,8 @@ endif()
 if(QUADSMC_INSTALL)
   include(CMakePackageConfigHelpers)
   install(DIRECTORY include/quadsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(TARGETS quadsmc EXPORT quadsmcTargets)
+  install(FILES src/c_api/quadsmc_c.cpp DESTINATION ${CMAKE_INSTALL_DATADIR}/quadsmc/c_api)
+  install(TARGETS quadsmc quadsmc_c EXPORT quadsmcTargets)
   set(QUADSMC_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/quadsmc)
   install(EXPORT quadsmcTargets NAMESPACE quadsmc:: DESTINATION ${QUADSMC_CMAKE_DIR})
   configure_package_config_file(cmake/quadsmcConfig.cmake.in

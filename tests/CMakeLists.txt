@@ -15,6 +15,17 @@ target_link_libraries(quadsmc_tests PRIVATE quadsmc::quadsmc quadsmc_warnings qu
 target_include_directories(quadsmc_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # the benchmark's yardsticks
 catch_discover_tests(quadsmc_tests PROPERTIES ${QUADSMC_CATCH_PROPERTIES})
 
+# The C API from C: a C99 program (strict, warnings as errors) flies the closed loop through it
+# and compares every output with the C++ API's (reference.cpp).
+enable_language(C)
+add_executable(quadsmc_c_api_test c_api/c_api_test.c c_api/reference.cpp)
+target_link_libraries(quadsmc_c_api_test PRIVATE quadsmc::c m)
+set_source_files_properties(c_api/c_api_test.c PROPERTIES COMPILE_OPTIONS "-std=c99;-Wall;-Wextra;-pedantic;-Werror")
+set_source_files_properties(c_api/reference.cpp PROPERTIES COMPILE_OPTIONS "${QUADSMC_STRICT_WARNINGS};-Werror")
+target_compile_options(quadsmc_c_api_test PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${QUADSMC_STRICT_WARNINGS};-Werror>)
+add_test(NAME c_api_from_c99_bit_identical_to_cpp COMMAND quadsmc_c_api_test)
+set_tests_properties(c_api_from_c99_bit_identical_to_cpp PROPERTIES PASS_REGULAR_EXPRESSION "passed: 0 failures")
+
 # Its own executable: it replaces the global operator new.
 add_executable(quadsmc_no_alloc_tests test_no_alloc.cpp)
 target_link_libraries(quadsmc_no_alloc_tests PRIVATE quadsmc::quadsmc quadsmc_warnings quadsmc_test_main)

@@ -1,0 +1,409 @@
+// quadsmc C API (include/quadsmc/c/quadsmc.h): plain C structs in and out of the C++ controller.
+// Compile this one file with the host's C++17 compiler; it uses only the firmware-facing headers,
+// allocates nothing (the controller is built in the caller's storage) and lets no exception out.
+#include "quadsmc/c/quadsmc.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <new>
+#include <type_traits>
+
+#include "quadsmc/firmware.hpp"
+
+namespace {
+
+using namespace quadsmc;
+
+static_assert(QUADSMC_STATUS_CONFIG_INVALID == status_config_invalid &&
+                  QUADSMC_STATUS_STATE_NONFINITE == status_state_nonfinite &&
+                  QUADSMC_STATUS_SETPOINT_NONFINITE == status_setpoint_nonfinite &&
+                  QUADSMC_STATUS_DT_INVALID == status_dt_invalid && QUADSMC_STATUS_TILT_LIMITED == status_tilt_limited &&
+                  QUADSMC_STATUS_VERTICAL_ACCEL_LIMITED == status_vertical_accel_limited &&
+                  QUADSMC_STATUS_THRUST_TILT_LIMITED == status_thrust_tilt_limited &&
+                  QUADSMC_STATUS_ATTITUDE_SINGULAR == status_attitude_singular &&
+                  QUADSMC_STATUS_THRUST_SATURATED == status_thrust_saturated &&
+                  QUADSMC_STATUS_ROLL_PITCH_SATURATED == status_roll_pitch_saturated &&
+                  QUADSMC_STATUS_YAW_SATURATED == status_yaw_saturated &&
+                  QUADSMC_STATUS_ROTOR_FEEDBACK_INVALID == status_rotor_feedback_invalid &&
+                  QUADSMC_STATUS_INTERNAL_NONFINITE == status_internal_nonfinite &&
+                  QUADSMC_STATUS_STATE_OUT_OF_RANGE == status_state_out_of_range &&
+                  QUADSMC_STATUS_SETPOINT_OUT_OF_RANGE == status_setpoint_out_of_range &&
+                  QUADSMC_STATUS_TRACKING_LOST == status_tracking_lost &&
+                  QUADSMC_STATUS_FALLBACK_MASK == status_fallback_mask,
+              "the C status bits are the C++ ones");
+static_assert(QUADSMC_CONVERSION_QUATERNION_INVALID == conversion_quaternion_invalid &&
+                  QUADSMC_CONVERSION_ATTITUDE_SINGULAR == conversion_attitude_singular,
+              "the C conversion bits are the C++ ones");
+
+constexpr std::uint32_t kMagic = 0x51534D43u;  // "QSMC": the storage holds an initialised controller
+
+// What the caller's storage holds.
+template <class Scalar>
+struct Instance {
+  std::uint32_t magic;
+  FrameConvention convention;
+  SlidingModeController<Scalar> controller;
+};
+
+// The C types of one scalar.
+template <class Scalar>
+struct CTypes;
+template <>
+struct CTypes<float> {
+  using Vehicle = quadsmc_vehicle_f;
+  using Config = quadsmc_config_f;
+  using State = quadsmc_state_f;
+  using SetpointC = quadsmc_setpoint_f;
+  using Output = quadsmc_output_f;
+  using Storage = quadsmc_controller_f;
+};
+template <>
+struct CTypes<double> {
+  using Vehicle = quadsmc_vehicle_d;
+  using Config = quadsmc_config_d;
+  using State = quadsmc_state_d;
+  using SetpointC = quadsmc_setpoint_d;
+  using Output = quadsmc_output_d;
+  using Storage = quadsmc_controller_d;
+};
+static_assert(sizeof(Instance<float>) <= sizeof(quadsmc_controller_f) &&
+                  alignof(Instance<float>) <= alignof(quadsmc_controller_f),
+              "QUADSMC_CONTROLLER_F_SIZE is too small for this build: raise it in quadsmc.h");
+static_assert(sizeof(Instance<double>) <= sizeof(quadsmc_controller_d) &&
+                  alignof(Instance<double>) <= alignof(quadsmc_controller_d),
+              "QUADSMC_CONTROLLER_D_SIZE is too small for this build: raise it in quadsmc.h");
+
+template <class Scalar, std::size_t N>
+Eigen::Matrix<Scalar, int(N), 1> vector_of(const Scalar (&a)[N]) {
+  Eigen::Matrix<Scalar, int(N), 1> v;
+  for (std::size_t i = 0; i < N; ++i) v[Eigen::Index(i)] = a[i];
+  return v;
+}
+template <class Scalar, std::size_t N>
+void copy_to(Scalar (&a)[N], const Eigen::Matrix<Scalar, int(N), 1>& v) {
+  for (std::size_t i = 0; i < N; ++i) a[i] = v[Eigen::Index(i)];
+}
+
+// ---- enumerations: C ints to C++ enums, refusing unknown values ----
+
+template <class Enum>
+bool enum_of(int value, int count, Enum& out) {
+  if (value < 0 || value >= count) return false;
+  out = static_cast<Enum>(value);
+  return true;
+}
+bool rotor_model_of(int v, RotorModel& out) {  // the C numbering is the C++ enum's
+  return enum_of(v, 3, out);
+}
+int c_rotor_model(RotorModel m) { return static_cast<int>(m); }
+static_assert(static_cast<int>(RotorModel::ideal) == QUADSMC_ROTOR_IDEAL &&
+                  static_cast<int>(RotorModel::dc_motor) == QUADSMC_ROTOR_DC_MOTOR &&
+                  static_cast<int>(RotorModel::first_order) == QUADSMC_ROTOR_FIRST_ORDER &&
+                  static_cast<int>(AirframeLayout::plus) == QUADSMC_AIRFRAME_PLUS &&
+                  static_cast<int>(AirframeLayout::x) == QUADSMC_AIRFRAME_X &&
+                  static_cast<int>(AirframeLayout::custom) == QUADSMC_AIRFRAME_CUSTOM &&
+                  static_cast<int>(SwitchingFunction::sign) == QUADSMC_SWITCHING_SIGN &&
+                  static_cast<int>(SwitchingFunction::saturation) == QUADSMC_SWITCHING_SATURATION &&
+                  static_cast<int>(SwitchingFunction::tanh) == QUADSMC_SWITCHING_TANH &&
+                  static_cast<int>(AttitudeExtraction::paper_model) == QUADSMC_EXTRACTION_PAPER_MODEL &&
+                  static_cast<int>(AttitudeExtraction::rigid_body) == QUADSMC_EXTRACTION_RIGID_BODY &&
+                  static_cast<int>(DesiredAngleDerivatives::zero) == QUADSMC_ANGLE_DERIVATIVES_ZERO &&
+                  static_cast<int>(DesiredAngleDerivatives::command_filter) == QUADSMC_ANGLE_DERIVATIVES_COMMAND_FILTER,
+              "the C enumeration values are the C++ ones");
+
+// ---- vehicle ----
+
+template <class Scalar>
+void to_c(const VehicleParams<Scalar>& v, typename CTypes<Scalar>::Vehicle& c) {
+  c.mass = v.mass;
+  c.arm_length = v.arm_length;
+  c.gravity = v.gravity;
+  copy_to(c.inertia, v.inertia);
+  copy_to(c.rotational_friction, v.rotational_friction);
+  copy_to(c.translational_drag, v.translational_drag);
+  const RotorParams<Scalar>& r = v.rotor;
+  c.rotor = {r.thrust_coeff,  r.drag_coeff,    r.rotor_inertia,  r.motor_gain,        r.friction_const,
+             r.friction_lin,  r.friction_quad, r.voltage_max,    c_rotor_model(r.model), r.time_constant,
+             r.speed_min,     r.speed_max,     r.thrust_curve,   r.rotor_drag_coeff,  r.inflow_coeff};
+  c.airframe.layout = static_cast<int>(v.airframe.layout);
+  copy_to(c.airframe.rotor_x, v.airframe.rotor_x);
+  copy_to(c.airframe.rotor_y, v.airframe.rotor_y);
+  copy_to(c.airframe.spin, v.airframe.spin);
+  copy_to(c.airframe.thrust_scale, v.airframe.thrust_scale);
+  copy_to(c.airframe.drag_scale, v.airframe.drag_scale);
+  c.airframe.rotor_height = v.airframe.rotor_height;
+}
+
+template <class Scalar>
+bool from_c(const typename CTypes<Scalar>::Vehicle& c, VehicleParams<Scalar>& v) {
+  v.mass = c.mass;
+  v.arm_length = c.arm_length;
+  v.gravity = c.gravity;
+  v.inertia = vector_of(c.inertia);
+  v.rotational_friction = vector_of(c.rotational_friction);
+  v.translational_drag = vector_of(c.translational_drag);
+  RotorParams<Scalar>& r = v.rotor;
+  r.thrust_coeff = c.rotor.thrust_coeff;
+  r.drag_coeff = c.rotor.drag_coeff;
+  r.rotor_inertia = c.rotor.rotor_inertia;
+  r.motor_gain = c.rotor.motor_gain;
+  r.friction_const = c.rotor.friction_const;
+  r.friction_lin = c.rotor.friction_lin;
+  r.friction_quad = c.rotor.friction_quad;
+  r.voltage_max = c.rotor.voltage_max;
+  r.time_constant = c.rotor.time_constant;
+  r.speed_min = c.rotor.speed_min;
+  r.speed_max = c.rotor.speed_max;
+  r.thrust_curve = c.rotor.thrust_curve;
+  r.rotor_drag_coeff = c.rotor.rotor_drag_coeff;
+  r.inflow_coeff = c.rotor.inflow_coeff;
+  v.airframe.rotor_x = vector_of(c.airframe.rotor_x);
+  v.airframe.rotor_y = vector_of(c.airframe.rotor_y);
+  v.airframe.spin = vector_of(c.airframe.spin);
+  v.airframe.thrust_scale = vector_of(c.airframe.thrust_scale);
+  v.airframe.drag_scale = vector_of(c.airframe.drag_scale);
+  v.airframe.rotor_height = c.airframe.rotor_height;
+  return rotor_model_of(c.rotor.model, r.model) && enum_of(c.airframe.layout, 3, v.airframe.layout);
+}
+
+// ---- configuration ----
+
+template <class Scalar>
+void to_c(const SmcConfig<Scalar>& s, typename CTypes<Scalar>::Config& c) {
+  const SmcGains<Scalar>& g = s.gains;
+  copy_to(c.lambda, g.lambda);
+  copy_to(c.k, g.k);
+  copy_to(c.boundary_layer, g.boundary_layer);
+  copy_to(c.integral_gain, g.integral_gain);
+  c.switching = static_cast<int>(g.switching);
+  c.command_filter_frequency = g.command_filter_frequency;
+  c.rotor_speed_gain = g.rotor_speed_gain;
+  const SmcLimits<Scalar>& l = s.limits;
+  c.max_tilt = l.max_tilt;
+  c.min_vertical_accel = l.min_vertical_accel;
+  c.min_thrust_cosine = l.min_thrust_cosine;
+  c.max_dt = l.max_dt;
+  c.max_integral_accel = l.max_integral_accel;
+  c.max_tracking_error = l.max_tracking_error;
+  c.max_tracking_tilt = l.max_tracking_tilt;
+  c.max_position = l.max_position;
+  c.max_speed = l.max_speed;
+  c.max_angle = l.max_angle;
+  c.max_rate = l.max_rate;
+  c.extraction = static_cast<int>(s.extraction);
+  c.angle_derivatives = static_cast<int>(s.angle_derivatives);
+  c.rotor_drag_feedforward = s.rotor_drag_feedforward ? 1 : 0;
+  c.command_filter_lead = s.command_filter_lead ? 1 : 0;
+  c.integral_thrust_scaling = s.integral_thrust_scaling ? 1 : 0;
+}
+
+template <class Scalar>
+bool from_c(const typename CTypes<Scalar>::Config& c, SmcConfig<Scalar>& s) {
+  SmcGains<Scalar>& g = s.gains;
+  g.lambda = vector_of(c.lambda);
+  g.k = vector_of(c.k);
+  g.boundary_layer = vector_of(c.boundary_layer);
+  g.integral_gain = vector_of(c.integral_gain);
+  g.command_filter_frequency = c.command_filter_frequency;
+  g.rotor_speed_gain = c.rotor_speed_gain;
+  SmcLimits<Scalar>& l = s.limits;
+  l.max_tilt = c.max_tilt;
+  l.min_vertical_accel = c.min_vertical_accel;
+  l.min_thrust_cosine = c.min_thrust_cosine;
+  l.max_dt = c.max_dt;
+  l.max_integral_accel = c.max_integral_accel;
+  l.max_tracking_error = c.max_tracking_error;
+  l.max_tracking_tilt = c.max_tracking_tilt;
+  l.max_position = c.max_position;
+  l.max_speed = c.max_speed;
+  l.max_angle = c.max_angle;
+  l.max_rate = c.max_rate;
+  s.rotor_drag_feedforward = c.rotor_drag_feedforward != 0;
+  s.command_filter_lead = c.command_filter_lead != 0;
+  s.integral_thrust_scaling = c.integral_thrust_scaling != 0;
+  return enum_of(c.switching, 3, g.switching) && enum_of(c.extraction, 2, s.extraction) &&
+         enum_of(c.angle_derivatives, 2, s.angle_derivatives);
+}
+
+template <class Scalar>
+int vehicle_preset(typename CTypes<Scalar>::Vehicle* out, int preset) {
+  if (out == nullptr) return QUADSMC_ERROR_NULL;
+  switch (preset) {
+    case QUADSMC_PRESET_PAPER: to_c(presets::paper<Scalar>(), *out); return QUADSMC_OK;
+    case QUADSMC_PRESET_CRAZYFLIE: to_c(presets::crazyflie<Scalar>(), *out); return QUADSMC_OK;
+    case QUADSMC_PRESET_HUMMINGBIRD: to_c(presets::hummingbird<Scalar>(), *out); return QUADSMC_OK;
+    default: return QUADSMC_ERROR_ARGUMENT;
+  }
+}
+
+template <class Scalar>
+int config_preset(typename CTypes<Scalar>::Config* out, int preset, Scalar control_rate) {
+  if (out == nullptr) return QUADSMC_ERROR_NULL;
+  if (!(control_rate > Scalar(0) && control_rate <= Scalar(1e6))) return QUADSMC_ERROR_ARGUMENT;
+  switch (preset) {
+    // the paper's gains with the rigid-body tilt: a physical vehicle's
+    case QUADSMC_PRESET_PAPER: to_c(presets::paper_config<Scalar>(AttitudeExtraction::rigid_body), *out); return QUADSMC_OK;
+    case QUADSMC_PRESET_CRAZYFLIE: to_c(presets::crazyflie_config<Scalar>(control_rate), *out); return QUADSMC_OK;
+    case QUADSMC_PRESET_HUMMINGBIRD: to_c(presets::hummingbird_config<Scalar>(control_rate), *out); return QUADSMC_OK;
+    default: return QUADSMC_ERROR_ARGUMENT;
+  }
+}
+
+template <class Scalar>
+int config_design(typename CTypes<Scalar>::Config* out, const typename CTypes<Scalar>::Vehicle* vehicle,
+                  Scalar control_rate, Scalar budget_mass, Scalar budget_inertia, Scalar budget_wind) {
+  if (out == nullptr || vehicle == nullptr) return QUADSMC_ERROR_NULL;
+  VehicleParams<Scalar> v;
+  if (!from_c<Scalar>(*vehicle, v)) return QUADSMC_ERROR_ARGUMENT;
+  if (validate(v) != nullptr) return QUADSMC_ERROR_VEHICLE;
+  DesignSpec<Scalar> spec;
+  spec.control_rate = control_rate;
+  spec.budget = {budget_mass, budget_inertia, budget_wind};
+  if (!(control_rate > Scalar(0) && control_rate <= Scalar(1e6)) || !(budget_mass >= Scalar(0) && budget_mass <= Scalar(0.8)) ||
+      !(budget_inertia >= Scalar(0) && budget_inertia <= Scalar(0.8)) ||
+      !(budget_wind >= Scalar(0) && budget_wind <= Scalar(100))) {
+    return QUADSMC_ERROR_ARGUMENT;
+  }
+  to_c(design_config(v, spec), *out);
+  return QUADSMC_OK;
+}
+
+template <class Scalar>
+Instance<Scalar>* instance_of(typename CTypes<Scalar>::Storage* storage) {
+  if (storage == nullptr) return nullptr;
+  std::uint32_t magic;  // read as bytes: the storage may hold no instance yet
+  std::memcpy(&magic, storage->storage.bytes, sizeof magic);
+  return magic == kMagic ? std::launder(reinterpret_cast<Instance<Scalar>*>(storage->storage.bytes)) : nullptr;
+}
+
+template <class Scalar>
+int init(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar>::Vehicle* vehicle,
+         const typename CTypes<Scalar>::Config* config, int convention, const char** message) {
+  const char* unused = nullptr;
+  const char*& why = message != nullptr ? *message : unused;
+  why = "ok";
+  if (storage == nullptr || vehicle == nullptr || config == nullptr) {
+    why = "quadsmc_init: a pointer argument is NULL";
+    return QUADSMC_ERROR_NULL;
+  }
+  // an instance only after everything is checked: a failed init leaves update's safe zeros
+  const std::uint32_t no_instance = 0;
+  std::memcpy(storage->storage.bytes, &no_instance, sizeof no_instance);
+  FrameConvention frames;
+  if (!enum_of(convention, 2, frames)) {
+    why = "frame_convention must be QUADSMC_FRAME_ENU_FLU or QUADSMC_FRAME_NED_FRD";
+    return QUADSMC_ERROR_ARGUMENT;
+  }
+  VehicleParams<Scalar> v;
+  SmcConfig<Scalar> c;
+  if (!from_c<Scalar>(*vehicle, v)) {
+    why = "vehicle.rotor.model or vehicle.airframe.layout is not a QUADSMC_ROTOR_* or QUADSMC_AIRFRAME_* value";
+    return QUADSMC_ERROR_ARGUMENT;
+  }
+  if (!from_c<Scalar>(*config, c)) {
+    why = "config.switching, extraction or angle_derivatives is not a QUADSMC_* value";
+    return QUADSMC_ERROR_ARGUMENT;
+  }
+  if (const char* e = validate(v)) {
+    why = e;
+    return QUADSMC_ERROR_VEHICLE;
+  }
+  if (const char* e = validate(c)) {
+    why = e;
+    return QUADSMC_ERROR_CONFIG;
+  }
+  Instance<Scalar>* instance = ::new (static_cast<void*>(storage->storage.bytes)) Instance<Scalar>{0, frames, {v, c}};
+  instance->magic = kMagic;
+  return QUADSMC_OK;
+}
+
+template <class Scalar>
+void update(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar>::State* state,
+            const typename CTypes<Scalar>::SetpointC* setpoint, Scalar dt, typename CTypes<Scalar>::Output* output) {
+  if (output == nullptr) return;
+  Instance<Scalar>* instance = instance_of<Scalar>(storage);
+  ControlOutput<Scalar> out;
+  if (instance == nullptr || state == nullptr || setpoint == nullptr) {
+    out.status = status_config_invalid;  // nothing to fly: motors off
+    output->conversion_status = 0;
+  } else {
+    const FrameConvention frames = instance->convention;
+    EstimatorState<Scalar> estimate;
+    estimate.position_W = vector_of(state->position);
+    estimate.velocity_W = vector_of(state->velocity);
+    estimate.q_WB = {state->quaternion[0], state->quaternion[1], state->quaternion[2], state->quaternion[3]};
+    estimate.rate_B = vector_of(state->body_rate);
+    const ConvertedState<Scalar> converted = from_estimator(estimate, frames);
+    Setpoint<Scalar> sp;
+    sp.position = vector_of(setpoint->position);
+    sp.velocity = vector_of(setpoint->velocity);
+    sp.acceleration = vector_of(setpoint->acceleration);
+    sp.yaw = setpoint->yaw;
+    sp.yaw_rate = setpoint->yaw_rate;
+    sp.yaw_accel = setpoint->yaw_accel;
+    if (frames == FrameConvention::ned_frd) {  // NED world to ENU; yaw from north, clockwise, to from east
+      sp.position = detail::swap_world(sp.position);
+      sp.velocity = detail::swap_world(sp.velocity);
+      sp.acceleration = detail::swap_world(sp.acceleration);
+      sp.yaw = Scalar(0.5) * pi<Scalar>() - sp.yaw;
+      sp.yaw_rate = -sp.yaw_rate;
+      sp.yaw_accel = -sp.yaw_accel;
+    }
+    instance->controller.update(out, converted.state, sp, dt, nullptr);
+    out.torque = body_vector_to(frames, out.torque);
+    out.torque_request = body_vector_to(frames, out.torque_request);
+    output->conversion_status = converted.status;
+  }
+  output->thrust = out.thrust;
+  copy_to(output->torque, out.torque);
+  output->thrust_request = out.thrust_request;
+  copy_to(output->torque_request, out.torque_request);
+  copy_to(output->rotor_speed, out.rotor_speed);
+  copy_to(output->voltage, out.voltage);
+  copy_to(output->motor_command, out.motor_command);
+  copy_to(output->surface, out.surface);
+  output->status = out.status;
+}
+
+template <class Scalar>
+void reset(typename CTypes<Scalar>::Storage* storage) {
+  if (Instance<Scalar>* instance = instance_of<Scalar>(storage)) instance->controller.reset();
+}
+
+}  // namespace
+
+extern "C" {
+
+int quadsmc_vehicle_preset_f(quadsmc_vehicle_f* vehicle, int preset) { return vehicle_preset<float>(vehicle, preset); }
+int quadsmc_vehicle_preset_d(quadsmc_vehicle_d* vehicle, int preset) { return vehicle_preset<double>(vehicle, preset); }
+int quadsmc_config_preset_f(quadsmc_config_f* config, int preset, float rate) { return config_preset<float>(config, preset, rate); }
+int quadsmc_config_preset_d(quadsmc_config_d* config, int preset, double rate) { return config_preset<double>(config, preset, rate); }
+int quadsmc_config_design_f(quadsmc_config_f* config, const quadsmc_vehicle_f* vehicle, float rate, float mass,
+                            float inertia, float wind) {
+  return config_design<float>(config, vehicle, rate, mass, inertia, wind);
+}
+int quadsmc_config_design_d(quadsmc_config_d* config, const quadsmc_vehicle_d* vehicle, double rate, double mass,
+                            double inertia, double wind) {
+  return config_design<double>(config, vehicle, rate, mass, inertia, wind);
+}
+int quadsmc_init_f(quadsmc_controller_f* controller, const quadsmc_vehicle_f* vehicle, const quadsmc_config_f* config,
+                   int frame_convention, const char** message) {
+  return init<float>(controller, vehicle, config, frame_convention, message);
+}
+int quadsmc_init_d(quadsmc_controller_d* controller, const quadsmc_vehicle_d* vehicle, const quadsmc_config_d* config,
+                   int frame_convention, const char** message) {
+  return init<double>(controller, vehicle, config, frame_convention, message);
+}
+void quadsmc_update_f(quadsmc_controller_f* controller, const quadsmc_state_f* state, const quadsmc_setpoint_f* setpoint,
+                      float dt, quadsmc_output_f* output) {
+  update<float>(controller, state, setpoint, dt, output);
+}
+void quadsmc_update_d(quadsmc_controller_d* controller, const quadsmc_state_d* state, const quadsmc_setpoint_d* setpoint,
+                      double dt, quadsmc_output_d* output) {
+  update<double>(controller, state, setpoint, dt, output);
+}
+void quadsmc_reset_f(quadsmc_controller_f* controller) { reset<float>(controller); }
+void quadsmc_reset_d(quadsmc_controller_d* controller) { reset<double>(controller); }
+
+}  // extern "C"

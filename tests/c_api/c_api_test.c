@@ -1,0 +1,214 @@
+/* The C API from C99: flies a closed loop through quadsmc_update_f/_d, in ENU/FLU and in NED/FRD,
+ * and checks every output bit for bit against the C++ API on the same inputs (reference.cpp);
+ * then feeds the bad inputs of the C++ tests and checks that the status is the C++ one. Exit 0
+ * when everything matches. Compiled as C99 with -Wall -Wextra -pedantic -Werror. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "quadsmc/c/quadsmc.h"
+#include "reference.hpp"
+
+static int g_failures = 0;
+
+#define CHECK(cond, ...)                 \
+  do {                                   \
+    if (!(cond)) {                       \
+      ++g_failures;                      \
+      fprintf(stderr, "FAILED: ");       \
+      fprintf(stderr, __VA_ARGS__);      \
+      fprintf(stderr, "\n");             \
+    }                                    \
+  } while (0)
+
+/* A rigid body in the host's frames, flown on the controller's thrust and torques (ideal
+ * rotors), Euler steps of 1 ms: it only has to give the controller realistic inputs. */
+#define QUADSMC_TEST_FLIGHT(S, T)                                                                        \
+  static int same_##S(const quadsmc_output_##S* a, const quadsmc_output_##S* b) {                         \
+    return memcmp(a, b, sizeof *a) == 0;                                                                  \
+  }                                                                                                       \
+  static void quaternion_rotate_##S(const T q[4], const T v[3], T out[3]) {                                \
+    const T w = q[0], x = q[1], y = q[2], z = q[3];                                                       \
+    out[0] = (1 - 2 * (y * y + z * z)) * v[0] + 2 * (x * y - w * z) * v[1] + 2 * (x * z + w * y) * v[2];  \
+    out[1] = 2 * (x * y + w * z) * v[0] + (1 - 2 * (x * x + z * z)) * v[1] + 2 * (y * z - w * x) * v[2];  \
+    out[2] = 2 * (x * z - w * y) * v[0] + 2 * (y * z + w * x) * v[1] + (1 - 2 * (x * x + y * y)) * v[2];  \
+  }                                                                                                       \
+  static void fly_##S(int convention) {                                                                   \
+    quadsmc_vehicle_##S vehicle;                                                                          \
+    quadsmc_config_##S config;                                                                            \
+    quadsmc_controller_##S controller;                                                                    \
+    quadsmc_state_##S state;                                                                              \
+    quadsmc_setpoint_##S setpoint;                                                                        \
+    quadsmc_output_##S out, expected;                                                                     \
+    const char* message = NULL;                                                                           \
+    const T up = convention == QUADSMC_FRAME_ENU_FLU ? (T)1 : (T)-1, dt = (T)0.001;                      \
+    const T rate = (T)500, path_rate = (T)1.2566370614359172;                                             \
+    long k, updates = 0, mismatches = 0;                                                                  \
+    T error = 0;                                                                                          \
+    CHECK(quadsmc_vehicle_preset_##S(&vehicle, QUADSMC_PRESET_CRAZYFLIE) == QUADSMC_OK, "preset");        \
+    CHECK(quadsmc_config_preset_##S(&config, QUADSMC_PRESET_CRAZYFLIE, rate) == QUADSMC_OK, "config");    \
+    CHECK(quadsmc_init_##S(&controller, &vehicle, &config, convention, &message) == QUADSMC_OK, "init: %s", \
+          message);                                                                                       \
+    reference_init_##S(QUADSMC_PRESET_CRAZYFLIE, rate, convention);                                       \
+    memset(&state, 0, sizeof state);                                                                      \
+    state.quaternion[0] = 1;                                                                              \
+    state.position[0] = 1; /* on the circle's start, 1 m up */                                           \
+    state.position[2] = up;                                                                               \
+    for (k = 0; k < 6000; ++k) {                                                                          \
+      const T t = (T)k * dt;                                                                              \
+      T force_body[3], accel[3], w_dot[3];                                                                \
+      int i;                                                                                              \
+      if (k % 2 == 0) { /* 500 Hz */                                                                      \
+        memset(&setpoint, 0, sizeof setpoint);                                                            \
+        setpoint.position[0] = (T)cos(path_rate * t);                                                     \
+        setpoint.position[1] = (T)sin(path_rate * t);                                                     \
+        setpoint.position[2] = up;                                                                        \
+        setpoint.velocity[0] = -path_rate * (T)sin(path_rate * t);                                        \
+        setpoint.velocity[1] = path_rate * (T)cos(path_rate * t);                                         \
+        setpoint.acceleration[0] = -path_rate * path_rate * (T)cos(path_rate * t);                        \
+        setpoint.acceleration[1] = -path_rate * path_rate * (T)sin(path_rate * t);                        \
+        setpoint.yaw = (T)0.3;                                                                            \
+        quadsmc_update_##S(&controller, &state, &setpoint, (T)2 * dt, &out);                              \
+        memset(&expected, 0, sizeof expected);                                                            \
+        reference_update_##S(&state, &setpoint, (T)2 * dt, &expected);                                    \
+        ++updates;                                                                                        \
+        if (!same_##S(&out, &expected)) ++mismatches;                                                     \
+      }                                                                                                   \
+      force_body[0] = 0;                                                                                  \
+      force_body[1] = 0;                                                                                  \
+      force_body[2] = up * out.thrust / vehicle.mass;                                                     \
+      quaternion_rotate_##S(state.quaternion, force_body, accel);                                         \
+      accel[2] -= up * vehicle.gravity;                                                                   \
+      for (i = 0; i < 3; ++i) {                                                                           \
+        const int j = (i + 1) % 3, l = (i + 2) % 3;                                                      \
+        const T* w = state.body_rate;                                                                     \
+        const T* in = vehicle.inertia;                                                                    \
+        w_dot[i] = (out.torque[i] - (w[j] * in[l] * w[l] - w[l] * in[j] * w[j])) / in[i];                 \
+      }                                                                                                   \
+      {                                                                                                   \
+        const T* q = state.quaternion;                                                                    \
+        const T* w = state.body_rate;                                                                     \
+        const T q_dot[4] = {(T)0.5 * (-q[1] * w[0] - q[2] * w[1] - q[3] * w[2]),                          \
+                            (T)0.5 * (q[0] * w[0] + q[2] * w[2] - q[3] * w[1]),                           \
+                            (T)0.5 * (q[0] * w[1] - q[1] * w[2] + q[3] * w[0]),                           \
+                            (T)0.5 * (q[0] * w[2] + q[1] * w[1] - q[2] * w[0])};                          \
+        T norm = 0;                                                                                       \
+        for (i = 0; i < 4; ++i) {                                                                         \
+          state.quaternion[i] += dt * q_dot[i];                                                           \
+          norm += state.quaternion[i] * state.quaternion[i];                                              \
+        }                                                                                                 \
+        norm = (T)sqrt(norm);                                                                             \
+        for (i = 0; i < 4; ++i) state.quaternion[i] /= norm;                                              \
+      }                                                                                                   \
+      for (i = 0; i < 3; ++i) {                                                                           \
+        state.position[i] += dt * state.velocity[i];                                                      \
+        state.velocity[i] += dt * accel[i];                                                               \
+        state.body_rate[i] += dt * w_dot[i];                                                              \
+      }                                                                                                   \
+    }                                                                                                     \
+    for (k = 0; k < 3; ++k) error += (state.position[k] - setpoint.position[k]) * (state.position[k] - setpoint.position[k]); \
+    error = (T)sqrt(error);                                                                               \
+    printf(#T " %s: %ld updates, %ld differ from the C++ API; final error %.4f m\n",                      \
+           convention == QUADSMC_FRAME_ENU_FLU ? "ENU/FLU" : "NED/FRD", updates, mismatches, (double)error); \
+    CHECK(mismatches == 0, #T ": outputs differ from the C++ API");                                       \
+    CHECK(error < (T)0.05, #T ": the closed loop does not track (frames mixed up?)");                     \
+  }                                                                                                       \
+  /* One bad input: the C API's output, status included, equals the C++ API's. */                       \
+  static void bad_input_##S(const char* what, quadsmc_state_##S state, quadsmc_setpoint_##S setpoint, T dt) { \
+    quadsmc_vehicle_##S vehicle;                                                                          \
+    quadsmc_config_##S config;                                                                            \
+    quadsmc_controller_##S controller;                                                                    \
+    quadsmc_output_##S out, expected;                                                                     \
+    quadsmc_vehicle_preset_##S(&vehicle, QUADSMC_PRESET_CRAZYFLIE);                                       \
+    quadsmc_config_preset_##S(&config, QUADSMC_PRESET_CRAZYFLIE, (T)500);                                 \
+    quadsmc_init_##S(&controller, &vehicle, &config, QUADSMC_FRAME_NED_FRD, NULL);                        \
+    reference_init_##S(QUADSMC_PRESET_CRAZYFLIE, (T)500, QUADSMC_FRAME_NED_FRD);                          \
+    memset(&expected, 0, sizeof expected);                                                                \
+    quadsmc_update_##S(&controller, &state, &setpoint, dt, &out);                                         \
+    reference_update_##S(&state, &setpoint, dt, &expected);                                               \
+    CHECK(out.status == expected.status, #T " %s: status %#lx, C++ %#lx", what, (unsigned long)out.status, \
+          (unsigned long)expected.status);                                                                \
+    CHECK(out.status != 0 || out.conversion_status != 0, #T " %s: no status bit set", what);             \
+    CHECK(same_##S(&out, &expected), #T " %s: outputs differ from the C++ API", what);                    \
+    CHECK(out.thrust == out.thrust && out.rotor_speed[0] == out.rotor_speed[0], #T " %s: NaN output", what); \
+  }                                                                                                       \
+  static void bad_inputs_##S(void) {                                                                      \
+    quadsmc_state_##S good, s;                                                                            \
+    quadsmc_setpoint_##S sp_good, sp;                                                                     \
+    const T nan = (T)NAN;                                                                                 \
+    memset(&good, 0, sizeof good);                                                                        \
+    good.quaternion[0] = 1;                                                                               \
+    good.position[2] = -1;                                                                                \
+    memset(&sp_good, 0, sizeof sp_good);                                                                  \
+    sp_good.position[2] = -1;                                                                             \
+    s = good; s.position[0] = nan; bad_input_##S("NaN position", s, sp_good, (T)0.002);                   \
+    s = good; s.velocity[2] = (T)INFINITY; bad_input_##S("infinite velocity", s, sp_good, (T)0.002);      \
+    s = good; s.quaternion[0] = 0; bad_input_##S("zero quaternion", s, sp_good, (T)0.002);                \
+    s = good; s.quaternion[2] = nan; bad_input_##S("NaN quaternion", s, sp_good, (T)0.002);              \
+    s = good; s.body_rate[1] = nan; bad_input_##S("NaN body rate", s, sp_good, (T)0.002);                 \
+    s = good; s.position[1] = (T)1e6; bad_input_##S("position beyond max_position", s, sp_good, (T)0.002); \
+    s = good; s.quaternion[0] = (T)0.70710678; s.quaternion[2] = (T)0.70710678;                          \
+    bad_input_##S("pitch of 90 degrees", s, sp_good, (T)0.002);                                           \
+    sp = sp_good; sp.yaw = nan; bad_input_##S("NaN setpoint yaw", good, sp, (T)0.002);                    \
+    sp = sp_good; sp.velocity[0] = (T)1e7; bad_input_##S("setpoint beyond max_speed", good, sp, (T)0.002); \
+    sp = sp_good; sp.position[2] = -10; bad_input_##S("beyond the tracking envelope", good, sp, (T)0.002); \
+    bad_input_##S("dt = 0", good, sp_good, 0);                                                            \
+    bad_input_##S("negative dt", good, sp_good, (T)-0.002);                                               \
+    bad_input_##S("NaN dt", good, sp_good, nan);                                                          \
+    bad_input_##S("dt beyond max_dt", good, sp_good, (T)1);                                               \
+  }
+
+QUADSMC_TEST_FLIGHT(f, float)
+QUADSMC_TEST_FLIGHT(d, double)
+
+static void init_errors(void) {
+  quadsmc_vehicle_f vehicle;
+  quadsmc_config_f config;
+  quadsmc_controller_f controller;
+  quadsmc_state_f state;
+  quadsmc_setpoint_f setpoint;
+  quadsmc_output_f out;
+  const char* message = NULL;
+  const char* expected = reference_vehicle_error_f(QUADSMC_PRESET_CRAZYFLIE, -1.0f);
+  quadsmc_vehicle_preset_f(&vehicle, QUADSMC_PRESET_CRAZYFLIE);
+  quadsmc_config_preset_f(&config, QUADSMC_PRESET_CRAZYFLIE, 500.0f);
+  vehicle.mass = -1.0f;
+  CHECK(quadsmc_init_f(&controller, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_VEHICLE,
+        "negative mass: not refused");
+  CHECK(expected != NULL && strcmp(message, expected) == 0, "negative mass: message '%s', C++ '%s'", message,
+        expected ? expected : "(none)");
+  /* a refused init leaves a controller that outputs zeros, motors off */
+  memset(&state, 0, sizeof state);
+  memset(&setpoint, 0, sizeof setpoint);
+  state.quaternion[0] = 1.0f;
+  quadsmc_update_f(&controller, &state, &setpoint, 0.002f, &out);
+  CHECK(out.status == QUADSMC_STATUS_CONFIG_INVALID && out.thrust == 0.0f && out.rotor_speed[0] == 0.0f,
+        "refused init: output not the zero fallback");
+  quadsmc_vehicle_preset_f(&vehicle, QUADSMC_PRESET_CRAZYFLIE);
+  config.lambda[3] = -1.0f;
+  CHECK(quadsmc_init_f(&controller, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_CONFIG &&
+            strcmp(message, "gains.lambda must be in (0, 1e4]") == 0,
+        "negative lambda: %s", message);
+  quadsmc_config_preset_f(&config, QUADSMC_PRESET_CRAZYFLIE, 500.0f);
+  CHECK(quadsmc_init_f(&controller, &vehicle, &config, 7, &message) == QUADSMC_ERROR_ARGUMENT, "frame convention 7");
+  vehicle.rotor.model = 9;
+  CHECK(quadsmc_init_f(&controller, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_ARGUMENT,
+        "rotor model 9");
+  CHECK(quadsmc_init_f(NULL, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_NULL, "NULL storage");
+  CHECK(quadsmc_vehicle_preset_f(&vehicle, 42) == QUADSMC_ERROR_ARGUMENT, "preset 42");
+  CHECK(quadsmc_config_design_f(&config, &vehicle, 500.0f, 0.9f, 0.3f, 2.0f) != QUADSMC_OK, "budget 0.9");
+  quadsmc_update_f(NULL, &state, &setpoint, 0.002f, &out);
+  CHECK(out.status == QUADSMC_STATUS_CONFIG_INVALID, "NULL controller: status %#lx", (unsigned long)out.status);
+}
+
+int main(void) {
+  fly_f(QUADSMC_FRAME_ENU_FLU);
+  fly_f(QUADSMC_FRAME_NED_FRD);
+  fly_d(QUADSMC_FRAME_ENU_FLU);
+  fly_d(QUADSMC_FRAME_NED_FRD);
+  bad_inputs_f();
+  bad_inputs_d();
+  init_errors();
+  printf("%s: %d failures\n", g_failures ? "FAILED" : "passed", g_failures);
+  return g_failures ? 1 : 0;
+}
