@@ -14,8 +14,10 @@ set(common_options -g -std=c++17 -fno-exceptions -fno-rtti -ffunction-sections -
     -fno-threadsafe-statics -Wall -Wextra -Wdouble-promotion -Werror)
 set(common_definitions EIGEN_NO_MALLOC NDEBUG EIGEN_DONT_VECTORIZE)
 
-# The controller alone, so its size, stack and symbols can be read off.
-add_library(controller OBJECT controller_tu.cpp)
+# The controller and its C API, apart, so that their size, stack and symbols can be read off;
+# the C API counts the C++ update's instructions through its profile hooks (in main.cpp).
+add_library(controller OBJECT controller_tu.cpp ${QUADSMC_ROOT}/src/c_api/quadsmc_c.cpp)
+target_compile_definitions(controller PRIVATE QUADSMC_C_PROFILE_HOOKS)
 target_include_directories(controller SYSTEM PRIVATE ${EIGEN_INCLUDE})
 target_include_directories(controller PRIVATE ${QUADSMC_ROOT}/include)
 target_compile_options(controller PRIVATE ${common_options} -fstack-usage)

@@ -1,47 +1,48 @@
-// The only quadsmc code in the image: the paper's float controller, one update per tick.
-// Firmware-facing headers only (no simulator, no iostream).
+// The flight software's side of the example: it uses quadsmc through the C API only
+// (include/quadsmc/c/quadsmc.h; src/c_api/quadsmc_c.cpp is the only quadsmc code in the image):
+// the paper's vehicle and gains, float, one update per tick.
 #include <cstring>
-#include <new>
 
-#include <quadsmc/firmware.hpp>
+#include <quadsmc/c/quadsmc.h>
 
 #include "fw_io.hpp"
 
 namespace {
-using Controller = quadsmc::SlidingModeController<float>;
-alignas(Controller) unsigned char g_storage[sizeof(Controller)];  // no heap: static storage
-Controller* g_controller = nullptr;
 // The flight loop's state lives in static storage, as in a firmware task: the stack holds
 // only what one update needs.
-quadsmc::BodyState<float> g_state;
-quadsmc::Setpoint<float> g_setpoint;
-quadsmc::Vector4<float> g_measured;
-quadsmc::ControlOutput<float> g_output;
+quadsmc_controller_f g_controller;
+quadsmc_state_f g_state;
+quadsmc_setpoint_f g_setpoint;
+quadsmc_output_f g_output;
 }  // namespace
 
 extern "C" int fw_controller_init(void) {
-  const quadsmc::VehicleParams<float> vehicle = quadsmc::presets::paper<float>();
-  g_controller = ::new (static_cast<void*>(g_storage)) Controller(vehicle, quadsmc::presets::paper_config<float>());
-  return g_controller->config_error() == nullptr ? 0 : 1;
+  quadsmc_vehicle_f vehicle;
+  quadsmc_config_f config;
+  if (quadsmc_vehicle_preset_f(&vehicle, QUADSMC_PRESET_PAPER) != QUADSMC_OK) return 1;
+  if (quadsmc_config_preset_f(&config, QUADSMC_PRESET_PAPER, 1000.0f) != QUADSMC_OK) return 1;
+  return quadsmc_init_f(&g_controller, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, nullptr) == QUADSMC_OK ? 0 : 1;
 }
 
 extern "C" void fw_controller_update(const FwInput* in, FwOutput* out) {
-  // fixed-size Eigen vectors are contiguous floats: block copies
-  std::memcpy(g_state.data(), in->state, sizeof in->state);
-  std::memcpy(g_setpoint.position.data(), in->position, sizeof in->position);
-  std::memcpy(g_setpoint.velocity.data(), in->velocity, sizeof in->velocity);
-  std::memcpy(g_setpoint.acceleration.data(), in->acceleration, sizeof in->acceleration);
+  std::memcpy(g_state.position, in->position, sizeof in->position);
+  std::memcpy(g_state.velocity, in->velocity, sizeof in->velocity);
+  std::memcpy(g_state.quaternion, in->quaternion, sizeof in->quaternion);
+  std::memcpy(g_state.body_rate, in->body_rate, sizeof in->body_rate);
+  std::memcpy(g_state.rotor_speed, in->rotor_speed, sizeof in->rotor_speed);
+  g_state.rotor_speed_valid = 1;
+  std::memcpy(g_setpoint.position, in->sp_position, sizeof in->sp_position);
+  std::memcpy(g_setpoint.velocity, in->sp_velocity, sizeof in->sp_velocity);
+  std::memcpy(g_setpoint.acceleration, in->sp_acceleration, sizeof in->sp_acceleration);
   g_setpoint.yaw = in->yaw;
   g_setpoint.yaw_rate = in->yaw_rate;
   g_setpoint.yaw_accel = in->yaw_accel;
-  std::memcpy(g_measured.data(), in->rotor_speed, sizeof in->rotor_speed);
   fw_update_begin();
-  g_controller->update(g_output, g_state, g_setpoint, in->dt, &g_measured);
+  quadsmc_update_f(&g_controller, &g_state, &g_setpoint, in->dt, &g_output);
   fw_update_end();
-  const quadsmc::ControlOutput<float>& o = g_output;
-  out->thrust = o.thrust;
-  std::memcpy(out->torque, o.torque.data(), sizeof out->torque);
-  std::memcpy(out->rotor_speed, o.rotor_speed.data(), sizeof out->rotor_speed);
-  std::memcpy(out->voltage, o.voltage.data(), sizeof out->voltage);
-  out->status = o.status;
+  out->thrust = g_output.thrust;
+  std::memcpy(out->torque, g_output.torque, sizeof out->torque);
+  std::memcpy(out->rotor_speed, g_output.rotor_speed, sizeof out->rotor_speed);
+  std::memcpy(out->voltage, g_output.voltage, sizeof out->voltage);
+  out->status = g_output.status;
 }

@@ -7,13 +7,16 @@
 extern "C" {
 
 struct FwInput {
-  float state[12];         // eq. (22): x, xdot, y, ydot, z, zdot, psi, psidot, theta, thetadot, phi, phidot
-  float position[3];       // setpoint (m)
+  float position[3];       // estimator state, ENU world (m)
   float velocity[3];       // (m/s)
-  float acceleration[3];   // (m/s^2)
+  float quaternion[4];     // w, x, y, z: FLU body to ENU world
+  float body_rate[3];      // FLU body (rad/s)
+  float rotor_speed[4];    // measured (rad/s)
+  float sp_position[3];    // setpoint (m)
+  float sp_velocity[3];    // (m/s)
+  float sp_acceleration[3];  // (m/s^2)
   float yaw, yaw_rate, yaw_accel;
   float dt;                // since the last update (s)
-  float rotor_speed[4];    // measured (rad/s)
 };
 
 struct FwOutput {
@@ -21,17 +24,19 @@ struct FwOutput {
   float torque[3];         // N m
   float rotor_speed[4];    // rad/s
   float voltage[4];        // V
-  std::uint32_t status;    // quadsmc::ControlStatus bits
+  std::uint32_t status;    // QUADSMC_STATUS_* bits
 };
 
 /// 0 when the paper preset and gains are valid (always, unless the headers change).
 int fw_controller_init(void);
 void fw_controller_update(const FwInput* in, FwOutput* out);
-/// Markers of the instruction count: empty functions called just before and after the
-/// controller's update (the host counts the instructions executed between them).
+/// Markers of the instruction count: empty functions called just before and after the C API's
+/// update (fw_update_*), and inside it just around the C++ controller's (quadsmc_c_profile_*).
 void fw_update_begin(void);
 void fw_update_end(void);
+void quadsmc_c_profile_begin(void);
+void quadsmc_c_profile_end(void);
 }
 
-constexpr int kFwInputWords = 12 + 3 + 3 + 3 + 3 + 1 + 4;
+constexpr int kFwInputWords = 3 + 3 + 4 + 3 + 4 + 3 + 3 + 3 + 3 + 1;
 constexpr int kFwOutputWords = 1 + 3 + 4 + 4 + 1;

@@ -1,4 +1,5 @@
-// Bare-metal quadsmc example for QEMU mps2-an386 (Cortex-M4F): feeds the controller the
+// Bare-metal quadsmc example for QEMU mps2-an386 (Cortex-M4F): feeds the controller, through its
+// C API, the
 // recorded inputs of a closed-loop circle (golden_inputs.inc, made by the host tool
 // quadsmc_fw_golden), prints every output as float bit patterns over semihosting, and the
 // deepest stack the updates used.
@@ -23,6 +24,8 @@ extern "C" __attribute__((noinline, used)) void fw_mark_begin() { __asm volatile
 extern "C" __attribute__((noinline, used)) void fw_mark_end() { __asm volatile("" ::: "memory"); }
 extern "C" __attribute__((noinline, used)) void fw_update_begin() { __asm volatile("" ::: "memory"); }
 extern "C" __attribute__((noinline, used)) void fw_update_end() { __asm volatile("" ::: "memory"); }
+extern "C" __attribute__((noinline, used)) void quadsmc_c_profile_begin() { __asm volatile("" ::: "memory"); }
+extern "C" __attribute__((noinline, used)) void quadsmc_c_profile_end() { __asm volatile("" ::: "memory"); }
 
 __attribute__((noinline)) void run_updates(FwOutput* outputs) {
   fw_mark_begin();

@@ -211,12 +211,14 @@ endif()
 
 # Firmware drop-in: cross-build, QEMU, host agreement, size, stack, instructions.
 add_executable(quadsmc_fw_golden firmware/golden_tool.cpp)
-target_link_libraries(quadsmc_fw_golden PRIVATE quadsmc::quadsmc quadsmc_warnings)
+target_link_libraries(quadsmc_fw_golden PRIVATE quadsmc::c quadsmc_warnings)
 target_compile_options(quadsmc_fw_golden PRIVATE -ffp-contract=off)  # as the firmware build
-# The budgets of a flight build: 512 B of stack (measured 312 B) and 1000 instructions per
-# update (measured 990, SlidingModeController::update with everything it calls). Never raise
-# them quietly.
+# The budgets of a flight build: 512 B of stack (measured 504 B through the C API), 1150
+# instructions per controller update (measured 1143, SlidingModeController::update with everything
+# it calls) and 1800 per C API update (measured 1724: the conversion from the estimator's state
+# adds 581). Never raise them quietly.
 set(QUADSMC_FW_MAX_STACK 512 CACHE STRING "stack budget of one controller update on the target (bytes)")
+set(QUADSMC_FW_MAX_INSTRUCTIONS_C_API 1800 CACHE STRING "instruction budget of one C API update on the target")
 set(QUADSMC_FW_MAX_INSTRUCTIONS 1150 CACHE STRING "instruction budget of one controller update on the target (Cortex-M4F, -O2)")
 find_program(ARM_GCC arm-none-eabi-gcc)
 find_program(QEMU_ARM qemu-system-arm)
@@ -225,6 +227,7 @@ if(ARM_GCC AND QEMU_ARM)
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/firmware
             -DGOLDEN_TOOL=$<TARGET_FILE:quadsmc_fw_golden> -DGENERATOR=${CMAKE_GENERATOR}
             -DMAX_STACK=${QUADSMC_FW_MAX_STACK} -DMAX_INSTRUCTIONS=${QUADSMC_FW_MAX_INSTRUCTIONS}
+            -DMAX_INSTRUCTIONS_C_API=${QUADSMC_FW_MAX_INSTRUCTIONS_C_API}
             -DMAX_ERROR_FULL_SCALE=1e-5
             -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/firmware_test.cmake)
   set_tests_properties(firmware_cortex_m4f_qemu PROPERTIES TIMEOUT 900)

@@ -11,6 +11,16 @@
 
 #include "quadsmc/firmware.hpp"
 
+// A firmware that counts the controller's own instructions (firmware/) defines
+// QUADSMC_C_PROFILE_HOOKS and the two functions, called just around the C++ update.
+#ifdef QUADSMC_C_PROFILE_HOOKS
+extern "C" void quadsmc_c_profile_begin(void);
+extern "C" void quadsmc_c_profile_end(void);
+#define QUADSMC_C_PROFILE(call) call
+#else
+#define QUADSMC_C_PROFILE(call)
+#endif
+
 namespace {
 
 using namespace quadsmc;
@@ -38,12 +48,18 @@ static_assert(QUADSMC_CONVERSION_QUATERNION_INVALID == conversion_quaternion_inv
 
 constexpr std::uint32_t kMagic = 0x51534D43u;  // "QSMC": the storage holds an initialised controller
 
-// What the caller's storage holds.
+// What the caller's storage holds: the controller, and the update's working values, so that they
+// live in the caller's (static) memory rather than on the stack.
 template <class Scalar>
 struct Instance {
   std::uint32_t magic;
   FrameConvention convention;
   SlidingModeController<Scalar> controller;
+  EstimatorState<Scalar> estimate = {};
+  ConvertedState<Scalar> converted = {};
+  Setpoint<Scalar> setpoint = {};
+  ControlOutput<Scalar> output = {};
+  Vector4<Scalar> measured = Vector4<Scalar>::Zero();
 };
 
 // The C types of one scalar.
@@ -270,6 +286,21 @@ int config_design(typename CTypes<Scalar>::Config* out, const typename CTypes<Sc
 }
 
 template <class Scalar>
+void write_output(const ControlOutput<Scalar>& out, std::uint32_t conversion_status,
+                  typename CTypes<Scalar>::Output& output) {
+  output.thrust = out.thrust;
+  copy_to(output.torque, out.torque);
+  output.thrust_request = out.thrust_request;
+  copy_to(output.torque_request, out.torque_request);
+  copy_to(output.rotor_speed, out.rotor_speed);
+  copy_to(output.voltage, out.voltage);
+  copy_to(output.motor_command, out.motor_command);
+  copy_to(output.surface, out.surface);
+  output.status = out.status;
+  output.conversion_status = conversion_status;
+}
+
+template <class Scalar>
 Instance<Scalar>* instance_of(typename CTypes<Scalar>::Storage* storage) {
   if (storage == nullptr) return nullptr;
   std::uint32_t magic;  // read as bytes: the storage may hold no instance yet
@@ -313,7 +344,7 @@ int init(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar
     why = e;
     return QUADSMC_ERROR_CONFIG;
   }
-  Instance<Scalar>* instance = ::new (static_cast<void*>(storage->storage.bytes)) Instance<Scalar>{0, frames, {v, c}};
+  Instance<Scalar>* instance = ::new (static_cast<void*>(storage->storage.bytes)) Instance<Scalar>{0, frames, {v, c}, {}, {}, {}, {}, Vector4<Scalar>::Zero()};
   instance->magic = kMagic;
   return QUADSMC_OK;
 }
@@ -323,47 +354,42 @@ void update(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Sca
             const typename CTypes<Scalar>::SetpointC* setpoint, Scalar dt, typename CTypes<Scalar>::Output* output) {
   if (output == nullptr) return;
   Instance<Scalar>* instance = instance_of<Scalar>(storage);
-  ControlOutput<Scalar> out;
-  if (instance == nullptr || state == nullptr || setpoint == nullptr) {
-    out.status = status_config_invalid;  // nothing to fly: motors off
-    output->conversion_status = 0;
-  } else {
-    const FrameConvention frames = instance->convention;
-    EstimatorState<Scalar> estimate;
-    estimate.position_W = vector_of(state->position);
-    estimate.velocity_W = vector_of(state->velocity);
-    estimate.q_WB = {state->quaternion[0], state->quaternion[1], state->quaternion[2], state->quaternion[3]};
-    estimate.rate_B = vector_of(state->body_rate);
-    const ConvertedState<Scalar> converted = from_estimator(estimate, frames);
-    Setpoint<Scalar> sp;
-    sp.position = vector_of(setpoint->position);
-    sp.velocity = vector_of(setpoint->velocity);
-    sp.acceleration = vector_of(setpoint->acceleration);
-    sp.yaw = setpoint->yaw;
-    sp.yaw_rate = setpoint->yaw_rate;
-    sp.yaw_accel = setpoint->yaw_accel;
-    if (frames == FrameConvention::ned_frd) {  // NED world to ENU; yaw from north, clockwise, to from east
-      sp.position = detail::swap_world(sp.position);
-      sp.velocity = detail::swap_world(sp.velocity);
-      sp.acceleration = detail::swap_world(sp.acceleration);
-      sp.yaw = Scalar(0.5) * pi<Scalar>() - sp.yaw;
-      sp.yaw_rate = -sp.yaw_rate;
-      sp.yaw_accel = -sp.yaw_accel;
-    }
-    instance->controller.update(out, converted.state, sp, dt, nullptr);
-    out.torque = body_vector_to(frames, out.torque);
-    out.torque_request = body_vector_to(frames, out.torque_request);
-    output->conversion_status = converted.status;
+  if (instance == nullptr || state == nullptr || setpoint == nullptr) {  // nothing to fly: motors off
+    std::memset(output, 0, sizeof *output);
+    output->status = status_config_invalid;
+    return;
   }
-  output->thrust = out.thrust;
-  copy_to(output->torque, out.torque);
-  output->thrust_request = out.thrust_request;
-  copy_to(output->torque_request, out.torque_request);
-  copy_to(output->rotor_speed, out.rotor_speed);
-  copy_to(output->voltage, out.voltage);
-  copy_to(output->motor_command, out.motor_command);
-  copy_to(output->surface, out.surface);
-  output->status = out.status;
+  const FrameConvention frames = instance->convention;
+  EstimatorState<Scalar>& estimate = instance->estimate;
+  estimate.position_W = vector_of(state->position);
+  estimate.velocity_W = vector_of(state->velocity);
+  estimate.q_WB = {state->quaternion[0], state->quaternion[1], state->quaternion[2], state->quaternion[3]};
+  estimate.rate_B = vector_of(state->body_rate);
+  instance->converted = from_estimator(estimate, frames);
+  Setpoint<Scalar>& sp = instance->setpoint;
+  sp.position = vector_of(setpoint->position);
+  sp.velocity = vector_of(setpoint->velocity);
+  sp.acceleration = vector_of(setpoint->acceleration);
+  sp.yaw = setpoint->yaw;
+  sp.yaw_rate = setpoint->yaw_rate;
+  sp.yaw_accel = setpoint->yaw_accel;
+  if (frames == FrameConvention::ned_frd) {  // NED world to ENU; yaw from north, clockwise, to from east
+    sp.position = detail::swap_world(sp.position);
+    sp.velocity = detail::swap_world(sp.velocity);
+    sp.acceleration = detail::swap_world(sp.acceleration);
+    sp.yaw = Scalar(0.5) * pi<Scalar>() - sp.yaw;
+    sp.yaw_rate = -sp.yaw_rate;
+    sp.yaw_accel = -sp.yaw_accel;
+  }
+  instance->measured = vector_of(state->rotor_speed);
+  ControlOutput<Scalar>& out = instance->output;
+  QUADSMC_C_PROFILE(quadsmc_c_profile_begin());
+  instance->controller.update(out, instance->converted.state, sp, dt,
+                              state->rotor_speed_valid == 1 ? &instance->measured : nullptr);
+  QUADSMC_C_PROFILE(quadsmc_c_profile_end());
+  out.torque = body_vector_to(frames, out.torque);
+  out.torque_request = body_vector_to(frames, out.torque_request);
+  write_output(out, instance->converted.status, *output);
 }
 
 template <class Scalar>

@@ -58,7 +58,8 @@ void update(Reference<Scalar>& r, const State* in, const SetpointC* sp_in, Scala
   sp.yaw = ned ? Scalar(0.5) * pi<Scalar>() - sp_in->yaw : sp_in->yaw;
   sp.yaw_rate = ned ? -sp_in->yaw_rate : sp_in->yaw_rate;
   sp.yaw_accel = ned ? -sp_in->yaw_accel : sp_in->yaw_accel;
-  const ControlOutput<Scalar> o = r.controller->update(converted.state, sp, dt);
+  const Vector4<Scalar> measured(in->rotor_speed[0], in->rotor_speed[1], in->rotor_speed[2], in->rotor_speed[3]);
+  const ControlOutput<Scalar> o = r.controller->update(converted.state, sp, dt, in->rotor_speed_valid == 1 ? &measured : nullptr);
   const Vector3<Scalar> torque = body_vector_to(r.convention, o.torque);
   const Vector3<Scalar> request = body_vector_to(r.convention, o.torque_request);
   out->thrust = o.thrust;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include <quadsmc/c/quadsmc.h>
 #include <quadsmc/quadsmc.hpp>
 
 #include "../../firmware/fw_io.hpp"
@@ -46,30 +47,39 @@ std::string output_line(int k, const ControlOutput<float>& o) {
   return line + " " + std::to_string(o.status);
 }
 
-// Writes each update's inputs as the firmware's FwInput (exact hexadecimal float literals) and
-// its host output: the controller of the closed loop, seen by the firmware's replay.
+// Writes each update's inputs as the firmware's FwInput (exact hexadecimal float literals: the
+// estimator's form of the state, as a flight stack has it) and the host's output through the same
+// C API: the controller of the closed loop, seen by the firmware's replay.
 struct RecordingController {
   using Scalar = float;
-  SlidingModeController<float>& controller;
+  quadsmc_controller_f& controller;
   std::ofstream& inputs;
   std::ofstream& expected;
   int updates = 0;
 
   void update(ControlOutput<float>& out, const BodyState<float>& state, const Setpoint<float>& sp, float dt,
               const Vector4<float>* rotor_speed) {
+    const EstimatorState<float> e = to_estimator(state, FrameConvention::enu_flu);
     FwInput in{};
-    for (int i = 0; i < 12; ++i) in.state[i] = state[i];
+    const AttitudeQuaternion<float>& q = e.q_WB;
+    const float quaternion[4] = {q.w, q.x, q.y, q.z};
     for (int i = 0; i < 3; ++i) {
-      in.position[i] = sp.position[i];
-      in.velocity[i] = sp.velocity[i];
-      in.acceleration[i] = sp.acceleration[i];
+      in.position[i] = e.position_W[i];
+      in.velocity[i] = e.velocity_W[i];
+      in.body_rate[i] = e.rate_B[i];
+      in.sp_position[i] = sp.position[i];
+      in.sp_velocity[i] = sp.velocity[i];
+      in.sp_acceleration[i] = sp.acceleration[i];
+    }
+    for (int i = 0; i < 4; ++i) {
+      in.quaternion[i] = quaternion[i];
+      in.rotor_speed[i] = (*rotor_speed)[i];
     }
     in.yaw = sp.yaw;
     in.yaw_rate = sp.yaw_rate;
     in.yaw_accel = sp.yaw_accel;
     in.dt = dt;
-    for (int i = 0; i < 4; ++i) in.rotor_speed[i] = (*rotor_speed)[i];
-    const float* fields = &in.state[0];
+    const float* fields = &in.position[0];
     static_assert(sizeof(FwInput) == kFwInputWords * sizeof(float), "FwInput is a flat list of floats");
     inputs << "{";
     for (int i = 0; i < kFwInputWords; ++i) {
@@ -78,7 +88,31 @@ struct RecordingController {
       inputs << buf;
     }
     inputs << "},\n";
-    controller.update(out, state, sp, dt, rotor_speed);
+    // the host runs what the firmware runs: the C API on the recorded input
+    quadsmc_state_f c_state{};
+    quadsmc_setpoint_f c_setpoint{};
+    std::memcpy(c_state.position, in.position, sizeof in.position);
+    std::memcpy(c_state.velocity, in.velocity, sizeof in.velocity);
+    std::memcpy(c_state.quaternion, in.quaternion, sizeof in.quaternion);
+    std::memcpy(c_state.body_rate, in.body_rate, sizeof in.body_rate);
+    std::memcpy(c_state.rotor_speed, in.rotor_speed, sizeof in.rotor_speed);
+    c_state.rotor_speed_valid = 1;
+    std::memcpy(c_setpoint.position, in.sp_position, sizeof in.sp_position);
+    std::memcpy(c_setpoint.velocity, in.sp_velocity, sizeof in.sp_velocity);
+    std::memcpy(c_setpoint.acceleration, in.sp_acceleration, sizeof in.sp_acceleration);
+    c_setpoint.yaw = in.yaw;
+    c_setpoint.yaw_rate = in.yaw_rate;
+    c_setpoint.yaw_accel = in.yaw_accel;
+    quadsmc_output_f c_out;
+    quadsmc_update_f(&controller, &c_state, &c_setpoint, in.dt, &c_out);
+    out.clear();
+    out.thrust = c_out.thrust;
+    for (int i = 0; i < 4; ++i) {
+      out.rotor_speed[i] = c_out.rotor_speed[i];
+      out.voltage[i] = c_out.voltage[i];
+    }
+    out.torque = Vector3<float>(c_out.torque[0], c_out.torque[1], c_out.torque[2]);
+    out.status = c_out.status;
     expected << output_line(updates++, out) << "\n";
   }
 };
@@ -87,8 +121,17 @@ int generate(const std::string& dir, int ticks) {
   const VehicleParams<double> vehicle = presets::paper<double>();
   PlantConfig<double> config;
   config.vehicle = vehicle;
+  config.model = PlantModel::rigid_body;  // the C API's paper preset: the rigid-body tilt
   Plant<double> plant(config);
-  SlidingModeController<float> ctl(vehicle.cast<float>(), presets::paper_config<float>());
+  quadsmc_vehicle_f c_vehicle;
+  quadsmc_config_f c_config;
+  static quadsmc_controller_f controller;
+  if (quadsmc_vehicle_preset_f(&c_vehicle, QUADSMC_PRESET_PAPER) != QUADSMC_OK ||
+      quadsmc_config_preset_f(&c_config, QUADSMC_PRESET_PAPER, 1000.0f) != QUADSMC_OK ||
+      quadsmc_init_f(&controller, &c_vehicle, &c_config, QUADSMC_FRAME_ENU_FLU, nullptr) != QUADSMC_OK) {
+    std::fprintf(stderr, "quadsmc_fw_golden: the C API refused the paper preset\n");
+    return 1;
+  }
   const Reference<double> reference;  // quad_sim's default circle: radius 1 m, 0.5 rad/s, centre (0, 0, 1)
   ClosedLoopSpec<double> spec;
   make_loop_config(0.0, 1e-3, 1e-3, double(ticks - 1) * 1e-3, spec.loop);
@@ -99,7 +142,7 @@ int generate(const std::string& dir, int ticks) {
     return 1;
   }
   inc << "// generated by quadsmc_fw_golden generate: do not edit\n";
-  RecordingController recorder{ctl, inc, expected};
+  RecordingController recorder{controller, inc, expected};
   simulate_closed_loop(spec, plant, recorder, reference, PerfectMeasurement<double>{});
   std::printf("recorded %d controller updates of the closed-loop circle\n", recorder.updates);
   return 0;

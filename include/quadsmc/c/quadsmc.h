@@ -9,7 +9,8 @@
  *   quadsmc_vehicle_S    mass, inertia, arm, rotors (quadsmc_rotor_S), airframe (quadsmc_airframe_S)
  *   quadsmc_config_S     gains, limits and choices of the controller
  *   quadsmc_state_S      the estimator's state in the host's frames: position and velocity in the
- *                        world frame, attitude quaternion (w, x, y, z, body to world), body rates
+ *                        world frame, attitude quaternion (w, x, y, z, body to world), body rates;
+ *                        optionally measured rotor speeds
  *   quadsmc_setpoint_S   position, velocity, acceleration (world frame), yaw, yaw rate, yaw
  *                        acceleration (about the world's vertical axis, as the host measures yaw)
  *   quadsmc_output_S     thrust and torques (host body frame), rotor speeds, voltages, normalised
@@ -162,6 +163,8 @@ extern "C" {
     T velocity[3];             /* world frame (m/s) */                                                 \
     T quaternion[4];           /* w, x, y, z: body to world (Hamilton) */                               \
     T body_rate[3];            /* body frame (rad/s): a gyro's rates */                                 \
+    T rotor_speed[4];          /* measured rotor speeds (rad/s), when rotor_speed_valid is 1 */         \
+    int rotor_speed_valid;     /* 1: close the DC motors' speed loop on rotor_speed; 0: feed-forward */ \
   } quadsmc_state_##S;                                                                                  \
   typedef struct {                                                                                      \
     T position[3];             /* world frame (m) */                                                   \

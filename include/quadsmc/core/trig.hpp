@@ -52,6 +52,21 @@ inline QUADSMC_ALWAYS_INLINE Scalar arctan(Scalar x) {
   return detail::arctan_not_nan(x);
 }
 
+/// atan2(y, x) in [-pi, pi] from arctan: the smaller of |y/x| and |x/y| goes to the kernel, the
+/// quadrant is added after. atan2(0, 0) = 0; NaN for NaN.
+template <class Scalar>
+inline Scalar arctan2(Scalar y, Scalar x) {
+  if (std::isnan(x) || std::isnan(y)) return x + y;
+  const Scalar half_pi = Scalar(1.57079632679489661923), pi_ = Scalar(3.14159265358979323846);
+  const Scalar ax = std::fabs(x), ay = std::fabs(y);
+  if (!(ax > Scalar(0) || ay > Scalar(0))) return std::signbit(x) ? std::copysign(pi_, y) : y;
+  if (ax >= ay) {
+    const Scalar a = detail::arctan_not_nan(y / x);
+    return x > Scalar(0) ? a : (std::signbit(y) ? a - pi_ : a + pi_);
+  }
+  return std::copysign(half_pi, y) - detail::arctan_not_nan(x / y);
+}
+
 namespace detail {
 // sin_cos of two angles: when both are within pi/4 (pitch and roll in flight) the two kernels
 // run side by side, sharing their constants; the same bits as two sin_cos calls.

@@ -91,8 +91,6 @@ Vector3<Scalar> body_vector_to(FrameConvention c, const Vector3<Scalar>& v_FLU) 
 /// the yaw rate is set to 0, and the status says so. q and -q give the same state.
 template <class Scalar>
 ConvertedState<Scalar> from_estimator(const EstimatorState<Scalar>& in, FrameConvention c) {
-  using std::asin;
-  using std::atan2;
   using std::sqrt;
   const bool ned = c == FrameConvention::ned_frd;
   ConvertedState<Scalar> out;
@@ -109,23 +107,25 @@ ConvertedState<Scalar> from_estimator(const EstimatorState<Scalar>& in, FrameCon
   }
   const AttitudeQuaternion<Scalar> unit{q.w / norm, q.x / norm, q.y / norm, q.z / norm};
   const Matrix3<Scalar> r = ned ? detail::swap_frames(detail::rotation_of(unit)) : detail::rotation_of(unit);
+  // quadsmc's own arctangent (core/trig.hpp): the same bits on the host and a microcontroller
   const Scalar sin_pitch = clamp(-r(2, 0), Scalar(-1), Scalar(1));
-  const Scalar theta = asin(sin_pitch);
-  const bool singular = std::fabs(sin_pitch) > std::cos(Scalar(1e-3));
+  const Scalar cos_pitch = sqrt(r(0, 0) * r(0, 0) + r(1, 0) * r(1, 0));
+  const Scalar theta = arctan2(sin_pitch, cos_pitch);
+  const bool singular = std::fabs(sin_pitch) > Scalar(0.9999995);  // cos(1e-3 rad)
   Scalar psi, phi;
-  if (!singular) {
-    psi = atan2(r(1, 0), r(0, 0));
-    phi = atan2(r(2, 1), r(2, 2));
-  } else {  // R = Rz(psi -+ phi) ... : only the combination is defined; roll 0 by convention
-    psi = atan2(-r(0, 1), r(1, 1));
-    phi = Scalar(0);
-  }
-  const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(theta, phi);
   Vector3<Scalar> eta_dot;
   if (!singular) {
+    psi = arctan2(r(1, 0), r(0, 0));
+    phi = arctan2(r(2, 1), r(2, 2));
+    // the sines and cosines of pitch and roll are R's entries: c_theta (s_phi, c_phi) = (r21, r22)
+    const Scalar inv_cos_pitch = Scalar(1) / cos_pitch;
+    const AttitudeTrig<Scalar> a{sin_pitch, cos_pitch, r(2, 1) * inv_cos_pitch, r(2, 2) * inv_cos_pitch};
     eta_dot = solve_euler_rate_matrix(a, w);
-  } else {  // w = (phidot - s_theta psidot, c_phi thetadot + ..., -s_phi thetadot + ...) with c_theta ~ 0
-    eta_dot = Vector3<Scalar>(Scalar(0), a.c_phi * w[1] - a.s_phi * w[2], w[0]);
+  } else {  // R = Rz(psi -+ phi) ... : only the combination is defined; roll 0 by convention
+    psi = arctan2(-r(0, 1), r(1, 1));
+    phi = Scalar(0);
+    // w = (phidot - s_theta psidot, c_phi thetadot + ..., -s_phi thetadot + ...) with c_theta ~ 0, phi = 0
+    eta_dot = Vector3<Scalar>(Scalar(0), w[1], w[0]);
     out.status |= conversion_attitude_singular;
   }
   out.state = make_body_state<Scalar>(p, v, Vector3<Scalar>(psi, theta, phi), eta_dot);
