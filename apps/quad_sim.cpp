@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../src/sim/batch.hpp"
+#include "../src/sim/campaign.hpp"
 #include "../src/sim/batch_output.hpp"
 #include "../src/sim/options.hpp"
 #include "../src/sim/output_file.hpp"
@@ -204,7 +205,11 @@ int run(const std::vector<std::string>& args) {
 
 int main(int argc, char** argv) {
   try {
-    return run(std::vector<std::string>(argv + 1, argv + argc));
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    // the campaign subcommands; everything else is one flight or a batch
+    if (!args.empty() && args[0] == "campaign") return quadsmc::sim::campaign_main({args.begin() + 1, args.end()});
+    if (!args.empty() && args[0] == "merge") return quadsmc::sim::merge_main({args.begin() + 1, args.end()});
+    return run(args);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "quad_sim: internal error: %s\n", e.what());
     return kExitError;

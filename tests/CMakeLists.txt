@@ -203,6 +203,20 @@ if(TARGET quad_sim)
   endforeach()
   set_tests_properties(quad_sim_output_batch_resume PROPERTIES RUN_SERIAL ON)
 
+  # Campaigns: shards and threads give the single run's bytes; resume after SIGKILL; report;
+  # bad files and merges refused.
+  foreach(case shards_identical report resume bad_files bad_merges)
+    add_test(NAME quad_sim_campaign_${case}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/campaign_test.sh $<TARGET_FILE:quad_sim> ${cli_work}/campaign_${case} ${case})
+    set_tests_properties(quad_sim_campaign_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+  set_tests_properties(quad_sim_campaign_resume PROPERTIES RUN_SERIAL ON)
+  # A one-node Slurm cluster brought up and stopped by the test (root, slurm-wlm and munge).
+  add_test(NAME slurm_campaign_four_shards
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:quad_sim> ${PROJECT_SOURCE_DIR}
+            ${cli_work}/slurm)
+  set_tests_properties(slurm_campaign_four_shards PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL ON)
+
   add_test(NAME quad_sim_batch_same_whatever_the_threads
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/batch
             -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/batch_threads.cmake)

@@ -1,11 +1,8 @@
 #include "batch.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <map>
-#include <mutex>
-#include <thread>
-#include <vector>
+
+#include "ordered_pool.hpp"
 
 namespace quadsmc::sim {
 
@@ -30,36 +27,20 @@ SimOptions batch_flight_options(const BatchSpec& spec, std::int64_t index, Fligh
 }
 
 void run_batch(const BatchSpec& spec, std::int64_t first, const std::function<void(const FlightOutcome&)>& finished) {
-  std::atomic<std::int64_t> next{first};
-  std::mutex order;
-  std::map<std::int64_t, FlightOutcome> waiting;  // done, but a flight before them is not
-  std::int64_t next_to_hand = first;
-  const auto worker = [&] {
-    for (;;) {
-      const std::int64_t i = next.fetch_add(1);
-      if (i >= spec.flights) return;
-      FlightOutcome out;
-      const SimOptions o = batch_flight_options(spec, i, out);
-      try {
-        out.result = run_simulation(o, nullptr);
-      } catch (const UsageError& e) {  // a draw that made the plant non-physical
-        out.result.diverged = true;
-        out.result.failure = e.what();
-      }
-      const std::lock_guard<std::mutex> lock(order);
-      waiting.emplace(i, std::move(out));
-      for (auto it = waiting.begin(); it != waiting.end() && it->first == next_to_hand; it = waiting.erase(it)) {
-        finished(it->second);
-        ++next_to_hand;
-      }
-    }
-  };
-  unsigned threads = spec.threads ? spec.threads : std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<std::int64_t>(threads, std::max<std::int64_t>(spec.flights - first, 1)));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  ordered_parallel_for(
+      first, spec.flights, spec.threads,
+      [&](std::int64_t i) {
+        FlightOutcome out;
+        const SimOptions o = batch_flight_options(spec, i, out);
+        try {
+          out.result = run_simulation(o, nullptr);
+        } catch (const UsageError& e) {  // a draw that made the plant non-physical
+          out.result.diverged = true;
+          out.result.failure = e.what();
+        }
+        return out;
+      },
+      [&](FlightOutcome&& out) { finished(out); });
 }
 
 }  // namespace quadsmc::sim

@@ -24,6 +24,11 @@ void FlightStatistics::operator()(const FlightTick& tick) {
     sum_.max_position = std::max(sum_.max_position, distance);
     sum_.max_yaw = std::max(sum_.max_yaw, yaw_error);
     ++sum_.error_samples;
+    // the tilt is at most |theta| + |phi|: worked out only when that passes the largest so far
+    const double theta = x[StateIndex::theta], phi = x[StateIndex::phi];
+    if (std::abs(theta) + std::abs(phi) > sum_.max_tilt) {
+      sum_.max_tilt = std::max(sum_.max_tilt, std::acos(clamp(std::cos(theta) * std::cos(phi), -1.0, 1.0)));
+    }
   }
   const RotorWrench<double> wrench = acting_wrench(plant_, tick);
   sum_thrust_ += wrench.thrust;

@@ -21,6 +21,7 @@ struct Summary {
   double thrust_variation_rate = 0;           // N/s: total variation of u over the flight, per second
   double saturation_time = 0;                 // s with the mixer saturated
   double tilt_limit_time = 0;                 // s with the desired tilt or U_z limited
+  double max_tilt = 0;                        // rad, acos(cos(theta) cos(phi)), over t >= settle_time
   std::int64_t fallback_updates = 0;          // controller updates that gave the safe output
   std::int64_t steps = 0;                     // physics steps flown
   std::int64_t error_samples = 0;             // steps at t >= settle_time behind the error figures

@@ -161,6 +161,10 @@ void apply_config_option(SimOptions& s, const std::vector<std::string>& args) {
 }  // namespace
 
 void apply_config_text(SimOptions& s, const std::string& text, const std::string& path) {
+  apply_config_text(s, text, path, "");
+}
+
+void apply_config_text(SimOptions& s, const std::string& text, const std::string& path, const std::string& skip_section) {
   toml::table root;
   try {
     root = toml::parse(text, path);
@@ -181,6 +185,7 @@ void apply_config_text(SimOptions& s, const std::string& text, const std::string
   }
   for (const auto& [section_key, section_node] : root) {
     const std::string section(section_key.str());
+    if (!skip_section.empty() && section == skip_section) continue;
     const auto line_of = [&](const toml::node& n) {
       return path + ":" + std::to_string(n.source().begin.line) + ":" + std::to_string(n.source().begin.column) + ": ";
     };
@@ -260,6 +265,11 @@ SimOptions parse_options(const std::vector<std::string>& args) {
     }
     apply(s, *o, value, "--" + name + ": ");
   }
+  finish_options(s);
+  return s;
+}
+
+void finish_options(SimOptions& s) {
   if (!(s.control_rate > 0)) s.control_rate = 1.0 / s.dt;
   const bool paper_vehicle = s.vehicle_preset == "paper";
   if (!s.plant_set) s.plant = paper_vehicle ? PlantModel::paper : PlantModel::rigid_body;
@@ -278,7 +288,6 @@ SimOptions parse_options(const std::vector<std::string>& args) {
     s.controller.extraction = AttitudeExtraction::rigid_body;
   }
   if (!s.extraction_set && !s.design_gains) s.controller.extraction = extraction_for(s.plant);
-  return s;
 }
 
 std::vector<std::string> describe_options(const SimOptions& s) {

@@ -83,6 +83,12 @@ SimOptions parse_options(const std::vector<std::string>& args);
 /// Applies a TOML parameter text (what --config reads); `path` names it in messages.
 /// Throws UsageError with the line number.
 void apply_config_text(SimOptions& s, const std::string& text, const std::string& path);
+/// The same, leaving out the table `skip_section` (a campaign file's [campaign]).
+void apply_config_text(SimOptions& s, const std::string& text, const std::string& path, const std::string& skip_section);
+
+/// What parse_options does after reading every option: the defaults that depend on others
+/// (control rate, the preset's plant and rotors, designed gains, the desired-tilt formula).
+void finish_options(SimOptions& s);
 
 /// Every option and its current value as "key = value" lines (TOML syntax).
 std::vector<std::string> describe_options(const SimOptions& o);

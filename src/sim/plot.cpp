@@ -23,19 +23,19 @@ const char* const kFigures[][2] = {
     {"rotors.gp", "rotors.png"},               {"surfaces.gp", "surfaces.png"},
 };
 
-void make_directories(const std::string& path) {
+void make_directories(const std::string& path, const std::string& option = "--plot") {
   std::string partial;
   for (std::size_t i = 0; i <= path.size(); ++i) {
     if (i == path.size() || path[i] == '/') {
       if (!partial.empty() && ::mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
-        throw std::runtime_error("--plot: cannot create directory " + partial + ": " + std::strerror(errno));
+        throw std::runtime_error(option + ": cannot create directory " + partial + ": " + std::strerror(errno));
       }
     }
     if (i < path.size()) partial += path[i];
   }
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
-    throw std::runtime_error("--plot: " + path + " is not a directory");
+    throw std::runtime_error(option + ": " + path + " is not a directory");
   }
 }
 
@@ -92,6 +92,18 @@ std::vector<std::string> render_plots(const std::string& csv, const std::string&
     written.push_back(png);
   }
   return written;
+}
+
+void make_plot_directory(const std::string& dir, const std::string& option) { make_directories(dir, option); }
+
+void run_plot_script(const std::string& name, const std::vector<std::pair<std::string, std::string>>& variables) {
+  const std::string scripts = plot_script_dir();
+  const std::string script = scripts + "/" + name;
+  struct stat st {};
+  if (::stat(script.c_str(), &st) != 0) throw std::runtime_error("missing gnuplot script " + script + " (set QUADSMC_PLOT_DIR)");
+  std::string definitions = "dir=" + gnuplot_string(scripts);
+  for (const auto& [key, value] : variables) definitions += "; " + key + "=" + gnuplot_string(value);
+  if (run_gnuplot(definitions, script) != 0) throw std::runtime_error("gnuplot failed on " + script);
 }
 
 }  // namespace quadsmc::sim

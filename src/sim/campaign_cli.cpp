@@ -1,0 +1,260 @@
+// quad_sim campaign FILE ...: one shard of a campaign, streamed to disk in flight order, resumable;
+// or one flight of it alone. quad_sim merge ...: the shards checked, combined and reported.
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <sstream>
+
+#include "campaign.hpp"
+#include "observers.hpp"
+#include "option_table.hpp"
+#include "ordered_pool.hpp"
+#include "output_file.hpp"
+#include "plot.hpp"
+#include "simulation.hpp"
+
+namespace quadsmc::sim {
+
+namespace {
+
+constexpr int kExitDone = 0, kExitError = 1, kExitUsage = 2;
+
+bool whole(const std::string& text, std::int64_t& out) {
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return !text.empty() && ec == std::errc() && ptr == text.data() + text.size();
+}
+
+std::int64_t whole_option(const std::string& name, const std::string& text, std::int64_t lo, std::int64_t hi) {
+  std::int64_t v = 0;
+  if (!whole(text, v) || v < lo || v > hi) {
+    throw UsageError(name + ": expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                     "], got " + echo(text));
+  }
+  return v;
+}
+
+void write_all(std::FILE* f, const std::string& text) {
+  if (std::fwrite(text.data(), 1, text.size(), f) != text.size()) throw OutputError("write failed: " + std::string(std::strerror(errno)));
+}
+
+std::string read_all(std::FILE* f) {
+  std::string content;
+  char buffer[1 << 16];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) content.append(buffer, n);
+  return content;
+}
+
+struct CampaignArgs {
+  std::string file, out;
+  std::int64_t shard = 0, shards = 1, threads = 0, flight = -1;
+  bool resume = false, progress = false;
+};
+
+CampaignArgs parse_campaign_args(const std::vector<std::string>& args) {
+  CampaignArgs a;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw UsageError(arg + ": missing value");
+      return args[++i];
+    };
+    if (arg == "--shard") {
+      const std::string v = value();
+      const auto slash = v.find('/');
+      std::int64_t shard = 0, shards = 0;
+      if (slash == std::string::npos || !whole(v.substr(0, slash), shard) || !whole(v.substr(slash + 1), shards) ||
+          shards < 1 || shards > 1000000 || shard < 0 || shard >= shards) {
+        throw UsageError("--shard: expected I/K with K in [1, 1000000] and 0 <= I < K, got " + echo(v));
+      }
+      a.shard = shard;
+      a.shards = shards;
+    } else if (arg == "--threads") {
+      a.threads = whole_option("--threads", value(), 0, 1024);
+    } else if (arg == "--out") {
+      a.out = value();
+      if (a.out.empty()) throw UsageError("--out: expected a file path or -, got an empty string");
+    } else if (arg == "--flight") {
+      a.flight = whole_option("--flight", value(), 0, 999999999999LL);
+    } else if (arg == "--resume") {
+      a.resume = true;
+    } else if (arg == "--progress") {
+      a.progress = true;
+    } else if (arg.rfind("--", 0) == 0) {
+      throw UsageError(arg + ": unknown option of quad_sim campaign (--shard I/K, --threads N, --out PATH, --resume, "
+                             "--progress, --flight J)");
+    } else if (a.file.empty()) {
+      a.file = arg;
+    } else {
+      throw UsageError("unexpected argument " + echo(arg) + " (one campaign file)");
+    }
+  }
+  if (a.file.empty()) throw UsageError("quad_sim campaign: expected a campaign file (quad_sim campaign FILE [options])");
+  if (a.flight >= 0 && (a.resume || a.shards != 1)) throw UsageError("--flight: flies one flight alone (no --shard, --resume)");
+  return a;
+}
+
+std::string stem_of(const std::string& path) {
+  std::string name = path.substr(path.rfind('/') == std::string::npos ? 0 : path.rfind('/') + 1);
+  if (const auto dot = name.rfind('.'); dot != std::string::npos && dot > 0) name = name.substr(0, dot);
+  return name;
+}
+
+std::vector<std::string> shard_header(const Campaign& c, const CampaignArgs& a, std::int64_t begin, std::int64_t end) {
+  std::vector<std::string> lines = campaign_header(c);
+  lines.push_back("# shard " + std::to_string(a.shard) + "/" + std::to_string(a.shards) + ": flights " +
+                  std::to_string(begin) + " to " + std::to_string(end - 1));
+  lines.push_back("# file: " + a.file);
+  return lines;
+}
+
+// The rows a killed shard wrote: checks its header, keeps its complete rows in order, cuts a
+// row the kill left half-written. Returns the next flight to fly.
+std::int64_t resume_shard(std::FILE* f, const std::string& path, const std::string& expected_header,
+                          std::int64_t begin, std::size_t columns) {
+  std::rewind(f);
+  const std::string content = read_all(f);
+  // the "# file:" line may differ (a relative path from elsewhere): compare everything before it
+  const std::size_t file_line = expected_header.find("\n# file: ");
+  if (content.compare(0, file_line, expected_header, 0, file_line) != 0) {
+    throw UsageError("--resume: " + path + " is not this shard of this campaign (its header differs); remove it to start again");
+  }
+  std::size_t at = content.find('\n', file_line + 1);
+  at = content.find('\n', at + 1);  // past the column line
+  if (at == std::string::npos) throw UsageError("--resume: " + path + " has no column line; remove it to start again");
+  std::size_t kept = ++at;
+  std::int64_t next = begin;
+  for (std::size_t end; (end = content.find('\n', at)) != std::string::npos; at = end + 1) {
+    const std::string row = content.substr(at, end - at);
+    std::int64_t index = -1;
+    const std::size_t comma = row.find(',');
+    if (comma == std::string::npos || !whole(row.substr(0, comma), index) || index != next ||
+        std::size_t(std::count(row.begin(), row.end(), ',')) + 1 != columns) {
+      throw UsageError("--resume: " + path + ": the row of flight " + std::to_string(next) +
+                       " is not a campaign row; remove the file to start again");
+    }
+    ++next;
+    kept = end + 1;
+  }
+  if (std::fflush(f) != 0 || ::ftruncate(::fileno(f), static_cast<off_t>(kept)) != 0) {
+    throw UsageError("--resume: cannot truncate " + path);
+  }
+  std::fseek(f, 0, SEEK_END);
+  return next;
+}
+
+int fly_one(const Campaign& c, const CampaignArgs& a) {
+  if (a.flight >= c.flights()) {
+    throw UsageError("--flight: expected a flight in [0, " + std::to_string(c.flights() - 1) + "], got " +
+                     std::to_string(a.flight));
+  }
+  CampaignFlight f = campaign_flight(c, a.flight);
+  if (f.outcome == "refused") {
+    throw UsageError("--flight " + std::to_string(a.flight) + ": its draws leave an option's range: not a flight");
+  }
+  SimOptions o = f.options;
+  o.no_output = false;
+  o.out = a.out.empty() ? "flight_" + std::to_string(a.flight) + ".csv" : a.out;
+  OutputFile output;
+  output.open(o.out, "--out");
+  remove_on_signal(output.written_path(), false);
+  std::string command = "quad_sim campaign " + a.file + " --flight " + std::to_string(a.flight);
+  for (const std::string& l : provenance_header(o, command)) write_all(output.file(), l + "\n");
+  std::string columns;
+  for (const std::string& name : csv_columns()) columns += (columns.empty() ? "" : ",") + name;
+  write_all(output.file(), columns + "\n");
+  const RunResult r = run_simulation(o, output.file());
+  std::fprintf(output.file(), r.diverged ? "# FAILED at t = %s s: %s\n" : "# complete: %s%s rows\n",
+               r.diverged ? format_number(r.failure_time).c_str() : std::to_string(r.summary.rows).c_str(),
+               r.diverged ? r.failure.c_str() : "");
+  output.commit(output.target());
+  forget_on_signal();
+  std::fputs(summary_text(o, r).c_str(), stderr);
+  std::fprintf(stderr, "  wrote %s\n", output.target().c_str());
+  return kExitDone;
+}
+
+int run_shard(const Campaign& c, const CampaignArgs& a) {
+  const std::int64_t flights = c.flights();
+  const std::int64_t begin = shard_begin(flights, a.shard, a.shards), end = shard_begin(flights, a.shard + 1, a.shards);
+  const std::string out = !a.out.empty() ? a.out
+                          : a.shards == 1 ? stem_of(a.file) + ".csv"
+                                          : stem_of(a.file) + ".shard" + std::to_string(a.shard) + "of" +
+                                                std::to_string(a.shards) + ".csv";
+  std::string header;
+  for (const std::string& l : shard_header(c, a, begin, end)) header += l + "\n";
+  const std::string columns = campaign_columns(c);
+  header += columns;
+  const std::size_t column_count = std::size_t(std::count(columns.begin(), columns.end(), ',')) + 1;
+  OutputFile output;
+  output.open(out, "--out", a.resume);
+  std::int64_t next = begin;
+  if (a.resume) {
+    next = resume_shard(output.file(), output.written_path(), header, begin, column_count);
+  } else {
+    write_all(output.file(), header);
+  }
+  if (output.is_replaced_atomically()) remove_on_signal(output.written_path(), true);  // kept: it resumes
+  const bool show = a.progress || ::isatty(2);
+  const auto start = std::chrono::steady_clock::now();
+  auto last_flush = start, last_shown = start;
+  std::int64_t done = 0, failed = 0;
+  const std::int64_t todo = end - next;
+  ordered_parallel_for(
+      next, end, unsigned(a.threads),
+      [&](std::int64_t j) {
+        CampaignFlight f = campaign_flight(c, j);
+        fly_campaign_flight(c, f);
+        return f;
+      },
+      [&](CampaignFlight&& f) {
+        write_all(output.file(), campaign_row(f));
+        ++done;
+        failed += f.failed();
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_flush > std::chrono::milliseconds(500)) {  // a kill loses at most half a second of flights
+          output.flush();
+          last_flush = now;
+        }
+        if (show && (now - last_shown > std::chrono::milliseconds(250) || done == todo)) {
+          const double seconds = std::chrono::duration<double>(now - start).count();
+          const double rate = seconds > 0 ? double(done) / seconds : 0;
+          std::fprintf(stderr, "\r  campaign shard %" PRId64 "/%" PRId64 ": %" PRId64 " / %" PRId64 " flights, %.0f flights/s, %.0f s left   ",
+                       a.shard, a.shards, done, todo, rate, rate > 0 ? double(todo - done) / rate : 0.0);
+          last_shown = now;
+        }
+      });
+  if (show) std::fputc('\n', stderr);
+  std::fprintf(output.file(), "# complete: %" PRId64 " rows\n", end - begin);
+  output.commit(output.target());
+  forget_on_signal();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "quad_sim campaign: shard %" PRId64 "/%" PRId64 ", flights %" PRId64 " to %" PRId64
+                       ": %" PRId64 " flown (%" PRId64 " failed the criteria) in %.1f s; wrote %s\n",
+               a.shard, a.shards, begin, end - 1, done, failed, seconds, output.target().c_str());
+  return kExitDone;
+}
+
+}  // namespace
+
+int campaign_main(const std::vector<std::string>& args) {
+  try {
+    const CampaignArgs a = parse_campaign_args(args);
+    const Campaign c = read_campaign(a.file);
+    return a.flight >= 0 ? fly_one(c, a) : run_shard(c, a);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "quad_sim campaign: %s\n", e.what());
+    return kExitUsage;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "quad_sim campaign: %s\n", e.what());
+    return kExitError;
+  }
+}
+
+}  // namespace quadsmc::sim

@@ -1,0 +1,138 @@
+#!/usr/bin/env bash
+# Campaigns as a user runs them: any split into shards, on any thread count, merges to the bytes of
+# a single run; a killed shard resumes to the same bytes; bad campaign files and bad merges are
+# refused with exit 2, a message, and no output.
+#   campaign_test.sh QUAD_SIM WORK_DIR CASE      exit 0 passed, 77 skipped, else failed
+set -u
+exe=$1 work=$2 case=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail() { echo "FAILED: $*"; exit 1; }
+
+# 3 x 2 grid x 5 flights = 30 flights of 1 s
+cat >small.toml <<'TOML'
+[scenario]
+traj = "circle"
+duration = 1.0
+initial_position = [1.0, 0.0, 1.0]
+[plant]
+model = "rigid"
+[output]
+settle_time = 0.5
+[campaign]
+flights = 5
+seed = 11
+[campaign.criteria]
+max_rms_position = 0.01
+[[campaign.uncertain]]
+key = "plant.mass_error"
+distribution = "uniform"
+low = -0.2
+high = 0.2
+[[campaign.uncertain]]
+key = "plant.wind_velocity[0]"
+distribution = "normal"
+mean = 0.0
+sigma = 1.0
+[[campaign.sweep]]
+name = "lambda_xyz"
+keys = ["gains.lambda[0]", "gains.lambda[1]", "gains.lambda[2]"]
+values = [2.0, 3.0, 4.0]
+[[campaign.sweep]]
+keys = ["gains.k[2]"]
+values = [2.0, 4.0]
+TOML
+
+# Expects exit 2, MESSAGE on stderr and no file of the run: refused.sh MESSAGE ARGS...
+refused() {
+  local message=$1
+  shift
+  "$exe" "$@" >out.txt 2>err.txt
+  local rc=$?
+  [ $rc = 2 ] || fail "exit $rc (expected 2) for: $* ($(cat err.txt))"
+  grep -qF -- "$message" err.txt || fail "message for $*: $(cat err.txt), expected '$message'"
+  ls -A | grep -E "\.partial$|^result\.csv$|^merged\.csv$" && fail "a file was left by: $*"
+  return 0
+}
+
+case $case in
+shards_identical)
+  "$exe" campaign small.toml --threads 1 --out whole.csv 2>err.txt || fail "single run: $(cat err.txt)"
+  "$exe" merge --out merged_1.csv whole.csv >/dev/null 2>err.txt || fail "merge of one: $(cat err.txt)"
+  for k in 3 4; do
+    threads=$(( k == 3 ? 2 : 3 ))
+    shards=()
+    for ((i = 0; i < k; i++)); do
+      "$exe" campaign small.toml --shard $i/$k --threads $threads --out shard_${i}of$k.csv 2>err.txt || fail "shard $i/$k: $(cat err.txt)"
+      shards+=(shard_${i}of$k.csv)
+    done
+    # the order the shards are given in does not matter
+    "$exe" merge --out merged_$k.csv $(printf '%s\n' "${shards[@]}" | sort -r) >summary_$k.txt 2>err.txt || fail "merge of $k: $(cat err.txt)"
+    cmp merged_1.csv merged_$k.csv || fail "$k shards on $threads threads do not give the single run's bytes"
+  done
+  [ "$(grep -vc '^#' merged_1.csv)" = 31 ] || fail "merged rows: $(grep -vc '^#' merged_1.csv) (30 flights and the column line)"
+  tail -n 1 merged_1.csv | grep -q "^# complete: 30 rows$" || fail "last line: $(tail -n 1 merged_1.csv)"
+  grep -q "30 flights of campaign" summary_4.txt || fail "summary: $(cat summary_4.txt)" ;;
+report)
+  "$exe" campaign small.toml --out whole.csv 2>err.txt || fail "run: $(cat err.txt)"
+  "$exe" merge --report report whole.csv >summary.txt 2>err.txt || fail "merge: $(cat err.txt)"
+  for f in points.csv worst.csv summary.txt cdf_rms.png error_vs_parameter.png failure_map.png; do
+    [ -s report/$f ] || fail "report/$f missing"
+  done
+  [ "$(wc -l <report/points.csv)" = 7 ] || fail "points.csv: $(wc -l <report/points.csv) lines, expected 6 points and a header"
+  # the worst flight's command replays it alone: the same flight, so the same RMS as its row
+  replay=$(sed -n 2p report/worst.csv | awk -F, '{print $NF}')
+  flight=$(sed -n 2p report/worst.csv | cut -d, -f1)
+  row_rms=$(sed -n 2p report/worst.csv | awk -F, '{print $(NF-3)}')
+  ${replay/quad_sim/$exe} 2>replay.txt
+  rc=$?
+  [ $rc = 0 ] || [ $rc = 3 ] || fail "replay exit $rc: $(cat replay.txt)"
+  [ -s "flight_$flight.csv" ] || [ -s "flight_$flight.FAILED.csv" ] || fail "the replay wrote no CSV"
+  if grep -q "position error" replay.txt; then
+    grep -qF "RMS $row_rms m" replay.txt || fail "replay of flight $flight: RMS $row_rms expected: $(cat replay.txt)"
+  fi ;;
+resume)
+  sed 's/duration = 1.0/duration = 4.0/; s/flights = 5/flights = 40/' small.toml >long.toml
+  "$exe" campaign long.toml --threads 2 --out whole.csv 2>err.txt || fail "run: $(cat err.txt)"
+  "$exe" campaign long.toml --threads 2 --out killed.csv 2>err.txt &
+  pid=$!
+  for _ in $(seq 100); do
+    [ -f killed.csv.partial ] && [ "$(grep -vc '^#' killed.csv.partial)" -gt 20 ] && break
+    sleep 0.05
+  done
+  kill -9 $pid
+  wait $pid 2>/dev/null
+  [ -f killed.csv ] && fail "a killed shard left a file that looks complete"
+  [ -f killed.csv.partial ] || fail "the killed shard's rows are gone"
+  kept=$(grep -vc '^#' killed.csv.partial)
+  "$exe" campaign long.toml --threads 1 --out killed.csv --resume 2>err.txt || fail "resume: $(cat err.txt)"
+  [ -f killed.csv.partial ] && fail "the temporary is still there after the resume"
+  cmp whole.csv killed.csv || fail "the resumed shard differs from an uninterrupted one (it kept $kept rows)" ;;
+bad_files)
+  sed 's/distribution = "uniform"/distribution = "lognormal"/' small.toml >bad1.toml
+  refused 'distribution: expected "uniform" (low, high) or "normal" (mean, sigma), got '"'"'lognormal'"'" campaign bad1.toml --out result.csv
+  sed 's/values = \[2.0, 4.0\]/values = []/' small.toml >bad2.toml
+  refused "values: expected a non-empty array of numbers (an empty grid flies nothing)" campaign bad2.toml --out result.csv
+  sed 's/flights = 5/flights = -3/' small.toml >bad3.toml
+  refused "campaign.flights: expected a whole number in [1, 100000000], got -3" campaign bad3.toml --out result.csv
+  refused "--shard: expected I/K with K in [1, 1000000] and 0 <= I < K, got '4/4'" campaign small.toml --shard 4/4 --out result.csv
+  sed 's/key = "plant.mass_error"/key = "plant.mass_eror"/' small.toml >bad4.toml
+  refused "'plant.mass_eror' is not a quad_sim parameter" campaign bad4.toml --out result.csv
+  sed 's/low = -0.2/low = -0.95/' small.toml >bad5.toml
+  refused "plant.mass_error: the bound -0.95 is outside the option's range" campaign bad5.toml --out result.csv
+  sed '/^\[campaign\]/,$d' small.toml >bad6.toml
+  refused "no [campaign] table" campaign bad6.toml --out result.csv ;;
+bad_merges)
+  "$exe" campaign small.toml --shard 0/2 --out a.csv 2>/dev/null || fail "shard 0"
+  "$exe" campaign small.toml --shard 1/2 --out b.csv 2>/dev/null || fail "shard 1"
+  sed 's/seed = 11/seed = 12/' small.toml >other.toml
+  "$exe" campaign other.toml --shard 1/2 --out c.csv 2>/dev/null || fail "other campaign"
+  refused "is a shard of another campaign" merge --out merged.csv a.csv c.csv
+  refused "15 of 30 flights missing: 15 to 29 (a shard not given?)" merge --out merged.csv a.csv
+  refused "flight 0 appears twice: in a.csv and in a.csv" merge --out merged.csv a.csv a.csv b.csv
+  head -n -3 b.csv >cut.csv
+  refused "cut.csv is incomplete" merge --out merged.csv a.csv cut.csv
+  "$exe" merge --out merged.csv a.csv b.csv >/dev/null 2>err.txt || fail "the good merge: $(cat err.txt)" ;;
+*)
+  fail "unknown case $case" ;;
+esac
+echo passed
