@@ -10,6 +10,7 @@ set cblabel "failure rate"
 set cbrange [0:1]
 set palette defined (0 "#f7fbff", 0.05 "#c6dbef", 0.2 "#6baed6", 0.5 "#2171b5", 1 "#08306b")
 unset key
-set view map
-plot csv using 1:2:3 with points pt 5 ps 6 palette, \
-     csv using 1:2:(sprintf("%.0f%%", 100*column(3))) with labels font ",10" offset 0,-1.6
+set offsets graph 0.1, graph 0.1, graph 0.1, graph 0.1
+set grid front lc rgb "#eeeeee"
+plot csv using 1:2:3 with points pt 5 ps 7 palette, \
+     csv using 1:2:(sprintf("%.0f%%", 100*column(3))) with labels font ",10" offset 0,-2.2

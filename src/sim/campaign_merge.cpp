@@ -395,19 +395,19 @@ int merge_main(const std::vector<std::string>& args) {
       worst << "," << num(r.rms) << "," << num(r.tilt) << "," << r.outcome << "," << replay << "\n";
       summary << "    flight " << j << ": " << r.outcome << ", RMS " << num(r.rms) << " m: " << replay << "\n";
     }
-    // the uncertain parameter the error follows most (Spearman's rank correlation)
+    // the uncertain parameter the error follows most: Spearman's rank correlation over every flight,
+    // a lost one (diverged, tracking lost) ranking above every flown error
     std::size_t influential = names.size();
     double best_rho = 0;
-    std::vector<double> rms_of_flown;
+    std::vector<double> rms_of_flown, rms_all;
     for (const Row& r : rows) {
       if (!r.lost()) rms_of_flown.push_back(r.rms);
+      rms_all.push_back(r.lost() ? std::numeric_limits<double>::infinity() : r.rms);
     }
-    const std::vector<double> rms_ranks = ranks(rms_of_flown);
+    const std::vector<double> rms_ranks = ranks(rms_all);
     for (std::size_t v = swept; v < names.size(); ++v) {
       std::vector<double> values;
-      for (const Row& r : rows) {
-        if (!r.lost()) values.push_back(r.values[v]);
-      }
+      for (const Row& r : rows) values.push_back(r.values[v]);
       const double rho = correlation(ranks(values), rms_ranks);
       if (std::fabs(rho) > std::fabs(best_rho)) {
         best_rho = rho;
@@ -440,8 +440,8 @@ int merge_main(const std::vector<std::string>& args) {
         std::ostringstream scatter;
         scatter << names[influential] << ",rms_position\n";
         const std::size_t every = std::max<std::size_t>(1, rows.size() / 5000);
-        for (std::size_t j = 0; j < rows.size(); j += every) {
-          if (!rows[j].lost()) scatter << num(rows[j].values[influential]) << "," << num(rows[j].rms) << "\n";
+        for (std::size_t j = 0; j < rows.size(); j += every) {  // lost flights drawn at the top of the axis
+          scatter << num(rows[j].values[influential]) << "," << (rows[j].lost() ? "lost" : num(rows[j].rms)) << "\n";
         }
         write_file(a.report + "/influence.csv", scatter.str());
         run_plot_script("campaign_influence.gp", {{"csv", a.report + "/influence.csv"}, {"png", a.report + "/error_vs_parameter.png"},
