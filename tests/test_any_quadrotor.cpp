@@ -316,34 +316,36 @@ TEST_CASE("A mass error beyond what the rotors lift ends in tracking lost", "[de
 }
 
 TEST_CASE("Designed gains recover from a tilt and offsets, and fly a 1 m step", "[design][flight]") {
-  const VehicleParams<double> v = presets::crazyflie<double>();
-  DesignSpec<double> spec;
-  spec.control_rate = 500;
-  const SmcConfig<double> config = design_config(v, spec);
-  PlantConfig<double> pc;
-  pc.vehicle = v;
-  pc.model = PlantModel::rigid_body;
-  pc.rotors = RotorModel::first_order;
-  for (const bool step : {false, true}) {
-    Plant<double> plant(pc);
-    SlidingModeController<double> controller(v, config);
-    Reference<double> ref;
-    ref.path.kind = step ? PathKind::step : PathKind::hover;
-    ref.path.step_offset = Vector3<double>(1, 0, 0);
-    ref.path.step_time = 1;
-    ClosedLoopSpec<double> loop;
-    REQUIRE(make_loop_config(0.0, 1e-3, 1.0 / 500, 8.0, loop.loop) == LoopConfigError::none);
-    loop.initial_state = hover_state(v, Vector3<double>(step ? 0.0 : 0.1, step ? 0.0 : -0.1, step ? 1.0 : 1.1));
-    if (!step) loop.initial_state[StateIndex::phi] = 0.2;
-    double max_tilt = 0;
-    const auto observe = [&](const Tick<double>& t) {
-      max_tilt = std::max(max_tilt, std::abs(t.state[StateIndex::phi]) + std::abs(t.state[StateIndex::theta]));
-    };
-    const auto r = simulate_closed_loop(loop, plant, controller, ref, PerfectMeasurement<double>{}, observe);
-    const Vector3<double> error = ref(8.0).position - position(r.final_state);
-    INFO((step ? "step" : "recovery") << ": final error " << error.norm() << " m, max tilt " << max_tilt);
-    CHECK(error.norm() < 0.01);
-    CHECK(max_tilt < 0.9);
+  for (const VehicleParams<double>& v : {presets::crazyflie<double>(), presets::hummingbird<double>()}) {
+    DesignSpec<double> spec;
+    spec.control_rate = 500;
+    const SmcConfig<double> config = design_config(v, spec);
+    PlantConfig<double> pc;
+    pc.vehicle = v;
+    pc.model = PlantModel::rigid_body;
+    pc.rotors = RotorModel::first_order;
+    for (const bool step : {false, true}) {
+      Plant<double> plant(pc);
+      SlidingModeController<double> controller(v, config);
+      Reference<double> ref;
+      ref.path.kind = step ? PathKind::step : PathKind::hover;
+      ref.path.step_offset = Vector3<double>(1, 0, 0);
+      ref.path.step_time = 1;
+      ClosedLoopSpec<double> loop;
+      REQUIRE(make_loop_config(0.0, 1e-3, 1.0 / 500, 8.0, loop.loop) == LoopConfigError::none);
+      loop.initial_state = hover_state(v, Vector3<double>(step ? 0.0 : 0.1, step ? 0.0 : -0.1, step ? 1.0 : 1.1));
+      if (!step) loop.initial_state[StateIndex::phi] = 0.2;
+      double max_tilt = 0;
+      const auto observe = [&](const Tick<double>& t) {
+        max_tilt = std::max(max_tilt, std::abs(t.state[StateIndex::phi]) + std::abs(t.state[StateIndex::theta]));
+      };
+      const auto r = simulate_closed_loop(loop, plant, controller, ref, PerfectMeasurement<double>{}, observe);
+      const Vector3<double> error = ref(8.0).position - position(r.final_state);
+      INFO((step ? "step" : "recovery") << " of the " << v.mass << " kg preset: final error " << error.norm() << " m, max tilt "
+                                        << max_tilt);
+      CHECK(error.norm() < 2e-3);  // measured 0.6 mm after the step, 0.02 mm after the recovery
+      CHECK(max_tilt < 0.9);  // |phi| + |theta|, measured 0.66 rad in the step
+    }
   }
 }
 
