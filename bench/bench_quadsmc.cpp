@@ -10,6 +10,7 @@
 #include <quadsmc/quadsmc.hpp>
 
 #include "full_step.hpp"
+#include "lean_step.hpp"
 #include "reference_step.hpp"
 #include "sim/batch.hpp"
 
@@ -93,6 +94,20 @@ void BM_ReferenceFullStep(benchmark::State& state) {
                  (lagrange ? ", Euler-Lagrange" : ", Newton-Euler"));
 }
 BENCHMARK(BM_ReferenceFullStep)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1});
+
+// Arg 0/1: paper model / rigid body. The leanest plain step (lean_step.hpp): the yardstick.
+template <class Scalar>
+void BM_LeanFullStep(benchmark::State& state) {
+  quadsmc_bench::LeanStep<Scalar> r(state.range(0) == 0);
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    r.step(k++);
+    benchmark::DoNotOptimize(r.x);
+  }
+  state.SetLabel(std::string("lean plain step, ") + (state.range(0) == 0 ? "paper model" : "rigid body"));
+}
+BENCHMARK_TEMPLATE(BM_LeanFullStep, double)->Arg(0)->Arg(1);
+BENCHMARK_TEMPLATE(BM_LeanFullStep, float)->Arg(0)->Arg(1);
 
 void BM_CircleFlight20s(benchmark::State& state) {
   for (auto _ : state) {

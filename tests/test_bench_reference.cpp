@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "full_step.hpp"
+#include "lean_step.hpp"
 #include "reference_step.hpp"
 
 using namespace quadsmc;
@@ -48,5 +49,28 @@ TEST_CASE("benchmark reference step: both rotations and quadsmc fly the same cir
     const Gaps gaps = fly(kind);
     CHECK(gaps.lagrange_vs_newton < 1e-9);
     CHECK(gaps.reference_vs_ours < 1e-5);
+  }
+}
+
+// The lean yardstick (bench/lean_step.hpp) flies the same loop as the Newton-Euler reference: the
+// same formulas written out, so the same flight to round-off in double.
+TEST_CASE("benchmark lean step: the same flight as the reference step", "[bench][reference]") {
+  for (const bool paper : {true, false}) {
+    INFO((paper ? "paper model" : "rigid body"));
+    quadsmc_bench::LeanStep<double> lean(paper);
+    quadsmc_bench::LeanStep<float> lean_float(paper);
+    ReferenceStep reference(paper, Rotation::newton_euler);
+    double gap = 0, gap_float = 0;
+    for (std::int64_t k = 0; k < 20000; ++k) {
+      lean.step(k);
+      lean_float.step(k);
+      reference.step(k);
+      for (int i = 0; i < StateIndex::body_size; ++i) {
+        gap = std::max(gap, std::abs(lean.x[i] - reference.x[i]));
+        gap_float = std::max(gap_float, std::abs(double(lean_float.x[i]) - reference.x[i]));
+      }
+    }
+    CHECK(gap < 1e-12);         // measured 0 to 4e-15, depending on the compiler's flags
+    CHECK(gap_float < 1e-4);    // float's round-off over 20 s: measured 3.2e-5
   }
 }
