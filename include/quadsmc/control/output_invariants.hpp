@@ -22,7 +22,7 @@ enum OutputInvariant : std::uint32_t {
   invariant_torque = 1u << 2,        ///< |tau_x|, |tau_y| <= l F_max, |tau_z| <= 2 kd/kf F_max
   invariant_rotor_speed = 1u << 3,   ///< rotor speeds in [0, w_max]
   invariant_voltage = 1u << 4,       ///< voltages in [0, V_max]
-  invariant_desired_tilt = 1u << 5,  ///< |theta_ref|, |phi_ref| <= max_tilt
+  invariant_desired_tilt = 1u << 5,  ///< |theta_ref|, |phi_ref| <= max_tilt (without SmcConfig::command_filter_lead)
 };
 
 template <class Scalar>

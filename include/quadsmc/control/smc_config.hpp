@@ -82,8 +82,9 @@ struct SmcConfig {
   /// vehicle's rotor.rotor_drag_coeff > 0. Off by default (data/README.md, "Designed gains").
   bool rotor_drag_feedforward = false;
   /// Removes the command filter's low-frequency lag of 2/wn from the desired roll and pitch:
-  /// angle + (2/wn) rate, rate + (2/wn) accel. Off in the paper's presets; the designed
-  /// configurations turn it on (data/README.md).
+  /// angle + (2/wn) rate, rate + (2/wn) accel. Off by default and in the designed configurations
+  /// (data/README.md). With it, theta_ref and phi_ref may pass limits.max_tilt by (2/wn) times the
+  /// filter's rate: OutputBounds' desired-tilt invariant holds with it off.
   bool command_filter_lead = false;
   /// Reads the z integral as a thrust error (mass, kf, battery) and scales u_x, u_y by it, so that
   /// a mass error leaves no horizontal gain error (needs gains.integral_gain[z] > 0 and sat).
@@ -106,7 +107,8 @@ constexpr Range switching_gain = non_negative(1e4), integral_gain = non_negative
                 rotor_speed_gain = non_negative(1e4);
 constexpr Range boundary_layer = {1e-6, 1e4, false, false};
 // limits
-constexpr Range max_tilt = {0, 1.5, true, true}, min_thrust_cosine = positive(1), max_dt = positive(1e9);
+// max_tilt from 1 mrad: below, the command filter's rounding (subnormal numbers) could pass it
+constexpr Range max_tilt = {1e-3, 1.5, false, true}, min_thrust_cosine = positive(1), max_dt = positive(1e9);
 // U_z >= min_vertical_accel: its square must not underflow, even in float (the desired tilt divides by it)
 constexpr Range min_vertical_accel = {1e-3, 1e9, false, false}, max_integral_accel = non_negative(1e4);
 constexpr Range max_tracking_error = positive(1e6), max_tracking_tilt = {0, 3.1416, true, false};
@@ -143,7 +145,7 @@ const char* validate_input_bounds(const SmcLimits<Scalar>& l) {
 /// Names the first invalid limit, or nullptr.
 template <class Scalar>
 const char* validate(const SmcLimits<Scalar>& l) {
-  if (!ranges::max_tilt.contains(l.max_tilt)) return "limits.max_tilt must be in (0, 1.5) rad";
+  if (!ranges::max_tilt.contains(l.max_tilt)) return "limits.max_tilt must be in [0.001, 1.5) rad";
   if (!ranges::min_vertical_accel.contains(l.min_vertical_accel)) {
     return "limits.min_vertical_accel must be in [1e-3, 1e9] m/s^2";
   }
