@@ -5,42 +5,11 @@
 #   campaign_test.sh QUAD_SIM WORK_DIR CASE      exit 0 passed, 77 skipped, else failed
 set -u
 exe=$1 work=$2 case=$3
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail() { echo "FAILED: $*"; exit 1; }
 
-# 3 x 2 grid x 5 flights = 30 flights of 1 s
-cat >small.toml <<'TOML'
-[scenario]
-traj = "circle"
-duration = 1.0
-initial_position = [1.0, 0.0, 1.0]
-[plant]
-model = "rigid"
-[output]
-settle_time = 0.5
-[campaign]
-flights = 5
-seed = 11
-[campaign.criteria]
-max_rms_position = 0.01
-[[campaign.uncertain]]
-key = "plant.mass_error"
-distribution = "uniform"
-low = -0.2
-high = 0.2
-[[campaign.uncertain]]
-key = "plant.wind_velocity[0]"
-distribution = "normal"
-mean = 0.0
-sigma = 1.0
-[[campaign.sweep]]
-name = "lambda_xyz"
-keys = ["gains.lambda[0]", "gains.lambda[1]", "gains.lambda[2]"]
-values = [2.0, 3.0, 4.0]
-[[campaign.sweep]]
-keys = ["gains.k[2]"]
-values = [2.0, 4.0]
-TOML
+cp "$here/small_campaign.toml" small.toml  # 30 flights of 1 s
 
 # Expects exit 2, MESSAGE on stderr and no file of the run: refused.sh MESSAGE ARGS...
 refused() {

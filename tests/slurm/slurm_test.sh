@@ -75,31 +75,7 @@ for _ in $(seq 100); do
 done
 sinfo -h -o %T 2>/dev/null | grep -qE "^idle" || fail "the node did not come up: $(sinfo 2>&1)"
 
-# a small campaign: 2 x 2 grid x 6 flights of 1 s
-cat >campaign.toml <<'TOML'
-[scenario]
-traj = "circle"
-duration = 1.0
-initial_position = [1.0, 0.0, 1.0]
-[plant]
-model = "rigid"
-[output]
-settle_time = 0.5
-[campaign]
-flights = 6
-seed = 3
-[[campaign.uncertain]]
-key = "plant.mass_error"
-distribution = "uniform"
-low = -0.2
-high = 0.2
-[[campaign.sweep]]
-keys = ["gains.lambda[0]", "gains.lambda[1]"]
-values = [2.0, 3.0]
-[[campaign.sweep]]
-keys = ["gains.k[2]"]
-values = [2.0, 3.0]
-TOML
+cp "$source/tests/sim/small_campaign.toml" campaign.toml  # 30 flights of 1 s
 "$exe" campaign campaign.toml --threads 2 --out single.csv 2>log/single.txt || fail "single run: $(cat log/single.txt)"
 "$exe" merge --out single_merged.csv single.csv >/dev/null 2>>log/single.txt || fail "single merge"
 
