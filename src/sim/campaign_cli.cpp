@@ -95,7 +95,7 @@ CampaignArgs parse_campaign_args(const std::vector<std::string>& args) {
       throw UsageError("unexpected argument " + echo(arg) + " (one campaign file)");
     }
   }
-  if (a.file.empty()) throw UsageError("quad_sim campaign: expected a campaign file (quad_sim campaign FILE [options])");
+  if (a.file.empty()) throw UsageError("expected a campaign file (quad_sim campaign FILE [options])");
   if (a.flight >= 0 && (a.resume || a.shards != 1)) throw UsageError("--flight: flies one flight alone (no --shard, --resume)");
   return a;
 }

@@ -233,7 +233,7 @@ int merge_main(const std::vector<std::string>& args) {
         a.shards.push_back(args[i]);
       }
     }
-    if (a.shards.empty()) throw UsageError("quad_sim merge: expected the shard files (quad_sim merge [--out F] [--report DIR] SHARD...)");
+    if (a.shards.empty()) throw UsageError("expected the shard files (quad_sim merge [--out F] [--report DIR] SHARD...)");
     const auto start = std::chrono::steady_clock::now();
     // the first shard says how many flights the campaign has
     std::vector<Row> rows;

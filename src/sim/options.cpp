@@ -308,8 +308,11 @@ std::vector<std::string> describe_options(const SimOptions& s) {
 std::string help_text() {
   std::ostringstream h;
   h << "usage: quad_sim [--traj circle] [options]\n"
-       "Simulates the sliding-mode control of the paper's quadrotor (Zeghlache) and writes the\n"
-       "trajectory as CSV. Numbers use '.' as decimal point whatever the locale.\n\n"
+       "       quad_sim campaign FILE [--shard I/K] [--threads N] [--out PATH] [--resume] [--progress] [--flight J]\n"
+       "       quad_sim merge [--out MERGED.csv] [--report DIR] SHARD...\n"
+       "Simulates the sliding-mode control of a quadrotor (Zeghlache's controller; the paper's vehicle\n"
+       "by default) and writes the trajectory as CSV. Numbers use '.' as decimal point whatever the\n"
+       "locale. A campaign file is a parameter file with a [campaign] table (README, Campaigns).\n\n"
        "  --help                 this text\n"
        "  --version              program and library version\n"
        "  --config FILE          TOML parameter file ([section] key = value, keys below);\n"
