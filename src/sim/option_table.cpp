@@ -216,15 +216,6 @@ struct Output {  // the CSV path; its default depends on the trajectory
   }
   static std::string get(const SimOptions& s, const Option&) { return quoted(default_output_path(s)); }
 };
-struct Extraction {  // remembers that it was chosen, else the plant's own is used
-  using Base = OneOf<Field<&SimOptions::controller, &SmcConfig<double>::extraction>, kExtraction>;
-  static constexpr ValueKind kind = ValueKind::text;
-  static void set(SimOptions& s, const std::string& v, const Option& o) {
-    Base::set(s, v, o);
-    s.extraction_set = true;
-  }
-  static std::string get(const SimOptions& s, const Option& o) { return Base::get(s, o); }
-};
 
 // The vehicle preset: parse_options() and apply_config_text() apply it before every other option,
 // so that the vehicle's fields given anywhere override it.
@@ -245,7 +236,7 @@ struct VehiclePreset {
   static std::string get(const SimOptions& s, const Option&) { return quoted(s.vehicle_preset); }
 };
 template <class Base, bool SimOptions::*Set>
-struct Remembered {  // a choice that records that it was made
+struct Remembered {  // a choice that records that it was made, else a default of another option's applies
   static constexpr ValueKind kind = Base::kind;
   static void set(SimOptions& s, const std::string& v, const Option& o) {
     Base::set(s, v, o);
@@ -408,7 +399,7 @@ const Option kOptions[] = {
                                                     &ranges::max_tracking_error, "tracking envelope: position error"),
     row<Number<Limit<&Limits::max_tracking_tilt>>>("max-tracking-tilt", "controller", "max_tracking_tilt", "NUM", "rad",
                                                    &ranges::max_tracking_tilt, "tracking envelope: tilt"),
-    row<Extraction>("extraction", "controller", "extraction", "paper|rigid", "", nullptr,
+    row<Remembered<OneOf<Field<&S::controller, &SmcConfig<double>::extraction>, kExtraction>, &S::extraction_set>>("extraction", "controller", "extraction", "paper|rigid", "", nullptr,
                     "desired roll/pitch formula (default: the plant's)"),
     row<OneOf<Field<&S::controller, &SmcConfig<double>::angle_derivatives>, kDerivatives>>(
         "angle-derivatives", "controller", "angle_derivatives", "zero|filter", "", nullptr,

@@ -120,8 +120,7 @@ class SlidingModeController {
     // the rotors' H-forces at hover, -4 c_h w_h v: the drag rate they give the vehicle (1/s)
     drag_feedforward_ = Scalar(0);
     if (config_.rotor_drag_feedforward) {
-      const Scalar hover_speed = std::sqrt(vehicle_.mass * vehicle_.gravity / (Scalar(4) * vehicle_.rotor.thrust_coeff));
-      drag_feedforward_ = Scalar(4) * vehicle_.rotor.rotor_drag_coeff * hover_speed / vehicle_.mass;
+      drag_feedforward_ = Scalar(4) * vehicle_.rotor.rotor_drag_coeff * hover_rotor_speed(vehicle_) / vehicle_.mass;
     }
     cos_tracking_tilt_ = std::cos(l.max_tracking_tilt);
     mixer_ = MixerConstants<Scalar>::from(vehicle_);

@@ -52,8 +52,7 @@ Scalar motor_bandwidth(const VehicleParams<Scalar>& v, Scalar rotor_speed_gain) 
   const RotorParams<Scalar>& r = v.rotor;
   if (r.model == RotorModel::first_order) return Scalar(1) / r.time_constant;
   if (r.model == RotorModel::ideal) return std::numeric_limits<Scalar>::infinity();
-  const Scalar hover = std::sqrt(v.mass * v.gravity / (Scalar(4) * r.thrust_coeff));
-  return r.friction_lin + Scalar(2) * r.friction_quad * hover + rotor_speed_gain;
+  return r.friction_lin + Scalar(2) * r.friction_quad * hover_rotor_speed(v) + rotor_speed_gain;
 }
 
 /// The bandwidths a configuration places on this vehicle at this control rate.
@@ -90,7 +89,7 @@ constexpr double hover_authority_fraction = 0.5;  ///< k_theta, k_phi <= half th
 /// mass error at hover, delta/(1 - delta) g, and the wind's drag on the lightest vehicle.
 template <class Scalar>
 Scalar matched_position_uncertainty(const VehicleParams<Scalar>& v, const UncertaintyBudget<Scalar>& b) {
-  const Scalar hover = std::sqrt(v.mass * v.gravity / (Scalar(4) * v.rotor.thrust_coeff));
+  const Scalar hover = hover_rotor_speed(v);
   const Scalar body_drag = v.translational_drag[0] > v.translational_drag[1] ? v.translational_drag[0] : v.translational_drag[1];
   const Scalar drag = Scalar(4) * v.rotor.rotor_drag_coeff * hover + body_drag;  // N per m/s of wind
   const Scalar lightest = v.mass * (Scalar(1) - b.mass);

@@ -64,12 +64,6 @@ RotorWrench<Scalar> rotor_wrench(const VehicleParams<Scalar>& p, const Vector4<S
   return detail::rotor_wrench(rotor_geometry(p), p, rotor_speed);
 }
 
-/// Sign of each rotor's angular momentum along z_b in the plus and X layouts.
-template <class Scalar>
-constexpr Scalar rotor_spin_sign(int rotor) {
-  return (rotor % 2 == 0) ? Scalar(-1) : Scalar(1);
-}
-
 /// Signed sum of rotor speeds, Omega_r = sum s_i w_i (= -w1 + w2 - w3 + w4 in the plus and X
 /// layouts): the rotors' angular momentum is Jr Omega_r along z_b (gyroscopic term).
 template <class Scalar>
@@ -77,10 +71,6 @@ Scalar rotor_momentum_speed(const Vector4<Scalar>& spin, const Vector4<Scalar>& 
   Scalar sum = Scalar(0);
   for (int i = 0; i < 4; ++i) sum += spin[i] * rotor_speed[i];
   return sum;
-}
-template <class Scalar>
-Scalar rotor_momentum_speed(const Vector4<Scalar>& rotor_speed) {
-  return rotor_momentum_speed(Vector4<Scalar>(Scalar(-1), Scalar(1), Scalar(-1), Scalar(1)), rotor_speed);
 }
 
 }  // namespace quadsmc

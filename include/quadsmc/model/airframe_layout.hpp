@@ -88,7 +88,7 @@ struct RotorGeometry {
       g.x = a.rotor_x;
       g.y = a.rotor_y;
     }
-    g.spin = a.layout == AirframeLayout::custom ? a.spin : Vector4<Scalar>(Scalar(-1), Scalar(1), Scalar(-1), Scalar(1));
+    g.spin = a.layout == AirframeLayout::custom ? a.spin : Airframe<Scalar>{}.spin;  // plus and X: -1, +1, -1, +1
     g.thrust_coeff = a.thrust_scale * rotor.thrust_coeff;
     g.drag_coeff = a.drag_scale * rotor.drag_coeff;
     g.height = a.rotor_height;

@@ -84,11 +84,11 @@ inline QUADSMC_ALWAYS_INLINE PlantState<Scalar> plant_derivative(const PlantConf
     extra.wind_velocity = c.wind_velocity;
     if (rotor_aerodynamics_active(c)) {
       const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(x[StateIndex::theta], x[StateIndex::phi]);
+      const Matrix3<Scalar> rotation = rotation_matrix(x[StateIndex::psi], a);
       const RotorLoads<Scalar> loads =
-          rotor_loads(k.rotors, c.vehicle.rotor, c.aerodynamics, rotation_matrix(x[StateIndex::psi], a),
-                      body_rates(a, Vector3<Scalar>(euler_rates(x))), Vector3<Scalar>(velocity(x) - c.wind_velocity), speed);
-      extra.plane_force = loads.plane_force;
-      extra.has_plane_force = true;
+          rotor_loads(k.rotors, c.vehicle.rotor, c.aerodynamics, rotation, body_rates(a, Vector3<Scalar>(euler_rates(x))),
+                      Vector3<Scalar>(velocity(x) - c.wind_velocity), speed);
+      extra.force += rotation * loads.plane_force;  // the H-forces, to the inertial frame
       rigid_body_derivative(body, c.vehicle, k, x, loads.thrust, loads.torque, extra);
     } else {
       const RotorWrench<Scalar> wrench = rotor_wrench(k.rotors, c.vehicle, speed);
@@ -163,7 +163,7 @@ PlantState<Scalar> hover_state(const VehicleParams<Scalar>& v, const std::common
   x[StateIndex::psi] = psi;
   const Airframe<Scalar>& a = v.airframe;
   if (a.layout != AirframeLayout::custom && all_exactly(a.thrust_scale, Scalar(1))) {
-    const Scalar speed = sqrt(v.mass * v.gravity / (Scalar(4) * v.rotor.thrust_coeff));
+    const Scalar speed = hover_rotor_speed(v);
     for (int i = 0; i < 4; ++i) x[StateIndex::rotor_speed_0 + i] = speed;
   } else {  // the forces that give m g and no torque: B^-1 (m g, 0, 0, 0)
     const RotorGeometry<Scalar> g = rotor_geometry(v);

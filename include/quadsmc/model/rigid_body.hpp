@@ -1,6 +1,6 @@
-// quadsmc: the rigid-body model (MODEL.md): m a = R (u e3 + F_H) - m g e3 - Kft (v - v_wind) + F_ext,
-// and I wdot = tau_b - w x I w - Jr Omega_r (w x e3) - Kfa w|w| + tau_ext, with R = Rz Ry Rx (ZYX);
-// F_H the rotors' in-plane drag (rotor_aerodynamics.hpp), 0 without it.
+// quadsmc: the rigid-body model (MODEL.md): m a = u R e3 - m g e3 - Kft (v - v_wind) + F_ext, and
+// I wdot = tau_b - w x I w - Jr Omega_r (w x e3) - Kfa w|w| + tau_ext, with R = Rz Ry Rx (ZYX).
+// The plant adds the rotors' in-plane drag R F_H (rotor_aerodynamics.hpp) to F_ext.
 #pragma once
 
 #include <cmath>
@@ -17,8 +17,6 @@ struct BodyDisturbance {
   Scalar rotor_momentum_speed = Scalar(0);           ///< Omega_r = sum s_i w_i (rad/s), gyroscopic term
   bool aerodynamic_friction = true;                  ///< apply Kfa and Kft of VehicleParams
   Vector3<Scalar> wind_velocity = Vector3<Scalar>::Zero();  ///< air velocity, inertial frame (m/s): Kft acts on v - v_wind
-  Vector3<Scalar> plane_force = Vector3<Scalar>::Zero();    ///< F_H: rotor forces in the rotor plane, body frame (N)
-  bool has_plane_force = false;                             ///< apply plane_force
 };
 
 namespace detail {
@@ -34,7 +32,6 @@ void rigid_body_derivative(BodyState<Scalar>& d, const VehicleParams<Scalar>& p,
   const Vector3<Scalar> thrust_axis(c_psi * a.s_theta * a.c_phi + s_psi * a.s_phi,
                                     s_psi * a.s_theta * a.c_phi - c_psi * a.s_phi, a.c_theta * a.c_phi);
   Vector3<Scalar> force = thrust * thrust_axis + extra.force;
-  if (extra.has_plane_force) force += rotation_matrix(s[StateIndex::psi], a) * extra.plane_force;
   force[2] -= p.mass * p.gravity;
   const Vector3<Scalar> eta_dot = euler_rates(s);
   const Vector3<Scalar> w = body_rates(a, eta_dot);

@@ -143,6 +143,13 @@ VehicleParams<Scalar> hummingbird() {
 
 }  // namespace presets
 
+/// Rotor speed at hover with four equal rotors, sqrt(m g / (4 kf)) (rad/s).
+template <class Scalar>
+Scalar hover_rotor_speed(const VehicleParams<Scalar>& p) {
+  using std::sqrt;
+  return sqrt(p.mass * p.gravity / (Scalar(4) * p.rotor.thrust_coeff));
+}
+
 /// Names the first non-physical parameter, or returns nullptr when all are valid.
 template <class Scalar>
 const char* validate(const VehicleParams<Scalar>& p) {
