@@ -3,7 +3,17 @@ find_package(tomlplusplus 3 REQUIRED)
 add_library(quadsmc_sim STATIC
   ../src/sim/options.cpp ../src/sim/option_table.cpp ../src/sim/observers.cpp ../src/sim/simulation.cpp
   ../src/sim/output_file.cpp ../src/sim/plot.cpp ../src/sim/batch.cpp ../src/sim/batch_output.cpp
-  ../src/sim/fault_campaign.cpp ../src/sim/campaign.cpp ../src/sim/campaign_cli.cpp ../src/sim/campaign_merge.cpp)
+  ../src/sim/fault_campaign.cpp ../src/sim/campaign.cpp ../src/sim/campaign_cli.cpp ../src/sim/campaign_merge.cpp
+  ../src/sim/flight.cpp ../src/sim/lanes_engine.cpp ../src/sim/lanes/scalar_side.cpp ../src/sim/lanes/kernel_sse2.cpp)
+# The batch engine's AVX2 kernels, in a file of their own built for AVX2 without FMA (the same
+# bits as the scalar code); the program picks them at run time where the processor has AVX2.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mavx2 QUADSMC_COMPILER_HAS_AVX2)
+if(QUADSMC_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  target_sources(quadsmc_sim PRIVATE ../src/sim/lanes/kernel_avx2.cpp)
+  set_source_files_properties(../src/sim/lanes/kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+  target_compile_definitions(quadsmc_sim PRIVATE QUADSMC_LANES_AVX2=1)
+endif()
 find_package(Threads REQUIRED)
 target_include_directories(quadsmc_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(quadsmc_sim PUBLIC quadsmc::quadsmc Threads::Threads PRIVATE tomlplusplus::tomlplusplus quadsmc_warnings)

@@ -68,6 +68,7 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
   spec.mass_error_sigma = options.mc_mass_error;
   spec.inertia_error_sigma = options.mc_inertia_error;
   spec.wind_sigma = options.mc_wind;
+  spec.kernel = engine_kernel(options.engine);  // before any file is opened: an --engine it lacks is refused
   const std::vector<std::string> header = provenance_header(options, command_line);
   OutputFile output;
   ResumedBatch resumed;
@@ -89,7 +90,7 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
   std::int64_t flown_steps = 0;
   auto last_flush = std::chrono::steady_clock::now();
   const auto start = last_flush;
-  run_batch(spec, resumed.next_flight, [&](const FlightOutcome& f) {
+  const std::int64_t in_lanes = run_batch(spec, resumed.next_flight, [&](const FlightOutcome& f) {
     summary.add(f.result.summary.rms_position, f.result.summary.steps, f.result.diverged, options);
     flown_steps += f.result.summary.steps;
     if (csv != nullptr) {
@@ -118,6 +119,8 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
   }
   std::fprintf(stderr, "  %" PRId64 " flight-steps in %.3f s: %.4g flight-steps/s\n", flown_steps, seconds,
                seconds > 0 ? double(flown_steps) / seconds : 0.0);
+  std::fprintf(stderr, "  engine: %s (%" PRId64 " of %" PRId64 " flights flown in lanes)\n",
+               engine_name(spec.kernel).c_str(), in_lanes, spec.flights - resumed.next_flight);
   if (csv != nullptr && !output.to_stdout()) std::fprintf(stderr, "  wrote %s\n", output.target().c_str());
   return kExitDone;
 }

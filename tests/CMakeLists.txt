@@ -74,7 +74,7 @@ add_test(NAME package_find_package_and_add_subdirectory
 set_tests_properties(package_find_package_and_add_subdirectory PROPERTIES TIMEOUT 600)
 
 if(TARGET quad_sim)
-  add_executable(quadsmc_sim_tests test_sim.cpp)
+  add_executable(quadsmc_sim_tests test_sim.cpp test_lanes.cpp)
   target_link_libraries(quadsmc_sim_tests PRIVATE quadsmc_sim quadsmc_warnings quadsmc_test_main)
   target_compile_definitions(quadsmc_sim_tests PRIVATE QUAD_SIM_EXE="$<TARGET_FILE:quad_sim>")
   add_dependencies(quadsmc_sim_tests quad_sim)

@@ -1,6 +1,8 @@
 #include "batch.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <vector>
 
 #include "ordered_pool.hpp"
 
@@ -26,21 +28,36 @@ SimOptions batch_flight_options(const BatchSpec& spec, std::int64_t index, Fligh
   return o;
 }
 
-void run_batch(const BatchSpec& spec, std::int64_t first, const std::function<void(const FlightOutcome&)>& finished) {
+std::int64_t run_batch(const BatchSpec& spec, std::int64_t first,
+                       const std::function<void(const FlightOutcome&)>& finished) {
+  const std::int64_t width = spec.kernel != nullptr ? spec.kernel->width : 1;
+  const std::int64_t packets = (spec.flights - first + width - 1) / width;
+  std::atomic<std::int64_t> in_lanes{0};
   ordered_parallel_for(
-      first, spec.flights, spec.threads,
-      [&](std::int64_t i) {
-        FlightOutcome out;
-        const SimOptions o = batch_flight_options(spec, i, out);
-        try {
-          out.result = run_simulation(o, nullptr);
-        } catch (const UsageError& e) {  // a draw that made the plant non-physical
-          out.result.diverged = true;
-          out.result.failure = e.what();
+      std::int64_t(0), packets, spec.threads,
+      [&](std::int64_t p) {
+        std::vector<FlightOutcome> out;
+        std::vector<SimOptions> options;
+        for (std::int64_t i = first + p * width; i < std::min(spec.flights, first + (p + 1) * width); ++i) {
+          out.emplace_back();
+          options.push_back(batch_flight_options(spec, i, out.back()));
+        }
+        std::int64_t flown_in_lanes = 0;
+        const std::vector<PacketFlight> flown = fly_packet(spec.kernel, options, flown_in_lanes);
+        in_lanes += flown_in_lanes;
+        for (std::size_t i = 0; i < out.size(); ++i) {
+          out[i].result = flown[i].result;
+          if (flown[i].refused) {  // a draw that made the plant non-physical
+            out[i].result.diverged = true;
+            out[i].result.failure = flown[i].error;
+          }
         }
         return out;
       },
-      [&](FlightOutcome&& out) { finished(out); });
+      [&](std::vector<FlightOutcome>&& out) {
+        for (const FlightOutcome& f : out) finished(f);
+      });
+  return in_lanes;
 }
 
 }  // namespace quadsmc::sim

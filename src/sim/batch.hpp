@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 
+#include "lanes_engine.hpp"
 #include "simulation.hpp"
 
 namespace quadsmc::sim {
@@ -18,6 +19,7 @@ struct BatchSpec {
   double mass_error_sigma = 0;      // standard deviation of the relative mass error
   double inertia_error_sigma = 0;   // ... of the relative inertia error
   double wind_sigma = 0;            // ... of each horizontal wind force component (N)
+  const lanes::Kernel<double>* kernel = nullptr;  // engine_kernel(base.engine); nullptr: one by one
 };
 
 struct FlightOutcome {
@@ -31,8 +33,10 @@ struct FlightOutcome {
 /// The options of flight `index` of the batch: pure function of (spec, index).
 SimOptions batch_flight_options(const BatchSpec& spec, std::int64_t index, FlightOutcome& draws);
 
-/// Flies flights first..spec.flights-1 and hands each outcome to `finished` in flight order, as
-/// soon as it and every flight before it are done (one call at a time, from the workers).
-void run_batch(const BatchSpec& spec, std::int64_t first, const std::function<void(const FlightOutcome&)>& finished);
+/// Flies flights first..spec.flights-1, in packets of the kernel's width, and hands each outcome
+/// to `finished` in flight order, as soon as it and every flight before it are done (one call at
+/// a time, from the workers). Returns how many flew in lanes.
+std::int64_t run_batch(const BatchSpec& spec, std::int64_t first,
+                       const std::function<void(const FlightOutcome&)>& finished);
 
 }  // namespace quadsmc::sim

@@ -351,15 +351,8 @@ CampaignFlight campaign_flight(const Campaign& c, std::int64_t index) {
   return f;
 }
 
-void fly_campaign_flight(const Campaign& c, CampaignFlight& f) {
-  if (f.outcome == "refused") return;
-  RunResult r;
-  try {
-    r = run_simulation(f.options, nullptr);
-  } catch (const UsageError&) {  // a draw that made the scenario invalid (a plant that cannot fly)
-    f.outcome = "refused";
-    return;
-  }
+namespace {
+void judge(const Campaign& c, CampaignFlight& f, const RunResult& r) {
   f.rms_position = r.summary.rms_position;
   f.max_position = r.summary.max_position;
   f.max_tilt = r.summary.max_tilt;
@@ -377,6 +370,28 @@ void fly_campaign_flight(const Campaign& c, CampaignFlight& f) {
   } else {
     f.outcome = "ok";
   }
+}
+}  // namespace
+
+std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>& flights,
+                                 const lanes::Kernel<double>* kernel) {
+  std::vector<SimOptions> options;
+  std::vector<CampaignFlight*> flying;
+  for (CampaignFlight& f : flights) {
+    if (f.outcome == "refused") continue;
+    options.push_back(f.options);
+    flying.push_back(&f);
+  }
+  std::int64_t in_lanes = 0;
+  const std::vector<PacketFlight> flown = fly_packet(kernel, options, in_lanes);
+  for (std::size_t i = 0; i < flying.size(); ++i) {
+    if (flown[i].refused) {
+      flying[i]->outcome = "refused";  // a draw that made the scenario invalid (a plant that cannot fly)
+    } else {
+      judge(c, *flying[i], flown[i].result);
+    }
+  }
+  return in_lanes;
 }
 
 std::string campaign_columns(const Campaign& c) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "lanes_engine.hpp"
 #include "options.hpp"
 
 namespace quadsmc::sim {
@@ -76,8 +77,10 @@ struct CampaignFlight {
 
 /// The inputs of flight j: a pure function of (campaign, j).
 CampaignFlight campaign_flight(const Campaign& c, std::int64_t index);
-/// Flies it and judges it.
-void fly_campaign_flight(const Campaign& c, CampaignFlight& f);
+/// Flies flights and judges each: together in the kernel's lanes, or one by one when it is
+/// nullptr, with the same results. Returns how many flew in lanes.
+std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>& flights,
+                                 const lanes::Kernel<double>* kernel);
 
 /// The CSV of a campaign's flights: the column line and one row per flight.
 std::string campaign_columns(const Campaign& c);

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cinttypes>
@@ -55,6 +56,7 @@ struct CampaignArgs {
   std::string file, out;
   std::int64_t shard = 0, shards = 1, threads = 0, flight = -1;
   bool resume = false, progress = false;
+  Engine engine = Engine::automatic;
 };
 
 CampaignArgs parse_campaign_args(const std::vector<std::string>& args) {
@@ -86,9 +88,16 @@ CampaignArgs parse_campaign_args(const std::vector<std::string>& args) {
       a.resume = true;
     } else if (arg == "--progress") {
       a.progress = true;
+    } else if (arg == "--engine") {
+      const std::string v = value();
+      if (v == "auto") a.engine = Engine::automatic;
+      else if (v == "scalar") a.engine = Engine::scalar;
+      else if (v == "sse2") a.engine = Engine::sse2;
+      else if (v == "avx2") a.engine = Engine::avx2;
+      else throw UsageError("--engine: expected one of auto, scalar, sse2, avx2, got " + echo(v));
     } else if (arg.rfind("--", 0) == 0) {
       throw UsageError(arg + ": unknown option of quad_sim campaign (--shard I/K, --threads N, --out PATH, --resume, "
-                             "--progress, --flight J)");
+                             "--progress, --engine E, --flight J)");
     } else if (a.file.empty()) {
       a.file = arg;
     } else {
@@ -192,6 +201,7 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
   const std::string columns = campaign_columns(c);
   header += columns;
   const std::size_t column_count = std::size_t(std::count(columns.begin(), columns.end(), ',')) + 1;
+  const lanes::Kernel<double>* kernel = engine_kernel(a.engine);  // refused before any file is opened
   OutputFile output;
   output.open(out, "--out", a.resume);
   std::int64_t next = begin;
@@ -206,14 +216,9 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
   auto last_flush = start, last_shown = start;
   std::int64_t done = 0, failed = 0;
   const std::int64_t todo = end - next;
-  ordered_parallel_for(
-      next, end, unsigned(a.threads),
-      [&](std::int64_t j) {
-        CampaignFlight f = campaign_flight(c, j);
-        fly_campaign_flight(c, f);
-        return f;
-      },
-      [&](CampaignFlight&& f) {
+  const std::int64_t width = kernel != nullptr ? kernel->width : 1;
+  std::atomic<std::int64_t> in_lanes{0};
+  const auto write_row = [&](const CampaignFlight& f) {
         write_all(output.file(), campaign_row(f));
         ++done;
         failed += f.failed();
@@ -229,6 +234,19 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
                        a.shard, a.shards, done, todo, rate, rate > 0 ? double(todo - done) / rate : 0.0);
           last_shown = now;
         }
+  };
+  ordered_parallel_for(
+      std::int64_t(0), (todo + width - 1) / width, unsigned(a.threads),
+      [&](std::int64_t p) {
+        std::vector<CampaignFlight> packet;
+        for (std::int64_t j = next + p * width; j < std::min(end, next + (p + 1) * width); ++j) {
+          packet.push_back(campaign_flight(c, j));
+        }
+        in_lanes += fly_campaign_packet(c, packet, kernel);
+        return packet;
+      },
+      [&](std::vector<CampaignFlight>&& packet) {
+        for (const CampaignFlight& f : packet) write_row(f);
       });
   if (show) std::fputc('\n', stderr);
   std::fprintf(output.file(), "# complete: %" PRId64 " rows\n", end - begin);
@@ -238,6 +256,8 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
   std::fprintf(stderr, "quad_sim campaign: shard %" PRId64 "/%" PRId64 ", flights %" PRId64 " to %" PRId64
                        ": %" PRId64 " flown (%" PRId64 " failed the criteria) in %.1f s; wrote %s\n",
                a.shard, a.shards, begin, end - 1, done, failed, seconds, output.target().c_str());
+  std::fprintf(stderr, "  engine: %s (%" PRId64 " of %" PRId64 " flights flown in lanes)\n", engine_name(kernel).c_str(),
+               std::int64_t(in_lanes), done);
   return kExitDone;
 }
 

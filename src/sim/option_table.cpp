@@ -121,6 +121,8 @@ constexpr Choice<YawKind> kYaw[] = {{"constant", YawKind::constant}, {"ramp", Ya
 constexpr Choice<PlantModel> kPlants[] = {{"paper", PlantModel::paper}, {"rigid", PlantModel::rigid_body}};
 constexpr Choice<RotorModel> kRotors[] = {
     {"ideal", RotorModel::ideal}, {"dc", RotorModel::dc_motor}, {"first-order", RotorModel::first_order}};
+constexpr Choice<Engine> kEngines[] = {
+    {"auto", Engine::automatic}, {"scalar", Engine::scalar}, {"sse2", Engine::sse2}, {"avx2", Engine::avx2}};
 constexpr Choice<AirframeLayout> kAirframes[] = {{"plus", AirframeLayout::plus}, {"x", AirframeLayout::x}};
 constexpr Choice<SwitchingFunction> kSwitching[] = {
     {"sign", SwitchingFunction::sign}, {"sat", SwitchingFunction::saturation}, {"tanh", SwitchingFunction::tanh}};
@@ -442,6 +444,10 @@ const Option kOptions[] = {
                                              "std dev of each flight's relative inertia error"),
     row<Number<Field<&S::mc_wind>>>("mc-wind", "batch", "wind_sigma", "NUM", "N", &kWindSigma,
                                     "std dev of each flight's horizontal wind force components"),
+    how_to_run<OneOf<Field<&S::engine>, kEngines>>(
+        "engine", "batch", "engine", "auto|scalar|sse2|avx2", nullptr,
+        "how the flights' plants are integrated: in SIMD lanes, several flights at once (auto: the widest the "
+        "processor has), or one by one (scalar); the results do not depend on it"),
     how_to_run<Boolean<Field<&S::progress>>>("progress", "batch", "progress", "", nullptr,
                                              "show batch progress on standard error", true),
     how_to_run<Boolean<Field<&S::resume>>>(

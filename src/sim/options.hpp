@@ -20,6 +20,14 @@ struct UsageError : std::runtime_error {
 
 enum class TrajectoryKind { hover, step, circle, helix, figure8, waypoints };
 
+/// How a batch or a campaign integrates its flights' plants; each flight's result is the same.
+enum class Engine : std::uint8_t {
+  automatic,  // the widest SIMD lanes this processor has
+  scalar,     // one flight at a time
+  sse2,       // packets of 2 flights
+  avx2,       // packets of 4 flights
+};
+
 struct SimOptions {
   // scenario
   TrajectoryKind trajectory = TrajectoryKind::circle;
@@ -72,6 +80,7 @@ struct SimOptions {
   double mc_mass_error = 0, mc_inertia_error = 0, mc_wind = 0;  // standard deviations
   bool progress = false;
   bool resume = false;                // complete a killed batch from its temporary
+  Engine engine = Engine::automatic;  // how a batch's flights are integrated (the results do not depend on it)
   // actions
   bool help = false, version = false;
 };

@@ -3,36 +3,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "flight.hpp"
+
 namespace quadsmc::sim {
-
-namespace {
-
-struct ScenarioReference {
-  TrajectoryKind kind;
-  Reference<double> analytic;
-  WaypointPath waypoints;
-  Setpoint<double> operator()(double t) const {
-    if (kind != TrajectoryKind::waypoints) return analytic(t);
-    Setpoint<double> s = waypoints(t);
-    evaluate_yaw(analytic.yaw, t, s);
-    return s;
-  }
-};
-
-ScenarioReference make_reference(const SimOptions& o) {
-  ScenarioReference r{o.trajectory, {}, WaypointPath(o.waypoints, o.segment_time)};
-  r.analytic.path = o.path;
-  r.analytic.yaw = o.yaw;
-  switch (o.trajectory) {
-    case TrajectoryKind::hover: r.analytic.path.kind = PathKind::hover; break;
-    case TrajectoryKind::step: r.analytic.path.kind = PathKind::step; break;
-    case TrajectoryKind::circle: r.analytic.path.kind = PathKind::circle; break;
-    case TrajectoryKind::helix: r.analytic.path.kind = PathKind::helix; break;
-    case TrajectoryKind::figure8: r.analytic.path.kind = PathKind::figure8; break;
-    case TrajectoryKind::waypoints: break;
-  }
-  return r;
-}
 
 VehicleParams<double> plant_vehicle(const SimOptions& o) {
   VehicleParams<double> v = o.vehicle;
@@ -40,8 +13,6 @@ VehicleParams<double> plant_vehicle(const SimOptions& o) {
   v.inertia *= 1 + o.inertia_error;
   return v;
 }
-
-}  // namespace
 
 Setpoint<double> reference_at(const SimOptions& o, double t) { return make_reference(o)(t); }
 
@@ -113,60 +84,8 @@ void check_scenario(const SimOptions& o) {
 }
 
 RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
-  check_scenario(o);
-  ClosedLoopSpec<double> spec;
-  make_loop_config(0.0, o.dt, 1.0 / o.control_rate, o.duration, spec.loop);
-  spec.rotor_speed_feedback = o.rotor_feedback;
-
-  PlantConfig<double> config;
-  config.vehicle = plant_vehicle(o);
-  config.model = o.plant;
-  config.rotors = o.rotors;
-  config.aerodynamic_friction = o.aerodynamic_friction;
-  config.gyroscopic = o.gyroscopic;
-  config.wind_force = o.wind_force;
-  config.disturbance_torque = o.disturbance_torque;
-  config.wind_velocity = o.wind_velocity;
-  config.aerodynamics.rotor_drag = o.rotor_drag;
-  config.aerodynamics.inflow = o.inflow;
-  Plant<double> plant(config);
-  SlidingModeController<double> controller(o.vehicle, o.controller);
-  const ScenarioReference reference = make_reference(o);
-
-  spec.initial_state = hover_state(config.vehicle, o.initial_position);
-  spec.initial_state[StateIndex::x_dot] = o.initial_velocity[0];
-  spec.initial_state[StateIndex::y_dot] = o.initial_velocity[1];
-  spec.initial_state[StateIndex::z_dot] = o.initial_velocity[2];
-  spec.initial_state[StateIndex::psi] = o.initial_attitude[0];
-  spec.initial_state[StateIndex::theta] = o.initial_attitude[1];
-  spec.initial_state[StateIndex::phi] = o.initial_attitude[2];
-
-  Random noise(o.seed);
-  const bool noisy = o.noise_attitude > 0 || o.noise_rates > 0 || o.noise_position > 0 || o.noise_velocity > 0;
-  const auto measure = [&](std::int64_t, double, const PlantState<double>& x) {
-    BodyState<double> m = x.head<StateIndex::body_size>();
-    if (!noisy) return m;
-    // all twelve drawn every time, in state order, so each channel's noise depends on the seed only
-    for (int i = 0; i < StateIndex::body_size; ++i) {
-      const bool angle = i >= StateIndex::psi;
-      const bool rate = (i % 2) == 1;
-      const double sigma = angle ? (rate ? o.noise_rates : o.noise_attitude) : (rate ? o.noise_velocity : o.noise_position);
-      m[i] += sigma * noise.normal();
-    }
-    return m;
-  };
-
-  FlightStatistics statistics(config, o.settle_time, spec.loop);
-  CsvRows rows(csv, config, o.log_every);
-  DivergenceMonitor monitor;
-  const auto r = simulate_closed_loop(spec, plant, controller, reference, measure, statistics, rows, monitor);
-  RunResult result;
-  result.summary = statistics.summary(r.steps_done);
-  result.summary.rows = rows.rows();
-  result.diverged = monitor.diverged();
-  result.failure = monitor.failure();
-  result.failure_time = monitor.failure_time();
-  return result;
+  Flight flight(o, csv);
+  return flight.fly();
 }
 
 std::vector<std::string> provenance_header(const SimOptions& o, const std::string& command_line) {

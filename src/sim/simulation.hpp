@@ -24,6 +24,9 @@ Setpoint<double> reference_at(const SimOptions& o, double t);
 /// The CSV column names, in order.
 const std::vector<std::string>& csv_columns();
 
+/// The vehicle the plant flies: the options' vehicle with their mass and inertia errors.
+VehicleParams<double> plant_vehicle(const SimOptions& o);
+
 /// Checks everything the flight needs beyond single-option ranges (vehicle validity,
 /// rates, whole step counts). Throws UsageError.
 void check_scenario(const SimOptions& o);

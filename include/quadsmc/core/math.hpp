@@ -18,6 +18,13 @@ constexpr Scalar clamp(Scalar value, Scalar lo, Scalar hi) {
   return value < lo ? lo : (value > hi ? hi : value);
 }
 
+/// condition ? a : b. The models write their value tests with it so that the simulator's batch
+/// engine, which runs them on lanes of flights, can overload it.
+template <class Scalar>
+constexpr Scalar select(bool condition, Scalar a, Scalar b) {
+  return condition ? a : b;
+}
+
 /// a == b, where an exact comparison is meant (a configured 1 or 0, not a computed value).
 template <class Scalar>
 constexpr bool exactly(Scalar a, Scalar b) {

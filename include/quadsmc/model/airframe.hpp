@@ -37,7 +37,7 @@ RotorWrench<Scalar> rotor_wrench(const RotorGeometry<Scalar>& g, const VehiclePa
   Scalar yaw = Scalar(0);
   if (g.paper_plus) {
     for (int i = 0; i < 4; ++i) {
-      const Scalar w = rotor_speed[i] > Scalar(0) ? rotor_speed[i] : Scalar(0);
+      const Scalar w = select(rotor_speed[i] > Scalar(0), rotor_speed[i], Scalar(0));
       force[i] = p.rotor.thrust_coeff * w * w;
       yaw -= g.spin[i] * p.rotor.drag_coeff * w * w;
     }
@@ -47,7 +47,7 @@ RotorWrench<Scalar> rotor_wrench(const RotorGeometry<Scalar>& g, const VehiclePa
   }
   Vector3<Scalar> torque = Vector3<Scalar>::Zero();
   for (int i = 0; i < 4; ++i) {
-    const Scalar w = rotor_speed[i] > Scalar(0) ? rotor_speed[i] : Scalar(0);
+    const Scalar w = select(rotor_speed[i] > Scalar(0), rotor_speed[i], Scalar(0));
     force[i] = g.thrust_coeff[i] * w * w;
     torque[0] += g.y[i] * force[i];
     torque[1] -= g.x[i] * force[i];

@@ -75,4 +75,19 @@ Matrix3<Scalar> rotation_matrix(Scalar psi, const AttitudeTrig<Scalar>& a) {
   return r;
 }
 
+/// R v, each row's sum in the written order (r0 v0 + r1 v1) + r2 v2: the same bits whatever
+/// Eigen's vectorisation does with a product, and on the simulator's lanes of flights.
+template <class Scalar>
+Vector3<Scalar> rotate(const Matrix3<Scalar>& r, const Vector3<Scalar>& v) {
+  return {(r(0, 0) * v[0] + r(0, 1) * v[1]) + r(0, 2) * v[2], (r(1, 0) * v[0] + r(1, 1) * v[1]) + r(1, 2) * v[2],
+          (r(2, 0) * v[0] + r(2, 1) * v[1]) + r(2, 2) * v[2]};
+}
+
+/// R^T v, in the same written order.
+template <class Scalar>
+Vector3<Scalar> rotate_transposed(const Matrix3<Scalar>& r, const Vector3<Scalar>& v) {
+  return {(r(0, 0) * v[0] + r(1, 0) * v[1]) + r(2, 0) * v[2], (r(0, 1) * v[0] + r(1, 1) * v[1]) + r(2, 1) * v[2],
+          (r(0, 2) * v[0] + r(1, 2) * v[1]) + r(2, 2) * v[2]};
+}
+
 }  // namespace quadsmc

@@ -60,7 +60,8 @@ template <class Scalar>
 inline QUADSMC_ALWAYS_INLINE PlantState<Scalar> plant_derivative(const PlantConfig<Scalar>& c,
                                                                  const BodyConstants<Scalar>& k,
                                                                  const PlantState<Scalar>& x,
-                                                                 const ActuatorCommand<Scalar>& cmd) {
+                                                                 const ActuatorCommand<Scalar>& cmd,
+                                                                 bool aerodynamics_active) {
   const Vector4<Scalar> speed = acting_rotor_speed(c, x, cmd);
   PlantState<Scalar> d;
   QUADSMC_UNROLL
@@ -82,13 +83,13 @@ inline QUADSMC_ALWAYS_INLINE PlantState<Scalar> plant_derivative(const PlantConf
     extra.rotor_momentum_speed = c.gyroscopic ? rotor_momentum_speed(k.rotors.spin, speed) : Scalar(0);
     extra.aerodynamic_friction = c.aerodynamic_friction;
     extra.wind_velocity = c.wind_velocity;
-    if (rotor_aerodynamics_active(c)) {
+    if (aerodynamics_active) {
       const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(x[StateIndex::theta], x[StateIndex::phi]);
       const Matrix3<Scalar> rotation = rotation_matrix(x[StateIndex::psi], a);
       const RotorLoads<Scalar> loads =
           rotor_loads(k.rotors, c.vehicle.rotor, c.aerodynamics, rotation, body_rates(a, Vector3<Scalar>(euler_rates(x))),
                       Vector3<Scalar>(velocity(x) - c.wind_velocity), speed);
-      extra.force += rotation * loads.plane_force;  // the H-forces, to the inertial frame
+      extra.force += rotate(rotation, loads.plane_force);  // the H-forces, to the inertial frame
       rigid_body_derivative(body, c.vehicle, k, x, loads.thrust, loads.torque, extra);
     } else {
       const RotorWrench<Scalar> wrench = rotor_wrench(k.rotors, c.vehicle, speed);
@@ -119,7 +120,8 @@ const char* validate(const PlantConfig<Scalar>& c) {
 template <class Scalar>
 PlantState<Scalar> plant_derivative(const PlantConfig<Scalar>& c, const PlantState<Scalar>& x,
                                     const ActuatorCommand<Scalar>& cmd) {
-  return detail::plant_derivative(c, detail::BodyConstants<Scalar>::from(c.vehicle), x, cmd);
+  return detail::plant_derivative(c, detail::BodyConstants<Scalar>::from(c.vehicle), x, cmd,
+                                  detail::rotor_aerodynamics_active(c));
 }
 
 /// A plant configuration with the reciprocals of mass and inertia worked out once: what a
@@ -128,10 +130,12 @@ template <class Scalar>
 class Plant {
  public:
   explicit Plant(const PlantConfig<Scalar>& c)
-      : config_(c), constants_(detail::BodyConstants<Scalar>::from(c.vehicle)) {}
+      : config_(c),
+        constants_(detail::BodyConstants<Scalar>::from(c.vehicle)),
+        aerodynamics_active_(detail::rotor_aerodynamics_active(c)) {}
   QUADSMC_ALWAYS_INLINE PlantState<Scalar> derivative(const PlantState<Scalar>& x,
                                                       const ActuatorCommand<Scalar>& cmd) const {
-    return detail::plant_derivative(config_, constants_, x, cmd);
+    return detail::plant_derivative(config_, constants_, x, cmd, aerodynamics_active_);
   }
   const PlantConfig<Scalar>& config() const { return config_; }
   /// A time-varying external force (a gust), from the next step on (inertial frame, N).
@@ -140,13 +144,15 @@ class Plant {
  private:
   PlantConfig<Scalar> config_;
   detail::BodyConstants<Scalar> constants_;
+  bool aerodynamics_active_;  // rotor drag or inflow acts (worked out once)
 };
 
 /// Keeps the plant state admissible after a step: rotor speeds >= 0.
 template <class Scalar>
 PlantState<Scalar> project_plant_state(PlantState<Scalar> x) {
   for (int i = 0; i < 4; ++i) {
-    if (x[StateIndex::rotor_speed_0 + i] < Scalar(0)) x[StateIndex::rotor_speed_0 + i] = Scalar(0);
+    const Scalar speed = x[StateIndex::rotor_speed_0 + i];
+    x[StateIndex::rotor_speed_0 + i] = select(speed < Scalar(0), Scalar(0), speed);
   }
   return x;
 }

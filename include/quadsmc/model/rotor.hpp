@@ -81,7 +81,7 @@ Scalar rotor_acceleration(const RotorParams<Scalar>& r, Scalar rotor_speed, Scal
   const Scalar v = clamp(voltage, Scalar(0), r.voltage_max);
   const Scalar accel = r.motor_gain * v - r.friction_const - r.friction_lin * rotor_speed -
                        r.friction_quad * rotor_speed * rotor_speed;
-  return (rotor_speed <= Scalar(0) && accel < Scalar(0)) ? Scalar(0) : accel;
+  return select(rotor_speed <= Scalar(0) && accel < Scalar(0), Scalar(0), accel);
 }
 
 /// Voltage that holds a rotor at a constant speed: eq. (14) with wdot = 0.

@@ -35,12 +35,12 @@ RotorLoads<Scalar> rotor_loads(const RotorGeometry<Scalar>& g, const RotorParams
                                const RotorAerodynamics& terms, const Matrix3<Scalar>& rotation,
                                const Vector3<Scalar>& body_rate, const Vector3<Scalar>& air_velocity,
                                const Vector4<Scalar>& rotor_speed) {
-  const Vector3<Scalar> air_body = rotation.transpose() * air_velocity;
+  const Vector3<Scalar> air_body = rotate_transposed(rotation, air_velocity);
   const Scalar drag = terms.rotor_drag ? rotor.rotor_drag_coeff : Scalar(0);
   const Scalar inflow = terms.inflow ? rotor.inflow_coeff : Scalar(0);
   RotorLoads<Scalar> loads{Scalar(0), Vector3<Scalar>::Zero(), Vector3<Scalar>::Zero()};
   for (int i = 0; i < 4; ++i) {
-    const Scalar w = rotor_speed[i] > Scalar(0) ? rotor_speed[i] : Scalar(0);
+    const Scalar w = select(rotor_speed[i] > Scalar(0), rotor_speed[i], Scalar(0));
     const Vector3<Scalar> hub(g.x[i], g.y[i], g.height);
     const Vector3<Scalar> hub_velocity = air_body + body_rate.cross(hub);
     const Vector3<Scalar> force(-drag * w * hub_velocity[0], -drag * w * hub_velocity[1],

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 
@@ -59,12 +60,75 @@ bool observe(Observer& observer, const TickType& tick) {
 }
 }  // namespace detail
 
-/// Flies the closed loop. At every control tick (zero-order hold in between):
-///   setpoint = reference(t), measured = measure(k, t, x),
-///   controller.update(control, measured, setpoint, control period, measured rotor speeds),
-///   command = actuator_command(control).
-/// Then every physics step each observer(tick) is called in order (one that returns false stops
-/// the flight after all have seen the step), and the plant integrates one RK4 step.
+/// The two halves of a closed-loop step, on one flight's state: the control tick and the
+/// observers. simulate_closed_loop runs them on the fixed-step loop; the simulator's batch engine
+/// runs them flight by flight around its own integration of many plants at once.
+template <class Scalar, class Controller, class ReferenceFn, class MeasureFn, class... Observers>
+class ClosedLoopSteps {
+ public:
+  using ControlScalar = typename Controller::Scalar;
+  /// What a control tick holds until the next one.
+  struct Hold {
+    Setpoint<Scalar> setpoint;
+    ControlOutput<ControlScalar> control;
+    ActuatorCommand<Scalar> command;
+  };
+
+  ClosedLoopSteps(const ClosedLoopSpec<Scalar>& spec, const PlantConfig<Scalar>& plant, Controller& controller,
+                  ReferenceFn& reference, MeasureFn& measure, Observers&... observers)
+      : control_every_(spec.loop.control_every),
+        period_(ControlScalar(spec.loop.dt * Scalar(spec.loop.control_every))),
+        feedback_(spec.rotor_speed_feedback && plant.rotors == RotorModel::dc_motor),
+        controller_(controller),
+        reference_(reference),
+        measure_(measure),
+        observers_(observers...) {}
+
+  /// Control tick at step k, time t: setpoint = reference(t), measured = measure(k, t, x),
+  /// controller.update(control, measured, setpoint, control period, measured rotor speeds),
+  /// command = actuator_command(control).
+  Hold control(std::int64_t k, Scalar t, const PlantState<Scalar>& x) {
+    Hold hold;
+    hold.setpoint = reference_(t);
+    const Vector4<ControlScalar> rotor_speed =
+        x.template segment<4>(StateIndex::rotor_speed_0).template cast<ControlScalar>();
+    const Vector4<ControlScalar>* speed = feedback_ ? &rotor_speed : nullptr;
+    if constexpr (std::is_same_v<ControlScalar, Scalar>) {
+      controller_.update(hold.control, measure_(k, t, x), hold.setpoint, period_, speed);
+    } else {
+      const BodyState<ControlScalar> measured = measure_(k, t, x).template cast<ControlScalar>();
+      controller_.update(hold.control, measured, hold.setpoint.template cast<ControlScalar>(), period_, speed);
+    }
+    hold.command = actuator_command<Scalar>(hold.control);
+    return hold;
+  }
+
+  /// Every observer sees step k in order; false when one of them stops the flight.
+  bool observe(std::int64_t k, Scalar t, const PlantState<Scalar>& x, const Hold& h) {
+    const bool control_tick = k % control_every_ == 0;
+    const Setpoint<Scalar> between = control_tick ? Setpoint<Scalar>{} : reference_(t);
+    const Tick<Scalar, ControlScalar> tick{k, t, control_tick, x, control_tick ? h.setpoint : between, h.control,
+                                           h.command};
+    return std::apply([&](auto&... observer) {
+      bool go_on = true;
+      ((go_on = detail::observe(observer, tick) && go_on), ...);
+      return go_on;
+    }, observers_);
+  }
+
+ private:
+  std::int64_t control_every_;
+  ControlScalar period_;
+  bool feedback_;
+  Controller& controller_;
+  ReferenceFn& reference_;
+  MeasureFn& measure_;
+  std::tuple<Observers&...> observers_;
+};
+
+/// Flies the closed loop. At every control tick (zero-order hold in between) ClosedLoopSteps'
+/// control(); then every physics step each observer(tick) is called in order (one that returns
+/// false stops the flight after all have seen the step), and the plant integrates one RK4 step.
 /// `Controller` is any type with `Scalar` and SlidingModeController's in-place update(); a
 /// controller in another scalar (a float controller on a double plant) gets its inputs cast.
 /// Observers may change the plant's time-varying inputs (Plant::set_wind_force) for the next step.
@@ -72,41 +136,16 @@ template <class Scalar, class Controller, class ReferenceFn, class MeasureFn, cl
 LoopResult<PlantState<Scalar>> simulate_closed_loop(const ClosedLoopSpec<Scalar>& spec, Plant<Scalar>& plant,
                                                     Controller& controller, ReferenceFn&& reference,
                                                     MeasureFn&& measure, Observers&&... observers) {
-  using ControlScalar = typename Controller::Scalar;
-  struct Hold {
-    Setpoint<Scalar> setpoint;
-    ControlOutput<ControlScalar> control;
-    ActuatorCommand<Scalar> command;
-  };
-  const ControlScalar period = ControlScalar(spec.loop.dt * Scalar(spec.loop.control_every));
-  const bool feedback = spec.rotor_speed_feedback && plant.config().rotors == RotorModel::dc_motor;
-  const auto control = [&](std::int64_t k, Scalar t, const PlantState<Scalar>& x) {
-    Hold hold;
-    hold.setpoint = reference(t);
-    const Vector4<ControlScalar> rotor_speed =
-        x.template segment<4>(StateIndex::rotor_speed_0).template cast<ControlScalar>();
-    const Vector4<ControlScalar>* speed = feedback ? &rotor_speed : nullptr;
-    if constexpr (std::is_same_v<ControlScalar, Scalar>) {
-      controller.update(hold.control, measure(k, t, x), hold.setpoint, period, speed);
-    } else {
-      const BodyState<ControlScalar> measured = measure(k, t, x).template cast<ControlScalar>();
-      controller.update(hold.control, measured, hold.setpoint.template cast<ControlScalar>(), period, speed);
-    }
-    hold.command = actuator_command<Scalar>(hold.control);
-    return hold;
-  };
+  using Steps = ClosedLoopSteps<Scalar, Controller, std::remove_reference_t<ReferenceFn>,
+                                std::remove_reference_t<MeasureFn>, std::remove_reference_t<Observers>...>;
+  Steps steps(spec, plant.config(), controller, reference, measure, observers...);
+  using Hold = typename Steps::Hold;
+  const auto control = [&](std::int64_t k, Scalar t, const PlantState<Scalar>& x) { return steps.control(k, t, x); };
   const auto derivative = [&](Scalar, const PlantState<Scalar>& x, const Hold& h) {
     return plant.derivative(x, h.command);
   };
   const auto observe_all = [&](std::int64_t k, Scalar t, const PlantState<Scalar>& x, const Hold& h) {
-    const bool control_tick = k % spec.loop.control_every == 0;
-    const Setpoint<Scalar> between = control_tick ? Setpoint<Scalar>{} : reference(t);
-    const Tick<Scalar, ControlScalar> tick{k, t, control_tick, x, control_tick ? h.setpoint : between, h.control,
-                                           h.command};
-    bool go_on = true;
-    ((go_on = detail::observe(observers, tick) && go_on), ...);
-    static_cast<void>(tick);  // no observers
-    return go_on;
+    return steps.observe(k, t, x, h);
   };
   return run_fixed_step(spec.loop, spec.initial_state, control, derivative, observe_all,
                         [](const PlantState<Scalar>& x) { return project_plant_state(x); });

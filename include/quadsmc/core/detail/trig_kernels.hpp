@@ -22,35 +22,44 @@ struct SinCos {
 namespace detail {
 
 // sin and cos of r in [-pi/4, pi/4] (slightly beyond is fine); the caller places the quadrant.
-inline QUADSMC_ALWAYS_INLINE SinCos<double> sin_cos_kernel(double r) {
-  const double z = r * r;
+// Written for any type with double's arithmetic (a double, or the simulator's lanes of doubles)
+// and float's (below), so that both give the same bits.
+template <class Double>
+inline QUADSMC_ALWAYS_INLINE SinCos<Double> sin_cos_kernel_double(Double r) {
+  const Double z = r * r;
   // fdlibm __kernel_sin: r + r^3 (S1 + z S2 + ... + z^5 S6)
-  const double sin_poly = 8.33333333332248946124e-03 +
-                          z * (-1.98412698298579493134e-04 +
-                               z * (2.75573137070700676789e-06 +
-                                    z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)));
-  const double s = r + (z * r) * (-1.66666666666666324348e-01 + z * sin_poly);
+  using D = Double;
+  const Double sin_poly = D(8.33333333332248946124e-03) +
+                          z * (D(-1.98412698298579493134e-04) +
+                               z * (D(2.75573137070700676789e-06) +
+                                    z * (D(-2.50507602534068634195e-08) + z * D(1.58969099521155010221e-10))));
+  const Double s = r + (z * r) * (D(-1.66666666666666324348e-01) + z * sin_poly);
   // fdlibm __kernel_cos: 1 - z/2 + z^2 (C1 + ... + z^5 C6), with 1 - z/2 split for accuracy
-  const double cos_poly =
-      z * (4.16666666666666019037e-02 +
-           z * (-1.38888888888741095749e-03 +
-                z * (2.48015872894767294178e-05 +
-                     z * (-2.75573143513906633035e-07 +
-                          z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
-  const double half_z = 0.5 * z;
-  const double w = 1.0 - half_z;
-  const double c = w + (((1.0 - w) - half_z) + z * cos_poly);
+  const Double cos_poly =
+      z * (D(4.16666666666666019037e-02) +
+           z * (D(-1.38888888888741095749e-03) +
+                z * (D(2.48015872894767294178e-05) +
+                     z * (D(-2.75573143513906633035e-07) +
+                          z * (D(2.08757232129817482790e-09) + z * D(-1.13596475577881948265e-11))))));
+  const Double half_z = D(0.5) * z;
+  const Double w = D(1.0) - half_z;
+  const Double c = w + (((D(1.0) - w) - half_z) + z * cos_poly);
   return {s, c};
 }
 
-inline QUADSMC_ALWAYS_INLINE SinCos<float> sin_cos_kernel(float r) {
-  const float z = r * r;
+template <class Float>
+inline QUADSMC_ALWAYS_INLINE SinCos<Float> sin_cos_kernel_float(Float r) {
+  using F = Float;
+  const Float z = r * r;
   // cephes sinf / cosf polynomials on [-pi/4, pi/4]
-  const float s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
-  const float c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z -
-                  0.5f * z + 1.0f;
+  const Float s = ((F(-1.9515295891e-4f) * z + F(8.3321608736e-3f)) * z - F(1.6666654611e-1f)) * z * r + r;
+  const Float c = ((F(2.443315711809948e-5f) * z - F(1.388731625493765e-3f)) * z + F(4.166664568298827e-2f)) * z * z -
+                  F(0.5f) * z + F(1.0f);
   return {s, c};
 }
+
+inline QUADSMC_ALWAYS_INLINE SinCos<double> sin_cos_kernel(double r) { return sin_cos_kernel_double(r); }
+inline QUADSMC_ALWAYS_INLINE SinCos<float> sin_cos_kernel(float r) { return sin_cos_kernel_float(r); }
 
 // Reduction constants: pi/2 split so that n * part is exact for every n of the fast range.
 template <class Scalar>
