@@ -68,7 +68,7 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
   spec.mass_error_sigma = options.mc_mass_error;
   spec.inertia_error_sigma = options.mc_inertia_error;
   spec.wind_sigma = options.mc_wind;
-  spec.kernel = engine_kernel(options.engine);  // before any file is opened: an --engine it lacks is refused
+  spec.kernels = engine_kernels(options.engine);  // before any file is opened: an --engine it lacks is refused
   const std::vector<std::string> header = provenance_header(options, command_line);
   OutputFile output;
   ResumedBatch resumed;
@@ -120,7 +120,7 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
   std::fprintf(stderr, "  %" PRId64 " flight-steps in %.3f s: %.4g flight-steps/s\n", flown_steps, seconds,
                seconds > 0 ? double(flown_steps) / seconds : 0.0);
   std::fprintf(stderr, "  engine: %s (%" PRId64 " of %" PRId64 " flights flown in lanes)\n",
-               engine_name(spec.kernel).c_str(), in_lanes, spec.flights - resumed.next_flight);
+               engine_name(spec.kernels, options.precision).c_str(), in_lanes, spec.flights - resumed.next_flight);
   if (csv != nullptr && !output.to_stdout()) std::fprintf(stderr, "  wrote %s\n", output.target().c_str());
   return kExitDone;
 }

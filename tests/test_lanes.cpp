@@ -127,7 +127,10 @@ void check_kernel(const lanes::Kernel<Scalar>& kernel) {
     for (std::size_t i = 0; i < std::size_t(w); ++i) {
       for (int j = 0; j < StateIndex::plant_size; ++j) {
         INFO(kernel.isa << " x" << w << " trial " << trial << " lane " << i << " state " << j << ": " << double(x[i][j]) << " vs " << double(expected[i][j]) << " psi " << double(x[i][StateIndex::psi]) << " theta " << double(x[i][StateIndex::theta]) << " phi " << double(x[i][StateIndex::phi]));
-        REQUIRE(quadsmc_test::same_bits(x[i][j], expected[i][j]));
+        // a NaN is a NaN: which operand's sign and payload an operation passes on is the
+        // compiler's choice of operand order, in scalar code as in packs
+        const bool both_nan = std::isnan(x[i][j]) && std::isnan(expected[i][j]);
+        REQUIRE((both_nan || quadsmc_test::same_bits(x[i][j], expected[i][j])));
       }
       ++lanes_checked;
     }
@@ -182,47 +185,66 @@ TEST_CASE("Sine and cosine on packs have the bits of the scalar functions", "[la
 }
 
 TEST_CASE("A packet of flights ends exactly as the flights flown one by one", "[lanes][sim]") {
-  std::vector<SimOptions> flights;
-  const std::vector<std::string> base = {"--traj", "circle", "--duration", "3", "--plant", "rigid"};
-  for (int i = 0; i < 9; ++i) {
-    std::vector<std::string> args = base;
-    // flight 2 in a gale: tracking lost, it stops early
-    const double wind = i == 2 ? 40.0 : 0.2 * i;
-    args.insert(args.end(), {"--mass-error", std::to_string(0.05 * (i - 4)), "--seed", std::to_string(i + 1),
-                             "--noise-attitude", "0.002", "--wind", std::to_string(wind) + ",0,0"});
-    if (i == 5) args.insert(args.end(), {"--control-rate", "300"});  // not a divisor of 1/dt: refused
-    if (i == 7) args.insert(args.end(), {"--dt", "0.0005"});         // another step: flies alone
-    flights.push_back(options_of(args));
-  }
-  std::vector<RunResult> one_by_one;
-  std::vector<bool> refused;
-  for (const SimOptions& o : flights) {
-    try {
-      one_by_one.push_back(run_simulation(o, nullptr));
-      refused.push_back(false);
-    } catch (const UsageError&) {
-      one_by_one.emplace_back();
-      refused.push_back(true);
+  for (const char* precision : {"double", "float"}) {
+    std::vector<SimOptions> flights;
+    const std::vector<std::string> base = {"--traj", "circle", "--duration", "3", "--plant", "rigid", "--precision", precision};
+    for (int i = 0; i < 9; ++i) {
+      std::vector<std::string> args = base;
+      // flight 2 in a gale: tracking lost, it stops early
+      const double wind = i == 2 ? 40.0 : 0.2 * i;
+      args.insert(args.end(), {"--mass-error", std::to_string(0.05 * (i - 4)), "--seed", std::to_string(i + 1),
+                               "--noise-attitude", "0.002", "--wind", std::to_string(wind) + ",0,0"});
+      if (i == 5) args.insert(args.end(), {"--control-rate", "300"});  // not a divisor of 1/dt: refused
+      if (i == 7) args.insert(args.end(), {"--dt", "0.0005"});         // another step: flies alone
+      flights.push_back(options_of(args));
     }
-  }
-  REQUIRE(one_by_one[2].diverged);
-  REQUIRE(one_by_one[2].summary.steps < 3000);
-  for (const auto* kernel : kernels_here<double>()) {
-    std::int64_t in_lanes = 0, expected_in_lanes = 0;
-    for (std::size_t first = 0; first < flights.size(); first += std::size_t(kernel->width)) {
-      const std::size_t last = std::min(flights.size(), first + std::size_t(kernel->width));
-      const std::vector<SimOptions> packet(flights.begin() + long(first), flights.begin() + long(last));
-      const std::vector<PacketFlight> out = fly_packet(kernel, packet, in_lanes);
-      std::size_t fit = 0;
-      for (std::size_t i = first; i < last; ++i) fit += (!refused[i] && i != 7) ? 1u : 0u;
-      expected_in_lanes += fit >= 2 ? std::int64_t(fit) : 0;
-      for (std::size_t i = first; i < last; ++i) {
-        INFO(kernel->isa << " flight " << i);
-        CHECK(out[i - first].refused == refused[i]);
-        if (!refused[i]) check_same_result(out[i - first].result, one_by_one[i]);
+    std::vector<RunResult> one_by_one;
+    std::vector<bool> refused;
+    for (const SimOptions& o : flights) {
+      try {
+        one_by_one.push_back(run_simulation(o, nullptr));
+        refused.push_back(false);
+      } catch (const UsageError&) {
+        one_by_one.emplace_back();
+        refused.push_back(true);
       }
     }
-    CHECK(in_lanes == expected_in_lanes);
-    CHECK(in_lanes >= 4);
+    REQUIRE(one_by_one[2].diverged);
+    REQUIRE(one_by_one[2].summary.steps < 3000);
+    REQUIRE(refused[5]);
+    std::vector<EngineKernels> engines = {{lanes::sse2_kernel_double(), lanes::sse2_kernel_float()}};
+    if (lanes::avx2_kernel_double() && lanes::processor_has_avx2()) {
+      engines.push_back({lanes::avx2_kernel_double(), lanes::avx2_kernel_float()});
+    }
+    for (const EngineKernels& engine : engines) {
+      const std::size_t width = std::size_t(engine.width(flights[0].precision));
+      std::int64_t in_lanes = 0, expected_in_lanes = 0;
+      for (std::size_t first = 0; first < flights.size(); first += width) {
+        const std::size_t last = std::min(flights.size(), first + width);
+        const std::vector<SimOptions> packet(flights.begin() + long(first), flights.begin() + long(last));
+        const std::vector<PacketFlight> out = fly_packet(engine, packet, in_lanes);
+        std::size_t fit = 0;
+        for (std::size_t i = first; i < last; ++i) fit += (!refused[i] && i != 7) ? 1u : 0u;
+        expected_in_lanes += fit >= 2 ? std::int64_t(fit) : 0;
+        for (std::size_t i = first; i < last; ++i) {
+          INFO(precision << " " << engine.in_double->isa << " flight " << i);
+          CHECK(out[i - first].refused == refused[i]);
+          if (!refused[i]) check_same_result(out[i - first].result, one_by_one[i]);
+        }
+      }
+      CHECK(in_lanes == expected_in_lanes);
+      CHECK(in_lanes >= 4);
+    }
   }
+}
+
+TEST_CASE("A flight in float stays within a few micrometres of the same flight in double", "[lanes][sim]") {
+  const std::vector<std::string> args = {"--traj", "circle", "--duration", "20", "--plant", "rigid"};
+  std::vector<std::string> in_float = args;
+  in_float.insert(in_float.end(), {"--precision", "float"});
+  const RunResult d = run_simulation(options_of(args), nullptr), f = run_simulation(options_of(in_float), nullptr);
+  CHECK_FALSE(f.diverged);
+  CHECK(f.summary.steps == d.summary.steps);
+  CHECK(std::fabs(f.summary.rms_position - d.summary.rms_position) < 2e-5);
+  CHECK(std::fabs(f.summary.rms_position - d.summary.rms_position) > 0.0);  // it did compute in float
 }

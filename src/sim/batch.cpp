@@ -30,7 +30,7 @@ SimOptions batch_flight_options(const BatchSpec& spec, std::int64_t index, Fligh
 
 std::int64_t run_batch(const BatchSpec& spec, std::int64_t first,
                        const std::function<void(const FlightOutcome&)>& finished) {
-  const std::int64_t width = spec.kernel != nullptr ? spec.kernel->width : 1;
+  const std::int64_t width = spec.kernels.width(spec.base.precision);
   const std::int64_t packets = (spec.flights - first + width - 1) / width;
   std::atomic<std::int64_t> in_lanes{0};
   ordered_parallel_for(
@@ -43,7 +43,7 @@ std::int64_t run_batch(const BatchSpec& spec, std::int64_t first,
           options.push_back(batch_flight_options(spec, i, out.back()));
         }
         std::int64_t flown_in_lanes = 0;
-        const std::vector<PacketFlight> flown = fly_packet(spec.kernel, options, flown_in_lanes);
+        const std::vector<PacketFlight> flown = fly_packet(spec.kernels, options, flown_in_lanes);
         in_lanes += flown_in_lanes;
         for (std::size_t i = 0; i < out.size(); ++i) {
           out[i].result = flown[i].result;

@@ -19,7 +19,7 @@ struct BatchSpec {
   double mass_error_sigma = 0;      // standard deviation of the relative mass error
   double inertia_error_sigma = 0;   // ... of the relative inertia error
   double wind_sigma = 0;            // ... of each horizontal wind force component (N)
-  const lanes::Kernel<double>* kernel = nullptr;  // engine_kernel(base.engine); nullptr: one by one
+  EngineKernels kernels;             // engine_kernels(base.engine); none: one by one
 };
 
 struct FlightOutcome {

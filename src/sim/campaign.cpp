@@ -374,7 +374,7 @@ void judge(const Campaign& c, CampaignFlight& f, const RunResult& r) {
 }  // namespace
 
 std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>& flights,
-                                 const lanes::Kernel<double>* kernel) {
+                                 const EngineKernels& kernels) {
   std::vector<SimOptions> options;
   std::vector<CampaignFlight*> flying;
   for (CampaignFlight& f : flights) {
@@ -383,7 +383,7 @@ std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>&
     flying.push_back(&f);
   }
   std::int64_t in_lanes = 0;
-  const std::vector<PacketFlight> flown = fly_packet(kernel, options, in_lanes);
+  const std::vector<PacketFlight> flown = fly_packet(kernels, options, in_lanes);
   for (std::size_t i = 0; i < flying.size(); ++i) {
     if (flown[i].refused) {
       flying[i]->outcome = "refused";  // a draw that made the scenario invalid (a plant that cannot fly)

@@ -80,7 +80,7 @@ CampaignFlight campaign_flight(const Campaign& c, std::int64_t index);
 /// Flies flights and judges each: together in the kernel's lanes, or one by one when it is
 /// nullptr, with the same results. Returns how many flew in lanes.
 std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>& flights,
-                                 const lanes::Kernel<double>* kernel);
+                                 const EngineKernels& kernels);
 
 /// The CSV of a campaign's flights: the column line and one row per flight.
 std::string campaign_columns(const Campaign& c);

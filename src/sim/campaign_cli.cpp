@@ -201,7 +201,7 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
   const std::string columns = campaign_columns(c);
   header += columns;
   const std::size_t column_count = std::size_t(std::count(columns.begin(), columns.end(), ',')) + 1;
-  const lanes::Kernel<double>* kernel = engine_kernel(a.engine);  // refused before any file is opened
+  const EngineKernels kernels = engine_kernels(a.engine);  // refused before any file is opened
   OutputFile output;
   output.open(out, "--out", a.resume);
   std::int64_t next = begin;
@@ -216,7 +216,7 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
   auto last_flush = start, last_shown = start;
   std::int64_t done = 0, failed = 0;
   const std::int64_t todo = end - next;
-  const std::int64_t width = kernel != nullptr ? kernel->width : 1;
+  const std::int64_t width = kernels.width(c.base.precision);
   std::atomic<std::int64_t> in_lanes{0};
   const auto write_row = [&](const CampaignFlight& f) {
         write_all(output.file(), campaign_row(f));
@@ -242,7 +242,7 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
         for (std::int64_t j = next + p * width; j < std::min(end, next + (p + 1) * width); ++j) {
           packet.push_back(campaign_flight(c, j));
         }
-        in_lanes += fly_campaign_packet(c, packet, kernel);
+        in_lanes += fly_campaign_packet(c, packet, kernels);
         return packet;
       },
       [&](std::vector<CampaignFlight>&& packet) {
@@ -256,7 +256,7 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
   std::fprintf(stderr, "quad_sim campaign: shard %" PRId64 "/%" PRId64 ", flights %" PRId64 " to %" PRId64
                        ": %" PRId64 " flown (%" PRId64 " failed the criteria) in %.1f s; wrote %s\n",
                a.shard, a.shards, begin, end - 1, done, failed, seconds, output.target().c_str());
-  std::fprintf(stderr, "  engine: %s (%" PRId64 " of %" PRId64 " flights flown in lanes)\n", engine_name(kernel).c_str(),
+  std::fprintf(stderr, "  engine: %s (%" PRId64 " of %" PRId64 " flights flown in lanes)\n", engine_name(kernels, c.base.precision).c_str(),
                std::int64_t(in_lanes), done);
   return kExitDone;
 }

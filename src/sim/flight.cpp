@@ -24,7 +24,8 @@ ScenarioReference make_reference(const SimOptions& o) {
   return r;
 }
 
-NoisyMeasurement::NoisyMeasurement(const SimOptions& o)
+template <class Scalar>
+NoisyMeasurement<Scalar>::NoisyMeasurement(const SimOptions& o)
     : noise_(o.seed),
       noisy_(o.noise_attitude > 0 || o.noise_rates > 0 || o.noise_position > 0 || o.noise_velocity > 0) {
   for (int i = 0; i < StateIndex::body_size; ++i) {
@@ -34,60 +35,68 @@ NoisyMeasurement::NoisyMeasurement(const SimOptions& o)
   }
 }
 
-BodyState<double> NoisyMeasurement::operator()(std::int64_t, double, const PlantState<double>& x) {
-  BodyState<double> m = x.head<StateIndex::body_size>();
+template <class Scalar>
+BodyState<Scalar> NoisyMeasurement<Scalar>::operator()(std::int64_t, Scalar, const PlantState<Scalar>& x) {
+  BodyState<Scalar> m = x.template head<StateIndex::body_size>();
   if (!noisy_) return m;
-  for (int i = 0; i < StateIndex::body_size; ++i) m[i] += sigma_[i] * noise_.normal();
+  for (int i = 0; i < StateIndex::body_size; ++i) m[i] += Scalar(sigma_[i] * noise_.normal());
   return m;
 }
 
 namespace {
-PlantConfig<double> plant_config(const SimOptions& o) {
-  PlantConfig<double> config;
-  config.vehicle = plant_vehicle(o);
+template <class Scalar>
+PlantConfig<Scalar> plant_config(const SimOptions& o) {
+  PlantConfig<Scalar> config;
+  config.vehicle = plant_vehicle(o).cast<Scalar>();
   config.model = o.plant;
   config.rotors = o.rotors;
   config.aerodynamic_friction = o.aerodynamic_friction;
   config.gyroscopic = o.gyroscopic;
-  config.wind_force = o.wind_force;
-  config.disturbance_torque = o.disturbance_torque;
-  config.wind_velocity = o.wind_velocity;
+  config.wind_force = o.wind_force.cast<Scalar>();
+  config.disturbance_torque = o.disturbance_torque.cast<Scalar>();
+  config.wind_velocity = o.wind_velocity.cast<Scalar>();
   config.aerodynamics.rotor_drag = o.rotor_drag;
   config.aerodynamics.inflow = o.inflow;
   return config;
 }
 
-ClosedLoopSpec<double> closed_loop_spec(const SimOptions& o, const VehicleParams<double>& plant) {
+template <class Scalar>
+ClosedLoopSpec<Scalar> closed_loop_spec(const SimOptions& o) {
   check_scenario(o);
-  ClosedLoopSpec<double> spec;
-  make_loop_config(0.0, o.dt, 1.0 / o.control_rate, o.duration, spec.loop);
+  ClosedLoopSpec<Scalar> spec;
+  make_loop_config(Scalar(0), Scalar(o.dt), Scalar(1.0 / o.control_rate), Scalar(o.duration), spec.loop);
   spec.rotor_speed_feedback = o.rotor_feedback;
-  spec.initial_state = hover_state(plant, o.initial_position);
-  spec.initial_state[StateIndex::x_dot] = o.initial_velocity[0];
-  spec.initial_state[StateIndex::y_dot] = o.initial_velocity[1];
-  spec.initial_state[StateIndex::z_dot] = o.initial_velocity[2];
-  spec.initial_state[StateIndex::psi] = o.initial_attitude[0];
-  spec.initial_state[StateIndex::theta] = o.initial_attitude[1];
-  spec.initial_state[StateIndex::phi] = o.initial_attitude[2];
+  spec.initial_state = hover_state(plant_vehicle(o), o.initial_position).cast<Scalar>();
+  spec.initial_state[StateIndex::x_dot] = Scalar(o.initial_velocity[0]);
+  spec.initial_state[StateIndex::y_dot] = Scalar(o.initial_velocity[1]);
+  spec.initial_state[StateIndex::z_dot] = Scalar(o.initial_velocity[2]);
+  spec.initial_state[StateIndex::psi] = Scalar(o.initial_attitude[0]);
+  spec.initial_state[StateIndex::theta] = Scalar(o.initial_attitude[1]);
+  spec.initial_state[StateIndex::phi] = Scalar(o.initial_attitude[2]);
   return spec;
 }
 }  // namespace
 
-Flight::Flight(const SimOptions& o, std::FILE* csv)
-    : spec_(closed_loop_spec(o, plant_vehicle(o))),
-      plant_(plant_config(o)),
-      controller_(o.vehicle, o.controller),
+template <class Scalar>
+Flight<Scalar>::Flight(const SimOptions& o, std::FILE* csv)
+    : spec_(closed_loop_spec<Scalar>(o)),
+      plant_(plant_config<Scalar>(o)),
+      controller_(o.vehicle.cast<Scalar>(), o.controller.cast<Scalar>()),
       reference_(make_reference(o)),
+      reference_in_{&reference_},
       measure_(o),
       statistics_(plant_.config(), o.settle_time, spec_.loop),
       rows_(csv, plant_.config(), o.log_every),
-      steps_(spec_, plant_.config(), controller_, reference_, measure_, statistics_, rows_, monitor_) {}
+      steps_(spec_, plant_.config(), controller_, reference_in_, measure_, statistics_, rows_, monitor_) {}
 
-RunResult Flight::fly() {
-  return result(simulate_closed_loop(spec_, plant_, controller_, reference_, measure_, statistics_, rows_, monitor_));
+template <class Scalar>
+RunResult Flight<Scalar>::fly() {
+  return result(
+      simulate_closed_loop(spec_, plant_, controller_, reference_in_, measure_, statistics_, rows_, monitor_));
 }
 
-RunResult Flight::result(const LoopResult<PlantState<double>>& r) const {
+template <class Scalar>
+RunResult Flight<Scalar>::result(const LoopResult<PlantState<Scalar>>& r) const {
   RunResult result;
   result.summary = statistics_.summary(r.steps_done);
   result.summary.rows = rows_.rows();
@@ -96,5 +105,10 @@ RunResult Flight::result(const LoopResult<PlantState<double>>& r) const {
   result.failure_time = monitor_.failure_time();
   return result;
 }
+
+template class NoisyMeasurement<double>;
+template class NoisyMeasurement<float>;
+template class Flight<double>;
+template class Flight<float>;
 
 }  // namespace quadsmc::sim

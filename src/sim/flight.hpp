@@ -1,6 +1,7 @@
 // One quad_sim flight set up from its options: plant, controller, reference, measurement noise
-// and observers. The scalar loop flies it whole (fly()); the batch engine runs its control and
-// observer halves (steps()) while it integrates many flights' plants in lanes.
+// and observers, in double or (--precision float) in float. The scalar loop flies it whole
+// (fly()); the batch engine runs its control and observer halves (steps()) while it integrates
+// many flights' plants in lanes.
 #pragma once
 
 #include <cstdio>
@@ -21,12 +22,20 @@ struct ScenarioReference {
 
 ScenarioReference make_reference(const SimOptions& o);
 
-/// The body state with the options' Gaussian noise; all twelve channels drawn at every call, in
-/// state order, so each channel's noise depends on the seed only.
+/// The reference in the flight's scalar: worked out in double, then rounded.
+template <class Scalar>
+struct ReferenceIn {
+  const ScenarioReference* reference;
+  Setpoint<Scalar> operator()(Scalar t) const { return (*reference)(double(t)).template cast<Scalar>(); }
+};
+
+/// The body state with the options' Gaussian noise (drawn in double); all twelve channels drawn
+/// at every call, in state order, so each channel's noise depends on the seed only.
+template <class Scalar>
 class NoisyMeasurement {
  public:
   explicit NoisyMeasurement(const SimOptions& o);
-  BodyState<double> operator()(std::int64_t, double, const PlantState<double>& x);
+  BodyState<Scalar> operator()(std::int64_t, Scalar, const PlantState<Scalar>& x);
 
  private:
   Random noise_;
@@ -34,10 +43,11 @@ class NoisyMeasurement {
   bool noisy_;
 };
 
+template <class Scalar>
 class Flight {
  public:
-  using Steps = ClosedLoopSteps<double, SlidingModeController<double>, ScenarioReference, NoisyMeasurement,
-                                FlightStatistics, CsvRows, DivergenceMonitor>;
+  using Steps = ClosedLoopSteps<Scalar, SlidingModeController<Scalar>, ReferenceIn<Scalar>, NoisyMeasurement<Scalar>,
+                                FlightStatistics<Scalar>, CsvRows<Scalar>, DivergenceMonitor<Scalar>>;
   /// Checks the scenario (UsageError) and sets the flight up; rows go to `csv` when not null.
   Flight(const SimOptions& o, std::FILE* csv);
   Flight(const Flight&) = delete;
@@ -46,21 +56,22 @@ class Flight {
   /// Flies it on the library's closed loop.
   RunResult fly();
 
-  const ClosedLoopSpec<double>& spec() const { return spec_; }
-  const Plant<double>& plant() const { return plant_; }
+  const ClosedLoopSpec<Scalar>& spec() const { return spec_; }
+  const Plant<Scalar>& plant() const { return plant_; }
   Steps& steps() { return steps_; }
   /// The figures of a flight that ended as `r` says.
-  RunResult result(const LoopResult<PlantState<double>>& r) const;
+  RunResult result(const LoopResult<PlantState<Scalar>>& r) const;
 
  private:
-  ClosedLoopSpec<double> spec_;
-  Plant<double> plant_;
-  SlidingModeController<double> controller_;
+  ClosedLoopSpec<Scalar> spec_;
+  Plant<Scalar> plant_;
+  SlidingModeController<Scalar> controller_;
   ScenarioReference reference_;
-  NoisyMeasurement measure_;
-  FlightStatistics statistics_;
-  CsvRows rows_;
-  DivergenceMonitor monitor_;
+  ReferenceIn<Scalar> reference_in_;
+  NoisyMeasurement<Scalar> measure_;
+  FlightStatistics<Scalar> statistics_;
+  CsvRows<Scalar> rows_;
+  DivergenceMonitor<Scalar> monitor_;
   Steps steps_;
 };
 

@@ -1,86 +1,91 @@
 #include "lanes_engine.hpp"
 
+#include <algorithm>
 #include <memory>
 
 #include "flight.hpp"
 
 namespace quadsmc::sim {
 
-const lanes::Kernel<double>* engine_kernel(Engine engine) {
+EngineKernels engine_kernels(Engine engine) {
+  const bool avx2 = lanes::avx2_kernel_double() != nullptr && lanes::processor_has_avx2();
   switch (engine) {
-    case Engine::scalar: return nullptr;
-    case Engine::sse2: return lanes::sse2_kernel_double();
+    case Engine::scalar: return {};
+    case Engine::sse2: return {lanes::sse2_kernel_double(), lanes::sse2_kernel_float()};
     case Engine::avx2:
       if (lanes::avx2_kernel_double() == nullptr) {
         throw UsageError("--engine avx2: this quad_sim was built without the AVX2 kernels (valid here: auto, scalar, sse2)");
       }
-      if (!lanes::processor_has_avx2()) {
-        throw UsageError("--engine avx2: this processor has no AVX2 (valid here: auto, scalar, sse2)");
-      }
-      return lanes::avx2_kernel_double();
+      if (!avx2) throw UsageError("--engine avx2: this processor has no AVX2 (valid here: auto, scalar, sse2)");
+      return {lanes::avx2_kernel_double(), lanes::avx2_kernel_float()};
     case Engine::automatic: break;
   }
-  return lanes::processor_has_avx2() && lanes::avx2_kernel_double() ? lanes::avx2_kernel_double()
-                                                                     : lanes::sse2_kernel_double();
+  return avx2 ? engine_kernels(Engine::avx2) : engine_kernels(Engine::sse2);
 }
 
-std::string engine_name(const lanes::Kernel<double>* kernel) {
-  if (kernel == nullptr) return "scalar";
-  return std::string(kernel->isa) + " lanes, " + std::to_string(kernel->width) + " flights per packet";
+std::string engine_name(const EngineKernels& kernels, Precision precision) {
+  if (kernels.in_double == nullptr) return "scalar";
+  return std::string(kernels.in_double->isa) + " lanes, " + std::to_string(kernels.width(precision)) +
+         " flights per packet";
 }
 
 namespace {
 
+template <class Scalar>
 struct Lane {
-  std::unique_ptr<Flight> flight;
-  PlantState<double> state;
-  Flight::Steps::Hold hold;
-  LoopResult<PlantState<double>> end;
+  std::unique_ptr<Flight<Scalar>> flight;
+  PlantState<Scalar> state;
+  typename Flight<Scalar>::Steps::Hold hold;
+  LoopResult<PlantState<Scalar>> end;
   bool flying = true;
 };
 
-bool same_loop(const LoopConfig<double>& a, const LoopConfig<double>& b) {
+template <class Scalar>
+bool same_loop(const LoopConfig<Scalar>& a, const LoopConfig<Scalar>& b) {
   return exactly(a.t0, b.t0) && exactly(a.dt, b.dt) && a.steps == b.steps && a.control_every == b.control_every;
 }
 
-lanes::PlantStructure structure_of(const Flight& f, std::vector<double>* values) {
-  PlantConfig<double> config = f.plant().config();
-  detail::BodyConstants<double> constants = detail::BodyConstants<double>::from(config.vehicle);
-  if (values != nullptr) lanes::for_each_value(config, constants, [&](double& v) { values->push_back(v); });
+template <class Scalar>
+lanes::PlantStructure structure_of(const Flight<Scalar>& f, std::vector<Scalar>* values) {
+  PlantConfig<Scalar> config = f.plant().config();
+  detail::BodyConstants<Scalar> constants = detail::BodyConstants<Scalar>::from(config.vehicle);
+  if (values != nullptr) lanes::for_each_value(config, constants, [&](Scalar& v) { values->push_back(v); });
   return lanes::plant_structure(config, constants);
 }
 
 // run_fixed_step (sim/loop.hpp) for every lane at once: the same control ticks, observers and
 // stops, each lane's RK4 step taken by the kernel.
-void fly_lanes(const lanes::Kernel<double>& kernel, const std::vector<Lane*>& lanes) {
+template <class Scalar>
+void fly_lanes(const lanes::Kernel<Scalar>& kernel, const std::vector<Lane<Scalar>*>& lanes) {
+  using L = Lane<Scalar>;
   const int width = kernel.width;
   const int count = static_cast<int>(lanes.size());
-  std::vector<std::vector<double>> values(static_cast<std::size_t>(width));
-  std::vector<const double*> value_of(static_cast<std::size_t>(width));
+  std::vector<std::vector<Scalar>> values(static_cast<std::size_t>(width));
+  std::vector<const Scalar*> value_of(static_cast<std::size_t>(width));
   lanes::PlantStructure structure;
   for (int i = 0; i < width; ++i) {  // lanes past the flights are copies of the first
     structure = structure_of(*lanes[static_cast<std::size_t>(i < count ? i : 0)]->flight, &values[std::size_t(i)]);
     value_of[std::size_t(i)] = values[std::size_t(i)].data();
   }
-  const lanes::PacketPlant<double> plant(kernel, structure, value_of.data());
+  const lanes::PacketPlant<Scalar> plant(kernel, structure, value_of.data());
 
-  const LoopConfig<double>& loop = lanes[0]->flight->spec().loop;
-  for (Lane* lane : lanes) {
+  const LoopConfig<Scalar>& loop = lanes[0]->flight->spec().loop;
+  for (L* lane : lanes) {
     lane->state = lane->flight->spec().initial_state;
     lane->end = {lane->state, 0, false};
     lane->hold = lane->flight->steps().control(0, loop.t0, lane->state);
   }
   // a lane without a flying flight integrates a copy of one that flies: finite, and discarded
-  std::vector<PlantState<double>> spare_state(static_cast<std::size_t>(width));
-  std::vector<ActuatorCommand<double>> spare_command(static_cast<std::size_t>(width));
-  std::vector<double*> state(static_cast<std::size_t>(width));
-  std::vector<const double*> rotor_speed(static_cast<std::size_t>(width)), voltage(static_cast<std::size_t>(width));
+  std::vector<PlantState<Scalar>> spare_state(static_cast<std::size_t>(width));
+  std::vector<ActuatorCommand<Scalar>> spare_command(static_cast<std::size_t>(width));
+  std::vector<Scalar*> state(static_cast<std::size_t>(width));
+  std::vector<const Scalar*> rotor_speed(static_cast<std::size_t>(width)), voltage(static_cast<std::size_t>(width));
   for (std::int64_t k = 0; k <= loop.steps; ++k) {
-    const double t = loop.t0 + double(k) * loop.dt;
-    Lane* donor = nullptr;
-    for (Lane* lane : lanes) {
+    const Scalar t = loop.t0 + Scalar(k) * loop.dt;
+    L* donor = nullptr;
+    for (L* lane : lanes) {
       if (!lane->flying) continue;
-      Flight::Steps& steps = lane->flight->steps();
+      typename Flight<Scalar>::Steps& steps = lane->flight->steps();
       if (k > 0 && k % loop.control_every == 0) lane->hold = steps.control(k, t, lane->state);
       if (!steps.observe(k, t, lane->state, lane->hold)) {
         lane->flying = false;
@@ -91,61 +96,76 @@ void fly_lanes(const lanes::Kernel<double>& kernel, const std::vector<Lane*>& la
     }
     if (k == loop.steps || donor == nullptr) break;
     for (int i = 0; i < width; ++i) {
-      Lane* lane = i < count ? lanes[std::size_t(i)] : nullptr;
+      L* lane = i < count ? lanes[std::size_t(i)] : nullptr;
       if (lane == nullptr || !lane->flying) {
         spare_state[std::size_t(i)] = donor->state;
         spare_command[std::size_t(i)] = donor->hold.command;
       }
       const bool own = lane != nullptr && lane->flying;
       state[std::size_t(i)] = own ? lane->state.data() : spare_state[std::size_t(i)].data();
-      const ActuatorCommand<double>& command = own ? lane->hold.command : spare_command[std::size_t(i)];
+      const ActuatorCommand<Scalar>& command = own ? lane->hold.command : spare_command[std::size_t(i)];
       rotor_speed[std::size_t(i)] = command.rotor_speed.data();
       voltage[std::size_t(i)] = command.voltage.data();
     }
     plant.step(state.data(), rotor_speed.data(), voltage.data(), loop.dt);
-    for (Lane* lane : lanes) {
+    for (L* lane : lanes) {
       if (lane->flying) lane->end.steps_done = k + 1;
     }
   }
-  for (Lane* lane : lanes) lane->end.final_state = lane->state;
+  for (L* lane : lanes) lane->end.final_state = lane->state;
 }
 
-}  // namespace
-
-std::vector<PacketFlight> fly_packet(const lanes::Kernel<double>* kernel, const std::vector<SimOptions>& flights,
-                                     std::int64_t& lanes_flown) {
-  std::vector<PacketFlight> out(flights.size());
-  std::vector<Lane> lanes(flights.size());
+// The flights of `flights` in `Scalar` (the others are left to the other precision).
+template <class Scalar>
+void fly_in(const lanes::Kernel<Scalar>* kernel, const std::vector<SimOptions>& flights, Precision precision,
+            std::vector<PacketFlight>& out, std::int64_t& lanes_flown) {
+  std::vector<Lane<Scalar>> lanes(flights.size());
   for (std::size_t i = 0; i < flights.size(); ++i) {
+    if (flights[i].precision != precision) continue;
     try {
-      lanes[i].flight = std::make_unique<Flight>(flights[i], nullptr);
+      lanes[i].flight = std::make_unique<Flight<Scalar>>(flights[i], nullptr);
     } catch (const UsageError& e) {  // a draw that made the plant non-physical
       out[i].refused = true;
       out[i].error = e.what();
     }
   }
-  std::vector<Lane*> packet;
-  if (kernel != nullptr) {
-    lanes::PlantStructure first;
-    for (Lane& lane : lanes) {
-      if (!lane.flight || static_cast<int>(packet.size()) == kernel->width) continue;
-      const lanes::PlantStructure s = structure_of(*lane.flight, nullptr);
-      if (packet.empty()) first = s;
-      if (!packet.empty() && (s != first || !same_loop(lane.flight->spec().loop, packet[0]->flight->spec().loop))) continue;
+  // packets of up to the kernel's width, each of flights that share the first one's structure and
+  // loop; a flight that would fly alone flies in scalar
+  std::vector<bool> placed(flights.size(), false);
+  for (std::size_t leader = 0; leader < flights.size(); ++leader) {
+    if (!lanes[leader].flight || placed[leader]) continue;
+    std::vector<Lane<Scalar>*> packet;
+    const lanes::PlantStructure structure = structure_of(*lanes[leader].flight, static_cast<std::vector<Scalar>*>(nullptr));
+    for (std::size_t i = leader; i < flights.size() && kernel != nullptr && int(packet.size()) < kernel->width; ++i) {
+      Lane<Scalar>& lane = lanes[i];
+      if (!lane.flight || placed[i] || structure_of(*lane.flight, static_cast<std::vector<Scalar>*>(nullptr)) != structure ||
+          !same_loop(lane.flight->spec().loop, lanes[leader].flight->spec().loop)) {
+        continue;
+      }
       packet.push_back(&lane);
     }
-    if (packet.size() < 2) packet.clear();  // one flight alone flies faster in scalar
+    if (packet.size() >= 2) {
+      fly_lanes(*kernel, packet);
+      lanes_flown += static_cast<std::int64_t>(packet.size());
+      for (Lane<Scalar>* lane : packet) {
+        const std::size_t i = std::size_t(lane - lanes.data());
+        placed[i] = true;
+        out[i].result = lane->flight->result(lane->end);
+      }
+    } else {
+      placed[leader] = true;
+      out[leader].result = lanes[leader].flight->fly();
+    }
   }
-  if (!packet.empty()) {
-    fly_lanes(*kernel, packet);
-    lanes_flown += static_cast<std::int64_t>(packet.size());
-  }
-  for (std::size_t i = 0; i < flights.size(); ++i) {
-    Lane& lane = lanes[i];
-    if (!lane.flight) continue;
-    const bool in_packet = std::find(packet.begin(), packet.end(), &lane) != packet.end();
-    out[i].result = in_packet ? lane.flight->result(lane.end) : lane.flight->fly();
-  }
+}
+
+}  // namespace
+
+std::vector<PacketFlight> fly_packet(const EngineKernels& kernels, const std::vector<SimOptions>& flights,
+                                     std::int64_t& lanes_flown) {
+  std::vector<PacketFlight> out(flights.size());
+  fly_in(kernels.in_double, flights, Precision::double_precision, out, lanes_flown);
+  fly_in(kernels.in_float, flights, Precision::single_precision, out, lanes_flown);
   return out;
 }
 

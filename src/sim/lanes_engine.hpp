@@ -13,12 +13,22 @@
 
 namespace quadsmc::sim {
 
-/// The kernel of an engine on this processor, nullptr for scalar. Throws UsageError naming
-/// --engine when the processor or the build has not got it.
-const lanes::Kernel<double>* engine_kernel(Engine engine);
+/// An engine's kernels for flights in double and in float; none for the scalar engine.
+struct EngineKernels {
+  const lanes::Kernel<double>* in_double = nullptr;
+  const lanes::Kernel<float>* in_float = nullptr;
+  int width(Precision p) const {
+    const int w = p == Precision::single_precision ? (in_float ? in_float->width : 1) : (in_double ? in_double->width : 1);
+    return w;
+  }
+};
 
-/// "avx2 lanes, 4 flights per packet" or "scalar".
-std::string engine_name(const lanes::Kernel<double>* kernel);
+/// The kernels of an engine on this processor. Throws UsageError naming --engine when the
+/// processor or the build has not got them.
+EngineKernels engine_kernels(Engine engine);
+
+/// "avx2 lanes, 4 flights per packet" (the width for flights of `precision`) or "scalar".
+std::string engine_name(const EngineKernels& kernels, Precision precision);
 
 /// Outcome of one flight of a packet: its result, or the UsageError that refused its scenario.
 struct PacketFlight {
@@ -27,10 +37,11 @@ struct PacketFlight {
   std::string error;
 };
 
-/// Flies up to kernel.width flights together; those that cannot share the packet (another step,
-/// duration, control rate or plant structure than the first) and all of them when `kernel` is
-/// null fly one by one. `lanes_flown` counts the flights that flew in lanes.
-std::vector<PacketFlight> fly_packet(const lanes::Kernel<double>* kernel, const std::vector<SimOptions>& flights,
+/// Flies up to a kernel's width of flights together; those that cannot share the packet (another
+/// precision, step, duration, control rate or plant structure than the first) and all of them
+/// when the engine has no kernel fly one by one. `lanes_flown` counts the flights that flew in
+/// lanes.
+std::vector<PacketFlight> fly_packet(const EngineKernels& kernels, const std::vector<SimOptions>& flights,
                                      std::int64_t& lanes_flown);
 
 }  // namespace quadsmc::sim

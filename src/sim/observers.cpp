@@ -8,17 +8,31 @@
 
 namespace quadsmc::sim {
 
-RotorWrench<double> acting_wrench(const PlantConfig<double>& plant, const FlightTick& tick) {
+namespace {
+// The state and the reference in double: the same values for a double flight.
+template <class Scalar>
+PlantState<double> in_double(const PlantState<Scalar>& x) {
+  return x.template cast<double>();
+}
+template <class Scalar>
+Vector3<double> in_double(const Vector3<Scalar>& v) {
+  return v.template cast<double>();
+}
+}  // namespace
+
+template <class Scalar>
+RotorWrench<Scalar> acting_wrench(const PlantConfig<Scalar>& plant, const FlightTick<Scalar>& tick) {
   return rotor_wrench(plant.vehicle, acting_rotor_speed(plant, tick.state, tick.command));
 }
 
-void FlightStatistics::operator()(const FlightTick& tick) {
-  const PlantState<double>& x = tick.state;
+template <class Scalar>
+void FlightStatistics<Scalar>::operator()(const FlightTick<Scalar>& tick) {
+  const PlantState<double> x = in_double(tick.state);
   if (tick.control_tick && tick.control.is_fallback()) ++sum_.fallback_updates;
   if (!all_finite(x)) return;
-  if (tick.time >= settle_time_) {
-    const double distance = (tick.setpoint.position - position(x)).norm();
-    const double yaw_error = std::abs(wrap_pi(tick.setpoint.yaw - x[StateIndex::psi]));
+  if (double(tick.time) >= settle_time_) {
+    const double distance = (in_double(tick.setpoint.position) - position(x)).norm();
+    const double yaw_error = std::abs(wrap_pi(double(tick.setpoint.yaw) - x[StateIndex::psi]));
     sum_position_ += distance * distance;
     sum_yaw_ += yaw_error * yaw_error;
     sum_.max_position = std::max(sum_.max_position, distance);
@@ -30,20 +44,22 @@ void FlightStatistics::operator()(const FlightTick& tick) {
       sum_.max_tilt = std::max(sum_.max_tilt, std::acos(clamp(std::cos(theta) * std::cos(phi), -1.0, 1.0)));
     }
   }
-  const RotorWrench<double> wrench = acting_wrench(plant_, tick);
-  sum_thrust_ += wrench.thrust;
-  sum_torque_ += wrench.torque.squaredNorm();
-  if (tick.step > 0) variation_ += std::abs(wrench.thrust - previous_thrust_);
-  previous_thrust_ = wrench.thrust;
+  const RotorWrench<Scalar> acting = acting_wrench(plant_, tick);
+  const double thrust = double(acting.thrust);
+  sum_thrust_ += thrust;
+  sum_torque_ += in_double(acting.torque).squaredNorm();
+  if (tick.step > 0) variation_ += std::abs(thrust - previous_thrust_);
+  previous_thrust_ = thrust;
   if (tick.step < loop_.steps) {  // the status holds over the step that follows
     if (tick.control.status & status_mixer_saturated_mask) ++saturated_steps_;
     if (tick.control.status & (status_tilt_limited | status_vertical_accel_limited)) ++limited_steps_;
   }
 }
 
-Summary FlightStatistics::summary(std::int64_t steps_done) const {
+template <class Scalar>
+Summary FlightStatistics<Scalar>::summary(std::int64_t steps_done) const {
   Summary s = sum_;
-  const double dt = loop_.dt;
+  const double dt = double(loop_.dt);
   s.steps = steps_done;
   s.saturation_time = double(saturated_steps_) * dt;
   s.tilt_limit_time = double(limited_steps_) * dt;
@@ -58,7 +74,7 @@ Summary FlightStatistics::summary(std::int64_t steps_done) const {
   return s;
 }
 
-const std::vector<std::string>& CsvRows::columns() {
+const std::vector<std::string>& csv_column_names() {
   static const std::vector<std::string> names = {
       "t",       "x",     "y",     "z",     "vx",    "vy",      "vz",      "psi",     "theta",     "phi",
       "psi_dot", "theta_dot", "phi_dot", "x_ref", "y_ref", "z_ref", "psi_ref", "theta_ref", "phi_ref", "u",
@@ -67,21 +83,23 @@ const std::vector<std::string>& CsvRows::columns() {
   return names;
 }
 
-void CsvRows::add(double v) {
+template <class Scalar>
+void CsvRows<Scalar>::add(Scalar v) {
   char buffer[32];
   const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round-trip form
   if (!line_.empty()) line_ += ',';
   line_.append(buffer, ec == std::errc() ? ptr : buffer);
 }
 
-void CsvRows::operator()(const FlightTick& tick) {
-  const PlantState<double>& x = tick.state;
+template <class Scalar>
+void CsvRows<Scalar>::operator()(const FlightTick<Scalar>& tick) {
+  const PlantState<Scalar>& x = tick.state;
   if (file_ == nullptr || !(tick.step % log_every_ == 0 || !all_finite(x))) return;
-  const RotorWrench<double> wrench = acting_wrench(plant_, tick);
-  const Vector4<double> speed = acting_rotor_speed(plant_, x, tick.command);
-  const Setpoint<double>& sp = tick.setpoint;
-  const ControlOutput<double>& c = tick.control;
-  for (double v : {tick.time, x[StateIndex::x], x[StateIndex::y], x[StateIndex::z], x[StateIndex::x_dot],
+  const RotorWrench<Scalar> wrench = acting_wrench(plant_, tick);
+  const Vector4<Scalar> speed = acting_rotor_speed(plant_, x, tick.command);
+  const Setpoint<Scalar>& sp = tick.setpoint;
+  const ControlOutput<Scalar>& c = tick.control;
+  for (Scalar v : {tick.time, x[StateIndex::x], x[StateIndex::y], x[StateIndex::z], x[StateIndex::x_dot],
                    x[StateIndex::y_dot], x[StateIndex::z_dot], x[StateIndex::psi], x[StateIndex::theta],
                    x[StateIndex::phi], x[StateIndex::psi_dot], x[StateIndex::theta_dot], x[StateIndex::phi_dot],
                    sp.position[0], sp.position[1], sp.position[2], sp.yaw, c.theta_ref, c.phi_ref, wrench.thrust,
@@ -97,25 +115,33 @@ void CsvRows::operator()(const FlightTick& tick) {
   ++rows_;
 }
 
-bool DivergenceMonitor::operator()(const FlightTick& tick) {
-  const PlantState<double>& x = tick.state;
+template <class Scalar>
+bool DivergenceMonitor<Scalar>::operator()(const FlightTick<Scalar>& tick) {
+  const PlantState<double> x = in_double(tick.state);
   std::string why;
   if (!all_finite(x)) {
     why = "the state is no longer finite";
   } else if (std::abs(x[StateIndex::theta]) > abort_tilt || std::abs(x[StateIndex::phi]) > abort_tilt) {
     why = "tilt beyond " + format_number(abort_tilt) + " rad (pitch " + format_number(x[StateIndex::theta]) +
           ", roll " + format_number(x[StateIndex::phi]) + " rad)";
-  } else if ((tick.setpoint.position - position(x)).norm() > abort_distance) {
+  } else if ((in_double(tick.setpoint.position) - position(x)).norm() > abort_distance) {
     why = "more than " + format_number(abort_distance) + " m from the reference";
   } else if (tick.control_tick && (tick.control.status & status_tracking_lost)) {
-    why = "tracking lost: error " + format_number(std::round((tick.setpoint.position - position(x)).norm() * 1e6) / 1e6) +
+    why = "tracking lost: error " + format_number(std::round((in_double(tick.setpoint.position) - position(x)).norm() * 1e6) / 1e6) +
           " m, tilt " + format_number(std::round(std::acos(std::cos(x[StateIndex::theta]) * std::cos(x[StateIndex::phi])) * 1e6) / 1e6) +
           " rad (the controller's envelope: --max-tracking-error, --max-tracking-tilt)";
   }
   if (why.empty()) return true;
   failure_ = why;
-  failure_time_ = tick.time;
+  failure_time_ = double(tick.time);
   return false;
 }
+
+template class FlightStatistics<double>;
+template class FlightStatistics<float>;
+template class CsvRows<double>;
+template class CsvRows<float>;
+template class DivergenceMonitor<double>;
+template class DivergenceMonitor<float>;
 
 }  // namespace quadsmc::sim

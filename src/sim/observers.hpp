@@ -1,5 +1,6 @@
 // The observers of a quad_sim flight, each called at every physics step of the closed loop:
-// the error and effort statistics, the CSV rows, and the divergence monitor.
+// the error and effort statistics, the CSV rows, and the divergence monitor. A flight in float
+// (--precision float) has them too: they read its state and sum in double.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +12,8 @@
 
 namespace quadsmc::sim {
 
-using FlightTick = Tick<double>;
+template <class Scalar>
+using FlightTick = Tick<Scalar>;
 
 struct Summary {
   double rms_position = 0, max_position = 0;  // m, over t >= settle_time
@@ -29,41 +31,47 @@ struct Summary {
 };
 
 /// Thrust and torque the rotors produce at this step.
-RotorWrench<double> acting_wrench(const PlantConfig<double>& plant, const FlightTick& tick);
+template <class Scalar>
+RotorWrench<Scalar> acting_wrench(const PlantConfig<Scalar>& plant, const FlightTick<Scalar>& tick);
 
 /// Tracking error from settle_time on, control effort, chattering and saturation.
+template <class Scalar>
 class FlightStatistics {
  public:
-  FlightStatistics(const PlantConfig<double>& plant, double settle_time, const LoopConfig<double>& loop)
+  FlightStatistics(const PlantConfig<Scalar>& plant, double settle_time, const LoopConfig<Scalar>& loop)
       : plant_(plant), settle_time_(settle_time), loop_(loop) {}
-  void operator()(const FlightTick& tick);
+  void operator()(const FlightTick<Scalar>& tick);
   /// The figures after `steps_done` physics steps.
   Summary summary(std::int64_t steps_done) const;
 
  private:
-  const PlantConfig<double>& plant_;
+  const PlantConfig<Scalar>& plant_;
   double settle_time_;
-  LoopConfig<double> loop_;
+  LoopConfig<Scalar> loop_;
   Summary sum_;
   double sum_position_ = 0, sum_yaw_ = 0, sum_thrust_ = 0, sum_torque_ = 0, variation_ = 0, previous_thrust_ = 0;
   std::int64_t saturated_steps_ = 0, limited_steps_ = 0;
 };
 
-/// The CSV rows: one every `log_every` steps, and the step that is no longer finite.
+/// The CSV's column names, in order.
+const std::vector<std::string>& csv_column_names();
+
+/// The CSV rows: one every `log_every` steps, and the step that is no longer finite. Numbers in
+/// their shortest round-trip form in the flight's scalar.
+template <class Scalar>
 class CsvRows {
  public:
-  CsvRows(std::FILE* file, const PlantConfig<double>& plant, std::int64_t log_every)
+  CsvRows(std::FILE* file, const PlantConfig<Scalar>& plant, std::int64_t log_every)
       : file_(file), plant_(plant), log_every_(log_every) {
     line_.reserve(1024);
   }
-  void operator()(const FlightTick& tick);
+  void operator()(const FlightTick<Scalar>& tick);
   std::int64_t rows() const { return rows_; }
-  static const std::vector<std::string>& columns();
 
  private:
-  void add(double v);
+  void add(Scalar v);
   std::FILE* file_;
-  const PlantConfig<double>& plant_;
+  const PlantConfig<Scalar>& plant_;
   std::int64_t log_every_;
   std::int64_t rows_ = 0;
   std::string line_;
@@ -71,11 +79,12 @@ class CsvRows {
 
 /// Stops the flight when the state is no longer finite, the tilt leaves the Euler-angle
 /// plant's range, or the vehicle is lost far from its reference.
+template <class Scalar>
 class DivergenceMonitor {
  public:
   static constexpr double abort_tilt = 1.4;        // rad, |theta| or |phi|
   static constexpr double abort_distance = 1000.0; // m from the reference
-  bool operator()(const FlightTick& tick);
+  bool operator()(const FlightTick<Scalar>& tick);
   bool diverged() const { return !failure_.empty(); }
   double failure_time() const { return failure_time_; }
   const std::string& failure() const { return failure_; }

@@ -121,6 +121,8 @@ constexpr Choice<YawKind> kYaw[] = {{"constant", YawKind::constant}, {"ramp", Ya
 constexpr Choice<PlantModel> kPlants[] = {{"paper", PlantModel::paper}, {"rigid", PlantModel::rigid_body}};
 constexpr Choice<RotorModel> kRotors[] = {
     {"ideal", RotorModel::ideal}, {"dc", RotorModel::dc_motor}, {"first-order", RotorModel::first_order}};
+constexpr Choice<Precision> kPrecisions[] = {{"double", Precision::double_precision},
+                                             {"float", Precision::single_precision}};
 constexpr Choice<Engine> kEngines[] = {
     {"auto", Engine::automatic}, {"scalar", Engine::scalar}, {"sse2", Engine::sse2}, {"avx2", Engine::avx2}};
 constexpr Choice<AirframeLayout> kAirframes[] = {{"plus", AirframeLayout::plus}, {"x", AirframeLayout::x}};
@@ -295,6 +297,10 @@ const Option kOptions[] = {
     row<OneOf<Field<&S::trajectory>, kTrajectories>>("traj", "scenario", "traj", "hover|step|circle|helix|figure8|waypoints", "", nullptr, "reference path"),
     row<Number<Field<&S::duration>>>("duration", "scenario", "duration", "NUM", "s", &kDuration, "flight time, a whole number of --dt steps"),
     row<Number<Field<&S::dt>>>("dt", "scenario", "dt", "NUM", "s", &kDt, "physics step"),
+    row<OneOf<Field<&S::precision>, kPrecisions>>(
+        "precision", "scenario", "precision", "double|float", "", nullptr,
+        "the scalar of the plant, the controller and RK4: double, or float as in flight firmware (the figures are "
+        "summed in double)"),
     row<Number<Field<&S::control_rate>>>("control-rate", "scenario", "control_rate", "NUM", "Hz", &kControlRate,
                                          "controller rate, 0 for the physics rate 1/dt; 1/dt must be a whole multiple of it"),
     row<Vector<Field<&S::path, &PathParams<double>::center>, 3>>("center", "scenario", "center", "X,Y,Z", "m", &kAnywhere,

@@ -20,6 +20,12 @@ struct UsageError : std::runtime_error {
 
 enum class TrajectoryKind { hover, step, circle, helix, figure8, waypoints };
 
+/// The scalar a flight's plant, controller and RK4 compute in.
+enum class Precision : std::uint8_t {
+  double_precision,
+  single_precision,  // float, as a flight controller's firmware computes
+};
+
 /// How a batch or a campaign integrates its flights' plants; each flight's result is the same.
 enum class Engine : std::uint8_t {
   automatic,  // the widest SIMD lanes this processor has
@@ -37,6 +43,7 @@ struct SimOptions {
   YawParams<double> yaw;
   double duration = 20.0;             // s
   double dt = 0.001;                  // physics step (s)
+  Precision precision = Precision::double_precision;
   double control_rate = 0.0;          // Hz; 0: the physics rate 1/dt
   PlantModel plant = PlantModel::paper;
   RotorModel rotors = RotorModel::dc_motor;

@@ -16,7 +16,7 @@ VehicleParams<double> plant_vehicle(const SimOptions& o) {
 
 Setpoint<double> reference_at(const SimOptions& o, double t) { return make_reference(o)(t); }
 
-const std::vector<std::string>& csv_columns() { return CsvRows::columns(); }
+const std::vector<std::string>& csv_columns() { return csv_column_names(); }
 
 namespace {
 // The widest rows: every number in its longest shortest-round-trip form (24 characters).
@@ -84,8 +84,8 @@ void check_scenario(const SimOptions& o) {
 }
 
 RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
-  Flight flight(o, csv);
-  return flight.fly();
+  if (o.precision == Precision::single_precision) return Flight<float>(o, csv).fly();
+  return Flight<double>(o, csv).fly();
 }
 
 std::vector<std::string> provenance_header(const SimOptions& o, const std::string& command_line) {
@@ -109,7 +109,8 @@ std::string summary_text(const SimOptions& o, const RunResult& r) {
   t << "quad_sim: " << trajectory_name(o.trajectory) << ", " << (o.plant == PlantModel::paper ? "paper" : "rigid")
     << " plant, "
     << (o.rotors == RotorModel::ideal ? "ideal" : o.rotors == RotorModel::dc_motor ? "dc" : "first-order") << " rotors, "
-    << o.vehicle_preset << " vehicle" << (o.design_gains ? ", designed gains" : "") << ", " << n(double(s.steps) * o.dt)
+    << o.vehicle_preset << " vehicle" << (o.design_gains ? ", designed gains" : "")
+    << (o.precision == Precision::single_precision ? ", in float" : "") << ", " << n(double(s.steps) * o.dt)
     << " s flown at dt " << n(o.dt) << " s, control " << n(o.control_rate) << " Hz\n";
   if (s.error_samples > 0) {
     t << "  position error (t >= " << n(o.settle_time) << " s): RMS " << n(s.rms_position) << " m, max "

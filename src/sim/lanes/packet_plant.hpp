@@ -29,6 +29,10 @@ struct PacketPlantOf {
     apply_structure(structure, config, constants);
   }
 
+  // flatten: the plant's templates, inlined into one body per packet step
+#if defined(__GNUC__)
+  __attribute__((flatten))
+#endif
   void step(T* const* state, const T* const* rotor_speed, const T* const* voltage, T dt) const {
     PlantState<P> x;
     ActuatorCommand<P> command;
