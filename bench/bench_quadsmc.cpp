@@ -126,25 +126,32 @@ void BM_CircleFlight20s(benchmark::State& state) {
 }
 BENCHMARK(BM_CircleFlight20s)->Unit(benchmark::kMillisecond);
 
-// Batch scaling: flights of 1 s (1000 steps) each; items = flight-steps.
+// Batch throughput: the rigid-plant circle of 1 s (1000 steps) per flight with mass and wind
+// draws, flown one by one (engine 0) or in the widest SIMD lanes (engine 1), in double (0) or
+// float (1); items = flight-steps.
 void BM_Batch(benchmark::State& state) {
-  quadsmc::sim::BatchSpec spec;
-  spec.base = quadsmc::sim::parse_options({"--duration", "1", "--settle-time", "0.5"});
+  namespace sim = quadsmc::sim;
+  sim::BatchSpec spec;
+  spec.base = sim::parse_options({"--traj", "circle", "--plant", "rigid", "--duration", "1", "--settle-time", "0.5",
+                                  "--precision", state.range(3) ? "float" : "double"});
   spec.flights = state.range(0);
   spec.threads = static_cast<unsigned>(state.range(1));
+  spec.kernels = sim::engine_kernels(state.range(2) ? sim::Engine::automatic : sim::Engine::scalar);
   spec.mass_error_sigma = 0.05;
   spec.wind_sigma = 0.05;
   std::int64_t steps = 0;
   for (auto _ : state) {
-    quadsmc::sim::run_batch(spec, 0, [&](const quadsmc::sim::FlightOutcome& f) { steps += f.result.summary.steps; });
+    sim::run_batch(spec, 0, [&](const sim::FlightOutcome& f) { steps += f.result.summary.steps; });
   }
   state.SetItemsProcessed(steps);
   state.counters["ns_per_flight_step"] =
       benchmark::Counter(double(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel(sim::engine_name(spec.kernels, spec.base.precision) + (state.range(3) ? ", float" : ", double"));
 }
 BENCHMARK(BM_Batch)
-    ->ArgNames({"flights", "threads"})
-    ->Args({1, 1})->Args({10, 1})->Args({100, 1})->Args({1000, 1})->Args({100, 2})->Args({1000, 2})
+    ->ArgNames({"flights", "threads", "lanes", "float"})
+    ->Args({1, 1, 0, 0})
+    ->ArgsProduct({{64, 1000, 10000}, {1, 2}, {0, 1}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Prints, after the table, the ratio of each full step to the straightforward one.

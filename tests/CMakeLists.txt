@@ -217,6 +217,13 @@ if(TARGET quad_sim)
             ${cli_work}/slurm)
   set_tests_properties(slurm_campaign_four_shards PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL ON)
 
+  # The AVX2 kernels' object defines nothing the rest of the program could take from it at link
+  # time, and has no fused multiply-add.
+  if(TARGET quadsmc_lanes_avx2)
+    add_test(NAME lanes_avx2_kernel_isolated
+      COMMAND ${CMAKE_COMMAND} "-DOBJECTS=$<TARGET_OBJECTS:quadsmc_lanes_avx2>" -DNM=${CMAKE_NM}
+              -DOBJDUMP=${CMAKE_OBJDUMP} -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/lanes_isolation.cmake)
+  endif()
   add_test(NAME quad_sim_batch_same_whatever_the_threads
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/batch
             -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/batch_threads.cmake)

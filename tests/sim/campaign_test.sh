@@ -26,6 +26,11 @@ refused() {
 case $case in
 shards_identical)
   "$exe" campaign small.toml --threads 1 --out whole.csv 2>err.txt || fail "single run: $(cat err.txt)"
+  grep -q "engine: .* lanes, .* flights per packet" err.txt || fail "the summary names no lanes engine: $(cat err.txt)"
+  # the flights flown one by one give the bytes of the lanes
+  "$exe" campaign small.toml --threads 2 --engine scalar --out scalar.csv 2>err.txt || fail "scalar run: $(cat err.txt)"
+  grep -q "engine: scalar (0 of 30 flights flown in lanes)" err.txt || fail "scalar summary: $(cat err.txt)"
+  cmp whole.csv scalar.csv || fail "the scalar engine's flights differ from the lanes'"
   "$exe" merge --out merged_1.csv whole.csv >/dev/null 2>err.txt || fail "merge of one: $(cat err.txt)"
   for k in 3 4; do
     threads=$(( k == 3 ? 2 : 3 ))

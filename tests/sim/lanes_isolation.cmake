@@ -1,0 +1,32 @@
+# The AVX2 kernels' object file: every symbol it exports (weak ones included: templates, inline
+# functions) is an instantiation on its own instruction set's packs or one of its two entry points,
+# so the linker cannot give AVX2 code to the rest of quad_sim; and no instruction fuses a multiply
+# and an add (the lanes would leave the scalar loop's bits).  -DOBJECTS= -DNM= -DOBJDUMP=
+execute_process(COMMAND ${NM} -C --defined-only ${OBJECTS} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${OBJECTS}")
+endif()
+string(REPLACE "\n" ";" symbols "${symbols}")
+set(exported 0)
+foreach(line IN LISTS symbols)
+  if(line MATCHES "^[0-9a-f]+ [TWVDBRu] (.*)$")
+    set(name "${CMAKE_MATCH_1}")
+    math(EXPR exported "${exported} + 1")
+    if(NOT name MATCHES "isa::avx2" AND NOT name MATCHES "quadsmc::lanes::avx2_kernel_(double|float)\\(\\)"
+       AND NOT name MATCHES "^DW\\.ref\\.__gxx_personality|^__odr_asan|^__asan|^__sancov|^__tsan")
+      message(FATAL_ERROR "the AVX2 kernels export ${name}: another file may link to this AVX2 copy")
+    endif()
+  endif()
+endforeach()
+execute_process(COMMAND ${OBJDUMP} -d --no-show-raw-insn ${OBJECTS} OUTPUT_VARIABLE code RESULT_VARIABLE rc)
+string(REGEX MATCHALL "vf(n)?m(add|sub)[0-9a-z]*" fused "${code}")
+list(LENGTH fused fused_count)
+string(REGEX MATCHALL "%ymm" wide "${code}")
+list(LENGTH wide wide_count)
+if(NOT rc EQUAL 0 OR fused_count GREATER 0)
+  message(FATAL_ERROR "the AVX2 kernels have ${fused_count} fused multiply-adds")
+endif()
+if(wide_count LESS 100)
+  message(FATAL_ERROR "the AVX2 kernels use ${wide_count} 256-bit operands: not built for AVX2")
+endif()
+message(STATUS "${exported} exported symbols, all of the AVX2 packs; ${wide_count} ymm operands, no FMA")
