@@ -238,13 +238,15 @@ TEST_CASE("A packet of flights ends exactly as the flights flown one by one", "[
   }
 }
 
-TEST_CASE("A flight in float stays within a few micrometres of the same flight in double", "[lanes][sim]") {
+TEST_CASE("A flight in float tracks as the same flight in double, to float's rounding", "[lanes][sim]") {
   const std::vector<std::string> args = {"--traj", "circle", "--duration", "20", "--plant", "rigid"};
   std::vector<std::string> in_float = args;
   in_float.insert(in_float.end(), {"--precision", "float"});
   const RunResult d = run_simulation(options_of(args), nullptr), f = run_simulation(options_of(in_float), nullptr);
   CHECK_FALSE(f.diverged);
   CHECK(f.summary.steps == d.summary.steps);
-  CHECK(std::fabs(f.summary.rms_position - d.summary.rms_position) < 2e-5);
+  // measured: RMS 2.194683 mm in float against 2.194760 mm, max 2.196406 against 2.195555 mm
+  CHECK(std::fabs(f.summary.rms_position - d.summary.rms_position) < 1.5e-7);
+  CHECK(std::fabs(f.summary.max_position - d.summary.max_position) < 2e-6);
   CHECK(std::fabs(f.summary.rms_position - d.summary.rms_position) > 0.0);  // it did compute in float
 }
