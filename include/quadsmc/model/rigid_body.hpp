@@ -29,22 +29,28 @@ void rigid_body_derivative(BodyState<Scalar>& d, const VehicleParams<Scalar>& p,
   const SinCos<Scalar> yaw = sin_cos(s[StateIndex::psi]);
   const Scalar s_psi = yaw.sin, c_psi = yaw.cos;
   // R e3 = [cpsi stheta cphi + spsi sphi, spsi stheta cphi - cpsi sphi, ctheta cphi]
-  const Vector3<Scalar> thrust_axis(c_psi * a.s_theta * a.c_phi + s_psi * a.s_phi,
-                                    s_psi * a.s_theta * a.c_phi - c_psi * a.s_phi, a.c_theta * a.c_phi);
-  Vector3<Scalar> force = thrust * thrust_axis + extra.force;
+  const Scalar thrust_axis[3] = {c_psi * a.s_theta * a.c_phi + s_psi * a.s_phi,
+                                 s_psi * a.s_theta * a.c_phi - c_psi * a.s_phi, a.c_theta * a.c_phi};
+  // element by element: a vector op here loads pairs of values just stored one by one, a
+  // store-forwarding stall (docs/performance.md)
+  Scalar force[3];
+  for (int i = 0; i < 3; ++i) force[i] = thrust * thrust_axis[i] + extra.force[i];
   force[2] -= p.mass * p.gravity;
   const Vector3<Scalar> eta_dot = euler_rates(s);
   const Vector3<Scalar> w = body_rates(a, eta_dot);
-  Vector3<Scalar> body_torque = torque + extra.torque;
+  Vector3<Scalar> body_torque;
+  for (int i = 0; i < 3; ++i) body_torque[i] = torque[i] + extra.torque[i];
   // gyroscopic: -w x (Jr Omega_r e3) = -Jr Omega_r (q, -p, 0)
   const Scalar gyro = p.rotor.rotor_inertia * extra.rotor_momentum_speed;
   body_torque[0] -= gyro * w[1];
   body_torque[1] += gyro * w[0];
   if (extra.aerodynamic_friction) {
-    force -= p.translational_drag.cwiseProduct(Vector3<Scalar>(velocity(s) - extra.wind_velocity));
-    for (int i = 0; i < 3; ++i) body_torque[i] -= p.rotational_friction[i] * w[i] * abs(w[i]);
+    for (int i = 0; i < 3; ++i) {
+      force[i] -= p.translational_drag[i] * (s[StateIndex::x_dot + 2 * i] - extra.wind_velocity[i]);
+      body_torque[i] -= p.rotational_friction[i] * w[i] * abs(w[i]);
+    }
   }
-  write_body_derivative(d, s, Vector3<Scalar>(force * k.inv_mass),
+  write_body_derivative(d, s, Vector3<Scalar>(force[0] * k.inv_mass, force[1] * k.inv_mass, force[2] * k.inv_mass),
                         newton_euler_angular_acceleration(p, k, a, eta_dot, body_torque));
 }
 }  // namespace detail

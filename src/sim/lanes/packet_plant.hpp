@@ -29,8 +29,9 @@ struct PacketPlantOf {
     apply_structure(structure, config, constants);
   }
 
-  // flatten: the plant's templates, inlined into one body per packet step
-#if defined(__GNUC__)
+  // flatten: the plant's templates, inlined into one body per packet step (not in instrumented
+  // builds, where it takes the compiler minutes)
+#if defined(__GNUC__) && !defined(QUADSMC_INSTRUMENTED)
   __attribute__((flatten))
 #endif
   void step(T* const* state, const T* const* rotor_speed, const T* const* voltage, T dt) const {
