@@ -163,6 +163,25 @@ TEST_CASE("Each lane of a kernel steps the plant to the scalar loop's bits", "[l
   for (const auto* kernel : kernels_here<float>()) check_kernel(*kernel);
 }
 
+TEST_CASE("The packet plant takes every number of the plant's parameters", "[lanes]") {
+  // 81 values: vehicle 12, rotor 14, airframe 21, wind and disturbance 9, reciprocals 4,
+  // rotor geometry 21; a number added to these structs must be visited by for_each_value
+  PlantConfig<double> c;
+  detail::BodyConstants<double> k = detail::BodyConstants<double>::from(c.vehicle = presets::paper<double>());
+  int visited = 0;
+  lanes::for_each_value(c, k, [&](double&) { ++visited; });
+  CHECK(visited == 81);
+#if defined(__x86_64__) && EIGEN_MAX_STATIC_ALIGN_BYTES == 16
+  // the structs hold those numbers and nothing else but their enums and flags (padded)
+  CHECK(sizeof(RotorParams<double>) == 14 * 8 + 8);
+  CHECK(sizeof(Airframe<double>) == 16 + 5 * 32 + 16);
+  CHECK(sizeof(VehicleParams<double>) == 12 * 8 + sizeof(RotorParams<double>) + 8 + sizeof(Airframe<double>));
+  CHECK(sizeof(PlantConfig<double>) == sizeof(VehicleParams<double>) + 8 + 9 * 8);
+  CHECK(sizeof(RotorGeometry<double>) == 5 * 32 + 16);
+  CHECK(sizeof(detail::BodyConstants<double>) == 4 * 8 + sizeof(RotorGeometry<double>));
+#endif
+}
+
 TEST_CASE("Sine and cosine on packs have the bits of the scalar functions", "[lanes]") {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
