@@ -30,15 +30,13 @@ SimOptions batch_flight_options(const BatchSpec& spec, std::int64_t index, Fligh
 
 std::int64_t run_batch(const BatchSpec& spec, std::int64_t first,
                        const std::function<void(const FlightOutcome&)>& finished) {
-  const std::int64_t width = spec.kernels.width(spec.base.precision);
-  const std::int64_t packets = (spec.flights - first + width - 1) / width;
   std::atomic<std::int64_t> in_lanes{0};
-  ordered_parallel_for(
-      std::int64_t(0), packets, spec.threads,
-      [&](std::int64_t p) {
+  ordered_parallel_for_blocks(
+      first, spec.flights, spec.kernels.width(spec.base.precision), spec.threads,
+      [&](std::int64_t begin, std::int64_t end) {
         std::vector<FlightOutcome> out;
         std::vector<SimOptions> options;
-        for (std::int64_t i = first + p * width; i < std::min(spec.flights, first + (p + 1) * width); ++i) {
+        for (std::int64_t i = begin; i < end; ++i) {
           out.emplace_back();
           options.push_back(batch_flight_options(spec, i, out.back()));
         }

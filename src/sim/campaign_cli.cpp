@@ -89,12 +89,11 @@ CampaignArgs parse_campaign_args(const std::vector<std::string>& args) {
     } else if (arg == "--progress") {
       a.progress = true;
     } else if (arg == "--engine") {
-      const std::string v = value();
-      if (v == "auto") a.engine = Engine::automatic;
-      else if (v == "scalar") a.engine = Engine::scalar;
-      else if (v == "sse2") a.engine = Engine::sse2;
-      else if (v == "avx2") a.engine = Engine::avx2;
-      else throw UsageError("--engine: expected one of auto, scalar, sse2, avx2, got " + echo(v));
+      try {
+        a.engine = engine_named(value());
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--engine: ") + e.what());
+      }
     } else if (arg.rfind("--", 0) == 0) {
       throw UsageError(arg + ": unknown option of quad_sim campaign (--shard I/K, --threads N, --out PATH, --resume, "
                              "--progress, --engine E, --flight J)");
@@ -216,32 +215,29 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
   auto last_flush = start, last_shown = start;
   std::int64_t done = 0, failed = 0;
   const std::int64_t todo = end - next;
-  const std::int64_t width = kernels.width(c.base.precision);
   std::atomic<std::int64_t> in_lanes{0};
   const auto write_row = [&](const CampaignFlight& f) {
-        write_all(output.file(), campaign_row(f));
-        ++done;
-        failed += f.failed();
-        const auto now = std::chrono::steady_clock::now();
-        if (now - last_flush > std::chrono::milliseconds(500)) {  // a kill loses at most half a second of flights
-          output.flush();
-          last_flush = now;
-        }
-        if (show && (now - last_shown > std::chrono::milliseconds(250) || done == todo)) {
-          const double seconds = std::chrono::duration<double>(now - start).count();
-          const double rate = seconds > 0 ? double(done) / seconds : 0;
-          std::fprintf(stderr, "\r  campaign shard %" PRId64 "/%" PRId64 ": %" PRId64 " / %" PRId64 " flights, %.0f flights/s, %.0f s left   ",
-                       a.shard, a.shards, done, todo, rate, rate > 0 ? double(todo - done) / rate : 0.0);
-          last_shown = now;
-        }
+    write_all(output.file(), campaign_row(f));
+    ++done;
+    failed += f.failed();
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_flush > std::chrono::milliseconds(500)) {  // a kill loses at most half a second of flights
+      output.flush();
+      last_flush = now;
+    }
+    if (show && (now - last_shown > std::chrono::milliseconds(250) || done == todo)) {
+      const double seconds = std::chrono::duration<double>(now - start).count();
+      const double rate = seconds > 0 ? double(done) / seconds : 0;
+      std::fprintf(stderr, "\r  campaign shard %" PRId64 "/%" PRId64 ": %" PRId64 " / %" PRId64 " flights, %.0f flights/s, %.0f s left   ",
+                   a.shard, a.shards, done, todo, rate, rate > 0 ? double(todo - done) / rate : 0.0);
+      last_shown = now;
+    }
   };
-  ordered_parallel_for(
-      std::int64_t(0), (todo + width - 1) / width, unsigned(a.threads),
-      [&](std::int64_t p) {
+  ordered_parallel_for_blocks(
+      next, end, kernels.width(c.base.precision), unsigned(a.threads),
+      [&](std::int64_t first, std::int64_t last) {
         std::vector<CampaignFlight> packet;
-        for (std::int64_t j = next + p * width; j < std::min(end, next + (p + 1) * width); ++j) {
-          packet.push_back(campaign_flight(c, j));
-        }
+        for (std::int64_t j = first; j < last; ++j) packet.push_back(campaign_flight(c, j));
         in_lanes += fly_campaign_packet(c, packet, kernels);
         return packet;
       },

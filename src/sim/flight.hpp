@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdio>
+#include <type_traits>
 
 #include "observers.hpp"
 #include "options.hpp"
@@ -26,7 +27,13 @@ ScenarioReference make_reference(const SimOptions& o);
 template <class Scalar>
 struct ReferenceIn {
   const ScenarioReference* reference;
-  Setpoint<Scalar> operator()(Scalar t) const { return (*reference)(double(t)).template cast<Scalar>(); }
+  Setpoint<Scalar> operator()(Scalar t) const {
+    if constexpr (std::is_same_v<Scalar, double>) {
+      return (*reference)(t);
+    } else {
+      return (*reference)(double(t)).template cast<Scalar>();
+    }
+  }
 };
 
 /// The body state with the options' Gaussian noise (drawn in double); all twelve channels drawn

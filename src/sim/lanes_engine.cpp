@@ -34,6 +34,8 @@ namespace {
 template <class Scalar>
 struct Lane {
   std::unique_ptr<Flight<Scalar>> flight;
+  lanes::PlantStructure structure;  // its plant's code paths
+  std::vector<Scalar> values;       // its plant's numbers, in for_each_value's order
   PlantState<Scalar> state;
   typename Flight<Scalar>::Steps::Hold hold;
   LoopResult<PlantState<Scalar>> end;
@@ -45,12 +47,14 @@ bool same_loop(const LoopConfig<Scalar>& a, const LoopConfig<Scalar>& b) {
   return exactly(a.t0, b.t0) && exactly(a.dt, b.dt) && a.steps == b.steps && a.control_every == b.control_every;
 }
 
+// Sets a lane's flight up, with its plant's structure and numbers.
 template <class Scalar>
-lanes::PlantStructure structure_of(const Flight<Scalar>& f, std::vector<Scalar>* values) {
-  PlantConfig<Scalar> config = f.plant().config();
+void set_up(Lane<Scalar>& lane, const SimOptions& o) {
+  lane.flight = std::make_unique<Flight<Scalar>>(o, nullptr);
+  PlantConfig<Scalar> config = lane.flight->plant().config();
   detail::BodyConstants<Scalar> constants = detail::BodyConstants<Scalar>::from(config.vehicle);
-  if (values != nullptr) lanes::for_each_value(config, constants, [&](Scalar& v) { values->push_back(v); });
-  return lanes::plant_structure(config, constants);
+  lanes::for_each_value(config, constants, [&](Scalar& v) { lane.values.push_back(v); });
+  lane.structure = lanes::plant_structure(config, constants);
 }
 
 // run_fixed_step (sim/loop.hpp) for every lane at once: the same control ticks, observers and
@@ -60,14 +64,11 @@ void fly_lanes(const lanes::Kernel<Scalar>& kernel, const std::vector<Lane<Scala
   using L = Lane<Scalar>;
   const int width = kernel.width;
   const int count = static_cast<int>(lanes.size());
-  std::vector<std::vector<Scalar>> values(static_cast<std::size_t>(width));
   std::vector<const Scalar*> value_of(static_cast<std::size_t>(width));
-  lanes::PlantStructure structure;
   for (int i = 0; i < width; ++i) {  // lanes past the flights are copies of the first
-    structure = structure_of(*lanes[static_cast<std::size_t>(i < count ? i : 0)]->flight, &values[std::size_t(i)]);
-    value_of[std::size_t(i)] = values[std::size_t(i)].data();
+    value_of[std::size_t(i)] = lanes[static_cast<std::size_t>(i < count ? i : 0)]->values.data();
   }
-  const lanes::PacketPlant<Scalar> plant(kernel, structure, value_of.data());
+  const lanes::PacketPlant<Scalar> plant(kernel, lanes[0]->structure, value_of.data());
 
   const LoopConfig<Scalar>& loop = lanes[0]->flight->spec().loop;
   for (L* lane : lanes) {
@@ -123,7 +124,7 @@ void fly_in(const lanes::Kernel<Scalar>* kernel, const std::vector<SimOptions>& 
   for (std::size_t i = 0; i < flights.size(); ++i) {
     if (flights[i].precision != precision) continue;
     try {
-      lanes[i].flight = std::make_unique<Flight<Scalar>>(flights[i], nullptr);
+      set_up(lanes[i], flights[i]);
     } catch (const UsageError& e) {  // a draw that made the plant non-physical
       out[i].refused = true;
       out[i].error = e.what();
@@ -135,10 +136,9 @@ void fly_in(const lanes::Kernel<Scalar>* kernel, const std::vector<SimOptions>& 
   for (std::size_t leader = 0; leader < flights.size(); ++leader) {
     if (!lanes[leader].flight || placed[leader]) continue;
     std::vector<Lane<Scalar>*> packet;
-    const lanes::PlantStructure structure = structure_of(*lanes[leader].flight, static_cast<std::vector<Scalar>*>(nullptr));
     for (std::size_t i = leader; i < flights.size() && kernel != nullptr && int(packet.size()) < kernel->width; ++i) {
       Lane<Scalar>& lane = lanes[i];
-      if (!lane.flight || placed[i] || structure_of(*lane.flight, static_cast<std::vector<Scalar>*>(nullptr)) != structure ||
+      if (!lane.flight || placed[i] || lane.structure != lanes[leader].structure ||
           !same_loop(lane.flight->spec().loop, lanes[leader].flight->spec().loop)) {
         continue;
       }

@@ -17,9 +17,10 @@ namespace quadsmc::sim {
 struct EngineKernels {
   const lanes::Kernel<double>* in_double = nullptr;
   const lanes::Kernel<float>* in_float = nullptr;
+  /// Flights per packet in `p` (1: one by one).
   int width(Precision p) const {
-    const int w = p == Precision::single_precision ? (in_float ? in_float->width : 1) : (in_double ? in_double->width : 1);
-    return w;
+    if (p == Precision::single_precision) return in_float ? in_float->width : 1;
+    return in_double ? in_double->width : 1;
   }
 };
 

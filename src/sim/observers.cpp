@@ -3,20 +3,22 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <type_traits>
 
 #include "options.hpp"
 
 namespace quadsmc::sim {
 
 namespace {
-// The state and the reference in double: the same values for a double flight.
-template <class Scalar>
-PlantState<double> in_double(const PlantState<Scalar>& x) {
-  return x.template cast<double>();
-}
-template <class Scalar>
-Vector3<double> in_double(const Vector3<Scalar>& v) {
-  return v.template cast<double>();
+// The state and the reference in double: a float flight's converted, a double flight's as they
+// are (no copy at every step).
+template <class Scalar, int Rows>
+decltype(auto) in_double(const Eigen::Matrix<Scalar, Rows, 1>& v) {
+  if constexpr (std::is_same_v<Scalar, double>) {
+    return v;  // decltype(auto) of the parameter: a reference
+  } else {
+    return Eigen::Matrix<double, Rows, 1>(v.template cast<double>());
+  }
 }
 }  // namespace
 
@@ -27,7 +29,7 @@ RotorWrench<Scalar> acting_wrench(const PlantConfig<Scalar>& plant, const Flight
 
 template <class Scalar>
 void FlightStatistics<Scalar>::operator()(const FlightTick<Scalar>& tick) {
-  const PlantState<double> x = in_double(tick.state);
+  const PlantState<double>& x = in_double(tick.state);
   if (tick.control_tick && tick.control.is_fallback()) ++sum_.fallback_updates;
   if (!all_finite(x)) return;
   if (double(tick.time) >= settle_time_) {
@@ -117,7 +119,7 @@ void CsvRows<Scalar>::operator()(const FlightTick<Scalar>& tick) {
 
 template <class Scalar>
 bool DivergenceMonitor<Scalar>::operator()(const FlightTick<Scalar>& tick) {
-  const PlantState<double> x = in_double(tick.state);
+  const PlantState<double>& x = in_double(tick.state);
   std::string why;
   if (!all_finite(x)) {
     why = "the state is no longer finite";

@@ -470,6 +470,8 @@ std::string trajectory_name(TrajectoryKind k) {
   return "?";
 }
 
+Engine engine_named(const std::string& text) { return checked_choice(text, kEngines); }
+
 const Option* option_table_begin() { return std::begin(kOptions); }
 const Option* option_table_end() { return std::end(kOptions); }
 

@@ -40,4 +40,8 @@ std::string range_text(const Range& r);
 /// A value as messages quote it: 'text', cut to about 80 characters.
 std::string echo(const std::string& text);
 
+/// The engine --engine names (auto, scalar, sse2, avx2); throws std::invalid_argument naming the
+/// choices.
+Engine engine_named(const std::string& text);
+
 }  // namespace quadsmc::sim

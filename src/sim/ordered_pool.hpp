@@ -45,4 +45,14 @@ void ordered_parallel_for(std::int64_t first, std::int64_t last, unsigned thread
   for (std::thread& t : pool) t.join();
 }
 
+/// The same over blocks of up to `block` consecutive items: work(begin, end) on items
+/// begin..end-1 (the batch engine's packets of flights).
+template <class Work, class Done>
+void ordered_parallel_for_blocks(std::int64_t first, std::int64_t last, std::int64_t block, unsigned threads,
+                                 Work&& work, Done&& done) {
+  ordered_parallel_for(
+      std::int64_t(0), (last - first + block - 1) / block, threads,
+      [&](std::int64_t b) { return work(first + b * block, std::min(last, first + (b + 1) * block)); }, done);
+}
+
 }  // namespace quadsmc::sim

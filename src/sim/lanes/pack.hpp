@@ -1,7 +1,7 @@
 // The batch engine's lanes: W flights' values of one quantity side by side, in one SIMD register
 // (std::experimental::simd), with the operators and functions the plant's templates call, so that
 // the plant, the rotors and RK4 instantiate on a pack exactly as on a scalar. Every operation is
-// the IEEE operation of the scalar code, lane by lane (+ - * / sqrt, no fused multiply-add), and
+// the IEEE operation of the scalar code, lane by lane (+ - * /, no fused multiply-add), and
 // the selects replace the scalar's ?:, so each lane's bits are those of the scalar loop.
 #pragma once
 
@@ -79,16 +79,6 @@ Pack<T, W, Isa> clamp(const Pack<T, W, Isa>& value, const Pack<T, W, Isa>& lo, c
 template <class T, int W, class Isa>
 Pack<T, W, Isa> abs(const Pack<T, W, Isa>& x) {
   return stdx::abs(x.v);  // the sign bit cleared, as std::abs
-}
-
-template <class T, int W, class Isa>
-Pack<T, W, Isa> sqrt(const Pack<T, W, Isa>& x) {
-  return stdx::sqrt(x.v);  // correctly rounded, as std::sqrt
-}
-
-template <class T, int W, class Isa>
-Pack<T, W, Isa> sqrt_nonnegative(const Pack<T, W, Isa>& x) {
-  return stdx::sqrt(x.v);
 }
 
 /// quadsmc::sin_cos of one value: defined in a translation unit built for the baseline ISA, so
