@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(quadsmc VERSION 0.2.0 DESCRIPTION "Sliding-mode control of quadrotors, header-only" LANGUAGES CXX)
+project(quadsmc VERSION 0.3.0 DESCRIPTION "Sliding-mode control of quadrotors, header-only" LANGUAGES CXX)
 
 if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
   set(QUADSMC_TOP_LEVEL ON)

@@ -83,11 +83,12 @@ TEST_CASE("The X layout's wrench is the closed form of its rotor positions", "[a
   const double kf = v.rotor.thrust_coeff, kd = v.rotor.drag_coeff, d = v.arm_length / std::sqrt(2.0);
   Vector4<double> f;
   for (int i = 0; i < 4; ++i) f[i] = kf * w[i] * w[i];
-  // rotor 1 front right, 2 back right, 3 back left, 4 front left; 1 and 3 clockwise
+  // rotor 1 front right, 2 back right, 3 back left, 4 front left; 1 and 3 counter-clockwise seen
+  // from above, so their reaction torque is along -z (crazyflie-firmware's M1 to M4)
   CHECK(wrench.thrust == Approx(f.sum()).epsilon(1e-14));
   CHECK(wrench.torque[0] == Approx(d * (-f[0] - f[1] + f[2] + f[3])).epsilon(1e-12));
   CHECK(wrench.torque[1] == Approx(d * (-f[0] + f[1] + f[2] - f[3])).epsilon(1e-12));
-  CHECK(wrench.torque[2] == Approx(kd * (w[0] * w[0] - w[1] * w[1] + w[2] * w[2] - w[3] * w[3])).epsilon(1e-12));
+  CHECK(wrench.torque[2] == Approx(kd * (-w[0] * w[0] + w[1] * w[1] - w[2] * w[2] + w[3] * w[3])).epsilon(1e-12));
 }
 
 TEST_CASE("The allocation inverts the wrench on the plus, X and a given airframe", "[airframe][mixer]") {
@@ -279,8 +280,8 @@ TEST_CASE("The designed configuration passes its own check and a broken one name
   CHECK(check_design(v, presets::paper_config<double>(AttitudeExtraction::rigid_body), spec) != nullptr);
 }
 
-// Measured (25 s circle, error over t > 5 s): Crazyflie 4.3 mm at 100 Hz and 4.9 mm at 500 Hz,
-// the larger vehicle 3.7 mm and 3.6 mm; max tilt 9.3 degrees; no saturation.
+// Measured (25 s circle, error over t > 5 s): Crazyflie 4.7 mm at 100 Hz and 5.4 mm at 500 Hz,
+// the larger vehicle 4.9 mm and 4.6 mm; max tilt 9.3 degrees; no saturation.
 TEST_CASE("Designed gains fly the 1 m circle at 1.26 m/s on the Crazyflie and the larger preset", "[design][flight]") {
   for (const double rate : {100.0, 500.0}) {
     for (const VehicleParams<double>& v : {presets::crazyflie<double>(), presets::hummingbird<double>()}) {
@@ -295,7 +296,7 @@ TEST_CASE("Designed gains fly the 1 m circle at 1.26 m/s on the Crazyflie and th
   }
 }
 
-// Measured at 100 Hz: 5.7 to 12.0 mm RMS over the four corners of mass +-50 %, inertia +-30 %.
+// Measured at 100 Hz: 8.5 to 11.9 mm RMS over the four corners of mass +-50 %, inertia +-30 %.
 TEST_CASE("Every corner of the uncertainty budget stays bounded", "[design][flight]") {
   for (const VehicleParams<double>& v : {presets::crazyflie<double>(), presets::hummingbird<double>()}) {
     for (const double mass : {-0.5, 0.5}) {

@@ -27,15 +27,16 @@ struct QuadrotorNedFrd {
     // the same published figures as presets::crazyflie(), typed in again
     QuadrotorNedFrd q{0.027, 9.81, 2.8816e-8, 7.2404e-10, 9.1785e-7, 10.311e-7, 0.072, 2274, Vec3(1.4e-5, 1.4e-5, 2.17e-5), {}, {}};
     const double d = 0.0397 / std::sqrt(2.0);
-    // front right, back right, back left, front left; front right and back left clockwise from above
+    // front right, back right, back left, front left (crazyflie-firmware M1 to M4); front right and
+    // back left counter-clockwise seen from above: angular momentum along -z_FRD
     q.hub[0] = Vec3(d, d, 0);
     q.hub[1] = Vec3(-d, d, 0);
     q.hub[2] = Vec3(-d, -d, 0);
     q.hub[3] = Vec3(d, -d, 0);
-    q.spin[0] = 1;
-    q.spin[1] = -1;
-    q.spin[2] = 1;
-    q.spin[3] = -1;
+    q.spin[0] = -1;
+    q.spin[1] = 1;
+    q.spin[2] = -1;
+    q.spin[3] = 1;
     return q;
   }
 
@@ -116,7 +117,7 @@ double fly_independent_circle(double control_rate) {
 
 }  // namespace
 
-// Measured: 4.1 mm at 100 Hz, 4.8 mm at 500 Hz (4.2 and 4.9 mm on quadsmc's own plant, whose
+// Measured: 4.5 mm at 100 Hz, 5.3 mm at 500 Hz (4.7 and 5.4 mm on quadsmc's own plant, whose
 // derivative the next test holds equal to this one's).
 TEST_CASE("Designed gains fly the circle on an independent quaternion plant in NED/FRD", "[design][flight][independent]") {
   for (const double rate : {100.0, 500.0}) {

@@ -6,7 +6,7 @@ project(quadsmc_consumer LANGUAGES C CXX)
 if(QUADSMC_SOURCE_DIR)
   add_subdirectory(${QUADSMC_SOURCE_DIR} quadsmc)
 else()
-  find_package(quadsmc 0.2 CONFIG REQUIRED)
+  find_package(quadsmc 0.3 CONFIG REQUIRED)
 endif()
 
 add_executable(hover_check main.cpp)

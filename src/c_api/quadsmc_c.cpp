@@ -119,6 +119,8 @@ static_assert(static_cast<int>(RotorModel::ideal) == QUADSMC_ROTOR_IDEAL &&
                   static_cast<int>(AirframeLayout::plus) == QUADSMC_AIRFRAME_PLUS &&
                   static_cast<int>(AirframeLayout::x) == QUADSMC_AIRFRAME_X &&
                   static_cast<int>(AirframeLayout::custom) == QUADSMC_AIRFRAME_CUSTOM &&
+                  static_cast<int>(AirframeLayout::px4_quad_x) == QUADSMC_AIRFRAME_PX4_QUAD_X &&
+                  static_cast<int>(AirframeLayout::betaflight_quad_x) == QUADSMC_AIRFRAME_BETAFLIGHT_QUAD_X &&
                   static_cast<int>(SwitchingFunction::sign) == QUADSMC_SWITCHING_SIGN &&
                   static_cast<int>(SwitchingFunction::saturation) == QUADSMC_SWITCHING_SATURATION &&
                   static_cast<int>(SwitchingFunction::tanh) == QUADSMC_SWITCHING_TANH &&
@@ -180,7 +182,7 @@ bool from_c(const typename CTypes<Scalar>::Vehicle& c, VehicleParams<Scalar>& v)
   v.airframe.thrust_scale = vector_of(c.airframe.thrust_scale);
   v.airframe.drag_scale = vector_of(c.airframe.drag_scale);
   v.airframe.rotor_height = c.airframe.rotor_height;
-  return rotor_model_of(c.rotor.model, r.model) && enum_of(c.airframe.layout, 3, v.airframe.layout);
+  return rotor_model_of(c.rotor.model, r.model) && enum_of(c.airframe.layout, airframe_layout_count, v.airframe.layout);
 }
 
 // ---- configuration ----

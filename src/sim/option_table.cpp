@@ -125,7 +125,10 @@ constexpr Choice<Precision> kPrecisions[] = {{"double", Precision::double_precis
                                              {"float", Precision::single_precision}};
 constexpr Choice<Engine> kEngines[] = {
     {"auto", Engine::automatic}, {"scalar", Engine::scalar}, {"sse2", Engine::sse2}, {"avx2", Engine::avx2}};
-constexpr Choice<AirframeLayout> kAirframes[] = {{"plus", AirframeLayout::plus}, {"x", AirframeLayout::x}};
+constexpr Choice<AirframeLayout> kAirframes[] = {{"plus", AirframeLayout::plus},
+                                                 {"x", AirframeLayout::x},
+                                                 {"px4-quad-x", AirframeLayout::px4_quad_x},
+                                                 {"betaflight-quad-x", AirframeLayout::betaflight_quad_x}};
 constexpr Choice<SwitchingFunction> kSwitching[] = {
     {"sign", SwitchingFunction::sign}, {"sat", SwitchingFunction::saturation}, {"tanh", SwitchingFunction::tanh}};
 constexpr Choice<DesiredAngleDerivatives> kDerivatives[] = {{"zero", DesiredAngleDerivatives::zero},
@@ -358,9 +361,10 @@ const Option kOptions[] = {
                                           "plant inertia = vehicle inertia x (1 + this)"),
     // vehicle (the controller's model; the plant's before mismatch)
     row<VehiclePreset>("vehicle", "vehicle", "preset", "paper|crazyflie|hummingbird", "", nullptr,
-                       "vehicle preset (data/README.md: sources); the vehicle options below override it"),
+                       "vehicle preset (sources: docs/model.md, Parameters); the vehicle options below override it"),
     row<OneOf<VehicleField<&Vehicle::airframe, &Airframe<double>::layout>, kAirframes>>(
-        "airframe", "vehicle", "airframe", "plus|x", "", nullptr, "rotor layout"),
+        "airframe", "vehicle", "airframe", "plus|x|px4-quad-x|betaflight-quad-x", "", nullptr,
+        "rotor layout (x: the Crazyflie's numbering)"),
     row<Number<RotorField<&Rotor::time_constant>>>("motor-time-constant", "vehicle", "time_constant", "NUM", "s",
                                                    &ranges::time_constant, "first-order motors: time constant"),
     row<Number<RotorField<&Rotor::speed_max>>>("speed-max", "vehicle", "speed_max", "NUM", "rad/s", &ranges::speed_max,
@@ -396,7 +400,7 @@ const Option kOptions[] = {
     // controller choices, tuning and limits
     row<Boolean<Field<&S::design_gains>>>("design-gains", "controller", "design_gains", "", "", nullptr,
                                           "replace gains, filter and integrals by the ones designed from the vehicle, "
-                                          "--control-rate and the budget (data/README.md)", true),
+                                          "--control-rate and the budget (docs/gain-design.md)", true),
     row<Number<Field<&S::budget, &UncertaintyBudget<double>::mass>>>("budget-mass", "controller", "budget_mass", "NUM", "",
                                                                      &kBudget, "design budget: relative mass error"),
     row<Number<Field<&S::budget, &UncertaintyBudget<double>::inertia>>>("budget-inertia", "controller", "budget_inertia",

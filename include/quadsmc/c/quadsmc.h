@@ -61,10 +61,13 @@ extern "C" {
 #define QUADSMC_ROTOR_IDEAL 0
 #define QUADSMC_ROTOR_DC_MOTOR 1
 #define QUADSMC_ROTOR_FIRST_ORDER 2
-/* quadsmc_airframe_S.layout */
-#define QUADSMC_AIRFRAME_PLUS 0
-#define QUADSMC_AIRFRAME_X 1
-#define QUADSMC_AIRFRAME_CUSTOM 2
+/* quadsmc_airframe_S.layout; rotor numbering and spins (s = +1 counter-clockwise seen from above,
+   -1 clockwise), in docs/frames.md. Every X layout: front right and back left +1, the others -1. */
+#define QUADSMC_AIRFRAME_PLUS 0              /* 1 +x, 2 +y, 3 -x, 4 -y (body FLU); s = -1, +1, -1, +1 */
+#define QUADSMC_AIRFRAME_X 1                 /* the Crazyflie's: 1 FR, 2 BR, 3 BL, 4 FL; s = +1, -1, +1, -1 */
+#define QUADSMC_AIRFRAME_CUSTOM 2            /* rotor_x, rotor_y, spin given */
+#define QUADSMC_AIRFRAME_PX4_QUAD_X 3        /* PX4's: 1 FR, 2 BL, 3 FL, 4 BR; s = +1, +1, -1, -1 */
+#define QUADSMC_AIRFRAME_BETAFLIGHT_QUAD_X 4 /* Betaflight's, props in: 1 BR, 2 FR, 3 BL, 4 FL; s = -1, +1, +1, -1 */
 /* quadsmc_config_S.switching */
 #define QUADSMC_SWITCHING_SIGN 0
 #define QUADSMC_SWITCHING_SATURATION 1

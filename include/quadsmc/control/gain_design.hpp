@@ -1,5 +1,5 @@
 // quadsmc: gains designed from the vehicle, and the check that names the design rule a
-// configuration breaks. The rules and their derivation are in data/README.md ("Designed gains").
+// configuration breaks. The rules and their derivation are in docs/gain-design.md ("Designed gains").
 //
 // In its boundary layer each law of eq. (25) closes (s + lambda)(s + k/Phi) on its channel: two
 // real poles. The design places them per loop, slowest outside:
@@ -77,7 +77,7 @@ namespace design {
 constexpr double motor_fraction = 0.5;         ///< w_a <= w_m / 2
 constexpr double nyquist_fraction = 0.1;       ///< w_a <= pi f_c / 10
 constexpr double cascade_ratio = 2.33;         ///< w_p <= w_a / 2.33
-constexpr double position_gain_limit = 6.0;    ///< b_max w_p <= 6 rad/s
+constexpr double position_gain_limit = 5.7;    ///< b_max w_p <= 5.7 rad/s
 constexpr double yaw_authority_fraction = 0.3; ///< k_psi <= 0.3 of the yaw authority
 constexpr double filter_ratio = 2.0;           ///< command filter at most 2 w_a ...
 constexpr double filter_position_ratio = 5.0;  ///< ... and at most 5 w_p, at least 2 w_p
@@ -112,7 +112,7 @@ Scalar hover_attitude_authority(const VehicleParams<Scalar>& v, const Uncertaint
   return authority[0] < authority[1] ? authority[0] : authority[1];
 }
 
-/// Names the first design rule (data/README.md) the configuration breaks on this vehicle at this
+/// Names the first design rule (docs/gain-design.md) the configuration breaks on this vehicle at this
 /// control rate and budget, or nullptr. Static strings.
 template <class Scalar>
 const char* check_design(const VehicleParams<Scalar>& v, const SmcConfig<Scalar>& c, const DesignSpec<Scalar>& spec) {
@@ -213,7 +213,7 @@ SmcConfig<Scalar> design_config(const VehicleParams<Scalar>& v, const DesignSpec
   }
   g.switching = SwitchingFunction::saturation;
   // 2 w_a, below the motor bandwidth, and at most 5 w_p: there its lag at the path's frequencies
-  // offsets the rotors' unmodelled drag (data/README.md)
+  // offsets the rotors' unmodelled drag (docs/gain-design.md)
   Scalar filter = Scalar(design::filter_ratio) * attitude;
   filter = motor < filter ? motor : filter;
   const Scalar drag_matched = Scalar(design::filter_position_ratio) * position;

@@ -1,5 +1,6 @@
-// quadsmc: how the four rotors sit on the airframe: the plus and X layouts, or any other given
-// rotor by rotor (MODEL.md, "Rotors and forces").
+// quadsmc: how the four rotors sit on the airframe: the plus layout, the quad X in the numbering of
+// the Crazyflie, PX4 and Betaflight, or any other given rotor by rotor (docs/model.md, "Rotors and
+// forces"; docs/frames.md, "Rotor numbering and spins").
 #pragma once
 
 #include <cmath>
@@ -15,12 +16,22 @@ namespace quadsmc {
 
 /// Where the rotors are. Body frame x forward, y left, z up; spin -1 is clockwise seen from
 /// above (angular momentum along -z_b), +1 counter-clockwise.
+/// Every X layout has its hubs at arm_length from the centre, 45 degrees off the axes, and the
+/// same spins by corner: front right and back left counter-clockwise, the other two clockwise.
+/// They differ in the numbering only.
 enum class AirframeLayout : std::uint8_t {
   plus,    ///< rotor 1 on +x_b, 2 on +y_b, 3 on -x_b, 4 on -y_b, at arm_length; spins -1, +1, -1, +1
-  x,       ///< rotor 1 front right (+x, -y), 2 back right, 3 back left, 4 front left, at arm_length
-           ///< from the centre (45 degrees off the axes); spins -1, +1, -1, +1 (the Crazyflie's order)
+  x,       ///< the Crazyflie's (power_distribution_quadrotor.c): 1 front right, 2 back right,
+           ///< 3 back left, 4 front left; spins +1, -1, +1, -1
   custom,  ///< rotor_x, rotor_y and spin below
+  px4_quad_x,         ///< PX4's "Quadrotor x": 1 front right, 2 back left, 3 front left, 4 back right;
+                      ///< spins +1, +1, -1, -1
+  betaflight_quad_x,  ///< Betaflight's QUAD X, props in: 1 back right, 2 front right, 3 back left,
+                      ///< 4 front left; spins -1, +1, +1, -1
 };
+
+/// The number of AirframeLayout values (they are 0 to count - 1).
+constexpr int airframe_layout_count = 5;
 
 /// The airframe's rotor description. Per-rotor thrust and drag coefficients are the rotor's
 /// kf and kd times the scales below (1 where the rotors are alike).
@@ -64,6 +75,31 @@ Airframe<Scalar> x_airframe() {
 }
 }  // namespace presets
 
+template <class Scalar>
+struct RotorGeometry;
+
+namespace detail {
+/// The corners of an X layout in its numbering: front right (+d, -d) and back left (-d, +d)
+/// turn counter-clockwise (+1), back right (-d, -d) and front left (+d, +d) clockwise (-1).
+template <class Scalar>
+void x_layout_corners(AirframeLayout layout, Scalar d, RotorGeometry<Scalar>& g) {
+  const Scalar one(1);
+  if (layout == AirframeLayout::px4_quad_x) {  // FR, BL, FL, BR
+    g.x = Vector4<Scalar>(d, -d, d, -d);
+    g.y = Vector4<Scalar>(-d, d, d, -d);
+    g.spin = Vector4<Scalar>(one, one, -one, -one);
+  } else if (layout == AirframeLayout::betaflight_quad_x) {  // BR, FR, BL, FL
+    g.x = Vector4<Scalar>(-d, d, -d, d);
+    g.y = Vector4<Scalar>(-d, -d, d, d);
+    g.spin = Vector4<Scalar>(-one, one, one, -one);
+  } else {  // the Crazyflie's: FR, BR, BL, FL
+    g.x = Vector4<Scalar>(d, -d, -d, d);
+    g.y = Vector4<Scalar>(-d, -d, d, d);
+    g.spin = Vector4<Scalar>(one, -one, one, -one);
+  }
+}
+}  // namespace detail
+
 /// Each rotor's hub, spin and coefficients, resolved from the vehicle once.
 template <class Scalar>
 struct RotorGeometry {
@@ -80,15 +116,14 @@ struct RotorGeometry {
     if (a.layout == AirframeLayout::plus) {
       g.x = Vector4<Scalar>(l, Scalar(0), -l, Scalar(0));
       g.y = Vector4<Scalar>(Scalar(0), l, Scalar(0), -l);
-    } else if (a.layout == AirframeLayout::x) {
-      const Scalar d = l * Scalar(0.70710678118654752440);  // l cos(45 deg)
-      g.x = Vector4<Scalar>(d, -d, -d, d);
-      g.y = Vector4<Scalar>(-d, -d, d, d);
-    } else {
+      g.spin = Airframe<Scalar>{}.spin;  // -1, +1, -1, +1
+    } else if (a.layout == AirframeLayout::custom) {
       g.x = a.rotor_x;
       g.y = a.rotor_y;
+      g.spin = a.spin;
+    } else {
+      detail::x_layout_corners(a.layout, l * Scalar(0.70710678118654752440), g);  // l cos(45 deg)
     }
-    g.spin = a.layout == AirframeLayout::custom ? a.spin : Airframe<Scalar>{}.spin;  // plus and X: -1, +1, -1, +1
     g.thrust_coeff = a.thrust_scale * rotor.thrust_coeff;
     g.drag_coeff = a.drag_scale * rotor.drag_coeff;
     g.height = a.rotor_height;
@@ -128,8 +163,8 @@ const char* validate(const Airframe<Scalar>& a, Scalar arm_length, const RotorPa
     }
   }
   if (!ranges::rotor_height.contains(a.rotor_height)) return "airframe.rotor_height must be in [-1e3, 1e3] m";
-  if (a.layout != AirframeLayout::plus && a.layout != AirframeLayout::x && a.layout != AirframeLayout::custom) {
-    return "airframe.layout is not one of plus, x, custom";
+  if (!(static_cast<int>(a.layout) < airframe_layout_count)) {
+    return "airframe.layout is not one of plus, x, custom, px4_quad_x, betaflight_quad_x";
   }
   const RotorGeometry<Scalar> g = RotorGeometry<Scalar>::from(a, arm_length, rotor);
   const Eigen::Matrix<Scalar, 4, 4> b = allocation_matrix(g);
