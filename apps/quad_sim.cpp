@@ -22,7 +22,26 @@
 
 namespace {
 
+
 using namespace quadsmc::sim;
+
+// The single-run figures' titles name the vehicle, the path, the plant and the control rate;
+// the rotor panel shows voltages only where the rotors are DC motors.
+RunFigureLabels figure_labels(const SimOptions& o) {
+  const std::string& preset = o.vehicle_preset;
+  const std::string vehicle = preset == "crazyflie"     ? "Crazyflie 2.x"
+                              : preset == "hummingbird" ? "0.68 kg X (Hummingbird)"
+                                                        : "paper vehicle";
+  const std::string plant = o.plant == quadsmc::PlantModel::paper ? "paper model" : "rigid body";
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%g Hz", o.control_rate);
+  RunFigureLabels labels;
+  labels.title = vehicle + ", " + trajectory_name(o.trajectory) + ", " + plant + ", " + rate;
+  labels.voltages = o.rotors == quadsmc::RotorModel::dc_motor;
+  labels.rotor_speed_max = o.vehicle.rotor.speed_max;
+  labels.thrust_coeff = o.vehicle.rotor.thrust_coeff;
+  return labels;
+}
 
 constexpr int kExitDone = 0, kExitError = 1, kExitUsage = 2, kExitDiverged = 3;
 
@@ -160,7 +179,7 @@ int run_flight(const SimOptions& options, const std::string& command_line) {
   }
   if (!options.plot_dir.empty()) {
     try {
-      for (const std::string& png : render_plots(output.target(), options.plot_dir)) {
+      for (const std::string& png : render_plots(output.target(), options.plot_dir, figure_labels(options))) {
         std::fprintf(stderr, "  plotted %s\n", png.c_str());
       }
     } catch (const std::runtime_error& e) {

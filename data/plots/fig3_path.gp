@@ -1,6 +1,6 @@
-# Paper Fig. 3: the 3-D path against the desired one.
+# The 3-D path against the desired one (paper Fig. 3).
 load dir."/common.gp"
-set title "3-D path: flown against desired (paper Fig. 3)"
+set title titled("3-D path, flown against desired", "3") noenhanced
 set xlabel "x (m)" offset 0,-1
 set ylabel "y (m)" offset 0,-1
 set zlabel "z (m)" rotate parallel

@@ -1,6 +1,6 @@
-# Paper Fig. 4: tracking of psi, x, y and z.
+# Tracking of psi, x, y and z (paper Fig. 4).
 load dir."/common.gp"
-set multiplot layout 2,2 title "Tracking of yaw and position (paper Fig. 4)"
+set multiplot layout 2,2 title titled("Tracking of yaw and position", "4") noenhanced
 set xlabel "t (s)"
 set ylabel "psi (rad)"
 plot csv using "t":"psi_ref" with lines dt 2 lw 2 lc rgb "#d62728" title "psi desired", \

@@ -1,6 +1,6 @@
-# Paper Fig. 5: tracking errors (reference - flown).
+# Tracking errors, reference minus flown (paper Fig. 5).
 load dir."/common.gp"
-set multiplot layout 2,2 title "Tracking errors, reference minus flown (paper Fig. 5)"
+set multiplot layout 2,2 title titled("Tracking errors, reference minus flown", "5") noenhanced
 set xlabel "t (s)"
 set ylabel "e_{/Symbol y} (rad)"
 wrap(a) = a - 2*pi*floor((a + pi)/(2*pi))

@@ -1,6 +1,6 @@
-# Paper Fig. 6: pitch and roll, with the desired angles the controller deduced.
+# Pitch and roll, with the desired angles the controller deduced (paper Fig. 6).
 load dir."/common.gp"
-set multiplot layout 2,1 title "Pitch and roll (paper Fig. 6)"
+set multiplot layout 2,1 title titled("Pitch and roll", "6") noenhanced
 set xlabel "t (s)"
 set ylabel "{/Symbol q} pitch (rad)"
 plot csv using "t":"theta_ref" with lines dt 2 lw 2 lc rgb "#d62728" title "pitch desired", \

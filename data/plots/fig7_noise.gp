@@ -2,7 +2,7 @@
 # scenario: csv with noise, clean without.
 #   gnuplot -e "csv='noisy.csv'; clean='clean.csv'; png='fig7.png'; dir='data/plots'" fig7_noise.gp
 load dir."/common.gp"
-set multiplot layout 2,2 title "Robustness to IMU noise on roll, pitch and yaw (paper Fig. 7)"
+set multiplot layout 2,2 title titled("Robustness to IMU noise on roll, pitch and yaw", "7") noenhanced
 set xlabel "t (s)"
 set ylabel "{/Symbol f} roll (rad)"
 plot csv using "t":"phi" with lines lc rgb "#ff7f0e" title "with noise", \

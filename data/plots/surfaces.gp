@@ -1,6 +1,6 @@
 # Sliding surfaces S = edot + lambda e of the six laws.
 load dir."/common.gp"
-set multiplot layout 2,1 title "Sliding surfaces"
+set multiplot layout 2,1 title titled("Sliding surfaces S = edot + lambda e", "") noenhanced
 set xlabel "t (s)"
 set ylabel "S (m/s)"
 plot csv using "t":"S_x" with lines title "S_x", csv using "t":"S_y" with lines title "S_y", \

@@ -450,12 +450,32 @@ int merge_main(const std::vector<std::string>& args) {
         written.push_back(a.report + "/error_vs_parameter.png");
       }
       if (swept == 2) {
+        // a cell per grid point, at the ranks of its two swept values, so that the cells fill the
+        // grid whatever the spacing of the values; the ticks name the values
+        std::vector<double> xs, ys;
+        for (const Point& s : stats) {
+          xs.push_back(s.values[0]);
+          ys.push_back(s.values[1]);
+        }
+        const auto distinct = [](std::vector<double>& v) {
+          std::sort(v.begin(), v.end());
+          v.erase(std::unique(v.begin(), v.end()), v.end());
+        };
+        distinct(xs);
+        distinct(ys);
+        const auto rank = [](const std::vector<double>& v, double x) {
+          return std::lower_bound(v.begin(), v.end(), x) - v.begin();
+        };
         std::ostringstream map;
-        map << names[0] << "," << names[1] << ",failure_rate\n";
-        for (const Point& s : stats) map << num(s.values[0]) << "," << num(s.values[1]) << "," << num(double(s.failures) / double(s.flights)) << "\n";
+        map << "x_cell,y_cell," << names[0] << "," << names[1] << ",failure_rate\n";
+        for (const Point& s : stats) {
+          map << rank(xs, s.values[0]) << "," << rank(ys, s.values[1]) << "," << num(s.values[0]) << ","
+              << num(s.values[1]) << "," << num(double(s.failures) / double(s.flights)) << "\n";
+        }
         write_file(a.report + "/heatmap.csv", map.str());
         run_plot_script("campaign_heatmap.gp", {{"csv", a.report + "/heatmap.csv"}, {"png", a.report + "/failure_map.png"},
-                                                {"xname", names[0]}, {"yname", names[1]}});
+                                                {"xname", names[0]}, {"yname", names[1]},
+                                                {"xcells", std::to_string(xs.size())}, {"ycells", std::to_string(ys.size())}});
         written.push_back(a.report + "/failure_map.png");
       }
       for (const std::string& w : written) std::fprintf(stderr, "  plotted %s\n", w.c_str());

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -75,7 +76,8 @@ std::string plot_script_dir() {
   return QUADSMC_PLOT_SCRIPTS_SOURCE;  // the build tree: the scripts in the source's data/plots
 }
 
-std::vector<std::string> render_plots(const std::string& csv, const std::string& out_dir) {
+std::vector<std::string> render_plots(const std::string& csv, const std::string& out_dir,
+                                      const RunFigureLabels& labels) {
   make_directories(out_dir);
   const std::string scripts = plot_script_dir();
   std::vector<std::string> written;
@@ -86,8 +88,12 @@ std::vector<std::string> render_plots(const std::string& csv, const std::string&
     if (::stat(script.c_str(), &st) != 0) {
       throw std::runtime_error("--plot: missing gnuplot script " + script + " (set QUADSMC_PLOT_DIR)");
     }
-    const std::string definitions =
-        "csv=" + gnuplot_string(csv) + "; png=" + gnuplot_string(png) + "; dir=" + gnuplot_string(scripts);
+    char numbers[128];
+    std::snprintf(numbers, sizeof numbers, "; speed_max=%.17g; thrust_coeff=%.17g", labels.rotor_speed_max,
+                  labels.thrust_coeff);
+    const std::string definitions = "csv=" + gnuplot_string(csv) + "; png=" + gnuplot_string(png) +
+                                    "; dir=" + gnuplot_string(scripts) + "; label=" + gnuplot_string(labels.title) +
+                                    "; voltages=" + (labels.voltages ? "1" : "0") + numbers;
     if (run_gnuplot(definitions, script) != 0) throw std::runtime_error("--plot: gnuplot failed on " + script);
     written.push_back(png);
   }
