@@ -1,9 +1,9 @@
 // Straightforward implementations of the full closed-loop step, written the plain way (double,
 // glibc trig once per function, fixed-size Eigen): the yardsticks the benchmark divides
-// quadsmc's step by. Two ways to write the rotation, both taken from MODEL.md:
-//  - Rotation::euler_lagrange, the equations as MODEL.md states them: J = T^T I T inverted,
+// quadsmc's step by. Two ways to write the rotation, both taken from docs/model.md:
+//  - Rotation::euler_lagrange, the equations as docs/model.md states them: J = T^T I T inverted,
 //    C from the Christoffel symbols of J, tau_b = T^-T (J tau~ + C etadot);
-//  - Rotation::newton_euler, MODEL.md's equivalent form: wdot = I^-1 (tau_b - w x I w),
+//  - Rotation::newton_euler, docs/model.md's equivalent form: wdot = I^-1 (tau_b - w x I w),
 //    etadd = T^-1 (wdot - Tdot etadot), and tau_b = I wdot + w x I w with wdot = T tau~ + Tdot etadot.
 // Same laws and gains as presets::paper_gains(), DC rotors, paper or rigid-body plant.
 #pragma once
@@ -167,9 +167,9 @@ class ReferenceStep {
     const Trig at(x[8], x[10]);
     const double u = m * a[2] / std::max(0.5, at.ct * at.cp);
     V3 tau;
-    if (lagrange_) {  // tau_b = T^-T (J tau~ + C etadot), MODEL.md
+    if (lagrange_) {  // tau_b = T^-T (J tau~ + C etadot), docs/model.md
       tau = T(at).transpose().inverse() * (J(at) * tt + C(at, etad) * etad);
-    } else {  // tau_b = I wdot + w x I w, wdot = T tau~ + Tdot etadot, MODEL.md
+    } else {  // tau_b = I wdot + w x I w, wdot = T tau~ + Tdot etadot, docs/model.md
       const V3 rates = T(at) * etad;
       tau = inertia.cwiseProduct(T(at) * tt + Tdot(at, etad) * etad) + rates.cross(inertia.cwiseProduct(rates));
     }

@@ -263,3 +263,8 @@ else()
     "SKIPPED: arm-none-eabi-gcc or qemu-system-arm not found (apt-get install gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi qemu-system-arm)")
   set_tests_properties(firmware_cortex_m4f_qemu PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endif()
+
+# The documentation: every link and quoted path resolves, nothing outside the repository is
+# cited, the README stays short and its measured figures name the version that measured them.
+add_test(NAME docs_links_paths_and_versions
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.cmake)

@@ -1,7 +1,7 @@
 // The benchmark's yardsticks (bench/reference_step.hpp) must compute the step they stand for:
 // otherwise the ratio the benchmark prints compares different work.
 //  - its two rotations (Euler-Lagrange with J^-1 and Christoffel C, and Newton-Euler) are two
-//    formulations of the same dynamics (MODEL.md) and must fly the same 20 s to round-off;
+//    formulations of the same dynamics (docs/model.md) and must fly the same 20 s to round-off;
 //  - both must fly the same loop as quadsmc's step (bench/full_step.hpp) once the start-up
 //    transient is over: quadsmc's command filter starts at the measured attitude, the
 //    reference's at zero, so the first seconds differ and the loops then converge.

@@ -157,7 +157,7 @@ TEST_CASE("A float controller flies the double plant as firmware would", "[close
 namespace {
 
 // The laws as the paper prints them, on the paper model with ideal actuators, so the errata
-// of MODEL.md stay documented by a test: the switching term's sign in (25) and eq. (34).
+// of docs/model.md stay documented by a test: the switching term's sign in (25) and eq. (34).
 // Returns the largest position error after the first 10 s (the start transient left out),
 // or infinity / > 100 m once the flight has diverged.
 double fly_printed(bool printed_switching_sign, bool printed_pitch_sign) {
@@ -201,7 +201,7 @@ double fly_printed(bool printed_switching_sign, bool printed_pitch_sign) {
 
 }  // namespace
 
-TEST_CASE("The paper's printed signs diverge while MODEL.md's corrected ones track", "[closed-loop][errata]") {
+TEST_CASE("The paper's printed signs diverge while the corrected ones of docs/model.md track", "[closed-loop][errata]") {
   const double corrected = fly_printed(false, false);
   const double printed_switching = fly_printed(true, false);
   const double printed_pitch = fly_printed(false, true);

@@ -1,5 +1,5 @@
 // The models against independent formulations: Euler-Lagrange against Newton-Euler, the
-// closed-form C of MODEL.md, eq. (5), hover equilibria, free fall and energy conservation.
+// closed-form C of docs/model.md, eq. (5), hover equilibria, free fall and energy conservation.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -18,7 +18,7 @@ double relative_difference(const Vector3<Scalar>& a, const Vector3<Scalar>& b) {
   return double((a - b).norm()) / scale;
 }
 
-// MODEL.md's closed form of C for Iyy = Ixx, Izz = 2 Ixx, divided by Ixx.
+// C in the closed form of docs/model.md for Iyy = Ixx, Izz = 2 Ixx, divided by Ixx.
 Matrix3<double> model_md_coriolis(double theta, double phi, const Vector3<double>& eta_dot) {
   const double psid = eta_dot[0], thetad = eta_dot[1], phid = eta_dot[2];
   const double st = std::sin(theta), ct = std::cos(theta), sp = std::sin(phi), cp = std::cos(phi);
@@ -61,7 +61,7 @@ TEMPLATE_TEST_CASE("Euler-Lagrange rotation equals Newton-Euler at random states
   CHECK(worst <= double(Tol<Scalar>::relative) * (std::is_same<Scalar, float>::value ? 50 : 1));
 }
 
-TEST_CASE("C from the Christoffel symbols equals MODEL.md's closed form for Iyy = Ixx, Izz = 2 Ixx", "[model]") {
+TEST_CASE("C from the Christoffel symbols equals the closed form of docs/model.md for Iyy = Ixx, Izz = 2 Ixx", "[model]") {
   Rng rng(7);
   const double ixx = 0.0218;
   const Vector3<double> inertia(ixx, ixx, 2 * ixx);
@@ -119,7 +119,7 @@ TEMPLATE_TEST_CASE("Hover with the DC rotors at the hover voltage is a fixed poi
     CHECK(double(d.template head<StateIndex::body_size>().norm()) <= double(Tol<Scalar>::relative) * 10 * double(c.vehicle.gravity));
     CHECK(double(d.template tail<4>().norm()) <= double(Tol<Scalar>::relative) * 10 *
                                                       double(c.vehicle.rotor.motor_gain * cmd.voltage[0]));
-    // the hover voltage is MODEL.md's ~7.0 V, the speed ~206.7 rad/s
+    // the hover voltage is docs/model.md's ~7.0 V, the speed ~206.7 rad/s
     CHECK(double(cmd.voltage[0]) == Approx(7.0).margin(0.05));
     CHECK(double(speed) == Approx(206.7).margin(0.1));
   }

@@ -25,7 +25,7 @@ TEMPLATE_TEST_CASE("Integrating eq. (14) at constant voltage reaches its closed-
       CHECK(double(steady_state_voltage(r, expected)) == Approx(double(volts)).epsilon(double(Tol<Scalar>::loose)));
     }
   }
-  // MODEL.md: at V_max the speed is ~318.8 rad/s
+  // docs/model.md: at V_max the speed is ~318.8 rad/s
   CHECK(double(max_rotor_speed(r)) == Approx(318.8).margin(0.1));
 }
 

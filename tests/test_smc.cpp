@@ -88,7 +88,7 @@ TEMPLATE_TEST_CASE("Sliding condition S Sdot < 0 outside the boundary layer, eve
           ++outside;
           INFO("integral " << integral << " switching " << int(sw) << " channel " << c << " S " << surface << " Sdot " << surface_rate);
           CHECK(surface * surface_rate < Scalar(0));
-          // and |Sdot| = k for sign and sat outside the layer (reaching law of MODEL.md)
+          // and |Sdot| = k for sign and sat outside the layer (reaching law of docs/model.md)
           if (sw != SwitchingFunction::tanh) {
             CHECK(double(std::abs(surface_rate)) == Approx(double(g.k[c])).epsilon(double(Tol<Scalar>::loose)));
           }

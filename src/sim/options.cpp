@@ -312,7 +312,7 @@ std::string help_text() {
        "       quad_sim merge [--out MERGED.csv] [--report DIR] SHARD...\n"
        "Simulates the sliding-mode control of a quadrotor (Zeghlache's controller; the paper's vehicle\n"
        "by default) and writes the trajectory as CSV. Numbers use '.' as decimal point whatever the\n"
-       "locale. A campaign file is a parameter file with a [campaign] table (README, Campaigns).\n\n"
+       "locale. A campaign file is a parameter file with a [campaign] table (docs/campaigns.md).\n\n"
        "  --help                 this text\n"
        "  --version              program and library version\n"
        "  --config FILE          TOML parameter file ([section] key = value, keys below);\n"

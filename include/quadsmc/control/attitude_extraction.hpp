@@ -32,7 +32,7 @@ inline QUADSMC_ALWAYS_INLINE DesiredTilt<Scalar> desired_tilt(AttitudeExtraction
     roll = detail::arctan_not_nan(accel[1] / accel[2]);
     pitch = detail::arctan_not_nan(-accel[0] * cos_roll / accel[2]);
   } else {
-    // u R e3 = m a: in the yaw frame R e3 = (s_theta c_phi, -s_phi, c_theta c_phi) (MODEL.md)
+    // u R e3 = m a: in the yaw frame R e3 = (s_theta c_phi, -s_phi, c_theta c_phi) (docs/model.md)
     const SinCos<Scalar> heading = sin_cos(yaw);
     const Scalar forward = heading.cos * accel[0] + heading.sin * accel[1];
     const Scalar left = -heading.sin * accel[0] + heading.cos * accel[1];

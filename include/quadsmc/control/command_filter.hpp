@@ -1,5 +1,5 @@
 // quadsmc: the command filter that gives the desired roll and pitch their first and second
-// derivatives (MODEL.md: the paper does not say how they are obtained).
+// derivatives (docs/model.md: the paper does not say how they are obtained).
 #pragma once
 
 #include <cmath>

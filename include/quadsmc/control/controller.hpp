@@ -1,4 +1,4 @@
-// quadsmc: the sliding-mode controller of the paper, eqs. (15)-(34), as corrected in MODEL.md.
+// quadsmc: the sliding-mode controller of the paper, eqs. (15)-(34), as corrected in docs/model.md.
 // Tracks x, y, z and yaw; deduces the desired roll and pitch.
 // No allocation, no exceptions, no virtual calls, no I/O, no globals.
 #pragma once
@@ -205,7 +205,7 @@ class SlidingModeController {
   // The z integral's share of U_z, k sat(lambda_I I_z / Phi) (its steady contribution), is read as
   // a thrust error (mass, thrust coefficient, battery: all multiplicative), rho = U_z / (U_z - share);
   // u_x and u_y are scaled by it so that the tilt gives the horizontal acceleration the laws asked
-  // for (data/README.md, "Integral surfaces"). rho is kept in [1/2, 2].
+  // for (docs/gain-design.md, "Mismatch and disturbances"). rho is kept in [1/2, 2].
   QUADSMC_ALWAYS_INLINE void scale_horizontal_by_thrust_error(Vector3<Scalar>& accel) const {
     const SlidingLaw<Scalar>& l = laws_[Channel::z];
     const Scalar share = l.k * l.switch_term(SwitchingFunction::saturation, l.integral_gain * integral_[Channel::z]);
@@ -216,7 +216,7 @@ class SlidingModeController {
     accel[1] *= ratio;
   }
 
-  // Attitude laws, eq. (25) with their own gains (MODEL.md): yaw on the setpoint (error
+  // Attitude laws, eq. (25) with their own gains (docs/model.md): yaw on the setpoint (error
   // wrapped), pitch and roll on the desired tilt through the command filter.
   Vector3<Scalar> attitude_laws(ControlOutput<Scalar>& out, const Setpoint<Scalar>& sp, const BodyState<Scalar>& state,
                                 const AttitudeTrig<Scalar>& trig, const Vector3<Scalar>& accel, const LawContext& context) {
@@ -268,7 +268,7 @@ class SlidingModeController {
     return thrust;
   }
 
-  // Inverse dynamics (MODEL.md): wdot = T tau~ + Tdot etadot, tau_b = I wdot + w x I w. Equal to
+  // Inverse dynamics (docs/model.md): wdot = T tau~ + Tdot etadot, tau_b = I wdot + w x I w. Equal to
   // T^-T (J tau~ + C etadot), but needs no inverse of T, so it stays finite at gimbal lock.
   QUADSMC_ALWAYS_INLINE Vector3<Scalar> inverse_dynamics(const AttitudeTrig<Scalar>& trig, const Vector3<Scalar>& eta_dot,
                                    const Vector3<Scalar>& angular) const {

@@ -172,7 +172,7 @@ inline QUADSMC_ALWAYS_INLINE MixerOutput<Scalar> mix(const MixerConstants<Scalar
   const Scalar force_max = c.force_max;
   std::uint32_t flags = mixer_ok;
 
-  // Per-rotor shares of the inverse allocation (MODEL.md layout): rotors 1 and 3 carry pitch,
+  // Per-rotor shares of the inverse allocation (the plus layout of docs/model.md): rotors 1 and 3 carry pitch,
   // 2 and 4 roll, each pair symmetric, so the roll/pitch part spans [-a, a] with
   // a = max(|tau_y|, |tau_x|) / (2 l).
   Scalar pitch = torque[1] * c.half_inv_arm;  // F3 - F1 = 2 pitch

@@ -1,5 +1,5 @@
 // quadsmc: one channel's sliding-mode law, eq. (25) with the switching-term sign corrected in
-// MODEL.md, and the conditional integration of its optional integral surface.
+// docs/model.md, and the conditional integration of its optional integral surface.
 #pragma once
 
 #include <cmath>
@@ -10,7 +10,7 @@
 namespace quadsmc {
 
 /// Switching function of the sliding-mode laws: sign(S) in the paper (eq. 25), or a
-/// boundary layer of half-width Phi to remove chattering (MODEL.md, "Laws").
+/// boundary layer of half-width Phi to remove chattering (docs/model.md, "The sliding-mode laws").
 enum class SwitchingFunction : std::uint8_t {
   sign,        ///< sign(S): ideal sliding mode, chatters under sampling
   saturation,  ///< sat(S / Phi): linear inside |S| < Phi
@@ -75,7 +75,7 @@ Scalar integral_sliding_law(const SlidingLaw<Scalar>& law, SwitchingFunction kin
   return e.reference_accel + law.lambda * e.error_rate + law.integral_gain * e.error + law.k * law.switch_term(kind, s);
 }
 
-/// One step of I = int(e) dt with conditional integration (data/README.md): only near the
+/// One step of I = int(e) dt with conditional integration (docs/gain-design.md): only near the
 /// surface (|S| < Phi, not while reaching it) and while `enabled`; then |lambda_I I| is bounded
 /// by max_integral_accel.
 template <class Scalar>

@@ -27,7 +27,7 @@ struct SmcGains {
   Vector6<Scalar> boundary_layer;  ///< Phi_1..6, half-width of sat/tanh: m/s (x, y, z), rad/s (angles)
   /// lambda_I,1..6 of an integral sliding surface S = edot + lambda e + lambda_I int(e) (1/s^2).
   /// 0 (the default) is the paper's law. With a boundary layer a constant disturbance d
-  /// leaves e = Phi d / (k lambda); the integral removes it (see data/README.md).
+  /// leaves e = Phi d / (k lambda); the integral removes it (see docs/gain-design.md).
   Vector6<Scalar> integral_gain = Vector6<Scalar>::Zero();
   SwitchingFunction switching = SwitchingFunction::saturation;
   Scalar command_filter_frequency = Scalar(50);  ///< natural frequency of the command filter (rad/s)
@@ -74,16 +74,16 @@ struct SmcConfig {
   SmcGains<Scalar> gains;
   SmcLimits<Scalar> limits;
   /// rigid_body for every physical vehicle; paper_model only for the paper's plant of eq. (1),
-  /// whose tilt signs differ from a ZYX rigid body's (data/README.md).
+  /// whose tilt signs differ from a ZYX rigid body's (docs/gain-design.md).
   AttitudeExtraction extraction = AttitudeExtraction::rigid_body;
   DesiredAngleDerivatives angle_derivatives = DesiredAngleDerivatives::command_filter;
   /// Adds the rotors' drag at the reference velocity, 4 c_h w_h v_ref / m, to the horizontal
   /// acceleration command (the drag-aware feed-forward of Faessler et al.). Acts only when the
-  /// vehicle's rotor.rotor_drag_coeff > 0. Off by default (data/README.md, "Designed gains").
+  /// vehicle's rotor.rotor_drag_coeff > 0. Off by default (docs/gain-design.md, "Designed gains").
   bool rotor_drag_feedforward = false;
   /// Removes the command filter's low-frequency lag of 2/wn from the desired roll and pitch:
   /// angle + (2/wn) rate, rate + (2/wn) accel. Off by default and in the designed configurations
-  /// (data/README.md). With it, theta_ref and phi_ref may pass limits.max_tilt by (2/wn) times the
+  /// (docs/gain-design.md). With it, theta_ref and phi_ref may pass limits.max_tilt by (2/wn) times the
   /// filter's rate: OutputBounds' desired-tilt invariant holds with it off.
   bool command_filter_lead = false;
   /// Reads the z integral as a thrust error (mass, kf, battery) and scales u_x, u_y by it, so that
@@ -168,7 +168,7 @@ const char* validate(const SmcConfig<Scalar>& c) {
 
 namespace presets {
 /// Gains tuned on the paper's vehicle for the paper's circle with the DC rotors in the
-/// loop (data/README.md: how they were chosen, what they achieve, where they stop working).
+/// loop (docs/gain-design.md: how they were chosen, what they achieve, where they stop working).
 /// Cascade: position (k/Phi = 4/s, lambda 3/s) slower than attitude (k/Phi = 16/s,
 /// lambda 8/s), slower than the rotor speed loop (40/s). Yaw is gentle: the yaw torque
 /// authority of this airframe is small (about 1.5 rad/s^2).
@@ -185,7 +185,7 @@ SmcGains<Scalar> paper_gains() {
 /// paper_gains() with an integral surface on z and k_3 = 4: holds altitude against a mass
 /// error (the boundary layer alone leaves e_z = Phi_3 (m_true/m - 1) g / (k_3 lambda_3), 8 cm
 /// for +10 % at paper_gains). Horizontal integrals remove a wind offset too, at the cost of
-/// a slower start transient, so they are left at 0 here (data/README.md has the figures).
+/// a slower start transient, so they are left at 0 here (docs/gain-design.md has the figures).
 template <class Scalar>
 SmcGains<Scalar> robust_gains() {
   SmcGains<Scalar> g = paper_gains<Scalar>();

@@ -1,4 +1,4 @@
-// quadsmc: the airframe's geometry worked out rotor by rotor (MODEL.md, "Rotors and forces"):
+// quadsmc: the airframe's geometry worked out rotor by rotor (docs/model.md, "Rotors and forces"):
 // thrust and torques of the four rotors, eqs. (9)-(12) on any layout, and their angular momentum.
 //
 // A rotor i at hub (x_i, y_i) with spin s_i (+1 counter-clockwise from above) and force

@@ -1,6 +1,6 @@
 // quadsmc: the state as a flight stack's estimator gives it (world position and velocity, the
 // attitude quaternion, body angular rates) in ENU/FLU or NED/FRD, to and from the controller's
-// state of eq. (22) (ENU world, FLU body, ZYX Euler angles). Frames and orders: FRAMES.md.
+// state of eq. (22) (ENU world, FLU body, ZYX Euler angles). Frames and orders: docs/frames.md.
 #pragma once
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// quadsmc: the Euler-Lagrange form of the rotation, eqs. (4)-(8) as corrected in MODEL.md:
+// quadsmc: the Euler-Lagrange form of the rotation, eqs. (4)-(8) as corrected in docs/model.md:
 // J(eta) etadd + C(eta, etadot) etadot = T^T tau_b. The models evaluate the equal Newton-Euler
 // form (model/rigid_body.hpp); this one is what the tests hold it to.
 #pragma once
@@ -28,14 +28,14 @@ Matrix3<Scalar> euler_rate_matrix_dphi(const AttitudeTrig<Scalar>& a) {
   return d;
 }
 
-/// J(eta) = T^T I T (MODEL.md: the transpose is missing in the paper's print).
+/// J(eta) = T^T I T (docs/model.md: the transpose is missing in the paper's print).
 template <class Scalar>
 Matrix3<Scalar> euler_inertia(const AttitudeTrig<Scalar>& a, const Vector3<Scalar>& inertia) {
   const Matrix3<Scalar> t = euler_rate_matrix(a);
   return t.transpose() * inertia.asDiagonal() * t;
 }
 
-/// C(eta, etadot) from the Christoffel symbols of J (MODEL.md, erratum to eq. (8)):
+/// C(eta, etadot) from the Christoffel symbols of J (docs/model.md, erratum to eq. (8)):
 /// C_ij = sum_k 1/2 (dJ_ij/deta_k + dJ_ik/deta_j - dJ_jk/deta_i) etadot_k.
 template <class Scalar>
 Matrix3<Scalar> coriolis_matrix(const AttitudeTrig<Scalar>& a, const Vector3<Scalar>& inertia,
@@ -63,7 +63,7 @@ Matrix3<Scalar> coriolis_matrix(const AttitudeTrig<Scalar>& a, const Vector3<Sca
   return c;
 }
 
-/// Euler-Lagrange rotation (MODEL.md): etadd = J^-1 (T^T tau_b - C etadot). Singular at cos(theta) = 0.
+/// Euler-Lagrange rotation (docs/model.md): etadd = J^-1 (T^T tau_b - C etadot). Singular at cos(theta) = 0.
 template <class Scalar>
 Vector3<Scalar> euler_lagrange_angular_acceleration(const VehicleParams<Scalar>& p, const AttitudeTrig<Scalar>& a,
                                                     const Vector3<Scalar>& eta_dot, const Vector3<Scalar>& torque) {

@@ -63,7 +63,7 @@ Vector3<Scalar> gyroscopic_term(const Vector3<Scalar>& w, const Vector3<Scalar>&
   return {w[1] * iw2 - w[2] * iw1, w[2] * iw0 - w[0] * iw2, w[0] * iw1 - w[1] * iw0};
 }
 
-/// R = Rz(psi) Ry(theta) Rx(phi): body to inertial (MODEL.md, rigid-body model).
+/// R = Rz(psi) Ry(theta) Rx(phi): body to inertial (docs/model.md, "Translational dynamics").
 template <class Scalar>
 Matrix3<Scalar> rotation_matrix(Scalar psi, const AttitudeTrig<Scalar>& a) {
   const SinCos<Scalar> yaw = sin_cos(psi);

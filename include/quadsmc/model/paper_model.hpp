@@ -1,6 +1,6 @@
 // quadsmc: the paper's model, eq. (1): translation m xdd = -u s_theta, m ydd = u c_theta s_phi,
 // m zdd = u c_theta c_phi - m g, and the rotation J(eta) etadd + C etadot = T^T tau_b, evaluated
-// in its equal Newton-Euler form (MODEL.md; tests hold model/euler_lagrange.hpp to it at 1e-10).
+// in its equal Newton-Euler form (docs/model.md; tests hold model/euler_lagrange.hpp to it at 1e-10).
 #pragma once
 
 #include "quadsmc/model/detail/body_dynamics.hpp"

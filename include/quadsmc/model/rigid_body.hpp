@@ -1,4 +1,4 @@
-// quadsmc: the rigid-body model (MODEL.md): m a = u R e3 - m g e3 - Kft (v - v_wind) + F_ext, and
+// quadsmc: the rigid-body model (docs/model.md): m a = u R e3 - m g e3 - Kft (v - v_wind) + F_ext, and
 // I wdot = tau_b - w x I w - Jr Omega_r (w x e3) - Kfa w|w| + tau_ext, with R = Rz Ry Rx (ZYX).
 // The plant adds the rotors' in-plane drag R F_H (rotor_aerodynamics.hpp) to F_ext.
 #pragma once

@@ -65,7 +65,7 @@ constexpr Range time_constant = non_negative(10), speed_min = non_negative(1e6),
 }  // namespace ranges
 
 namespace presets {
-/// Rotor constants of MODEL.md ("Parameters"): the paper gives none; these are the values
+/// Rotor constants of docs/model.md ("Parameters"): the paper gives none; these are the values
 /// used for this airframe class in the same research line as the paper's ref. [9].
 template <class Scalar>
 RotorParams<Scalar> literature_rotor() {

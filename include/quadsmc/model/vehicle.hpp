@@ -10,7 +10,7 @@
 
 namespace quadsmc {
 
-/// The rigid vehicle: body, rotors and their layout (MODEL.md, "Rotors and forces").
+/// The rigid vehicle: body, rotors and their layout (docs/model.md, "Rotors and forces").
 template <class Scalar>
 struct VehicleParams {
   Scalar mass;                         ///< m (kg)
@@ -60,7 +60,7 @@ namespace presets {
 
 /// The paper's vehicle, Table 1: m = 0.52 kg, l = 0.205 m (printed "kg"), g = 9.81 m/s^2,
 /// Ixx = Iyy = m l^2, Izz = 2 m l^2 (text under eq. (8)); rotors from literature_rotor();
-/// friction and drag constants of MODEL.md (used by the rigid-body model only).
+/// friction and drag constants of docs/model.md (used by the rigid-body model only).
 template <class Scalar>
 VehicleParams<Scalar> paper() {
   const Scalar mass = Scalar(0.52);
@@ -75,7 +75,7 @@ VehicleParams<Scalar> paper() {
           literature_rotor<Scalar>()};
 }
 
-/// As paper(), with the identified inertia of MODEL.md (Ix = Iy = 3.8278e-3,
+/// As paper(), with the identified inertia of docs/model.md (Ix = Iy = 3.8278e-3,
 /// Iz = 7.1345e-3 kg m^2) instead of the paper's m l^2 approximation.
 template <class Scalar>
 VehicleParams<Scalar> paper_identified_inertia() {

@@ -21,7 +21,7 @@ struct BodyConstants {
   }
 };
 
-/// Newton-Euler rotation (MODEL.md): I wdot = tau_b - w x I w, etadd = T^-1 (wdot - Tdot etadot).
+/// Newton-Euler rotation (docs/model.md): I wdot = tau_b - w x I w, etadd = T^-1 (wdot - Tdot etadot).
 template <class Scalar>
 inline QUADSMC_ALWAYS_INLINE Vector3<Scalar> newton_euler_angular_acceleration(
     const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k, const AttitudeTrig<Scalar>& a,
@@ -58,7 +58,7 @@ inline QUADSMC_ALWAYS_INLINE void write_body_derivative(BodyState<Scalar>& d, co
 
 namespace quadsmc {
 
-/// Newton-Euler rotation of both models (MODEL.md): I wdot = tau_b - w x I w, then
+/// Newton-Euler rotation of both models (docs/model.md): I wdot = tau_b - w x I w, then
 /// etadd = T^-1 (wdot - Tdot etadot). Equal to the Euler-Lagrange form.
 template <class Scalar>
 Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p, const AttitudeTrig<Scalar>& a,
