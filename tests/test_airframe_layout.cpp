@@ -122,3 +122,29 @@ TEST_CASE("An airframe layout beyond the named ones is refused", "[airframe]") {
   REQUIRE(e != nullptr);
   CHECK(std::string(e).find("airframe.layout") != std::string::npos);
 }
+
+TEST_CASE("The output invariants' torque bounds are what the layout's rotors can give: sqrt(2) l F_max on X", "[airframe][invariants]") {
+  for (const bool x_layout : {false, true}) {
+    const VehicleParams<double> v = x_layout ? presets::crazyflie<double>() : presets::paper<double>();
+    const double force_max = max_rotor_force(v.rotor), l = v.arm_length;
+    const OutputBounds<double> bounds = OutputBounds<double>::from(v, SmcLimits<double>{});
+    const double roll_pitch = x_layout ? std::sqrt(2.0) * l * force_max : l * force_max;
+    INFO((x_layout ? "X" : "plus") << " layout");
+    CHECK(bounds.thrust_max == Approx(4 * force_max).epsilon(1e-14));
+    CHECK(bounds.torque_max[0] == Approx(roll_pitch).epsilon(1e-12));
+    CHECK(bounds.torque_max[1] == Approx(roll_pitch).epsilon(1e-12));
+    CHECK(bounds.torque_max[2] == Approx(2 * v.rotor.drag_coeff / v.rotor.thrust_coeff * force_max).epsilon(1e-12));
+    // the mixer at full roll and half thrust reaches the bound, and the output keeps the invariant
+    const MixerConstants<double> c = MixerConstants<double>::from(v);
+    const MixerOutput<double> full = mix(c, 2 * force_max, Vector3<double>(10 * roll_pitch, 0, 0));
+    ControlOutput<double> out;
+    out.thrust = full.wrench.thrust;
+    out.torque = full.wrench.torque;
+    out.rotor_speed = full.rotor_speed;
+    CHECK(out.torque[0] == Approx(roll_pitch).epsilon(1e-9));
+    CHECK(bounds.violations(out) == 0u);
+    // and a torque beyond what the rotors give is flagged
+    out.torque[0] = roll_pitch * 1.001;
+    CHECK(bounds.violations(out) == std::uint32_t(invariant_torque));
+  }
+}
