@@ -93,6 +93,18 @@ if(TARGET quad_sim)
     add_test(NAME quad_sim_${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/cli_case.cmake)
   endfunction()
 
+  # every preset's figures, drawn without a gnuplot warning (the rotor panel fits the rotor model)
+  foreach(plot_case "paper|--traj|circle" "paper_ideal_rotors|--rotors|ideal" "crazyflie|--vehicle|crazyflie|--design-gains"
+                    "hummingbird|--vehicle|hummingbird|--design-gains|--traj|step")
+    string(REPLACE "|" ";" plot_args "${plot_case}")
+    list(POP_FRONT plot_args plot_name)
+    string(REPLACE ";" "|" plot_args "${plot_args}")
+    add_test(NAME quad_sim_plot_${plot_name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/plot_${plot_name}
+              "-DARGS=${plot_args}|--duration|3" -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/plot_case.cmake)
+    set_tests_properties(quad_sim_plot_${plot_name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+  endforeach()
+
   quad_sim_case(default_circle 0 "--traj|circle" STDERR "position error.*RMS" PRESENT quad_sim_circle.csv
                 LAST_LINE "^# complete: 20001 rows$" LAST_LINE_FILE quad_sim_circle.csv)
   quad_sim_case(help 0 "--help" STDOUT "--dt NUM.*physics step.*default 0.001")

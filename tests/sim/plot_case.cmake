@@ -1,0 +1,36 @@
+# Runs quad_sim --plot on one vehicle and checks the figures as a user would see them made:
+# exit 0, the six PNGs written and not empty, and nothing from gnuplot on the terminal (no
+# warning such as "empty y range", which a panel with nothing to draw prints).
+#   -DEXE=quad_sim -DWORK=dir -DARGS="a|b|c"
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+find_program(gnuplot_exe gnuplot)
+if(NOT gnuplot_exe)
+  message("SKIPPED: gnuplot not found (apt-get install gnuplot-nox)")
+  return()
+endif()
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND ${EXE} ${args} --out run.csv --plot figures WORKING_DIRECTORY ${WORK}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message(STATUS "quad_sim ${args} --plot figures\n  exit ${rc}\n  stderr: ${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "exit code ${rc}, expected 0")
+endif()
+foreach(figure fig3_path fig4_tracking fig5_errors fig6_attitude rotors surfaces)
+  set(png ${WORK}/figures/${figure}.png)
+  if(NOT EXISTS ${png})
+    message(FATAL_ERROR "${figure}.png was not written")
+  endif()
+  file(SIZE ${png} size)
+  if(size LESS 10000)
+    message(FATAL_ERROR "${figure}.png has only ${size} bytes")
+  endif()
+endforeach()
+# quad_sim's own lines are its summary and "plotted ..."; anything else came from gnuplot
+string(REPLACE "\n" ";" lines "${out}${err}")
+foreach(line IN LISTS lines)
+  string(TOLOWER "${line}" lower)
+  if(lower MATCHES "warning|gnuplot|line [0-9]+:")
+    message(FATAL_ERROR "gnuplot said: ${line}")
+  endif()
+endforeach()
