@@ -93,9 +93,11 @@ TEST_CASE("Every vehicle and rotor range is refused outside and stated in valida
   check_field<V>(valid, ranges::thrust_coeff, "rotor.thrust_coeff", [](V& p, double x) { p.rotor.thrust_coeff = x; }, check);
   check_field<V>(valid, ranges::drag_coeff, "rotor.drag_coeff", [](V& p, double x) { p.rotor.drag_coeff = x; }, check);
   check_field<V>(valid, ranges::rotor_inertia, "rotor.rotor_inertia", [](V& p, double x) { p.rotor.rotor_inertia = x; }, check);
-  check_field<V>(valid, ranges::motor_gain, "rotor.motor_gain", [](V& p, double x) { p.rotor.motor_gain = x; }, check);
+  // a DC motor's drive must be > 0; the ranges admit 0, the value of rotors without one
+  const Range dc_drive_gain{0, ranges::motor_gain.hi, true, false}, dc_supply{0, ranges::voltage_max.hi, true, false};
+  check_field<V>(valid, dc_drive_gain, "rotor.motor_gain", [](V& p, double x) { p.rotor.motor_gain = x; }, check);
   check_field<V>(valid, ranges::friction_const, "rotor.friction_const", [](V& p, double x) { p.rotor.friction_const = x; }, check);
   check_field<V>(valid, ranges::friction_lin, "rotor.friction_lin", [](V& p, double x) { p.rotor.friction_lin = x; }, check);
   check_field<V>(valid, ranges::friction_quad, "rotor.friction_quad", [](V& p, double x) { p.rotor.friction_quad = x; }, check);
-  check_field<V>(valid, ranges::voltage_max, "rotor.voltage_max", [](V& p, double x) { p.rotor.voltage_max = x; }, check);
+  check_field<V>(valid, dc_supply, "rotor.voltage_max", [](V& p, double x) { p.rotor.voltage_max = x; }, check);
 }

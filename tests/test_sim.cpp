@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -216,9 +217,17 @@ TEST_CASE("A CSV written by quad_sim parses back and agrees with eq. (1)", "[sim
 }
 
 TEST_CASE("The header's parameters, fed back through --config, fly the same run", "[sim][csv]") {
+  // the paper's vehicle with its DC motors, and the presets with first-order motors, whose DC
+  // fields the header records as 0
+  const std::string flights[] = {
+      "--traj waypoints --plant rigid --yaw ramp --yaw-rate 0.2 --duration 3 --noise-attitude 0.002 --seed 9 "
+      "--mass-error 0.1 --lambda 3,3,3,5,8,8",
+      "--vehicle crazyflie --design-gains --control-rate 500 --duration 2 --mass-error 0.2",
+      "--vehicle hummingbird --design-gains --control-rate 100 --traj step --duration 2"};
+  const std::string flight = GENERATE_REF(from_range(std::begin(flights), std::end(flights)));
+  INFO(flight);
   const std::string first = "test_sim_reproduce_a.csv", second = "test_sim_reproduce_b.csv";
-  REQUIRE(run_quad_sim("--traj waypoints --plant rigid --yaw ramp --yaw-rate 0.2 --duration 3 --noise-attitude 0.002 "
-                       "--seed 9 --mass-error 0.1 --lambda 3,3,3,5,8,8 --out " + first) == 0);
+  REQUIRE(run_quad_sim(flight + " --out " + first) == 0);
   const Csv a = read_csv(first);
   std::ofstream config("test_sim_reproduce.toml");
   bool inside = false;

@@ -54,12 +54,12 @@ struct RotorParams {
 };
 
 namespace ranges {
-constexpr Range thrust_coeff = positive(1e9), drag_coeff = positive(1e9), motor_gain = positive(1e9),
-                voltage_max = positive(1e9);
+constexpr Range thrust_coeff = positive(1e9), drag_coeff = positive(1e9);
 constexpr Range rotor_inertia = non_negative(1e9), friction_const = non_negative(1e9),
                 friction_lin = non_negative(1e9), friction_quad = non_negative(1e9);
-// 0 where the model has none (a DC motor's time constant and speed range); validate() asks for > 0
-// where it has
+// 0 where the model has none (a DC motor's time constant and speed range, the drive of a
+// first-order motor); validate() asks for > 0 where it has
+constexpr Range motor_gain = non_negative(1e9), voltage_max = non_negative(1e9);
 constexpr Range time_constant = non_negative(10), speed_min = non_negative(1e6), speed_max = non_negative(1e6),
                 thrust_curve = non_negative(1), rotor_drag_coeff = non_negative(1e3), inflow_coeff = non_negative(1e3);
 }  // namespace ranges
@@ -139,8 +139,12 @@ const char* validate_dc_motor(const RotorParams<Scalar>& r) {
     return "rotor.friction_lin and rotor.friction_quad cannot both be 0 (no finite steady speed)";
   }
   // drive
-  if (!ranges::motor_gain.contains(r.motor_gain)) return "rotor.motor_gain must be in (0, 1e9] rad/s^2/V";
-  if (!ranges::voltage_max.contains(r.voltage_max)) return "rotor.voltage_max must be in (0, 1e9] V";
+  if (!(ranges::motor_gain.contains(r.motor_gain) && r.motor_gain > Scalar(0))) {
+    return "rotor.motor_gain must be in (0, 1e9] rad/s^2/V";
+  }
+  if (!(ranges::voltage_max.contains(r.voltage_max) && r.voltage_max > Scalar(0))) {
+    return "rotor.voltage_max must be in (0, 1e9] V";
+  }
   if (!(r.motor_gain * r.voltage_max > r.friction_const)) {
     return "rotor.voltage_max too low: the motor cannot overcome friction_const (b V_max <= beta0)";
   }
