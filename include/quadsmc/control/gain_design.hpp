@@ -6,7 +6,7 @@
 //   motor      w_m = 1/tau (first order), eq. (14) linearised at hover (DC), infinite (ideal)
 //   attitude   w_a = min(w_m / 2, pi f_c / 10): lambda = w_a, k/Phi = 2 w_a
 //   filter     min(2 w_a, w_m, 5 w_p)
-//   position   w_p = min(w_a / 2.33, 6 / b_max): lambda = k/Phi = w_p, lambda_I = w_p^2 / 4
+//   position   w_p = min(w_a / 2.33, 5.7 / b_max): lambda = k/Phi = w_p, lambda_I = w_p^2 / 4
 //   yaw        w_y = min(w_a, sqrt(k_y)), k_y = 0.3 of the airframe's yaw authority
 // b_max = 1 / (1 - mass budget) is the largest gain a mass error gives the position loop.
 #pragma once
@@ -135,7 +135,7 @@ const char* check_design(const VehicleParams<Scalar>& v, const SmcConfig<Scalar>
   }
   const Scalar b_max = Scalar(1) / (Scalar(1) - spec.budget.mass);
   if (b_max * w.position > Scalar(design::position_gain_limit) * slack) {
-    return "position bandwidth too high for the mass budget (w_p / (1 - mass budget) <= 6 rad/s)";
+    return "position bandwidth too high for the mass budget (w_p / (1 - mass budget) <= 5.7 rad/s)";
   }
   const Scalar f = c.gains.command_filter_frequency;
   if (c.angle_derivatives == DesiredAngleDerivatives::command_filter &&
