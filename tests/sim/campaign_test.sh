@@ -69,10 +69,12 @@ resume)
   "$exe" campaign long.toml --threads 2 --out whole.csv 2>err.txt || fail "run: $(cat err.txt)"
   "$exe" campaign long.toml --threads 2 --out killed.csv 2>err.txt &
   pid=$!
-  for _ in $(seq 100); do
+  # kill once 20 flights are written (at most 240 s: a sanitized build on a slow machine)
+  for _ in $(seq 4800); do
     [ -f killed.csv.partial ] && [ "$(grep -vc '^#' killed.csv.partial)" -gt 20 ] && break
     sleep 0.05
   done
+  [ -f killed.csv ] && fail "the shard finished before it could be killed"
   kill -9 $pid
   wait $pid 2>/dev/null
   [ -f killed.csv ] && fail "a killed shard left a file that looks complete"

@@ -2,18 +2,24 @@
 # quad_sim's outputs as a user meets them: what is not a regular file is written and never
 # replaced, a symbolic link is followed, a read-only file is left alone, a signal leaves no
 # temporary, a killed batch resumes to the same bytes.
-#   output_safety.sh QUAD_SIM WORK_DIR CASE      exit 0 passed, 77 skipped, else failed
+#   output_safety.sh QUAD_SIM WORK_DIR CASE [SANITIZED]   exit 0 passed, 77 skipped, else failed
+# SANITIZED=ON (an ASan build flies about 40 times slower) makes the killed batches smaller.
 set -u
-exe=$1 work=$2 case=$3
+exe=$1 work=$2 case=$3 sanitized=${4:-OFF}
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail() { echo "FAILED: $*"; exit 1; }
 skip() { echo "SKIPPED: $*"; exit 77; }
 short=(--duration 1)
 long=(--traj circle --duration 600 --log-every 1)   # about 20 s of flying: long enough to be killed
 
-# Waits until FILE exists and holds at least BYTES bytes (at most 20 s).
+# The killed batches: long enough that a kill after the first flushes (every 0.5 s) lands
+# mid-batch on a fast machine, short enough to fly three times under ASan on a slow one.
+case $sanitized in ON | on | 1 | TRUE | true) flights=800 ;; *) flights=6000 ;; esac
+
+# Waits until FILE exists and holds at least BYTES bytes (at most 240 s: it returns as soon
+# as the file is there, so only a slow or sanitized build waits long).
 wait_for() {
-  for _ in $(seq 200); do
+  for _ in $(seq 2400); do
     [ -f "$1" ] && [ "$(stat -c %s "$1")" -ge "${2:-1}" ] && return 0
     sleep 0.1
   done
@@ -91,16 +97,16 @@ orphan)
   grep -q "run.csv.partial is there: another run is writing run.csv, or one was killed" err.txt || fail "message: $(cat err.txt)"
   [ "$(cat run.csv.partial)" = "cut mid-li" ] || fail "the orphan was changed" ;;
 batch_resume)
-  batch=(--batch 4000 --duration 2 --mc-mass-error 0.1 --mc-wind 0.1 --seed 3 --out b.csv)
+  batch=(--batch $flights --duration 2 --mc-mass-error 0.1 --mc-wind 0.1 --seed 3 --out b.csv)
   mkdir whole && (cd whole && "$exe" "${batch[@]}" --threads 2 2>err.txt) || fail "uninterrupted batch failed"
   "$exe" "${batch[@]}" --threads 2 2>err.txt &
   pid=$!
-  wait_for b.csv.partial 60000
+  wait_for b.csv.partial 3000
   kill -KILL $pid
   wait $pid 2>/dev/null
   rows=$(grep -c '^[0-9]' b.csv.partial)
   [ -n "$(tail -c 1 b.csv.partial)" ] && rows=$((rows - 1))  # a row the kill cut is flown again
-  [ "$rows" -gt 0 ] && [ "$rows" -lt 4000 ] || fail "$rows rows kept by the killed batch"
+  [ "$rows" -gt 0 ] && [ "$rows" -lt $flights ] || fail "$rows rows kept by the killed batch"
   "$exe" "${batch[@]}" 2>err.txt
   [ $? = 2 ] || fail "a new run over the killed one's temporary must be refused"
   grep -q "continues with --resume" err.txt || fail "message: $(cat err.txt)"
@@ -109,13 +115,13 @@ batch_resume)
   [ $? = 2 ] && grep -q "not a batch of these parameters" err.txt || fail "a resume with other parameters must be refused: $(cat err.txt)"
   cmp b.csv.partial kept.partial || fail "a refused resume changed or removed the killed batch's flights"
   "$exe" "${batch[@]}" --threads 1 --resume 2>err.txt || fail "resume failed: $(cat err.txt)"
-  grep -q "resumed: $rows flights were kept, $((4000 - rows)) flown now" err.txt || fail "resume summary: $(cat err.txt)"
+  grep -q "resumed: $rows flights were kept, $((flights - rows)) flown now" err.txt || fail "resume summary: $(cat err.txt)"
   cmp b.csv whole/b.csv || fail "the resumed batch differs from the uninterrupted one"
   [ ! -e b.csv.partial ] || fail "the temporary is left after the resume" ;;
 batch_signal)
-  "$exe" --batch 4000 --duration 2 --out b.csv 2>err.txt &
+  "$exe" --batch $flights --duration 2 --out b.csv 2>err.txt &
   pid=$!
-  wait_for b.csv.partial 60000
+  wait_for b.csv.partial 3000
   kill -TERM $pid
   wait $pid
   rc=$?
