@@ -214,6 +214,9 @@ void to_c(const SmcConfig<Scalar>& s, typename CTypes<Scalar>::Config& c) {
   c.rotor_drag_feedforward = s.rotor_drag_feedforward ? 1 : 0;
   c.command_filter_lead = s.command_filter_lead ? 1 : 0;
   c.integral_thrust_scaling = s.integral_thrust_scaling ? 1 : 0;
+  c.reference_bandwidth = s.reference_model.bandwidth;
+  c.reference_max_accel = s.reference_model.max_accel;
+  c.reference_max_speed = s.reference_model.max_speed;
 }
 
 template <class Scalar>
@@ -240,6 +243,9 @@ bool from_c(const typename CTypes<Scalar>::Config& c, SmcConfig<Scalar>& s) {
   s.rotor_drag_feedforward = c.rotor_drag_feedforward != 0;
   s.command_filter_lead = c.command_filter_lead != 0;
   s.integral_thrust_scaling = c.integral_thrust_scaling != 0;
+  s.reference_model.bandwidth = c.reference_bandwidth;
+  s.reference_model.max_accel = c.reference_max_accel;
+  s.reference_model.max_speed = c.reference_max_speed;
   return enum_of(c.switching, 3, g.switching) && enum_of(c.extraction, 2, s.extraction) &&
          enum_of(c.angle_derivatives, 2, s.angle_derivatives);
 }

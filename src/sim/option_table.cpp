@@ -428,6 +428,15 @@ const Option kOptions[] = {
     row<Number<Limit<&Limits::max_integral_accel>>>("max-integral-accel", "controller", "max_integral_accel", "NUM",
                                                     "m/s^2 | rad/s^2", &ranges::max_integral_accel,
                                                     "anti-windup bound on lambda_I int(e)"),
+    row<Number<Field<&S::controller, &SmcConfig<double>::reference_model, &ReferenceModelParams<double>::bandwidth>>>(
+        "reference-bandwidth", "controller", "reference_bandwidth", "NUM", "rad/s", &ranges::reference_bandwidth,
+        "position reference model: bandwidth w_r of its approach to the setpoint (0: off)"),
+    row<Number<Field<&S::controller, &SmcConfig<double>::reference_model, &ReferenceModelParams<double>::max_accel>>>(
+        "reference-max-accel", "controller", "reference_max_accel", "NUM", "m/s^2", &ranges::reference_max_accel,
+        "position reference model: bound on the acceleration it adds"),
+    row<Number<Field<&S::controller, &SmcConfig<double>::reference_model, &ReferenceModelParams<double>::max_speed>>>(
+        "reference-max-speed", "controller", "reference_max_speed", "NUM", "m/s", &ranges::reference_max_speed,
+        "position reference model: bound on the velocity it adds"),
     // measurement noise
     row<Number<Field<&S::noise_attitude>>>("noise-attitude", "noise", "attitude", "NUM", "rad", &kNoiseAngle,
                                            "std dev on measured psi, theta, phi (paper Fig. 7)"),

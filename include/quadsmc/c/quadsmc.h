@@ -160,6 +160,10 @@ extern "C" {
     int extraction;            /* QUADSMC_EXTRACTION_* */                                               \
     int angle_derivatives;     /* QUADSMC_ANGLE_DERIVATIVES_* */                                        \
     int rotor_drag_feedforward, command_filter_lead, integral_thrust_scaling; /* 0 or 1 */             \
+    /* the position reference model (docs/gain-design.md); reference_bandwidth 0: off */               \
+    T reference_bandwidth;     /* rad/s */                                                              \
+    T reference_max_accel;     /* m/s^2 */                                                              \
+    T reference_max_speed;     /* m/s */                                                                \
   } quadsmc_config_##S;                                                                                 \
   typedef struct {                                                                                      \
     T position[3];             /* world frame (m) */                                                   \

@@ -10,6 +10,7 @@
 #include "quadsmc/control/command_filter.hpp"
 #include "quadsmc/control/mixer.hpp"
 #include "quadsmc/control/motor_voltage.hpp"
+#include "quadsmc/control/reference_model.hpp"
 #include "quadsmc/control/setpoint.hpp"
 #include "quadsmc/control/sliding_law.hpp"
 #include "quadsmc/control/smc_config.hpp"
@@ -40,9 +41,10 @@ class SlidingModeController {
   const VehicleParams<Scalar>& vehicle() const { return vehicle_; }
   const SmcConfig<Scalar>& config() const { return config_; }
 
-  /// Forgets the command filter, the integrals and the held setpoint.
+  /// Forgets the command filter, the reference model, the integrals and the held setpoint.
   void reset() noexcept {
     command_filter_.reset();
+    reference_model_.reset();
     have_setpoint_ = false;
     integral_.setZero();
     integrate_ = true;
@@ -65,7 +67,10 @@ class SlidingModeController {
     std::uint32_t status = check_setpoint_and_dt(setpoint, dt);
     if (!state_in_range(state)) return safe_output(out, status | state_fault(state));
     const LawContext context{dt, (status & status_dt_invalid) == 0, has_integral_, config_.gains.switching};
-    const Setpoint<Scalar>& sp = hold_setpoint(setpoint, state, status);
+    const Setpoint<Scalar>& held = hold_setpoint(setpoint, state, status);
+    // the tracking envelope is the setpoint's, with or without the reference model
+    if ((held.position - position(state)).squaredNorm() > tracking_error_squared_) status |= status_tracking_lost;
+    const Setpoint<Scalar>& sp = shaped_setpoint(held, state, context);
     const AttitudeTrig<Scalar> trig = AttitudeTrig<Scalar>::from(state[StateIndex::theta], state[StateIndex::phi]);
 
     const Vector3<Scalar>& accel = position_laws(out, sp, state, context, status);
@@ -107,6 +112,7 @@ class SlidingModeController {
       laws_[c] = {g.lambda[c], g.k[c], g.boundary_layer[c], Scalar(1) / g.boundary_layer[c], g.integral_gain[c]};
     }
     has_integral_ = (g.integral_gain.array() > Scalar(0)).any();
+    has_reference_model_ = config_.reference_model.bandwidth > Scalar(0);
     thrust_scale_from_integral_ = config_.integral_thrust_scaling && g.integral_gain[Channel::z] > Scalar(0) &&
                                   g.switching == SwitchingFunction::saturation;
     const SmcLimits<Scalar>& l = config_.limits;
@@ -159,11 +165,34 @@ class SlidingModeController {
     return setpoint_;
   }
 
+  // The setpoint the position laws track: through the reference model when it is on
+  // (reference_model.hpp), else the held setpoint itself. Not inlined: its frame is not held
+  // through the rest of the update (the firmware's stack budget, docs/firmware.md).
+  const Setpoint<Scalar>& shaped_setpoint(const Setpoint<Scalar>& held, const BodyState<Scalar>& state,
+                                          const LawContext& context) {
+    if (!has_reference_model_) return held;
+    return shape(held, state, context);
+  }
+  QUADSMC_NOINLINE const Setpoint<Scalar>& shape(const Setpoint<Scalar>& held, const BodyState<Scalar>& state,
+                                                 const LawContext& context) {
+    reference_model_.update(config_.reference_model, held.position, held.velocity, held.acceleration, position(state),
+                            velocity(state), context.dt, context.dt_valid);
+    for (int i = 0; i < 3; ++i) reference_joining_[i] = reference_model_.joining(i);
+    shaped_ = held;
+    shaped_.position = reference_model_.position();
+    shaped_.velocity = reference_model_.velocity();
+    shaped_.acceleration = reference_model_.acceleration();
+    return shaped_;
+  }
+
   // One law of eq. (25), with its integral surface where that channel has one.
   QUADSMC_ALWAYS_INLINE Scalar law(int channel, ChannelError<Scalar> e, const LawContext& context, Scalar& surface) {
     const SlidingLaw<Scalar>& l = laws_[channel];
     if (!(context.with_integral && l.integral_gain > Scalar(0))) return sliding_law(l, context.switching, e, surface);
-    integral_[channel] = integrate_error(l, e, integral_[channel], context.dt, integrate_ && context.dt_valid,
+    // the position integrals wait while the reference model joins its setpoint: that error is
+    // the vehicle's lag behind a planned approach, not a disturbance (docs/gain-design.md)
+    integral_[channel] = integrate_error(l, e, integral_[channel], context.dt,
+                                         integrate_ && context.dt_valid && !reference_joining_[channel],
                                          config_.limits.max_integral_accel);
     return integral_sliding_law(l, context.switching, e, integral_[channel], surface);
   }
@@ -175,7 +204,6 @@ class SlidingModeController {
                                                              std::uint32_t& status) {
     const Vector3<Scalar> pos_error = sp.position - position(state);
     const Vector3<Scalar> vel_error = sp.velocity - velocity(state);
-    if (pos_error.squaredNorm() > tracking_error_squared_) status |= status_tracking_lost;
     Vector3<Scalar>& accel = out.accel_command;
     QUADSMC_UNROLL
     for (int i = 0; i < 3; ++i) {
@@ -358,6 +386,7 @@ class SlidingModeController {
   // worked out once (precompute)
   SlidingLaw<Scalar> laws_[Channel::count] = {};
   bool has_integral_ = false;  // any lambda_I > 0
+  bool has_reference_model_ = false;  // reference_model.bandwidth > 0
   bool thrust_scale_from_integral_ = false;  // integral_thrust_scaling with lambda_I,z > 0 and sat
   Scalar tan_max_tilt_ = Scalar(0);
   typename Check::Bound position_bound_{}, speed_bound_{}, angle_bound_{}, rate_bound_{}, max_dt_bound_{};
@@ -369,7 +398,11 @@ class SlidingModeController {
   Scalar drag_feedforward_ = Scalar(0);  // 4 c_h w_h / m (1/s)
   // state between updates
   CommandFilter<Scalar, 2> command_filter_;  // desired pitch, roll
+  PositionReferenceModel<Scalar> reference_model_;
   Setpoint<Scalar> setpoint_;
+  Setpoint<Scalar> shaped_;
+  // per channel: the reference model's joining(axis) at this update (x, y, z; never the angles)
+  bool reference_joining_[Channel::count] = {false, false, false, false, false, false};  // the held setpoint with the reference model's position, velocity, acceleration
   bool have_setpoint_ = false;
   Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
   bool integrate_ = true;

@@ -8,6 +8,7 @@
 //   filter     min(2 w_a, w_m, 5 w_p)
 //   position   w_p = min(w_a / 2.33, 5.7 / b_max): lambda = k/Phi = w_p, lambda_I = w_p^2 / 4
 //   yaw        w_y = min(w_a, sqrt(k_y)), k_y = 0.3 of the airframe's yaw authority
+//   reference  w_r = 2 w_p, A = 0.45 g tan(max_tilt), V = 2 A / w_r (reference_model.hpp)
 // b_max = 1 / (1 - mass budget) is the largest gain a mass error gives the position loop.
 #pragma once
 
@@ -83,6 +84,8 @@ constexpr double filter_ratio = 2.0;           ///< command filter at most 2 w_a
 constexpr double filter_position_ratio = 5.0;  ///< ... and at most 5 w_p, at least 2 w_p
 constexpr double switching_margin = 1.5;       ///< k >= 1.5 x the matched uncertainty
 constexpr double hover_authority_fraction = 0.5;  ///< k_theta, k_phi <= half the hover authority
+constexpr double reference_position_ratio = 2.0;  ///< reference model w_r = 2 w_p
+constexpr double reference_tilt_share = 0.45;     ///< A = 0.45 g tan(max_tilt)
 }  // namespace design
 
 /// Largest matched acceleration the position laws must reject (m/s^2): the thrust error of a
@@ -168,7 +171,7 @@ const char* check_design(const VehicleParams<Scalar>& v, const SmcConfig<Scalar>
 }
 
 /// A configuration for this vehicle, control rate and budget by the rules above: the rigid-body
-/// extraction, the command filter, integral surfaces on x, y and z.
+/// extraction, the command filter, integral surfaces on x, y and z, the position reference model.
 template <class Scalar>
 SmcConfig<Scalar> design_config(const VehicleParams<Scalar>& v, const DesignSpec<Scalar>& spec) {
   SmcConfig<Scalar> c;
@@ -219,6 +222,12 @@ SmcConfig<Scalar> design_config(const VehicleParams<Scalar>& v, const DesignSpec
   const Scalar drag_matched = Scalar(design::filter_position_ratio) * position;
   g.command_filter_frequency = drag_matched < filter ? drag_matched : filter;
   c.limits.max_integral_accel = Scalar(1.3) * (spec.budget.mass / (Scalar(1) - spec.budget.mass) * v.gravity) + Scalar(0.5);
+  // the approach to a new setpoint: twice the position loop's speed, with under half the
+  // horizontal acceleration of the tilt limit, the rest left to the laws and the setpoint's own
+  ReferenceModelParams<Scalar>& r = c.reference_model;
+  r.bandwidth = Scalar(design::reference_position_ratio) * position;
+  r.max_accel = Scalar(design::reference_tilt_share) * v.gravity * std::tan(c.limits.max_tilt);
+  r.max_speed = Scalar(2) * r.max_accel / r.bandwidth;  // (w_r/2) V = A: its braking stays within A
   return c;
 }
 

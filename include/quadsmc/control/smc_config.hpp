@@ -7,6 +7,7 @@
 
 #include "quadsmc/control/attitude_extraction.hpp"
 #include "quadsmc/control/command_filter.hpp"
+#include "quadsmc/control/reference_model.hpp"
 #include "quadsmc/control/sliding_law.hpp"
 #include "quadsmc/core/range.hpp"
 #include "quadsmc/core/types.hpp"
@@ -90,11 +91,16 @@ struct SmcConfig {
   /// a mass error leaves no horizontal gain error (needs gains.integral_gain[z] > 0 and sat).
   /// On in the designed configurations; off in the paper's presets.
   bool integral_thrust_scaling = false;
+  /// The position laws track this model's approach to the setpoint instead of the setpoint
+  /// (reference_model.hpp). Off (bandwidth 0) by default and in the paper's presets; designed
+  /// from the vehicle in design_config().
+  ReferenceModelParams<Scalar> reference_model;
 
   template <class Other>
   SmcConfig<Other> cast() const {
     return {gains.template cast<Other>(), limits.template cast<Other>(), extraction, angle_derivatives,
-            rotor_drag_feedforward, command_filter_lead, integral_thrust_scaling};
+            rotor_drag_feedforward, command_filter_lead, integral_thrust_scaling,
+            reference_model.template cast<Other>()};
   }
 };
 
@@ -114,6 +120,9 @@ constexpr Range min_vertical_accel = {1e-3, 1e9, false, false}, max_integral_acc
 constexpr Range max_tracking_error = positive(1e6), max_tracking_tilt = {0, 3.1416, true, false};
 constexpr Range max_position = positive(1e7), max_speed = positive(1e5), max_angle = positive(1e6),
                 max_rate = positive(1e5);
+// reference model
+constexpr Range reference_bandwidth = non_negative(1e4), reference_max_accel = positive(1e4),
+                reference_max_speed = positive(1e4);
 }  // namespace ranges
 
 /// Names the first invalid gain, or nullptr.
@@ -159,10 +168,20 @@ const char* validate(const SmcLimits<Scalar>& l) {
   return validate_input_bounds(l);
 }
 
+/// Names the first invalid parameter of the reference model, or nullptr.
+template <class Scalar>
+const char* validate(const ReferenceModelParams<Scalar>& r) {
+  if (!ranges::reference_bandwidth.contains(r.bandwidth)) return "reference_model.bandwidth must be in [0, 1e4] rad/s";
+  if (!ranges::reference_max_accel.contains(r.max_accel)) return "reference_model.max_accel must be in (0, 1e4] m/s^2";
+  if (!ranges::reference_max_speed.contains(r.max_speed)) return "reference_model.max_speed must be in (0, 1e4] m/s";
+  return nullptr;
+}
+
 /// Names the first invalid entry of a controller configuration, or nullptr.
 template <class Scalar>
 const char* validate(const SmcConfig<Scalar>& c) {
   if (const char* error = validate(c.gains)) return error;
+  if (const char* error = validate(c.reference_model)) return error;
   return validate(c.limits);
 }
 

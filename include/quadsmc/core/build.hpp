@@ -12,8 +12,10 @@
 // gain (docs/performance.md).
 #if defined(__GNUC__)
 #define QUADSMC_ALWAYS_INLINE __attribute__((always_inline))
+#define QUADSMC_NOINLINE __attribute__((noinline))
 #define QUADSMC_UNROLL _Pragma("GCC unroll 8")
 #else
 #define QUADSMC_ALWAYS_INLINE
+#define QUADSMC_NOINLINE
 #define QUADSMC_UNROLL
 #endif
