@@ -280,8 +280,8 @@ TEST_CASE("The designed configuration passes its own check and a broken one name
   CHECK(check_design(v, presets::paper_config<double>(AttitudeExtraction::rigid_body), spec) != nullptr);
 }
 
-// Measured (25 s circle, error over t > 5 s): Crazyflie 4.5 mm at 100 Hz and 5.2 mm at 500 Hz,
-// the larger vehicle 4.6 mm and 4.3 mm; max tilt 9.3 degrees; no saturation.
+// Measured (25 s circle, error over t > 5 s): Crazyflie 3.5 mm at 100 Hz and 3.9 mm at 500 Hz,
+// the larger vehicle 3.7 mm and 3.9 mm; no saturation.
 TEST_CASE("Designed gains fly the 1 m circle at 1.26 m/s on the Crazyflie and the larger preset", "[design][flight]") {
   for (const double rate : {100.0, 500.0}) {
     for (const VehicleParams<double>& v : {presets::crazyflie<double>(), presets::hummingbird<double>()}) {
@@ -296,7 +296,7 @@ TEST_CASE("Designed gains fly the 1 m circle at 1.26 m/s on the Crazyflie and th
   }
 }
 
-// Measured at 100 Hz: 8.3 to 11.9 mm RMS over the four corners of mass +-50 %, inertia +-30 %.
+// Measured at 100 Hz: 2.7 to 6.7 mm RMS over the four corners of mass +-50 %, inertia +-30 %.
 TEST_CASE("Every corner of the uncertainty budget stays bounded", "[design][flight]") {
   for (const VehicleParams<double>& v : {presets::crazyflie<double>(), presets::hummingbird<double>()}) {
     for (const double mass : {-0.5, 0.5}) {

@@ -117,7 +117,7 @@ double fly_independent_circle(double control_rate) {
 
 }  // namespace
 
-// Measured: 4.5 mm at 100 Hz, 5.2 mm at 500 Hz (4.5 and 5.2 mm on quadsmc's own plant, whose
+// Measured: 3.5 mm at 100 Hz, 3.8 mm at 500 Hz (3.5 and 3.9 mm on quadsmc's own plant, whose
 // derivative the next test holds equal to this one's).
 TEST_CASE("Designed gains fly the circle on an independent quaternion plant in NED/FRD", "[design][flight][independent]") {
   for (const double rate : {100.0, 500.0}) {

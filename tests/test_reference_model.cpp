@@ -35,16 +35,17 @@ struct Recovery {
 };
 
 // The designed configuration on a rigid-body plant with first-order motors, rotor drag and
-// inflow (the vehicle's), flying `ref` from `initial`.
+// inflow (the vehicle's, its drag coefficient times `plant_drag_scale`), flying `ref` from `initial`.
 template <class Observe>
 void fly(const VehicleParams<double>& v, double control_rate, bool reference_model, const Reference<double>& ref,
-         const PlantState<double>& initial, double duration, Observe&& observe) {
+         const PlantState<double>& initial, double duration, Observe&& observe, double plant_drag_scale = 1) {
   DesignSpec<double> spec;
   spec.control_rate = control_rate;
   SmcConfig<double> config = design_config(v, spec);
   if (!reference_model) config.reference_model.bandwidth = 0;
   PlantConfig<double> pc;
   pc.vehicle = v;
+  pc.vehicle.rotor.rotor_drag_coeff *= plant_drag_scale;
   pc.model = PlantModel::rigid_body;
   pc.rotors = RotorModel::first_order;
   Plant<double> plant(pc);
@@ -95,6 +96,26 @@ Recovery fly_recovery(const VehicleParams<double>& v, double control_rate, bool 
   });
   r.rms_after_5s = std::sqrt(sum / double(samples));
   return r;
+}
+
+// The 1 m circle at 0.2 Hz from hover at its start, 25 s: RMS error over t > 5 s.
+double circle_rms(const VehicleParams<double>& v, double control_rate, double plant_drag_scale) {
+  Reference<double> ref;
+  ref.path.kind = PathKind::circle;
+  ref.path.rate = 2 * pi<double>() * 0.2;
+  ref.path.radius = 1;
+  double sum = 0;
+  long samples = 0;
+  bool finite = true;
+  fly(v, control_rate, true, ref, hover_state(v, ref(0.0).position), 25.0, [&](const Tick<double>& t) {
+    finite = finite && all_finite(t.state);
+    if (t.time > 5 && t.control_tick) {
+      sum += (t.setpoint.position - position(t.state)).squaredNorm();
+      ++samples;
+    }
+    return finite;
+  }, plant_drag_scale);
+  return finite ? std::sqrt(sum / double(samples)) : 1e9;
 }
 
 }  // namespace
@@ -186,10 +207,10 @@ TEST_CASE("After reset the model starts on the vehicle, and a held dt holds it",
   CHECK(model.position() == zero);
 }
 
-// Measured (1 m step, 100 Hz / 500 Hz): with the model, overshoot 4.0 / 4.4 mm on the Crazyflie
-// and 5.9 / 5.9 mm on the 0.68 kg preset, within 5 cm after 1.13 s on all four; without it
-// 152-162 mm and 3.8 s. Recovery RMS over t > 5 s: 0.18 / 0.16 mm and 0.06 / 0.05 mm with the
-// model; 0.69 / 0.67 and 0.58 / 0.58 mm without.
+// Measured (1 m step, 100 Hz / 500 Hz): with the model, overshoot 2.7 / 3.1 mm on the Crazyflie
+// and 4.5 / 4.5 mm on the 0.68 kg preset, within 5 cm after 1.09 to 1.10 s on all four; without
+// it 152-162 mm and 3.8 s. Recovery RMS over t > 5 s: 0.15 / 0.16 mm and 0.07 / 0.07 mm with
+// the model; 0.67 / 0.68 and 0.58 / 0.58 mm without.
 TEST_CASE("Designed gains step 1 m without overshoot and recover from an offset", "[reference_model][flight]") {
   const VehicleParams<double> vehicle = GENERATE(presets::crazyflie<double>(), presets::hummingbird<double>());
   const double rate = GENERATE(100.0, 500.0);
@@ -199,14 +220,14 @@ TEST_CASE("Designed gains step 1 m without overshoot and recover from an offset"
   INFO("step with the model: overshoot " << with.overshoot << " m, settled after " << with.settle_time
                                           << " s; without: " << without.overshoot << " m, " << without.settle_time << " s");
   REQUIRE(with.finite);
-  CHECK(with.overshoot < 12e-3);
+  CHECK(with.overshoot < 9e-3);
   CHECK(with.settle_time < 1.5);
   CHECK(without.overshoot > 0.1);  // what the model removes: the integral surfaces' overshoot
   const Recovery r = fly_recovery(vehicle, rate, true);
   const Recovery r_without = fly_recovery(vehicle, rate, false);
   INFO("recovery RMS after 5 s: " << r.rms_after_5s << " m with the model, " << r_without.rms_after_5s << " without");
   REQUIRE(r.finite);
-  CHECK(r.rms_after_5s < 0.4e-3);
+  CHECK(r.rms_after_5s < 0.35e-3);
   CHECK(r.rms_after_5s < 0.4 * r_without.rms_after_5s);
 }
 
@@ -222,4 +243,23 @@ TEST_CASE("In float the model and the designed controller stay finite and bounde
     REQUIRE(all_finite(model.position()));
     REQUIRE(model.acceleration().norm() <= p.max_accel * 1.0001f);
   }
+}
+
+// Measured (RMS over t > 5 s, 100 Hz / 500 Hz): drag as modelled 3.5 / 3.9 mm (Crazyflie) and
+// 3.7 / 3.9 mm (0.68 kg); no drag, and the controller told so, 1.7 / 1.5 and 1.7 / 1.5 mm; the
+// plant's drag twice the model's 8.7 / 9.1 and 9.1 / 9.1 mm. Without the lead, the feed-forward
+// and the adaptation (the design before them) the three were 4.5, 31 and 28 mm on the Crazyflie.
+TEST_CASE("Rotor drag is compensated for what it is: the circle with it, without it, and with twice of it",
+          "[reference_model][drag][flight]") {
+  const VehicleParams<double> vehicle = GENERATE(presets::crazyflie<double>(), presets::hummingbird<double>());
+  const double rate = GENERATE(100.0, 500.0);
+  VehicleParams<double> without_drag = vehicle;
+  without_drag.rotor.rotor_drag_coeff = 0;
+  const double modelled = circle_rms(vehicle, rate, 1), none = circle_rms(without_drag, rate, 1),
+               doubled = circle_rms(vehicle, rate, 2);
+  INFO("mass " << vehicle.mass << " kg, " << rate << " Hz: drag as modelled " << modelled << " m, none " << none
+               << " m, twice " << doubled << " m");
+  CHECK(modelled < 6e-3);
+  CHECK(none < 3.5e-3);
+  CHECK(doubled < 10e-3);
 }

@@ -217,6 +217,9 @@ void to_c(const SmcConfig<Scalar>& s, typename CTypes<Scalar>::Config& c) {
   c.reference_bandwidth = s.reference_model.bandwidth;
   c.reference_max_accel = s.reference_model.max_accel;
   c.reference_max_speed = s.reference_model.max_speed;
+  c.reference_lead_time = s.reference_model.lead_time;
+  c.drag_adaptation_gain = s.drag_adaptation_gain;
+  c.max_drag_adaptation = s.max_drag_adaptation;
 }
 
 template <class Scalar>
@@ -246,6 +249,9 @@ bool from_c(const typename CTypes<Scalar>::Config& c, SmcConfig<Scalar>& s) {
   s.reference_model.bandwidth = c.reference_bandwidth;
   s.reference_model.max_accel = c.reference_max_accel;
   s.reference_model.max_speed = c.reference_max_speed;
+  s.reference_model.lead_time = c.reference_lead_time;
+  s.drag_adaptation_gain = c.drag_adaptation_gain;
+  s.max_drag_adaptation = c.max_drag_adaptation;
   return enum_of(c.switching, 3, g.switching) && enum_of(c.extraction, 2, s.extraction) &&
          enum_of(c.angle_derivatives, 2, s.angle_derivatives);
 }

@@ -357,6 +357,8 @@ const Option kOptions[] = {
     row<Vector<Field<&S::disturbance_torque>, 3>>("disturbance-torque", "plant", "disturbance_torque", "TX,TY,TZ", "N m",
                                                   &kTorque, "constant external torque, body frame (rigid plant)"),
     row<Number<Field<&S::mass_error>>>("mass-error", "plant", "mass_error", "NUM", "", &kMismatch, "plant mass = vehicle mass x (1 + this)"),
+    row<Number<Field<&S::rotor_drag_error>>>("rotor-drag-error", "plant", "rotor_drag_error", "NUM", "", &kMismatch,
+                                             "plant rotor drag coefficient = vehicle's x (1 + this)"),
     row<Number<Field<&S::inertia_error>>>("inertia-error", "plant", "inertia_error", "NUM", "", &kMismatch,
                                           "plant inertia = vehicle inertia x (1 + this)"),
     // vehicle (the controller's model; the plant's before mismatch)
@@ -380,6 +382,10 @@ const Option kOptions[] = {
                                                                "KX,KY,KZ", "N s/m", &ranges::translational_drag, "Kft"),
     row<Number<RotorField<&Rotor::thrust_coeff>>>("kf", "vehicle", "thrust_coeff", "NUM", "N s^2", &ranges::thrust_coeff, "thrust coefficient"),
     row<Number<RotorField<&Rotor::drag_coeff>>>("kd", "vehicle", "drag_coeff", "NUM", "N m s^2", &ranges::drag_coeff, "rotor drag coefficient"),
+    row<Number<RotorField<&Rotor::rotor_drag_coeff>>>("rotor-drag-coeff", "vehicle", "rotor_drag_coeff", "NUM", "N s^2/m",
+                                                     &ranges::rotor_drag_coeff, "rotor H-force coefficient c_h"),
+    row<Number<RotorField<&Rotor::inflow_coeff>>>("inflow-coeff", "vehicle", "inflow_coeff", "NUM", "N s^2/m",
+                                                 &ranges::inflow_coeff, "rotor inflow coefficient c_z"),
     row<Number<RotorField<&Rotor::rotor_inertia>>>("jr", "vehicle", "rotor_inertia", "NUM", "kg m^2", &ranges::rotor_inertia, "rotor inertia"),
     row<Number<RotorField<&Rotor::motor_gain>>>("motor-gain", "vehicle", "motor_gain", "NUM", "rad/s^2/V", &ranges::motor_gain, "b of eq. (14)"),
     row<Number<RotorField<&Rotor::friction_const>>>("beta0", "vehicle", "friction_const", "NUM", "rad/s^2", &ranges::friction_const,
@@ -437,6 +443,15 @@ const Option kOptions[] = {
     row<Number<Field<&S::controller, &SmcConfig<double>::reference_model, &ReferenceModelParams<double>::max_speed>>>(
         "reference-max-speed", "controller", "reference_max_speed", "NUM", "m/s", &ranges::reference_max_speed,
         "position reference model: bound on the velocity it adds"),
+    row<Number<Field<&S::controller, &SmcConfig<double>::reference_model, &ReferenceModelParams<double>::lead_time>>>(
+        "reference-lead", "controller", "reference_lead_time", "NUM", "s", &ranges::reference_lead_time,
+        "position reference model: the setpoint's acceleration given this far ahead"),
+    row<Number<Field<&S::controller, &SmcConfig<double>::drag_adaptation_gain>>>(
+        "drag-adaptation-gain", "controller", "drag_adaptation_gain", "NUM", "1/m^2", &ranges::drag_adaptation_gain,
+        "gamma of the horizontal drag adaptation (0: off)"),
+    row<Number<Field<&S::controller, &SmcConfig<double>::max_drag_adaptation>>>(
+        "max-drag-adaptation", "controller", "max_drag_adaptation", "NUM", "1/s", &ranges::max_drag_adaptation,
+        "bound on the learnt drag rate"),
     // measurement noise
     row<Number<Field<&S::noise_attitude>>>("noise-attitude", "noise", "attitude", "NUM", "rad", &kNoiseAngle,
                                            "std dev on measured psi, theta, phi (paper Fig. 7)"),

@@ -71,6 +71,7 @@ struct SimOptions {
   Vec3 wind_force = Vec3::Zero();
   Vec3 disturbance_torque = Vec3::Zero();
   double mass_error = 0, inertia_error = 0;
+  double rotor_drag_error = 0;  // plant rotor_drag_coeff = vehicle's x (1 + this)
   // output
   std::string out;                    // empty: quad_sim_<traj>.csv
   std::int64_t log_every = 1;

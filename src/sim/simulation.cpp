@@ -11,6 +11,7 @@ VehicleParams<double> plant_vehicle(const SimOptions& o) {
   VehicleParams<double> v = o.vehicle;
   v.mass *= 1 + o.mass_error;
   v.inertia *= 1 + o.inertia_error;
+  v.rotor.rotor_drag_coeff *= 1 + o.rotor_drag_error;
   return v;
 }
 

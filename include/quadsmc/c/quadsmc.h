@@ -105,8 +105,8 @@ extern "C" {
 #define QUADSMC_CONVERSION_ATTITUDE_SINGULAR (1u << 1)  /* pitch within 1e-3 rad of +-90 degrees */
 
 /* Storage sizes (bytes), checked against the C++ types when quadsmc_c.cpp compiles. */
-#define QUADSMC_CONTROLLER_F_SIZE 1536
-#define QUADSMC_CONTROLLER_D_SIZE 3072
+#define QUADSMC_CONTROLLER_F_SIZE 1664
+#define QUADSMC_CONTROLLER_D_SIZE 3328
 
 #define QUADSMC_C_TYPES(S, T, SIZE)                                                                     \
   typedef struct {                                                                                      \
@@ -164,6 +164,9 @@ extern "C" {
     T reference_bandwidth;     /* rad/s */                                                              \
     T reference_max_accel;     /* m/s^2 */                                                              \
     T reference_max_speed;     /* m/s */                                                                \
+    T reference_lead_time;     /* s */                                                                  \
+    T drag_adaptation_gain;    /* 1/m^2; 0: off */                                                      \
+    T max_drag_adaptation;     /* 1/s */                                                                \
   } quadsmc_config_##S;                                                                                 \
   typedef struct {                                                                                      \
     T position[3];             /* world frame (m) */                                                   \

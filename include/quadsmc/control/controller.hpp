@@ -47,6 +47,8 @@ class SlidingModeController {
     reference_model_.reset();
     have_setpoint_ = false;
     integral_.setZero();
+    drag_estimate_ = Scalar(0);
+    surface_mean_[0] = surface_mean_[1] = Scalar(0);
     integrate_ = true;
   }
 
@@ -213,6 +215,7 @@ class SlidingModeController {
       accel[0] += drag_feedforward_ * sp.velocity[0];
       accel[1] += drag_feedforward_ * sp.velocity[1];
     }
+    if (config_.drag_adaptation_gain > Scalar(0)) adapt_drag(accel, sp, out.surface, context);
     accel[2] += vehicle_.gravity;
     if (!(accel[2] >= config_.limits.min_vertical_accel)) {
       accel[2] = config_.limits.min_vertical_accel;
@@ -228,6 +231,23 @@ class SlidingModeController {
       status |= status_tilt_limited;
     }
     return accel;
+  }
+
+  // The drag rate the model lacks, theta, learnt along the reference velocity: with
+  // S' = -K(S) - (theta - d) v_d the law theta' = gamma S . v_d makes S^2/2 + (theta - d)^2/(2 gamma)
+  // decrease (Slotine and Li, Applied Nonlinear Control, ch. 8). Held while the integrals are.
+  void adapt_drag(Vector3<Scalar>& accel, const Setpoint<Scalar>& sp, const Vector6<Scalar>& surface,
+                  const LawContext& context) {
+    accel[0] += drag_estimate_ * sp.velocity[0];
+    accel[1] += drag_estimate_ * sp.velocity[1];
+    if (!(integrate_ && context.dt_valid) || reference_joining_[0] || reference_joining_[1]) return;
+    // a steady offset (wind, a held position error) is the integrals' to remove: theta learns
+    // from S less its mean over about 2 s
+    const Scalar follow = context.dt / (Scalar(2) + context.dt);
+    for (int i = 0; i < 2; ++i) surface_mean_[i] += (surface[i] - surface_mean_[i]) * follow;
+    const Scalar rate = config_.drag_adaptation_gain * ((surface[0] - surface_mean_[0]) * sp.velocity[0] +
+                                                        (surface[1] - surface_mean_[1]) * sp.velocity[1]);
+    drag_estimate_ = clamp_abs(drag_estimate_ + rate * context.dt, config_.max_drag_adaptation);
   }
 
   // The z integral's share of U_z, k sat(lambda_I I_z / Phi) (its steady contribution), is read as
@@ -405,6 +425,8 @@ class SlidingModeController {
   bool reference_joining_[Channel::count] = {false, false, false, false, false, false};  // the held setpoint with the reference model's position, velocity, acceleration
   bool have_setpoint_ = false;
   Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
+  Scalar drag_estimate_ = Scalar(0);  // theta, the learnt drag rate (1/s)
+  Scalar surface_mean_[2] = {Scalar(0), Scalar(0)};  // S_x, S_y averaged over about 2 s (m/s)
   bool integrate_ = true;
 };
 

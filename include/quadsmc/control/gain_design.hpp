@@ -5,10 +5,12 @@
 // real poles. The design places them per loop, slowest outside:
 //   motor      w_m = 1/tau (first order), eq. (14) linearised at hover (DC), infinite (ideal)
 //   attitude   w_a = min(w_m / 2, pi f_c / 10): lambda = w_a, k/Phi = 2 w_a
-//   filter     min(2 w_a, w_m, 5 w_p)
+//   filter     min(2 w_a, w_m, 5 w_p), its lag 2/w_f led on the setpoint's acceleration
 //   position   w_p = min(w_a / 2.33, 5.7 / b_max): lambda = k/Phi = w_p, lambda_I = w_p^2 / 4
 //   yaw        w_y = min(w_a, sqrt(k_y)), k_y = 0.3 of the airframe's yaw authority
-//   reference  w_r = 2 w_p, A = 0.45 g tan(max_tilt), V = 2 A / w_r (reference_model.hpp)
+//   reference  w_r = 2 w_p, A = 0.45 g tan(max_tilt), V = 2 A / w_r, T_lead = 2 / w_f
+//   drag       the rotors' drag at the reference velocity fed forward (rotor_drag_feedforward);
+//              the rest learnt with gamma = 1/m^2, |theta| <= max(0.5, 2 x the modelled rate) 1/s
 // b_max = 1 / (1 - mass budget) is the largest gain a mass error gives the position loop.
 #pragma once
 
@@ -86,6 +88,7 @@ constexpr double switching_margin = 1.5;       ///< k >= 1.5 x the matched uncer
 constexpr double hover_authority_fraction = 0.5;  ///< k_theta, k_phi <= half the hover authority
 constexpr double reference_position_ratio = 2.0;  ///< reference model w_r = 2 w_p
 constexpr double reference_tilt_share = 0.45;     ///< A = 0.45 g tan(max_tilt)
+constexpr double drag_adaptation_gain = 1.0;      ///< gamma (1/m^2)
 }  // namespace design
 
 /// Largest matched acceleration the position laws must reject (m/s^2): the thrust error of a
@@ -215,12 +218,15 @@ SmcConfig<Scalar> design_config(const VehicleParams<Scalar>& v, const DesignSpec
     g.boundary_layer[i] = attitude_k / (Scalar(2) * attitude);
   }
   g.switching = SwitchingFunction::saturation;
-  // 2 w_a, below the motor bandwidth, and at most 5 w_p: there its lag at the path's frequencies
-  // offsets the rotors' unmodelled drag (docs/gain-design.md)
+  // 2 w_a, below the motor bandwidth, at most 5 w_p (faster, the 0.68 kg preset at mass -50 %
+  // and 100 Hz diverges): the filter smooths the desired tilt for its derivatives; its lag is led
+  // on the setpoint's acceleration (reference model) and the rotors' drag is fed forward, each for
+  // what it is (docs/gain-design.md)
   Scalar filter = Scalar(design::filter_ratio) * attitude;
   filter = motor < filter ? motor : filter;
-  const Scalar drag_matched = Scalar(design::filter_position_ratio) * position;
-  g.command_filter_frequency = drag_matched < filter ? drag_matched : filter;
+  const Scalar position_limited = Scalar(design::filter_position_ratio) * position;
+  g.command_filter_frequency = position_limited < filter ? position_limited : filter;
+  c.rotor_drag_feedforward = true;
   c.limits.max_integral_accel = Scalar(1.3) * (spec.budget.mass / (Scalar(1) - spec.budget.mass) * v.gravity) + Scalar(0.5);
   // the approach to a new setpoint: twice the position loop's speed, with under half the
   // horizontal acceleration of the tilt limit, the rest left to the laws and the setpoint's own
@@ -228,6 +234,11 @@ SmcConfig<Scalar> design_config(const VehicleParams<Scalar>& v, const DesignSpec
   r.bandwidth = Scalar(design::reference_position_ratio) * position;
   r.max_accel = Scalar(design::reference_tilt_share) * v.gravity * std::tan(c.limits.max_tilt);
   r.max_speed = Scalar(2) * r.max_accel / r.bandwidth;  // (w_r/2) V = A: its braking stays within A
+  r.lead_time = Scalar(2) / g.command_filter_frequency;  // the filter's low-frequency lag
+  // the drag the model lacks, learnt along the path (controller.hpp, adapt_drag)
+  const Scalar modelled_drag_rate = Scalar(4) * v.rotor.rotor_drag_coeff * hover_rotor_speed(v) / v.mass;
+  c.drag_adaptation_gain = Scalar(design::drag_adaptation_gain);
+  c.max_drag_adaptation = Scalar(2) * modelled_drag_rate > Scalar(0.5) ? Scalar(2) * modelled_drag_rate : Scalar(0.5);
   return c;
 }
 

@@ -21,10 +21,13 @@ struct ReferenceModelParams {
   Scalar max_accel = Scalar(3);
   /// V: bound on |velocity the model adds to the setpoint's| (m/s).
   Scalar max_speed = Scalar(1.2);
+  /// T_lead: the setpoint's acceleration is given T_lead ahead, a_d + T_lead j_d with j_d its
+  /// rate between ticks, to offset the lag from the acceleration command to the vehicle's (s).
+  Scalar lead_time = Scalar(0);
 
   template <class Other>
   ReferenceModelParams<Other> cast() const {
-    return {Other(bandwidth), Other(max_accel), Other(max_speed)};
+    return {Other(bandwidth), Other(max_accel), Other(max_speed), Other(lead_time)};
   }
 };
 
@@ -58,6 +61,7 @@ class PositionReferenceModel {
       velocity_ = velocity;
       added_accel_.setZero();
       target_accel_ = target_accel;
+      lead_.setZero();
       started_ = true;
     } else if (dt_valid) {
       // over the step: the added acceleration held, the setpoint's taken linear between its two
@@ -66,6 +70,7 @@ class PositionReferenceModel {
       position_ += velocity_ * dt +
                    (added_accel_ + (target_accel_ * Scalar(2) + target_accel) * (Scalar(1) / Scalar(3))) * half_dt_squared;
       velocity_ += (added_accel_ + (target_accel_ + target_accel) * Scalar(0.5)) * dt;
+      lead_ = limit_norm((target_accel - target_accel_) * (p.lead_time / dt), p.max_accel);
       target_accel_ = target_accel;
     }
     const Scalar w = p.bandwidth;
@@ -75,7 +80,7 @@ class PositionReferenceModel {
     const Scalar joined = Scalar(joined_fraction) * p.max_accel;
     for (int i = 0; i < 3; ++i) joining_[i] = std::fabs(added_accel[i]) > joined;
     added_accel_ = added_accel;
-    accel_ = target_accel + added_accel;
+    accel_ = target_accel + added_accel + lead_;
   }
 
   /// The reference (inertial frame): m, m/s, m/s^2.
@@ -97,6 +102,7 @@ class PositionReferenceModel {
   Vector3<Scalar> position_ = Vector3<Scalar>::Zero(), velocity_ = Vector3<Scalar>::Zero(),
                   accel_ = Vector3<Scalar>::Zero();
   Vector3<Scalar> added_accel_ = Vector3<Scalar>::Zero(), target_accel_ = Vector3<Scalar>::Zero();  // of the last tick
+  Vector3<Scalar> lead_ = Vector3<Scalar>::Zero();  // T_lead j_d, at most A
   bool started_ = false;
   bool joining_[3] = {false, false, false};
 };

@@ -95,12 +95,18 @@ struct SmcConfig {
   /// (reference_model.hpp). Off (bandwidth 0) by default and in the paper's presets; designed
   /// from the vehicle in design_config().
   ReferenceModelParams<Scalar> reference_model;
+  /// gamma of the horizontal drag adaptation (1/m^2): a drag rate theta (1/s) learnt as
+  /// theta' = gamma (S_x v_d,x + S_y v_d,y), theta v_d added to u_x, u_y (docs/gain-design.md,
+  /// "Drag adaptation"). 0: off.
+  Scalar drag_adaptation_gain = Scalar(0);
+  /// |theta| at most this (1/s).
+  Scalar max_drag_adaptation = Scalar(1);
 
   template <class Other>
   SmcConfig<Other> cast() const {
     return {gains.template cast<Other>(), limits.template cast<Other>(), extraction, angle_derivatives,
             rotor_drag_feedforward, command_filter_lead, integral_thrust_scaling,
-            reference_model.template cast<Other>()};
+            reference_model.template cast<Other>(), Other(drag_adaptation_gain), Other(max_drag_adaptation)};
   }
 };
 
@@ -122,7 +128,9 @@ constexpr Range max_position = positive(1e7), max_speed = positive(1e5), max_ang
                 max_rate = positive(1e5);
 // reference model
 constexpr Range reference_bandwidth = non_negative(1e4), reference_max_accel = positive(1e4),
-                reference_max_speed = positive(1e4);
+                reference_max_speed = positive(1e4), reference_lead_time = non_negative(10);
+// drag adaptation
+constexpr Range drag_adaptation_gain = non_negative(1e3), max_drag_adaptation = non_negative(1e3);
 }  // namespace ranges
 
 /// Names the first invalid gain, or nullptr.
@@ -174,6 +182,7 @@ const char* validate(const ReferenceModelParams<Scalar>& r) {
   if (!ranges::reference_bandwidth.contains(r.bandwidth)) return "reference_model.bandwidth must be in [0, 1e4] rad/s";
   if (!ranges::reference_max_accel.contains(r.max_accel)) return "reference_model.max_accel must be in (0, 1e4] m/s^2";
   if (!ranges::reference_max_speed.contains(r.max_speed)) return "reference_model.max_speed must be in (0, 1e4] m/s";
+  if (!ranges::reference_lead_time.contains(r.lead_time)) return "reference_model.lead_time must be in [0, 10] s";
   return nullptr;
 }
 
@@ -182,6 +191,8 @@ template <class Scalar>
 const char* validate(const SmcConfig<Scalar>& c) {
   if (const char* error = validate(c.gains)) return error;
   if (const char* error = validate(c.reference_model)) return error;
+  if (!ranges::drag_adaptation_gain.contains(c.drag_adaptation_gain)) return "drag_adaptation_gain must be in [0, 1e3] 1/m^2";
+  if (!ranges::max_drag_adaptation.contains(c.max_drag_adaptation)) return "max_drag_adaptation must be in [0, 1e3] 1/s";
   return validate(c.limits);
 }
 
