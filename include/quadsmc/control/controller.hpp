@@ -86,6 +86,9 @@ class SlidingModeController {
           (!has_integral_ || all_finite(integral_)))) {
       integral_.setZero();
       command_filter_.reset();
+      reference_model_.reset();
+      drag_estimate_ = Scalar(0);
+      surface_mean_[0] = surface_mean_[1] = Scalar(0);
       return safe_output(out, status | status_internal_nonfinite);
     }
     drive_rotors(out, thrust, torque, status, measured_rotor_speed);
@@ -168,8 +171,8 @@ class SlidingModeController {
   }
 
   // The setpoint the position laws track: through the reference model when it is on
-  // (reference_model.hpp), else the held setpoint itself. Not inlined: its frame is not held
-  // through the rest of the update (the firmware's stack budget, docs/firmware.md).
+  // (reference_model.hpp), else the held setpoint itself. shape() is not inlined, so that its
+  // frame is not held through the rest of the update (the firmware's stack budget, docs/firmware.md).
   const Setpoint<Scalar>& shaped_setpoint(const Setpoint<Scalar>& held, const BodyState<Scalar>& state,
                                           const LawContext& context) {
     if (!has_reference_model_) return held;
@@ -235,7 +238,8 @@ class SlidingModeController {
 
   // The drag rate the model lacks, theta, learnt along the reference velocity: with
   // S' = -K(S) - (theta - d) v_d the law theta' = gamma S . v_d makes S^2/2 + (theta - d)^2/(2 gamma)
-  // decrease (Slotine and Li, Applied Nonlinear Control, ch. 8). Held while the integrals are.
+  // decrease (Slotine and Li, Applied Nonlinear Control, ch. 8); here S less its mean, whose steady
+  // part the integrals remove (docs/gain-design.md). Held while the integrals are.
   void adapt_drag(Vector3<Scalar>& accel, const Setpoint<Scalar>& sp, const Vector6<Scalar>& surface,
                   const LawContext& context) {
     accel[0] += drag_estimate_ * sp.velocity[0];
@@ -420,9 +424,9 @@ class SlidingModeController {
   CommandFilter<Scalar, 2> command_filter_;  // desired pitch, roll
   PositionReferenceModel<Scalar> reference_model_;
   Setpoint<Scalar> setpoint_;
-  Setpoint<Scalar> shaped_;
+  Setpoint<Scalar> shaped_;  // the held setpoint with the reference model's position, velocity, acceleration
   // per channel: the reference model's joining(axis) at this update (x, y, z; never the angles)
-  bool reference_joining_[Channel::count] = {false, false, false, false, false, false};  // the held setpoint with the reference model's position, velocity, acceleration
+  bool reference_joining_[Channel::count] = {false, false, false, false, false, false};
   bool have_setpoint_ = false;
   Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
   Scalar drag_estimate_ = Scalar(0);  // theta, the learnt drag rate (1/s)
