@@ -9,6 +9,23 @@
 
 namespace quadsmc_test {
 
+/// design_config() of the vehicle at this control rate, with the default budget.
+inline quadsmc::SmcConfig<double> designed_config(const quadsmc::VehicleParams<double>& v, double control_rate) {
+  quadsmc::DesignSpec<double> spec;
+  spec.control_rate = control_rate;
+  return quadsmc::design_config(v, spec);
+}
+
+/// The vehicle on the rigid-body plant with first-order motors (rotor drag and inflow as the
+/// vehicle has them): the plant the designed configurations are measured on.
+inline quadsmc::PlantConfig<double> rigid_first_order_plant(const quadsmc::VehicleParams<double>& v) {
+  quadsmc::PlantConfig<double> pc;
+  pc.vehicle = v;
+  pc.model = quadsmc::PlantModel::rigid_body;
+  pc.rotors = quadsmc::RotorModel::first_order;
+  return pc;
+}
+
 /// Bit-for-bit equality of two floating-point values (what == means in these tests, without
 /// tripping -Wfloat-equal; -0.0 and 0.0 differ, NaN equals the same NaN).
 template <class Scalar>

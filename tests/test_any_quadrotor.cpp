@@ -6,6 +6,8 @@
 
 #include <quadsmc/quadsmc.hpp>
 
+#include "support.hpp"
+
 using namespace quadsmc;
 
 namespace {
@@ -36,15 +38,10 @@ struct CircleFlight {
 // 1 m circle at 0.2 Hz (1.26 m/s), 25 s from hover at the circle's start.
 CircleFlight fly_circle(const VehicleParams<double>& v, double control_rate, double mass_error = 0,
                         double inertia_error = 0) {
-  DesignSpec<double> spec;
-  spec.control_rate = control_rate;
-  const SmcConfig<double> config = design_config(v, spec);
-  PlantConfig<double> pc;
-  pc.vehicle = v;
+  const SmcConfig<double> config = quadsmc_test::designed_config(v, control_rate);
+  PlantConfig<double> pc = quadsmc_test::rigid_first_order_plant(v);
   pc.vehicle.mass *= 1 + mass_error;
   pc.vehicle.inertia *= 1 + inertia_error;
-  pc.model = PlantModel::rigid_body;
-  pc.rotors = RotorModel::first_order;
   Plant<double> plant(pc);
   SlidingModeController<double> controller(v, config);
   REQUIRE(controller.config_error() == nullptr);

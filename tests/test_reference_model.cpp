@@ -8,6 +8,8 @@
 
 #include <quadsmc/quadsmc.hpp>
 
+#include "support.hpp"
+
 using namespace quadsmc;
 
 namespace {
@@ -39,15 +41,10 @@ struct Recovery {
 template <class Observe>
 void fly(const VehicleParams<double>& v, double control_rate, bool reference_model, const Reference<double>& ref,
          const PlantState<double>& initial, double duration, Observe&& observe, double plant_drag_scale = 1) {
-  DesignSpec<double> spec;
-  spec.control_rate = control_rate;
-  SmcConfig<double> config = design_config(v, spec);
+  SmcConfig<double> config = quadsmc_test::designed_config(v, control_rate);
   if (!reference_model) config.reference_model.bandwidth = 0;
-  PlantConfig<double> pc;
-  pc.vehicle = v;
+  PlantConfig<double> pc = quadsmc_test::rigid_first_order_plant(v);
   pc.vehicle.rotor.rotor_drag_coeff *= plant_drag_scale;
-  pc.model = PlantModel::rigid_body;
-  pc.rotors = RotorModel::first_order;
   Plant<double> plant(pc);
   SlidingModeController<double> controller(v, config);
   REQUIRE(controller.config_error() == nullptr);

@@ -36,7 +36,8 @@ struct ReferenceModelParams {
 /// offset from the setpoint obeys e'' + 2 w_r e' + w_r^2 e = 0 for any setpoint path, so it joins
 /// a moving setpoint with no lasting error. The bounds hold the added velocity below V and the
 /// added acceleration below A; approaching a still target the velocity loop brakes along
-/// v = (w_r/2) e, which does not overshoot while A >= (w_r/2) V.
+/// v = (w_r/2) e, which does not overshoot while A >= (w_r/2) V. The acceleration it gives the
+/// laws also carries the lead T_lead j_d (bounded by A), which its own state does not integrate.
 template <class Scalar>
 class PositionReferenceModel {
  public:
@@ -50,12 +51,10 @@ class PositionReferenceModel {
   /// the previous update, over which the model's state advances with the acceleration it gave
   /// then; with dt_valid false it is held. The first update after reset() starts at `position`
   /// and `velocity` (the vehicle's).
-  QUADSMC_ALWAYS_INLINE void update(const ReferenceModelParams<Scalar>& p,
-                                                         const Vector3<Scalar>& target_position,
-                                                         const Vector3<Scalar>& target_velocity,
-                                                         const Vector3<Scalar>& target_accel,
-                                                         const Vector3<Scalar>& position, const Vector3<Scalar>& velocity,
-                                                         Scalar dt, bool dt_valid) {
+  QUADSMC_ALWAYS_INLINE void update(const ReferenceModelParams<Scalar>& p, const Vector3<Scalar>& target_position,
+                                    const Vector3<Scalar>& target_velocity, const Vector3<Scalar>& target_accel,
+                                    const Vector3<Scalar>& position, const Vector3<Scalar>& velocity, Scalar dt,
+                                    bool dt_valid) {
     if (!started_) {
       position_ = position;
       velocity_ = velocity;
