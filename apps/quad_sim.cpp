@@ -45,25 +45,6 @@ RunFigureLabels figure_labels(const SimOptions& o) {
 
 constexpr int kExitDone = 0, kExitError = 1, kExitUsage = 2, kExitDiverged = 3;
 
-std::string shell_quote(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_=.,/:+") ==
-                        std::string::npos) {
-    return s;
-  }
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// The command as the provenance records it: --resume says how it ran, not what it flew.
-std::string recorded_command(const std::vector<std::string>& args) {
-  std::string line = "quad_sim";
-  for (const std::string& a : args) {
-    if (a != "--resume" && a.rfind("--resume=", 0) != 0) line += " " + shell_quote(a);
-  }
-  return line;
-}
-
 // "dir/name.csv" -> "dir/name.FAILED.csv"; other names get ".FAILED" appended.
 std::string failed_name(const std::string& path) {
   const std::string ext = ".csv";
@@ -80,14 +61,7 @@ void write_lines(std::FILE* f, const std::vector<std::string>& lines) {
 // Batch mode: one row per flight, written in flight order as flights finish (a killed batch
 // keeps them, and --resume completes it), then the summary and the throughput on stderr.
 int run_batch_mode(const SimOptions& options, const std::string& command_line) {
-  BatchSpec spec;
-  spec.base = options;
-  spec.flights = options.batch_flights;
-  spec.threads = static_cast<unsigned>(options.threads);
-  spec.mass_error_sigma = options.mc_mass_error;
-  spec.inertia_error_sigma = options.mc_inertia_error;
-  spec.wind_sigma = options.mc_wind;
-  spec.kernels = engine_kernels(options.engine);  // before any file is opened: an --engine it lacks is refused
+  const BatchSpec spec = batch_spec(options);  // before any file is opened: an --engine it lacks is refused
   const std::vector<std::string> header = provenance_header(options, command_line);
   OutputFile output;
   ResumedBatch resumed;
@@ -148,21 +122,14 @@ int run_flight(const SimOptions& options, const std::string& command_line) {
   OutputFile output;
   if (!options.no_output) output.open(default_output_path(options), "--out");
   std::FILE* const csv = output.file();
+  RunResult result;
   if (csv != nullptr) {
-    write_lines(csv, provenance_header(options, command_line));
-    const auto& columns = csv_columns();
-    for (std::size_t i = 0; i < columns.size(); ++i) std::fprintf(csv, "%s%s", i ? "," : "", columns[i].c_str());
-    std::fputc('\n', csv);
+    result = write_flight_csv(options, command_line, csv);
+  } else {
+    result = run_simulation(options, nullptr);
   }
-  const RunResult result = run_simulation(options, csv);
   std::fputs(summary_text(options, result).c_str(), stderr);
   if (csv != nullptr) {
-    // The last line says the file is complete (or not): a reader can check it.
-    if (result.diverged) {
-      std::fprintf(csv, "# FAILED at t = %s s: %s\n", format_number(result.failure_time).c_str(), result.failure.c_str());
-    } else {
-      std::fprintf(csv, "# complete: %lld rows\n", static_cast<long long>(result.summary.rows));
-    }
     const bool replaced = output.is_replaced_atomically();
     const std::string final_path = result.diverged && replaced ? failed_name(output.target()) : output.target();
     output.commit(final_path);

@@ -387,14 +387,7 @@ void update(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Sca
   sp.yaw = setpoint->yaw;
   sp.yaw_rate = setpoint->yaw_rate;
   sp.yaw_accel = setpoint->yaw_accel;
-  if (frames == FrameConvention::ned_frd) {  // NED world to ENU; yaw from north, clockwise, to from east
-    sp.position = detail::swap_world(sp.position);
-    sp.velocity = detail::swap_world(sp.velocity);
-    sp.acceleration = detail::swap_world(sp.acceleration);
-    sp.yaw = Scalar(0.5) * pi<Scalar>() - sp.yaw;
-    sp.yaw_rate = -sp.yaw_rate;
-    sp.yaw_accel = -sp.yaw_accel;
-  }
+  setpoint_from_host(sp, frames);  // NED world to ENU, yaw from north to from east
   instance->measured = vector_of(state->rotor_speed);
   ControlOutput<Scalar>& out = instance->output;
   QUADSMC_C_PROFILE(quadsmc_c_profile_begin());

@@ -28,6 +28,18 @@ SimOptions batch_flight_options(const BatchSpec& spec, std::int64_t index, Fligh
   return o;
 }
 
+BatchSpec batch_spec(const SimOptions& options) {
+  BatchSpec spec;
+  spec.base = options;
+  spec.flights = options.batch_flights;
+  spec.threads = static_cast<unsigned>(options.threads);
+  spec.mass_error_sigma = options.mc_mass_error;
+  spec.inertia_error_sigma = options.mc_inertia_error;
+  spec.wind_sigma = options.mc_wind;
+  spec.kernels = engine_kernels(options.engine);
+  return spec;
+}
+
 std::int64_t run_batch(const BatchSpec& spec, std::int64_t first,
                        const std::function<void(const FlightOutcome&)>& finished) {
   std::atomic<std::int64_t> in_lanes{0};
@@ -35,6 +47,7 @@ std::int64_t run_batch(const BatchSpec& spec, std::int64_t first,
       first, spec.flights, spec.kernels.width(spec.base.precision), spec.threads,
       [&](std::int64_t begin, std::int64_t end) {
         std::vector<FlightOutcome> out;
+        if (spec.cancel != nullptr && spec.cancel->load()) return out;
         std::vector<SimOptions> options;
         for (std::int64_t i = begin; i < end; ++i) {
           out.emplace_back();

@@ -4,6 +4,7 @@
 // same whatever the thread count.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 
@@ -20,7 +21,12 @@ struct BatchSpec {
   double inertia_error_sigma = 0;   // ... of the relative inertia error
   double wind_sigma = 0;            // ... of each horizontal wind force component (N)
   EngineKernels kernels;             // engine_kernels(base.engine); none: one by one
+  const std::atomic<bool>* cancel = nullptr;  // when set and true: no further packet is flown
 };
+
+/// The batch the options describe (--batch, --threads, --mc-*, --engine). Throws UsageError for
+/// an --engine this processor lacks.
+BatchSpec batch_spec(const SimOptions& options);
 
 struct FlightOutcome {
   std::int64_t index = 0;
@@ -35,7 +41,8 @@ SimOptions batch_flight_options(const BatchSpec& spec, std::int64_t index, Fligh
 
 /// Flies flights first..spec.flights-1, in packets of the kernel's width, and hands each outcome
 /// to `finished` in flight order, as soon as it and every flight before it are done (one call at
-/// a time, from the workers). Returns how many flew in lanes.
+/// a time, from the workers). Returns how many flew in lanes. Once *spec.cancel is true the
+/// packets not yet started are skipped: the flights handed on are still 0, 1, ... in order.
 std::int64_t run_batch(const BatchSpec& spec, std::int64_t first,
                        const std::function<void(const FlightOutcome&)>& finished);
 

@@ -130,4 +130,39 @@ std::string summary_text(const SimOptions& o, const RunResult& r) {
   return t.str();
 }
 
+namespace {
+std::string shell_quote(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_=.,/:+") ==
+                        std::string::npos) {
+    return s;
+  }
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
+std::string recorded_command(const std::vector<std::string>& args) {
+  std::string line = "quad_sim";
+  for (const std::string& a : args) {
+    if (a != "--resume" && a.rfind("--resume=", 0) != 0) line += " " + shell_quote(a);
+  }
+  return line;
+}
+
+RunResult write_flight_csv(const SimOptions& o, const std::string& command_line, std::FILE* csv) {
+  check_scenario(o);
+  for (const std::string& line : provenance_header(o, command_line)) std::fprintf(csv, "%s\n", line.c_str());
+  const auto& columns = csv_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) std::fprintf(csv, "%s%s", i ? "," : "", columns[i].c_str());
+  std::fputc('\n', csv);
+  const RunResult result = run_simulation(o, csv);
+  if (result.diverged) {
+    std::fprintf(csv, "# FAILED at t = %s s: %s\n", format_number(result.failure_time).c_str(), result.failure.c_str());
+  } else {
+    std::fprintf(csv, "# complete: %lld rows\n", static_cast<long long>(result.summary.rows));
+  }
+  return result;
+}
+
 }  // namespace quadsmc::sim

@@ -40,4 +40,13 @@ std::vector<std::string> provenance_header(const SimOptions& o, const std::strin
 
 std::string summary_text(const SimOptions& o, const RunResult& r);
 
+/// "quad_sim ARGS" as the provenance records a command line, each argument quoted for a POSIX
+/// shell where it needs it; --resume is left out (it says how a batch ran, not what it flew).
+std::string recorded_command(const std::vector<std::string>& args);
+
+/// One flight's whole CSV, as quad_sim writes it: the provenance, the column line, the rows,
+/// and a last line that says the file is complete or where the flight failed. Throws
+/// UsageError for an invalid scenario, before anything is written.
+RunResult write_flight_csv(const SimOptions& o, const std::string& command_line, std::FILE* csv);
+
 }  // namespace quadsmc::sim

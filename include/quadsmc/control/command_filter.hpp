@@ -32,6 +32,12 @@ class CommandFilter {
   /// The next update starts the filters at rest on their targets.
   void reset() { started_ = false; }
 
+  /// A new natural frequency from the next step on; the filtered angles and rates are kept.
+  void set_frequency(Scalar natural_frequency) {
+    frequency_ = natural_frequency;
+    step_ = Scalar(-1);  // exp(-wn dt) worked out again at the next step
+  }
+
   /// The filters' outputs at this tick, then one step of dt towards `target`. With dt_valid
   /// false the filters are frozen: the same outputs, no step.
   QUADSMC_ALWAYS_INLINE void update(const Scalar (&target)[N], Scalar dt, bool dt_valid,

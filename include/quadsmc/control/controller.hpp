@@ -52,6 +52,31 @@ class SlidingModeController {
     integrate_ = true;
   }
 
+  /// A new configuration for the same vehicle, between two updates (gains changed in flight).
+  /// What the controller has built up goes on where it keeps its meaning: an integral keeps the
+  /// acceleration it gives, lambda_I int(e) (int(e) rescaled; a channel whose lambda_I becomes 0
+  /// forgets it), the command filter keeps its angles and rates, the reference model its path,
+  /// the learnt drag rate stays within the new bound. An invalid configuration is refused and
+  /// nothing changes. Returns what is wrong (the vehicle's or the configuration's), or nullptr.
+  const char* retune(const SmcConfig<Scalar>& config) noexcept {
+    if (const char* error = validate(vehicle_)) return error;
+    if (const char* error = validate(config)) return error;
+    const bool was_valid = config_error_ == nullptr;
+    for (int c = 0; c < Channel::count; ++c) {
+      const Scalar before = config_.gains.integral_gain[c], after = config.gains.integral_gain[c];
+      integral_[c] = before > Scalar(0) && after > Scalar(0) ? integral_[c] * (before / after) : Scalar(0);
+    }
+    drag_estimate_ = config.drag_adaptation_gain > Scalar(0)
+                         ? clamp(drag_estimate_, -config.max_drag_adaptation, config.max_drag_adaptation)
+                         : Scalar(0);
+    config_ = config;
+    config_error_ = nullptr;
+    command_filter_.set_frequency(config.gains.command_filter_frequency);
+    precompute();
+    if (!was_valid) reset();
+    return nullptr;
+  }
+
   /// One control tick. `dt` is the time since the previous update (s), used by the command
   /// filter. `measured_rotor_speed` (rad/s), when given, closes a rotor speed loop on the
   /// voltages; otherwise the voltages are the steady-state feed-forward of eq. (14).

@@ -1,7 +1,9 @@
 // quadsmc: the reference the controller tracks: x, y, z and yaw with their derivatives.
 #pragma once
 
+#include "quadsmc/core/math.hpp"
 #include "quadsmc/core/types.hpp"
+#include "quadsmc/model/estimator_state.hpp"
 
 namespace quadsmc {
 
@@ -21,5 +23,18 @@ struct Setpoint {
             Other(yaw), Other(yaw_rate), Other(yaw_accel)};
   }
 };
+
+/// A host's setpoint into quadsmc's ENU world, in place (docs/frames.md): in NED the vectors
+/// are swapped and the yaw, from north clockwise, becomes the heading from east counter-clockwise.
+template <class Scalar>
+void setpoint_from_host(Setpoint<Scalar>& sp, FrameConvention c) {
+  if (c != FrameConvention::ned_frd) return;
+  sp.position = detail::swap_world(sp.position);
+  sp.velocity = detail::swap_world(sp.velocity);
+  sp.acceleration = detail::swap_world(sp.acceleration);
+  sp.yaw = Scalar(0.5) * pi<Scalar>() - sp.yaw;
+  sp.yaw_rate = -sp.yaw_rate;
+  sp.yaw_accel = -sp.yaw_accel;
+}
 
 }  // namespace quadsmc
