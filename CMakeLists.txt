@@ -81,8 +81,20 @@ if(QUADSMC_TOP_LEVEL)
   endif()
 endif()
 
+# QUADSMC_BUILD_PYTHON=ON (pip install . sets it): the Python package's native core, which
+# links quad_sim's simulator library.
+option(QUADSMC_BUILD_PYTHON "Build the Python package's native module (needs nanobind)" OFF)
+if(QUADSMC_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  set(QUADSMC_BUILD_APPS ON)
+endif()
+
 if(QUADSMC_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+
+if(QUADSMC_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(QUADSMC_BUILD_TESTS)

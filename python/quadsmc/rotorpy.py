@@ -1,0 +1,168 @@
+"""quadsmc's controller with RotorPy's controller interface, built from RotorPy's vehicle dictionary.
+
+:class:`SMCControl` drops into ``rotorpy.environments.Environment`` in place of ``SE3Control``::
+
+    from rotorpy.vehicles.crazyflie_params import quad_params
+    from quadsmc.rotorpy import SMCControl
+    controller = SMCControl(quad_params, control_rate=100)
+
+The vehicle is read from the dictionary (``mass``, ``Ixx``.., ``rotor_pos``, ``rotor_directions``,
+``k_eta``, ``k_m``, ``k_d``, ``k_z``, ``tau_m``, ``rotor_speed_min``/``max``): the rotors become a
+custom airframe in RotorPy's own order, so ``cmd_motor_speeds`` is in that order. RotorPy's
+world is z up and its body x forward, z up (quadsmc's ENU/FLU); its quaternions are
+``[x, y, z, w]``. The time step is taken from RotorPy's clock (``t`` of successive updates). This
+module imports nothing of RotorPy's: any dictionary of that form will do.
+"""
+
+import math
+import warnings
+
+import numpy as np
+
+from . import Budget, Controller, Setpoint, design_config
+from ._core import Airframe, AirframeLayout, Rotor, RotorModel, Vehicle
+
+__all__ = ["SMCControl", "vehicle_from_rotorpy"]
+
+
+def vehicle_from_rotorpy(quad_params):
+    """A :class:`quadsmc.Vehicle` from a RotorPy parameter dictionary, rotors in its order.
+
+    RotorPy's ``rotor_directions`` give the sign of each rotor's reaction torque about the body z
+    axis (+1: counter-clockwise torque, so a clockwise rotor); quadsmc's spin is the rotor's own
+    sense (+1 counter-clockwise seen from above), so ``spin = -rotor_directions``. RotorPy's
+    quadratic parasitic drag (``c_D*``) has no place in quadsmc's linear body drag: the designed
+    controller feeds forward the rotor drag and learns the rest.
+    """
+    p = quad_params
+    missing = [k for k in ("mass", "Ixx", "Iyy", "Izz", "rotor_pos", "rotor_directions", "k_eta", "k_m",
+                           "tau_m", "rotor_speed_max") if k not in p]
+    if missing:
+        raise ValueError("quad_params: missing " + ", ".join(missing) + " (RotorPy's vehicle dictionary)")
+    if int(p.get("num_rotors", 4)) != 4 or len(p["rotor_pos"]) != 4:
+        raise ValueError("quad_params: quadsmc controls quadrotors: num_rotors and rotor_pos must give 4 rotors")
+    for key in ("Ixy", "Ixz", "Iyz"):
+        if float(p.get(key, 0.0)) != 0.0:
+            warnings.warn(f"quad_params: {key} = {p[key]} is not modelled (principal axes assumed)", UserWarning,
+                          stacklevel=3)
+    positions = [np.asarray(p["rotor_pos"][key], dtype=float).reshape(3) for key in p["rotor_pos"]]
+    directions = np.asarray(p["rotor_directions"], dtype=float).reshape(4)
+    heights = {float(r[2]) for r in positions}
+    if len(heights) != 1:
+        raise ValueError("quad_params: rotor_pos must put the four hubs at one height above the centre of mass")
+
+    rotor = Rotor()
+    rotor.model = RotorModel.first_order
+    rotor.thrust_coeff = float(p["k_eta"])
+    rotor.drag_coeff = float(p["k_m"])
+    rotor.rotor_inertia = 0.0
+    rotor.time_constant = float(p["tau_m"])
+    rotor.speed_min = float(p.get("rotor_speed_min", 0.0))
+    rotor.speed_max = float(p["rotor_speed_max"])
+    rotor.thrust_curve = 1.0
+    rotor.rotor_drag_coeff = float(p.get("k_d", 0.0))
+    rotor.inflow_coeff = float(p.get("k_z", 0.0))
+
+    frame = Airframe()
+    frame.layout = AirframeLayout.custom
+    frame.rotor_x = [r[0] for r in positions]
+    frame.rotor_y = [r[1] for r in positions]
+    frame.spin = -directions
+    frame.rotor_height = heights.pop()
+
+    vehicle = Vehicle.preset("crazyflie")  # every field is set below
+    vehicle.mass = float(p["mass"])
+    vehicle.gravity = 9.81  # RotorPy's
+    vehicle.inertia = [float(p["Ixx"]), float(p["Iyy"]), float(p["Izz"])]
+    vehicle.rotational_friction = [0.0, 0.0, 0.0]
+    vehicle.translational_drag = [0.0, 0.0, 0.0]
+    vehicle.arm_length = float(np.mean([math.hypot(r[0], r[1]) for r in positions]))
+    vehicle.rotor = rotor
+    vehicle.airframe = frame
+    vehicle.validate()
+    return vehicle
+
+
+def _quaternion_xyzw(yaw, pitch, roll):
+    """[x, y, z, w] of R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    return np.array([sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
+                     cr * cp * cy + sr * sp * sy])
+
+
+class SMCControl:
+    """quadsmc's designed sliding-mode controller behind RotorPy's controller interface.
+
+    Parameters
+    ----------
+    quad_params : dict
+        RotorPy's vehicle dictionary (``crazyflie_params.quad_params``, ``hummingbird_params``...).
+    control_rate : float
+        The rate RotorPy calls :meth:`update` at (its ``sim_rate``), Hz: the gains are designed for it.
+    budget : quadsmc.Budget, optional
+        Model errors and wind the gains must tolerate (quadsmc's defaults otherwise).
+    precision : "double" or "float"
+        The controller's scalar; "float" computes as a flight controller's firmware does.
+    """
+
+    def __init__(self, quad_params, control_rate=100.0, budget=None, precision="double"):
+        if not (float(control_rate) > 0):
+            raise ValueError(f"control_rate must be > 0 Hz, got {control_rate}")
+        self.control_rate = float(control_rate)
+        self.vehicle = vehicle_from_rotorpy(quad_params)
+        self.config = design_config(self.vehicle, self.control_rate, budget if budget is not None else Budget())
+        self.controller = Controller(self.vehicle, self.config, frame="enu_flu", precision=precision)
+        self._inertia = np.array(self.vehicle.inertia)
+        self._kf = self.vehicle.rotor.thrust_coeff
+        self._k_w = float(quad_params.get("k_w", 1.0))  # RotorPy's body-rate gain of cmd_ctbr
+        self._k_v = float(quad_params.get("k_v", 1.0))  # its velocity gain of cmd_vel
+        self._last_t = None
+        self.last_output = None
+
+    def reset(self):
+        """Forgets the controller's filters and integrals, and the clock."""
+        self.controller.reset()
+        self._last_t = None
+
+    def update(self, t, state, flat_output):
+        """One control tick: RotorPy's ``state`` (x, v, q [x, y, z, w], w) and ``flat_output``.
+
+        Returns RotorPy's control dictionary: ``cmd_motor_speeds`` (rad/s, RotorPy's rotor order),
+        ``cmd_motor_thrusts`` (N), ``cmd_thrust`` (N), ``cmd_moment`` (N m, body), ``cmd_q``
+        (desired attitude, [x, y, z, w]), ``cmd_w`` (body rates that make RotorPy's rate loop give
+        ``cmd_moment``), ``cmd_v`` (velocity that makes its velocity loop give ``cmd_acc``) and
+        ``cmd_acc`` (mass-normalised thrust vector, world frame).
+        """
+        t = float(t)
+        if self._last_t is None or not (t > self._last_t):
+            if self._last_t is not None:  # RotorPy's clock went back: a new run
+                self.controller.reset()
+            dt = 1.0 / self.control_rate
+        else:
+            dt = t - self._last_t
+        self._last_t = t
+        q = state["q"]
+        setpoint = Setpoint(position=flat_output["x"], velocity=flat_output.get("x_dot", (0.0, 0.0, 0.0)),
+                            acceleration=flat_output.get("x_ddot", (0.0, 0.0, 0.0)),
+                            yaw=float(flat_output.get("yaw", 0.0)), yaw_rate=float(flat_output.get("yaw_dot", 0.0)),
+                            yaw_accel=float(flat_output.get("yaw_ddot", 0.0)))
+        out = self.controller.update(state["x"], state["v"], (q[3], q[0], q[1], q[2]), state["w"], setpoint, dt)
+        self.last_output = out
+        speeds = out.rotor_speed
+        w = np.asarray(state["w"], dtype=float)
+        moment = out.torque
+        # the rates RotorPy's cmd_ctbr loop, I k_w (cmd_w - w) + w x I w, turns into this moment
+        angular_accel = (moment - np.cross(w, self._inertia * w)) / self._inertia
+        accel = out.accel_command
+        return {
+            "cmd_motor_speeds": speeds,
+            "cmd_motor_thrusts": self._kf * speeds * speeds,
+            "cmd_thrust": out.thrust,
+            "cmd_moment": moment,
+            "cmd_q": _quaternion_xyzw(setpoint.yaw, out.theta_ref, out.phi_ref),
+            "cmd_w": w + angular_accel / self._k_w,
+            "cmd_v": np.asarray(state["v"], dtype=float) + (accel - np.array([0.0, 0.0, 9.81])) / self._k_v,
+            "cmd_acc": accel,
+        }

@@ -1,0 +1,228 @@
+// The controller in float or double, fed a host's estimator state (ENU/FLU or NED/FRD, the
+// quaternion [w, x, y, z]) as the C API is (src/c_api/quadsmc_c.cpp), or the paper's state of
+// eq. (22). Bad numbers are not exceptions: they give the controller's safe output and status.
+#include <memory>
+#include <string>
+
+#include "convert.hpp"
+
+namespace quadsmc::python {
+
+namespace {
+
+using Vehicle = VehicleParams<double>;
+using Config = SmcConfig<double>;
+
+// One update's result, held in double (a float controller's values are exact in double).
+struct Output {
+  ControlOutput<double> out;
+  std::uint32_t conversion_status = 0;
+};
+
+template <class S>
+Output widen(const ControlOutput<S>& o, std::uint32_t conversion) {
+  Output w;
+  w.out.thrust = double(o.thrust);
+  w.out.torque = o.torque.template cast<double>();
+  w.out.thrust_request = double(o.thrust_request);
+  w.out.torque_request = o.torque_request.template cast<double>();
+  w.out.rotor_speed = o.rotor_speed.template cast<double>();
+  w.out.voltage = o.voltage.template cast<double>();
+  w.out.motor_command = o.motor_command.template cast<double>();
+  w.out.surface = o.surface.template cast<double>();
+  w.out.accel_command = o.accel_command.template cast<double>();
+  w.out.angular_accel_command = o.angular_accel_command.template cast<double>();
+  w.out.theta_ref = double(o.theta_ref);
+  w.out.phi_ref = double(o.phi_ref);
+  w.out.status = o.status;
+  w.conversion_status = conversion;
+  return w;
+}
+
+class Controller {
+ public:
+  Controller(const Vehicle& vehicle, const Config& config, const std::string& frame, const std::string& precision)
+      : vehicle_(vehicle), config_(config) {
+    if (frame == "enu_flu") {
+      frame_ = FrameConvention::enu_flu;
+    } else if (frame == "ned_frd") {
+      frame_ = FrameConvention::ned_frd;
+    } else {
+      throw nb::value_error(("frame must be 'enu_flu' or 'ned_frd', got '" + frame + "'").c_str());
+    }
+    if (precision != "float" && precision != "double") {
+      throw nb::value_error(("precision must be 'float' or 'double', got '" + precision + "'").c_str());
+    }
+    if (const char* error = validate(vehicle)) raise_value_error("vehicle: ", error);
+    if (const char* error = validate(config)) raise_value_error("config: ", error);
+    if (const char* w = warning(vehicle)) warn(std::string("vehicle: ") + w);
+    if (precision == "float") {
+      single_ = std::make_unique<SlidingModeController<float>>(vehicle.cast<float>(), config.cast<float>());
+      if (const char* error = single_->config_error()) raise_value_error("in float: ", error);
+    } else {
+      double_ = std::make_unique<SlidingModeController<double>>(vehicle, config);
+    }
+  }
+
+  Output update(nb::handle position, nb::handle velocity, nb::handle quaternion, nb::handle body_rate,
+                const Setpoint<double>& setpoint, double dt, nb::handle rotor_speed) {
+    EstimatorState<double> e;
+    e.position_W = read_vector<3>(position, "position");
+    e.velocity_W = read_vector<3>(velocity, "velocity");
+    const Vector4<double> q = read_vector<4>(quaternion, "quaternion");
+    e.q_WB = {q[0], q[1], q[2], q[3]};
+    e.rate_B = read_vector<3>(body_rate, "body_rate");
+    const bool measured = !rotor_speed.is_none();
+    const Vector4<double> speeds = measured ? read_vector<4>(rotor_speed, "rotor_speed") : Vector4<double>::Zero();
+    return single_ ? estimator_update(*single_, e, setpoint, dt, measured, speeds)
+                   : estimator_update(*double_, e, setpoint, dt, measured, speeds);
+  }
+
+  Output update_state(nb::handle state, const Setpoint<double>& setpoint, double dt, nb::handle rotor_speed) {
+    const BodyState<double> x = read_vector<12>(state, "state");
+    const bool measured = !rotor_speed.is_none();
+    const Vector4<double> speeds = measured ? read_vector<4>(rotor_speed, "rotor_speed") : Vector4<double>::Zero();
+    if (single_) {
+      const Vector4<float> s = speeds.cast<float>();
+      return widen(single_->update(x.cast<float>(), setpoint.cast<float>(), float(dt), measured ? &s : nullptr), 0);
+    }
+    return widen(double_->update(x, setpoint, dt, measured ? &speeds : nullptr), 0);
+  }
+
+  void reset() {
+    if (single_) single_->reset();
+    if (double_) double_->reset();
+  }
+
+  void set_config(const Config& config) {
+    const char* error = single_ ? single_->retune(config.cast<float>()) : double_->retune(config);
+    if (error != nullptr) raise_value_error("config: ", error);
+    config_ = config;
+  }
+
+  const Vehicle& vehicle() const { return vehicle_; }
+  const Config& config() const { return config_; }
+  std::string frame() const { return frame_ == FrameConvention::enu_flu ? "enu_flu" : "ned_frd"; }
+  std::string precision() const { return single_ ? "float" : "double"; }
+
+ private:
+  template <class S>
+  Output estimator_update(SlidingModeController<S>& c, const EstimatorState<double>& e, const Setpoint<double>& sp,
+                          double dt, bool measured, const Vector4<double>& speeds) {
+    EstimatorState<S> in;
+    in.position_W = e.position_W.cast<S>();
+    in.velocity_W = e.velocity_W.cast<S>();
+    in.q_WB = {S(e.q_WB.w), S(e.q_WB.x), S(e.q_WB.y), S(e.q_WB.z)};
+    in.rate_B = e.rate_B.cast<S>();
+    const ConvertedState<S> converted = from_estimator(in, frame_);
+    Setpoint<S> enu = sp.cast<S>();
+    setpoint_from_host(enu, frame_);
+    const Vector4<S> s = speeds.cast<S>();
+    ControlOutput<S> out = c.update(converted.state, enu, S(dt), measured ? &s : nullptr);
+    out.torque = body_vector_to(frame_, out.torque);
+    out.torque_request = body_vector_to(frame_, out.torque_request);
+    return widen(out, converted.status);
+  }
+
+  Vehicle vehicle_;
+  Config config_;
+  FrameConvention frame_ = FrameConvention::enu_flu;
+  std::unique_ptr<SlidingModeController<float>> single_;
+  std::unique_ptr<SlidingModeController<double>> double_;
+};
+
+template <class Member>
+auto vector_getter(Member member) {
+  return [member](const Output& o) { return o.out.*member; };
+}
+
+}  // namespace
+
+void bind_controller(nb::module_& m) {
+  nb::class_<Setpoint<double>> setpoint(m, "Setpoint",
+                                        "The reference: position, velocity, acceleration in the world frame of the "
+                                        "controller's convention, and yaw (the host's heading) with its rates.");
+  setpoint
+      .def(
+          "__init__",
+          [](Setpoint<double>* s, nb::handle position, nb::handle velocity, nb::handle acceleration, double yaw,
+             double yaw_rate, double yaw_accel) {
+            new (s) Setpoint<double>{read_vector<3>(position, "position"), read_vector<3>(velocity, "velocity"),
+                                     read_vector<3>(acceleration, "acceleration"), yaw, yaw_rate, yaw_accel};
+          },
+          nb::arg("position") = nb::make_tuple(0, 0, 0), nb::arg("velocity") = nb::make_tuple(0, 0, 0),
+          nb::arg("acceleration") = nb::make_tuple(0, 0, 0), nb::arg("yaw") = 0.0, nb::arg("yaw_rate") = 0.0,
+          nb::arg("yaw_accel") = 0.0)
+      .def_rw("yaw", &Setpoint<double>::yaw, "rad")
+      .def_rw("yaw_rate", &Setpoint<double>::yaw_rate, "rad/s")
+      .def_rw("yaw_accel", &Setpoint<double>::yaw_accel, "rad/s^2");
+  const auto vec3 = [&setpoint](const char* name, Vector3<double> Setpoint<double>::*member, const char* doc) {
+    setpoint.def_prop_rw(
+        name, [member](const Setpoint<double>& s) { return s.*member; },
+        [member, name](Setpoint<double>& s, nb::handle v) { s.*member = read_vector<3>(v, name); }, doc);
+  };
+  vec3("position", &Setpoint<double>::position, "m");
+  vec3("velocity", &Setpoint<double>::velocity, "m/s");
+  vec3("acceleration", &Setpoint<double>::acceleration, "m/s^2");
+
+  nb::class_<Output>(m, "Output", "One update's commands, the quantities behind them and the status bits.")
+      .def_prop_ro("thrust", [](const Output& o) { return o.out.thrust; }, "u the rotor speeds produce (N)")
+      .def_prop_ro("torque", vector_getter(&ControlOutput<double>::torque), "tau_b, host body frame (N m)")
+      .def_prop_ro("thrust_request", [](const Output& o) { return o.out.thrust_request; }, "u before the mixer (N)")
+      .def_prop_ro("torque_request", vector_getter(&ControlOutput<double>::torque_request), "before the mixer (N m)")
+      .def_prop_ro("rotor_speed", vector_getter(&ControlOutput<double>::rotor_speed), "commanded w_i (rad/s)")
+      .def_prop_ro("voltage", vector_getter(&ControlOutput<double>::voltage), "V_i; 0 without a DC-motor model")
+      .def_prop_ro("motor_command", vector_getter(&ControlOutput<double>::motor_command), "u_i in [0, 1]")
+      .def_prop_ro("surface", vector_getter(&ControlOutput<double>::surface), "S_x..S_phi, quadsmc's ENU/FLU")
+      .def_prop_ro("accel_command", vector_getter(&ControlOutput<double>::accel_command), "(u_x, u_y, U_z), ENU")
+      .def_prop_ro("angular_accel_command", vector_getter(&ControlOutput<double>::angular_accel_command),
+                   "(psidd, thetadd, phidd) (rad/s^2)")
+      .def_prop_ro("theta_ref", [](const Output& o) { return o.out.theta_ref; }, "desired pitch (rad)")
+      .def_prop_ro("phi_ref", [](const Output& o) { return o.out.phi_ref; }, "desired roll (rad)")
+      .def_prop_ro("status_bits", [](const Output& o) { return o.out.status; }, "ControlStatus bits (int)")
+      .def_prop_ro("conversion_status_bits", [](const Output& o) { return o.conversion_status; },
+                   "the quaternion's conversion bits (int)")
+      .def_prop_ro("is_fallback", [](const Output& o) { return o.out.is_fallback(); },
+                   "the output is the safe fallback, not the laws' result");
+
+  nb::dict bits;
+  const std::pair<const char*, std::uint32_t> status_names[] = {
+      {"CONFIG_INVALID", status_config_invalid},       {"STATE_NONFINITE", status_state_nonfinite},
+      {"SETPOINT_NONFINITE", status_setpoint_nonfinite}, {"DT_INVALID", status_dt_invalid},
+      {"TILT_LIMITED", status_tilt_limited},           {"VERTICAL_ACCEL_LIMITED", status_vertical_accel_limited},
+      {"THRUST_TILT_LIMITED", status_thrust_tilt_limited}, {"ATTITUDE_SINGULAR", status_attitude_singular},
+      {"THRUST_SATURATED", status_thrust_saturated},   {"ROLL_PITCH_SATURATED", status_roll_pitch_saturated},
+      {"YAW_SATURATED", status_yaw_saturated},         {"ROTOR_FEEDBACK_INVALID", status_rotor_feedback_invalid},
+      {"INTERNAL_NONFINITE", status_internal_nonfinite}, {"STATE_OUT_OF_RANGE", status_state_out_of_range},
+      {"SETPOINT_OUT_OF_RANGE", status_setpoint_out_of_range}, {"TRACKING_LOST", status_tracking_lost}};
+  for (const auto& [name, bit] : status_names) bits[name] = bit;
+  m.attr("STATUS_BITS") = bits;
+  m.attr("STATUS_FALLBACK_MASK") = status_fallback_mask;
+  nb::dict conversion;
+  conversion["QUATERNION_INVALID"] = std::uint32_t(conversion_quaternion_invalid);
+  conversion["ATTITUDE_SINGULAR"] = std::uint32_t(conversion_attitude_singular);
+  m.attr("CONVERSION_BITS") = conversion;
+
+  nb::class_<Controller>(m, "Controller", "The sliding-mode controller, in float or double, fed the estimator state of a frame convention.")
+      .def(nb::init<const Vehicle&, const Config&, const std::string&, const std::string&>(), nb::arg("vehicle"),
+           nb::arg("config"), nb::arg("frame") = "enu_flu", nb::arg("precision") = "double")
+      .def("update", &Controller::update, nb::arg("position"), nb::arg("velocity"), nb::arg("quaternion"),
+           nb::arg("body_rate"), nb::arg("setpoint"), nb::arg("dt"), nb::arg("rotor_speed") = nb::none(),
+           "One control tick from the estimator's state: position and velocity (world frame), the attitude "
+           "quaternion [w, x, y, z] (body to world), body rates (rad/s); dt since the previous tick (s); "
+           "measured rotor speeds (rad/s) if any.")
+      .def("update_state", &Controller::update_state, nb::arg("state"), nb::arg("setpoint"), nb::arg("dt"),
+           nb::arg("rotor_speed") = nb::none(),
+           "One control tick from the paper's state of eq. (22), ENU: (x, xd, y, yd, z, zd, psi, psid, theta, "
+           "thetad, phi, phid); the setpoint in ENU.")
+      .def("reset", &Controller::reset, "Forgets the command filter, the reference model, the integrals.")
+      .def("set_config", &Controller::set_config, nb::arg("config"),
+           "New gains in flight: integrals keep their acceleration, the command filter its angles and rates. "
+           "Raises ValueError (and changes nothing) for an invalid configuration.")
+      .def_prop_ro("vehicle", &Controller::vehicle)
+      .def_prop_ro("config", &Controller::config)
+      .def_prop_ro("frame", &Controller::frame)
+      .def_prop_ro("precision", &Controller::precision);
+}
+
+}  // namespace quadsmc::python
