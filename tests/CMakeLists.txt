@@ -281,3 +281,23 @@ endif()
 # cited, the README stays short and its measured figures name the version that measured them.
 add_test(NAME docs_links_paths_and_versions
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.cmake)
+
+# The Python package: built and installed into the virtual environment QUADSMC_PYTHON_VENV as
+# `pip install .` does, then its pytest files, each a test.
+if(TARGET quad_sim)
+set(QUADSMC_PYTHON_VENV "${PROJECT_SOURCE_DIR}/.venv" CACHE PATH "Virtual environment the Python tests install into")
+add_executable(quadsmc_c_api_replay python/c_api_replay.c)
+target_link_libraries(quadsmc_c_api_replay PRIVATE quadsmc::c m)
+set_source_files_properties(python/c_api_replay.c PROPERTIES COMPILE_OPTIONS "-std=c99;-Wall;-Wextra;-Werror")
+set(python_run ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh)
+add_test(NAME python_package_install
+         COMMAND sh ${python_run} install ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${QUADSMC_PYTHON_VENV})
+set_tests_properties(python_package_install PROPERTIES FIXTURES_SETUP python_package)
+foreach(test_file test_package.py test_controller.py test_plant.py test_sim.py test_rotorpy.py test_examples.py)
+  string(REPLACE ".py" "" name ${test_file})
+  add_test(NAME python_package_${name}
+           COMMAND sh ${python_run} ${test_file} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${QUADSMC_PYTHON_VENV}
+                   $<TARGET_FILE:quadsmc_c_api_replay> $<TARGET_FILE:quad_sim>)
+  set_tests_properties(python_package_${name} PROPERTIES FIXTURES_REQUIRED python_package)
+endforeach()
+endif()

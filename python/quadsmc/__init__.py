@@ -47,6 +47,7 @@ Status.FALLBACK = Status(_core.STATUS_FALLBACK_MASK)
 
 #: The quaternion conversion's bits.
 ConversionStatus = _enum.IntFlag("ConversionStatus", dict(_core.CONVERSION_BITS))
+ConversionStatus.__doc__ = "What the conversion of the estimator's quaternion met."
 
 
 def _status(self):

@@ -48,10 +48,10 @@ def command_line(config=None, **options):
         flag = "--" + name.replace("_", "-")
         if value is True:
             args.append(flag)
+        elif value is False:
+            args.append(flag + "=false")
         else:
-            args.append(flag + "=" + _value_text(name, value) if value is False else flag)
-            if value is not False:
-                args.append(_value_text(name, value))
+            args += [flag, _value_text(name, value)]
     return args
 
 

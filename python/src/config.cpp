@@ -55,14 +55,14 @@ Config preset(const std::string& name, double control_rate) {
 }  // namespace
 
 void bind_config(nb::module_& m) {
-  nb::enum_<SwitchingFunction>(m, "SwitchingFunction")
+  nb::enum_<SwitchingFunction>(m, "SwitchingFunction", "The switching term of the laws: sign, sat or tanh of S / Phi.")
       .value("sign", SwitchingFunction::sign, "sign(S): ideal sliding mode")
       .value("saturation", SwitchingFunction::saturation, "sat(S / Phi)")
       .value("tanh", SwitchingFunction::tanh, "tanh(S / Phi)");
-  nb::enum_<AttitudeExtraction>(m, "AttitudeExtraction")
+  nb::enum_<AttitudeExtraction>(m, "AttitudeExtraction", "How the desired roll and pitch are deduced from the position laws.")
       .value("paper_model", AttitudeExtraction::paper_model, "eqs. (33)-(34), for the paper's plant only")
       .value("rigid_body", AttitudeExtraction::rigid_body, "from u R e3 = m (u_x, u_y, U_z): every physical vehicle");
-  nb::enum_<DesiredAngleDerivatives>(m, "DesiredAngleDerivatives")
+  nb::enum_<DesiredAngleDerivatives>(m, "DesiredAngleDerivatives", "Where the desired angles' rates come from.")
       .value("zero", DesiredAngleDerivatives::zero)
       .value("command_filter", DesiredAngleDerivatives::command_filter);
 

@@ -67,7 +67,7 @@ class PyPlant {
 }  // namespace
 
 void bind_plant(nb::module_& m) {
-  nb::enum_<PlantModel>(m, "PlantModel")
+  nb::enum_<PlantModel>(m, "PlantModel", "The plant's equations of motion.")
       .value("paper", PlantModel::paper, "eq. (1) translation, Euler-Lagrange rotation")
       .value("rigid_body", PlantModel::rigid_body, "u R e3 with yaw, Newton-Euler, rotor aerodynamics");
   const auto zero = nb::make_tuple(0, 0, 0);
