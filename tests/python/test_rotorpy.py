@@ -6,7 +6,6 @@ import warnings
 import numpy as np
 import pytest
 
-rotorpy = pytest.importorskip("rotorpy", reason="pip install rotorpy (python/requirements-test.txt)")
 from rotorpy.controllers.quadrotor_control import SE3Control  # noqa: E402
 from rotorpy.environments import Environment  # noqa: E402
 from rotorpy.trajectories.circular_traj import ThreeDCircularTraj  # noqa: E402
