@@ -1,7 +1,8 @@
 #!/bin/sh
 # The Python package's tests. `install`: builds a wheel of the package from this source tree and
-# installs it into the virtual environment VENV (the README's first command makes it); the build directory is kept in BUILD so that a rebuild is incremental. Any other mode
-# runs that pytest file against the installed package.
+# installs it into the virtual environment VENV (the README's first command makes it); its build
+# directory is kept in BUILD, so a rebuild is incremental. Any other mode runs that pytest file
+# against the installed package.
 #   run.sh install SRC BUILD VENV
 #   run.sh TEST_FILE SRC BUILD VENV C_API_REPLAY QUAD_SIM
 set -eu
