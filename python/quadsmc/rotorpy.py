@@ -83,13 +83,24 @@ def vehicle_from_rotorpy(quad_params):
     return vehicle
 
 
-def _quaternion_xyzw(yaw, pitch, roll):
-    """[x, y, z, w] of R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
-    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
-    return np.array([sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
-                     cr * cp * cy + sr * sp * sy])
+def _attitude_xyzw(accel, yaw):
+    """[x, y, z, w] of the attitude whose thrust axis is along ``accel`` (the commanded mass-normalised
+    thrust, world frame) with its x axis heading ``yaw``: what RotorPy's attitude loop tracks."""
+    b3 = accel / np.linalg.norm(accel)
+    b2 = np.cross(b3, [math.cos(yaw), math.sin(yaw), 0.0])
+    b2 /= np.linalg.norm(b2)
+    r = np.column_stack([np.cross(b2, b3), b2, b3])
+    w = math.sqrt(max(0.0, 1.0 + r[0, 0] + r[1, 1] + r[2, 2])) / 2
+    if w > 0.1:
+        return np.array([(r[2, 1] - r[1, 2]) / (4 * w), (r[0, 2] - r[2, 0]) / (4 * w), (r[1, 0] - r[0, 1]) / (4 * w), w])
+    i = int(np.argmax(np.diag(r)))  # Shepperd: from the largest diagonal entry
+    j, k = (i + 1) % 3, (i + 2) % 3
+    q = np.zeros(4)
+    q[i] = math.sqrt(max(0.0, 1.0 + r[i, i] - r[j, j] - r[k, k])) / 2
+    q[j] = (r[j, i] + r[i, j]) / (4 * q[i])
+    q[k] = (r[k, i] + r[i, k]) / (4 * q[i])
+    q[3] = (r[k, j] - r[j, k]) / (4 * q[i])
+    return q
 
 
 class SMCControl:
@@ -131,7 +142,7 @@ class SMCControl:
 
         Returns RotorPy's control dictionary: ``cmd_motor_speeds`` (rad/s, RotorPy's rotor order),
         ``cmd_motor_thrusts`` (N), ``cmd_thrust`` (N), ``cmd_moment`` (N m, body), ``cmd_q``
-        (desired attitude, [x, y, z, w]), ``cmd_w`` (body rates that make RotorPy's rate loop give
+        (the attitude that points the thrust along ``cmd_acc`` at the setpoint's yaw, [x, y, z, w]), ``cmd_w`` (body rates that make RotorPy's rate loop give
         ``cmd_moment``), ``cmd_v`` (velocity that makes its velocity loop give ``cmd_acc``) and
         ``cmd_acc`` (mass-normalised thrust vector, world frame).
         """
@@ -153,15 +164,15 @@ class SMCControl:
         speeds = out.rotor_speed
         w = np.asarray(state["w"], dtype=float)
         moment = out.torque
-        # the rates RotorPy's cmd_ctbr loop, I k_w (cmd_w - w) + w x I w, turns into this moment
-        angular_accel = (moment - np.cross(w, self._inertia * w)) / self._inertia
+        # the rates RotorPy's cmd_ctbr loop, I k_w (cmd_w - w), turns into this moment
+        angular_accel = moment / self._inertia
         accel = out.accel_command
         return {
             "cmd_motor_speeds": speeds,
             "cmd_motor_thrusts": self._kf * speeds * speeds,
             "cmd_thrust": out.thrust,
             "cmd_moment": moment,
-            "cmd_q": _quaternion_xyzw(setpoint.yaw, out.theta_ref, out.phi_ref),
+            "cmd_q": _attitude_xyzw(accel, setpoint.yaw),
             "cmd_w": w + angular_accel / self._k_w,
             "cmd_v": np.asarray(state["v"], dtype=float) + (accel - np.array([0.0, 0.0, 9.81])) / self._k_v,
             "cmd_acc": accel,

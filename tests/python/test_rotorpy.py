@@ -24,11 +24,12 @@ def vehicle_params(name):
     return quad_params
 
 
-def fly(quad_params, controller, trajectory, start, t_final):
+def fly(quad_params, controller, trajectory, start, t_final, abstraction="cmd_motor_speeds"):
     hover = np.sqrt(quad_params["mass"] * 9.81 / (4 * quad_params["k_eta"]))
     x0 = {"x": np.array(start, dtype=float), "v": np.zeros(3), "q": np.array([0, 0, 0, 1.0]), "w": np.zeros(3),
           "wind": np.zeros(3), "rotor_speeds": np.full(4, hover)}
-    env = Environment(vehicle=Multirotor(quad_params, initial_state=x0, aero=True), controller=controller,
+    vehicle = Multirotor(quad_params, initial_state=x0, aero=True, control_abstraction=abstraction)
+    env = Environment(vehicle=vehicle, controller=controller,
                       trajectory=trajectory, wind_profile=NoWind(), sim_rate=100)
     r = env.run(t_final=t_final, plot=False, animate_bool=False, verbose=False)
     return r["time"], r["state"]["x"], r["flat"]["x"]
@@ -85,3 +86,17 @@ def test_the_vehicle_is_rotorpys_in_its_rotor_order():
     yaw_moment = p["k_m"] / p["k_eta"] * float(np.dot(p["rotor_directions"], f))
     assert yaw_moment < 0  # yawed +0.1 rad: RotorPy's moment from these rotors turns it back
     assert np.sign(yaw_moment) == np.sign(out["cmd_moment"][2])
+
+
+# RotorPy's other control abstractions read the thrust, moment, rates, attitude or acceleration
+# of the same dictionary; measured 4.5, 4.5, 7.1 and 7.1 mm on the Crazyflie's circle (cmd_ctatt
+# and cmd_acc go through RotorPy's own attitude loop)
+@pytest.mark.parametrize("abstraction,bound_mm", [("cmd_ctbm", 7.0), ("cmd_ctbr", 7.0), ("cmd_ctatt", 12.0),
+                                                  ("cmd_acc", 12.0)])
+def test_rotorpys_other_control_abstractions(abstraction, bound_mm):
+    p = vehicle_params("crazyflie")
+    circle = ThreeDCircularTraj(center=np.zeros(3), radius=np.array([1, 1, 0]), freq=np.array([0.2, 0.2, 0]))
+    t, x, ref = fly(p, smc(p), circle, [1.0, 0, 0], 20.0, abstraction)
+    rms_mm = 1000 * np.sqrt(np.mean(np.linalg.norm(x - ref, axis=1)[t > 5] ** 2))
+    print(f"crazyflie circle under {abstraction}: {rms_mm:.2f} mm")
+    assert rms_mm < bound_mm
