@@ -1,6 +1,7 @@
 """quadsmc.rotorpy in RotorPy's own simulator (its Multirotor with aerodynamics on, 100 Hz): the
 Crazyflie and the Hummingbird fly hover, a 1 m step and RotorPy's 1 m circle at 0.2 Hz, beside
 RotorPy's SE3Control on the same runs. Bounds about 1.5-2x what was measured with RotorPy 3.0.0."""
+import importlib.metadata
 import warnings
 
 import numpy as np
@@ -14,6 +15,9 @@ from rotorpy.vehicles.multirotor import Multirotor  # noqa: E402
 from rotorpy.wind.default_winds import NoWind  # noqa: E402
 
 from quadsmc.rotorpy import SMCControl, vehicle_from_rotorpy  # noqa: E402
+
+
+ROTORPY = "RotorPy " + importlib.metadata.version("rotorpy")
 
 
 def vehicle_params(name):
@@ -51,7 +55,7 @@ def test_circle_1m_at_0_2hz_beside_se3(name, bound_mm):
         t, x, ref = fly(p, controller, circle, [1.0, 0, 0], 20.0)
         e = np.linalg.norm(x - ref, axis=1)[t > 5]
         errors[label] = 1000 * np.sqrt(np.mean(e ** 2))
-    print(f"{name} circle RMS over t > 5 s: quadsmc {errors['smc']:.2f} mm, SE3Control {errors['se3']:.2f} mm")
+    print(f"{ROTORPY}, {name} circle RMS over t > 5 s: quadsmc {errors['smc']:.2f} mm, SE3Control {errors['se3']:.2f} mm")
     assert errors["smc"] < bound_mm
     assert errors["smc"] < 0.5 * errors["se3"]
 
@@ -64,7 +68,7 @@ def test_hover_and_a_1m_step(name):
     t, x, _ = fly(p, smc(p), HoverTraj(x0=np.array([1.0, 0, 1.0])), [0, 0, 1.0], 6.0)
     overshoot = np.max(x[:, 0]) - 1.0
     inside = t[np.abs(x[:, 0] - 1.0) > 0.05]
-    print(f"{name} 1 m step: overshoot {1000 * overshoot:.1f} mm, within 5 cm after {inside[-1]:.2f} s")
+    print(f"{ROTORPY}, {name} 1 m step: overshoot {1000 * overshoot:.1f} mm, within 5 cm after {inside[-1]:.2f} s")
     assert overshoot < 0.012
     assert inside[-1] < 2.0
     assert np.abs(x[-1, 0] - 1.0) < 2e-3
@@ -98,5 +102,5 @@ def test_rotorpys_other_control_abstractions(abstraction, bound_mm):
     circle = ThreeDCircularTraj(center=np.zeros(3), radius=np.array([1, 1, 0]), freq=np.array([0.2, 0.2, 0]))
     t, x, ref = fly(p, smc(p), circle, [1.0, 0, 0], 20.0, abstraction)
     rms_mm = 1000 * np.sqrt(np.mean(np.linalg.norm(x - ref, axis=1)[t > 5] ** 2))
-    print(f"crazyflie circle under {abstraction}: {rms_mm:.2f} mm")
+    print(f"{ROTORPY}, crazyflie circle under {abstraction}: {rms_mm:.2f} mm")
     assert rms_mm < bound_mm
