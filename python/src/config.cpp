@@ -14,13 +14,6 @@ using Reference = ReferenceModelParams<double>;
 using Config = SmcConfig<double>;
 using Budget = UncertaintyBudget<double>;
 
-template <class Class, class Member>
-void six(nb::class_<Class>& c, const char* name, Member member, const char* doc) {
-  c.def_prop_rw(
-      name, [member](const Class& self) -> Vector6<double> { return self.*member; },
-      [member, name](Class& self, nb::handle value) { self.*member = read_vector<6>(value, name); }, doc);
-}
-
 DesignSpec<double> spec_of(double control_rate, const Budget& budget) {
   DesignSpec<double> spec;
   spec.control_rate = control_rate;
@@ -68,10 +61,10 @@ void bind_config(nb::module_& m) {
 
   nb::class_<Gains> gains(m, "Gains", "The six laws' gains, channels x, y, z, psi, theta, phi (eq. (25)).");
   gains.def(nb::init<>());
-  six(gains, "lambda_", &Gains::lambda, "surface slopes lambda (1/s)");
-  six(gains, "k", &Gains::k, "switching gains (m/s^2, rad/s^2)");
-  six(gains, "boundary_layer", &Gains::boundary_layer, "Phi (m/s, rad/s)");
-  six(gains, "integral_gain", &Gains::integral_gain, "lambda_I of the integral surface (1/s^2); 0: the paper's law");
+  vector_field<6>(gains, "lambda_", &Gains::lambda, "surface slopes lambda (1/s)");
+  vector_field<6>(gains, "k", &Gains::k, "switching gains (m/s^2, rad/s^2)");
+  vector_field<6>(gains, "boundary_layer", &Gains::boundary_layer, "Phi (m/s, rad/s)");
+  vector_field<6>(gains, "integral_gain", &Gains::integral_gain, "lambda_I of the integral surface (1/s^2); 0: the paper's law");
   gains.def_rw("switching", &Gains::switching, "SwitchingFunction")
       .def_rw("command_filter_frequency", &Gains::command_filter_frequency, "rad/s")
       .def_rw("rotor_speed_gain", &Gains::rotor_speed_gain, "rotor speed loop bandwidth (1/s)");

@@ -156,14 +156,9 @@ void bind_controller(nb::module_& m) {
       .def_rw("yaw", &Setpoint<double>::yaw, "rad")
       .def_rw("yaw_rate", &Setpoint<double>::yaw_rate, "rad/s")
       .def_rw("yaw_accel", &Setpoint<double>::yaw_accel, "rad/s^2");
-  const auto vec3 = [&setpoint](const char* name, Vector3<double> Setpoint<double>::*member, const char* doc) {
-    setpoint.def_prop_rw(
-        name, [member](const Setpoint<double>& s) { return s.*member; },
-        [member, name](Setpoint<double>& s, nb::handle v) { s.*member = read_vector<3>(v, name); }, doc);
-  };
-  vec3("position", &Setpoint<double>::position, "m");
-  vec3("velocity", &Setpoint<double>::velocity, "m/s");
-  vec3("acceleration", &Setpoint<double>::acceleration, "m/s^2");
+  vector_field<3>(setpoint, "position", &Setpoint<double>::position, "m");
+  vector_field<3>(setpoint, "velocity", &Setpoint<double>::velocity, "m/s");
+  vector_field<3>(setpoint, "acceleration", &Setpoint<double>::acceleration, "m/s^2");
 
   nb::class_<Output>(m, "Output", "One update's commands, the quantities behind them and the status bits.")
       .def_prop_ro("thrust", [](const Output& o) { return o.out.thrust; }, "u the rotor speeds produce (N)")

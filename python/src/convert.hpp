@@ -26,6 +26,15 @@ Eigen::Matrix<double, N, 1> read_vector(nb::handle obj, const char* name) {
   return v;
 }
 
+/// A fixed-size vector member of a bound struct as a read-write property: a numpy array (a copy)
+/// read, any sequence of its length written.
+template <int N, class Class, class Member>
+void vector_field(nb::class_<Class>& c, const char* name, Member member, const char* doc) {
+  c.def_prop_rw(
+      name, [member](const Class& self) -> Eigen::Matrix<double, N, 1> { return self.*member; },
+      [member, name](Class& self, nb::handle value) { self.*member = read_vector<N>(value, name); }, doc);
+}
+
 /// A library message (validate()'s) as the ValueError Python code expects.
 [[noreturn]] void raise_value_error(const std::string& where, const char* message);
 

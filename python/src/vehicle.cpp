@@ -12,14 +12,6 @@ using Rotor = RotorParams<double>;
 using Frame = Airframe<double>;
 using Vehicle = VehicleParams<double>;
 
-// A vector field as a numpy array, set from any sequence of its length.
-template <class Class, int N, class Member>
-void vector_field(nb::class_<Class>& c, const char* name, Member member, const char* doc) {
-  c.def_prop_rw(
-      name, [member](const Class& self) -> Eigen::Matrix<double, N, 1> { return self.*member; },
-      [member, name](Class& self, nb::handle value) { self.*member = read_vector<N>(value, name); }, doc);
-}
-
 Vehicle preset(const std::string& name) {
   if (name == "paper") return presets::paper<double>();
   if (name == "paper_identified_inertia") return presets::paper_identified_inertia<double>();
@@ -65,11 +57,11 @@ void bind_vehicle(nb::module_& m) {
 
   nb::class_<Frame> frame(m, "Airframe", "Rotor layout: plus, X, the flight stacks' X orders, or rotor by rotor.");
   frame.def(nb::init<>()).def_rw("layout", &Frame::layout, "AirframeLayout");
-  vector_field<Frame, 4>(frame, "rotor_x", &Frame::rotor_x, "custom: hub positions along x_b, FLU body (m)");
-  vector_field<Frame, 4>(frame, "rotor_y", &Frame::rotor_y, "custom: hub positions along y_b, FLU body (m)");
-  vector_field<Frame, 4>(frame, "spin", &Frame::spin, "custom: +1 counter-clockwise seen from above, -1 clockwise");
-  vector_field<Frame, 4>(frame, "thrust_scale", &Frame::thrust_scale, "kf_i = thrust_scale_i kf (-)");
-  vector_field<Frame, 4>(frame, "drag_scale", &Frame::drag_scale, "kd_i = drag_scale_i kd (-)");
+  vector_field<4>(frame, "rotor_x", &Frame::rotor_x, "custom: hub positions along x_b, FLU body (m)");
+  vector_field<4>(frame, "rotor_y", &Frame::rotor_y, "custom: hub positions along y_b, FLU body (m)");
+  vector_field<4>(frame, "spin", &Frame::spin, "custom: +1 counter-clockwise seen from above, -1 clockwise");
+  vector_field<4>(frame, "thrust_scale", &Frame::thrust_scale, "kf_i = thrust_scale_i kf (-)");
+  vector_field<4>(frame, "drag_scale", &Frame::drag_scale, "kd_i = drag_scale_i kd (-)");
   frame.def_rw("rotor_height", &Frame::rotor_height, "hubs above the centre of mass along z_b (m)");
   frame.def("__copy__", [](const Frame& a) { return a; });
 
@@ -82,9 +74,9 @@ void bind_vehicle(nb::module_& m) {
       .def_rw("mass", &Vehicle::mass, "m (kg)")
       .def_rw("arm_length", &Vehicle::arm_length, "centre of mass to rotor axis (m)")
       .def_rw("gravity", &Vehicle::gravity, "g (m/s^2)");
-  vector_field<Vehicle, 3>(vehicle, "inertia", &Vehicle::inertia, "(Ixx, Iyy, Izz), FLU body axes (kg m^2)");
-  vector_field<Vehicle, 3>(vehicle, "rotational_friction", &Vehicle::rotational_friction, "Kfa (N m s^2), rigid body");
-  vector_field<Vehicle, 3>(vehicle, "translational_drag", &Vehicle::translational_drag, "Kft (N s/m), rigid body");
+  vector_field<3>(vehicle, "inertia", &Vehicle::inertia, "(Ixx, Iyy, Izz), FLU body axes (kg m^2)");
+  vector_field<3>(vehicle, "rotational_friction", &Vehicle::rotational_friction, "Kfa (N m s^2), rigid body");
+  vector_field<3>(vehicle, "translational_drag", &Vehicle::translational_drag, "Kft (N s/m), rigid body");
   vehicle.def_rw("rotor", &Vehicle::rotor, "Rotor: every rotor's motor and propeller")
       .def_rw("airframe", &Vehicle::airframe, "Airframe: the rotor layout")
       .def(
