@@ -208,13 +208,13 @@ if(TARGET quad_sim)
 
   # Output files, signals and resumed batches (bash: signals, FIFOs, device nodes).
   foreach(case device_node dev_full_stdout dev_stdout fifo symlink readonly umask signal_INT signal_TERM signal_HUP sigpipe
-               orphan batch_resume batch_signal)
+               orphan batch_resume batch_signal failed_readonly two_writers)
     add_test(NAME quad_sim_output_${case}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/output_safety.sh $<TARGET_FILE:quad_sim> ${cli_work}/output_${case} ${case}
             ${QUADSMC_SANITIZE})
     set_tests_properties(quad_sim_output_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
-  set_tests_properties(quad_sim_output_batch_resume PROPERTIES RUN_SERIAL ON)
+  set_tests_properties(quad_sim_output_batch_resume quad_sim_output_two_writers PROPERTIES RUN_SERIAL ON)
 
   # Campaigns: shards and threads give the single run's bytes; resume after SIGKILL; report;
   # bad files and merges refused.

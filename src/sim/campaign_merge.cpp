@@ -13,6 +13,8 @@
 #include <numeric>
 #include <sstream>
 
+#include <sys/stat.h>
+
 #include "campaign.hpp"
 #include "option_table.hpp"
 #include "output_file.hpp"
@@ -234,6 +236,18 @@ int merge_main(const std::vector<std::string>& args) {
       }
     }
     if (a.shards.empty()) throw UsageError("expected the shard files (quad_sim merge [--out F] [--report DIR] SHARD...)");
+    // the merged file is a new one: never one of the shards it is made of
+    struct stat out_stat {};
+    if (!a.out.empty() && ::stat(a.out.c_str(), &out_stat) == 0) {
+      for (const std::string& shard : a.shards) {
+        struct stat shard_stat {};
+        if (::stat(shard.c_str(), &shard_stat) == 0 && shard_stat.st_dev == out_stat.st_dev &&
+            shard_stat.st_ino == out_stat.st_ino) {
+          throw UsageError("--out: " + a.out + " is the shard " + shard + ": the merge writes a new file and never "
+                           "replaces its inputs");
+        }
+      }
+    }
     const auto start = std::chrono::steady_clock::now();
     // the first shard says how many flights the campaign has
     std::vector<Row> rows;

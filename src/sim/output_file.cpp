@@ -67,6 +67,29 @@ extern "C" void on_signal(int signal) {
   ::_exit(128 + signal);
 }
 
+// The process holding a write lock on the open file `fd`, or 0 when none does. POSIX record
+// locks (fcntl) are what NFS (its lock manager) and the cluster file systems also honour.
+long lock_holder(int fd) {
+  struct flock probe {};
+  probe.l_type = F_WRLCK;
+  probe.l_whence = SEEK_SET;
+  if (::fcntl(fd, F_GETLK, &probe) != 0 || probe.l_type == F_UNLCK) return 0;
+  return static_cast<long>(probe.l_pid);
+}
+
+// Takes the one-writer lock on `fd` for the whole run; returns false when another run holds it.
+bool lock_for_writing(int fd) {
+  struct flock lock {};
+  lock.l_type = F_WRLCK;
+  lock.l_whence = SEEK_SET;
+  return ::fcntl(fd, F_SETLK, &lock) == 0;
+}
+
+std::string other_writer(const std::string& written, long pid) {
+  return shown(written) + " is being written by another run (process " + std::to_string(pid) +
+         (pid > 0 ? "" : ", on another host") + "): one writer at a time; wait for it to end";
+}
+
 }  // namespace
 
 void remove_on_signal(const std::string& temporary, bool keep) {
@@ -115,13 +138,22 @@ void OutputFile::open(const std::string& path, const std::string& option, bool r
   const int flags = resume ? (O_RDWR | O_APPEND | O_CLOEXEC) : (O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC);
   const int fd = ::open(written_.c_str(), flags, 0666);  // the umask gives the mode
   if (fd < 0 && errno == EEXIST) {
-    throw UsageError(option + ": " + shown(written_) + " is there: another run is writing " + shown(path) +
-                     ", or one was killed; remove it (a killed --batch continues with --resume)");
+    const int existing = ::open(written_.c_str(), O_RDONLY | O_CLOEXEC);
+    const long pid = existing >= 0 ? lock_holder(existing) : 0;
+    if (existing >= 0) ::close(existing);
+    if (pid != 0) throw UsageError(option + ": " + other_writer(written_, pid));
+    throw UsageError(option + ": " + shown(written_) + " is there: a run writing " + shown(path) +
+                     " was killed; remove it (a killed --batch or campaign shard continues with --resume)");
   }
   if (fd < 0 && resume && errno == ENOENT) {
     throw UsageError("--resume: no " + shown(written_) + " to resume (the batch is complete, or never started)");
   }
   if (fd < 0) throw UsageError(option + ": cannot write " + shown(path) + ": " + reason());
+  if (!lock_for_writing(fd)) {  // held until the file is renamed and closed (commit) or the run ends
+    const long pid = lock_holder(fd);
+    ::close(fd);
+    throw UsageError((resume ? std::string("--resume") : option) + ": " + other_writer(written_, pid));
+  }
   file_ = ::fdopen(fd, resume ? "a+" : "w");
   atomic_ = true;
   owned_ = !resume;
@@ -151,20 +183,40 @@ void OutputFile::commit(const std::string& final_path) {
   }
   errno = 0;
   if (atomic_ && ::fsync(::fileno(file_)) != 0) fail("writing");
-  if (std::fclose(file_) != 0) {
+  if (!atomic_) {
+    if (std::fclose(file_) != 0) {
+      file_ = nullptr;
+      fail("writing");
+    }
     file_ = nullptr;
-    fail("writing");
+    return;
   }
-  file_ = nullptr;
-  if (!atomic_) return;
+  // a sibling the run did not open (PATH.FAILED.csv) is replaced only where the user could write it
+  struct stat existing {};
+  if (final_path != target_ && ::stat(final_path.c_str(), &existing) == 0 &&
+      (::access(final_path.c_str(), W_OK) != 0 || (existing.st_mode & 0222) == 0 || !S_ISREG(existing.st_mode))) {
+    std::fclose(file_);
+    file_ = nullptr;
+    forget_on_signal();
+    owned_ = false;  // the rows stay where they are
+    throw OutputError(option_ + ": " + shown(final_path) + " exists and is read-only (or not a regular file): it is "
+                      "left as it is; the rows are kept in " + shown(written_));
+  }
+  // renamed while this run still holds the lock: no second writer can open the temporary and
+  // append to the complete file after it
   if (std::rename(written_.c_str(), final_path.c_str()) != 0) {
     const std::string message = option_ + ": renaming " + written_ + " to " + final_path + " failed: " + reason();
+    std::fclose(file_);
+    file_ = nullptr;
     forget_on_signal();
     if (owned_) ::unlink(written_.c_str());
     throw OutputError(message);
   }
   forget_on_signal();
   atomic_ = owned_ = false;
+  const int closed = std::fclose(file_);
+  file_ = nullptr;
+  if (closed != 0) throw OutputError(option_ + ": writing " + final_path + " failed: " + reason());
 }
 
 }  // namespace quadsmc::sim

@@ -107,6 +107,12 @@ bad_merges)
   refused "flight 0 appears twice: in a.csv and in a.csv" merge --out merged.csv a.csv a.csv b.csv
   head -n -3 b.csv >cut.csv
   refused "cut.csv is incomplete" merge --out merged.csv a.csv cut.csv
+  cp a.csv a.kept
+  refused "--out: a.csv is the shard a.csv: the merge writes a new file and never replaces its inputs" \
+    merge --out a.csv a.csv b.csv
+  ln -s a.csv link.csv
+  refused "is the shard a.csv" merge --out link.csv a.csv b.csv
+  cmp a.csv a.kept || fail "a refused merge changed its input"
   "$exe" merge --out merged.csv a.csv b.csv >/dev/null 2>err.txt || fail "the good merge: $(cat err.txt)" ;;
 *)
   fail "unknown case $case" ;;

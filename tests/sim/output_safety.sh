@@ -129,6 +129,53 @@ batch_signal)
   grep -q "the finished flights are kept in .*b.csv.partial" err.txt || fail "message: $(cat err.txt)"
   [ ! -e b.csv ] || fail "an interrupted batch left a file that looks complete"
   grep -q '^[0-9]' b.csv.partial || fail "no finished flight was kept" ;;
+failed_readonly)
+  echo precious >run.FAILED.csv
+  chmod 444 run.FAILED.csv
+  "$exe" --plant rigid --disturbance-torque 2,0,0 --max-tracking-tilt 3 --out run.csv 2>err.txt
+  rc=$?
+  [ $rc = 1 ] || fail "exit $rc, expected 1: $(cat err.txt)"
+  grep -q "run.FAILED.csv exists and is read-only .* the rows are kept in .*run.csv.partial" err.txt ||
+    fail "message: $(cat err.txt)"
+  [ "$(cat run.FAILED.csv)" = precious ] || fail "the read-only FAILED file was replaced"
+  grep -q "^# FAILED at t = " run.csv.partial || fail "the failed run's rows are gone" ;;
+two_writers)
+  # one writer at a time on a batch's output: a second run, a --resume while the first runs, and
+  # two --resume of a killed batch at once; what is left is the bytes of a single run
+  batch=(--batch $flights --duration 2 --mc-mass-error 0.1 --seed 5 --out b.csv)
+  mkdir whole && (cd whole && "$exe" "${batch[@]}" 2>err.txt) || fail "uninterrupted batch failed"
+  "$exe" "${batch[@]}" 2>first.txt &
+  pid=$!
+  wait_for b.csv.partial 3000
+  "$exe" "${batch[@]}" --resume 2>err.txt
+  rc=$?
+  [ $rc = 2 ] && grep -q "b.csv.partial is being written by another run (process $pid)" err.txt ||
+    fail "a --resume beside the running batch: exit $rc: $(cat err.txt)"
+  "$exe" "${batch[@]}" 2>err.txt
+  rc=$?
+  [ $rc = 2 ] && grep -q "being written by another run (process $pid)" err.txt ||
+    fail "a second run beside the running batch: exit $rc: $(cat err.txt)"
+  kill -0 $pid 2>/dev/null || fail "the batch ended before the second writers were tried: a faster machine needs more flights"
+  wait $pid || fail "the first batch failed: $(cat first.txt)"
+  cmp b.csv whole/b.csv || fail "the batch differs from a single run"
+  mkdir killed && cd killed || fail "mkdir"
+  "$exe" "${batch[@]}" 2>err.txt &
+  pid=$!
+  wait_for b.csv.partial 3000
+  kill -KILL $pid
+  wait $pid 2>/dev/null
+  "$exe" "${batch[@]}" --resume 2>one.txt &
+  one=$!
+  "$exe" "${batch[@]}" --resume 2>two.txt &
+  two=$!
+  wait $one
+  rc_one=$?
+  wait $two
+  rc_two=$?
+  [ "$rc_one,$rc_two" = "0,2" ] || [ "$rc_one,$rc_two" = "2,0" ] ||
+    fail "two resumes at once: exits $rc_one and $rc_two: $(cat one.txt two.txt)"
+  cat one.txt two.txt | grep -q "being written by another run (process " || fail "message: $(cat one.txt two.txt)"
+  cmp b.csv ../whole/b.csv || fail "the resumed batch differs from a single run" ;;
 *) fail "unknown case $case" ;;
 esac
 echo "passed: $case"
