@@ -94,7 +94,7 @@ orphan)
   "$exe" "${short[@]}" --out run.csv 2>err.txt
   rc=$?
   [ $rc = 2 ] || fail "exit $rc, expected 2"
-  grep -q "run.csv.partial is there: another run is writing run.csv, or one was killed" err.txt || fail "message: $(cat err.txt)"
+  grep -q "run.csv.partial is there: a run writing run.csv was killed; remove it" err.txt || fail "message: $(cat err.txt)"
   [ "$(cat run.csv.partial)" = "cut mid-li" ] || fail "the orphan was changed" ;;
 batch_resume)
   batch=(--batch $flights --duration 2 --mc-mass-error 0.1 --mc-wind 0.1 --seed 3 --out b.csv)
