@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -272,7 +273,41 @@ Campaign parse_campaign(const std::string& text, const std::string& path) {
       c.sweep.push_back(p);
     }
   }
-  if (c.flights() > 1000000000000LL) refuse(where, "more than 1e12 flights");
+  // the grid's size, multiplied without overflow: at most 1e12 flights
+  constexpr std::int64_t kMaxFlights = 1000000000000LL;
+  std::int64_t flight_count = c.flights_per_point;
+  for (const SweptParameter& s : c.sweep) {
+    const std::int64_t n = std::int64_t(s.values.size());
+    if (flight_count > kMaxFlights / n) {
+      refuse(where, "the grid (" + std::to_string(c.sweep.size()) + " sweeps) times flights gives more than 1e12 flights");
+    }
+    flight_count *= n;
+  }
+  // a parameter is drawn or swept once: a second setting would silently override the first
+  std::map<std::string, std::string> set_by;
+  const auto claim = [&](const std::string& name, const std::string& by) {
+    const auto [it, fresh] = set_by.emplace(name, by);
+    if (!fresh) refuse(where, name + " is " + by + " and also " + it->second + ": each parameter is drawn or swept once");
+  };
+  for (const UncertainParameter& u : c.uncertain) claim(u.target.name(), "drawn (campaign.uncertain)");
+  for (const SweptParameter& s : c.sweep) {
+    for (const CampaignParameter& t : s.targets) claim(t.name(), "swept (campaign.sweep " + s.name() + ")");
+  }
+  // the budgets of a --batch, for the whole campaign, before anything flies
+  const double steps = double(flight_count) * std::round(c.base.duration / c.base.dt);
+  if (steps > double(c.base.max_steps)) {
+    refuse(where, "the campaign needs " + format_number(steps) + " physics steps (" + std::to_string(flight_count) +
+                      " flights of " + format_number(c.base.duration) + " s at dt " + format_number(c.base.dt) +
+                      " s), more than max_steps " + std::to_string(c.base.max_steps) +
+                      " ([output] max_steps raises it)");
+  }
+  const double columns = 10.0 + double(c.sweep.size() + c.uncertain.size());
+  const double bytes = 16384.0 + double(flight_count) * columns * 25.0;
+  if (bytes > double(c.base.max_output)) {
+    refuse(where, "the campaign's CSV could reach " + format_number(std::ceil(bytes)) + " bytes (" +
+                      std::to_string(flight_count) + " rows), more than max_output " + std::to_string(c.base.max_output) +
+                      " ([output] max_output raises it)");
+  }
   // criteria
   if (const toml::node* cr = campaign->get("criteria")) {
     const toml::table* t = cr->as_table();

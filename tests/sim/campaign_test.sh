@@ -96,7 +96,18 @@ bad_files)
   sed 's/low = -0.2/low = -0.95/' small.toml >bad5.toml
   refused "plant.mass_error: the bound -0.95 is outside the option's range" campaign bad5.toml --out result.csv
   sed '/^\[campaign\]/,$d' small.toml >bad6.toml
-  refused "no [campaign] table" campaign bad6.toml --out result.csv ;;
+  refused "no [campaign] table" campaign bad6.toml --out result.csv
+  # 64 sweeps of 2 values: 2^64 points would overflow the grid's size
+  cp small.toml bad7.toml
+  for i in $(seq 64); do printf '[[campaign.sweep]]\nkeys = ["gains.k[3]"]\nvalues = [1.0, 2.0]\n' >>bad7.toml; done
+  refused "times flights gives more than 1e12 flights" campaign bad7.toml --out result.csv
+  printf '[[campaign.sweep]]\nkeys = ["gains.k[2]"]\nvalues = [3.0]\n' >>small.toml.twice && cat small.toml small.toml.twice >bad8.toml
+  refused "gains.k[2] is swept (campaign.sweep gains.k[2]) and also swept" campaign bad8.toml --out result.csv
+  printf '[[campaign.sweep]]\nkeys = ["plant.mass_error"]\nvalues = [0.1]\n' >>bad9.toml && cat small.toml bad9.toml >bad10.toml
+  refused "plant.mass_error is swept (campaign.sweep plant.mass_error) and also drawn" campaign bad10.toml --out result.csv
+  # a 1e9-point grid of 1 s flights: 1e12 physics steps, beyond the default budget of a --batch
+  sed 's/flights = 5/flights = 100000000/' small.toml >bad11.toml
+  refused "more than max_steps 1000000000 ([output] max_steps raises it)" campaign bad11.toml --out result.csv ;;
 bad_merges)
   "$exe" campaign small.toml --shard 0/2 --out a.csv 2>/dev/null || fail "shard 0"
   "$exe" campaign small.toml --shard 1/2 --out b.csv 2>/dev/null || fail "shard 1"
