@@ -1,6 +1,7 @@
 // quad_sim: flies a quadrotor under sliding-mode control and writes the trajectory.
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cinttypes>
@@ -61,12 +62,13 @@ void write_lines(std::FILE* f, const std::vector<std::string>& lines) {
 // Batch mode: one row per flight, written in flight order as flights finish (a killed batch
 // keeps them, and --resume completes it), then the summary and the throughput on stderr.
 int run_batch_mode(const SimOptions& options, const std::string& command_line) {
-  const BatchSpec spec = batch_spec(options);  // before any file is opened: an --engine it lacks is refused
+  BatchSpec spec = batch_spec(options);  // before any file is opened: an --engine it lacks is refused
   const std::vector<std::string> header = provenance_header(options, command_line);
   OutputFile output;
   ResumedBatch resumed;
   if (!options.no_output) {
     output.open(default_output_path(options), "--out", options.resume);
+    output.keep_when_failed();  // its finished flights resume
     if (options.resume) {
       resumed = resume_batch(output.file(), output.written_path(), header, options);
     } else {
@@ -83,16 +85,27 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
   std::int64_t flown_steps = 0;
   auto last_flush = std::chrono::steady_clock::now();
   const auto start = last_flush;
+  // a write error (a full disk) stops the batch: caught on whichever worker wrote, raised once
+  // the workers have stopped; the flights written so far stay for --resume
+  std::atomic<bool> stop{false};
+  std::exception_ptr write_error;
+  spec.cancel = &stop;
   const std::int64_t in_lanes = run_batch(spec, resumed.next_flight, [&](const FlightOutcome& f) {
+    if (write_error) return;
     summary.add(f.result.summary.rms_position, f.result.summary.steps, f.result.diverged, options);
     flown_steps += f.result.summary.steps;
     if (csv != nullptr) {
-      const std::string row = batch_row(f);
-      std::fwrite(row.data(), 1, row.size(), csv);
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_flush > std::chrono::milliseconds(500)) {  // a kill loses at most half a second of flights
-        output.flush();
-        last_flush = now;
+      try {
+        output.write(batch_row(f));
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_flush > std::chrono::milliseconds(500)) {  // a kill loses at most half a second of flights
+          output.flush();
+          last_flush = now;
+        }
+      } catch (const OutputError&) {
+        write_error = std::current_exception();
+        stop = true;
+        return;
       }
     }
     if (show && (summary.flights % step == 0 || summary.flights == spec.flights)) {
@@ -101,6 +114,7 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
   });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (show) std::fputc('\n', stderr);
+  if (write_error) std::rethrow_exception(write_error);
   if (csv != nullptr) {
     std::fprintf(csv, "# complete: %" PRId64 " rows\n", spec.flights);
     output.commit(output.target());

@@ -208,7 +208,7 @@ if(TARGET quad_sim)
 
   # Output files, signals and resumed batches (bash: signals, FIFOs, device nodes).
   foreach(case device_node dev_full_stdout dev_stdout fifo symlink readonly umask signal_INT signal_TERM signal_HUP sigpipe
-               orphan batch_resume batch_signal failed_readonly two_writers)
+               orphan batch_resume batch_signal failed_readonly two_writers full_disk)
     add_test(NAME quad_sim_output_${case}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/output_safety.sh $<TARGET_FILE:quad_sim> ${cli_work}/output_${case} ${case}
             ${QUADSMC_SANITIZE})
@@ -218,7 +218,7 @@ if(TARGET quad_sim)
 
   # Campaigns: shards and threads give the single run's bytes; resume after SIGKILL; report;
   # bad files and merges refused.
-  foreach(case shards_identical report resume bad_files bad_merges)
+  foreach(case shards_identical report resume bad_files bad_merges full_disk)
     add_test(NAME quad_sim_campaign_${case}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/campaign_test.sh $<TARGET_FILE:quad_sim> ${cli_work}/campaign_${case} ${case})
     set_tests_properties(quad_sim_campaign_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <map>
 #include <sstream>
 
@@ -39,10 +40,6 @@ std::int64_t whole_option(const std::string& name, const std::string& text, std:
                      "], got " + echo(text));
   }
   return v;
-}
-
-void write_all(std::FILE* f, const std::string& text) {
-  if (std::fwrite(text.data(), 1, text.size(), f) != text.size()) throw OutputError("write failed: " + std::string(std::strerror(errno)));
 }
 
 std::string read_all(std::FILE* f) {
@@ -173,10 +170,10 @@ int fly_one(const Campaign& c, const CampaignArgs& a) {
   output.open(o.out, "--out");
   remove_on_signal(output.written_path(), false);
   std::string command = "quad_sim campaign " + a.file + " --flight " + std::to_string(a.flight);
-  for (const std::string& l : provenance_header(o, command)) write_all(output.file(), l + "\n");
+  for (const std::string& l : provenance_header(o, command)) output.write(l + "\n");
   std::string columns;
   for (const std::string& name : csv_columns()) columns += (columns.empty() ? "" : ",") + name;
-  write_all(output.file(), columns + "\n");
+  output.write(columns + "\n");
   const RunResult r = run_simulation(o, output.file());
   std::fprintf(output.file(), r.diverged ? "# FAILED at t = %s s: %s\n" : "# complete: %s%s rows\n",
                r.diverged ? format_number(r.failure_time).c_str() : std::to_string(r.summary.rows).c_str(),
@@ -203,11 +200,12 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
   const EngineKernels kernels = engine_kernels(a.engine);  // refused before any file is opened
   OutputFile output;
   output.open(out, "--out", a.resume);
+  output.keep_when_failed();  // its finished flights resume
   std::int64_t next = begin;
   if (a.resume) {
     next = resume_shard(output.file(), output.written_path(), header, begin, column_count);
   } else {
-    write_all(output.file(), header);
+    output.write(header);
   }
   if (output.is_replaced_atomically()) remove_on_signal(output.written_path(), true);  // kept: it resumes
   const bool show = a.progress || ::isatty(2);
@@ -216,13 +214,29 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
   std::int64_t done = 0, failed = 0;
   const std::int64_t todo = end - next;
   std::atomic<std::int64_t> in_lanes{0};
+  // a write error (a full disk) stops the shard: caught here, on whichever worker wrote, and
+  // raised once the workers have stopped
+  std::atomic<bool> stop{false};
+  std::exception_ptr write_error;
   const auto write_row = [&](const CampaignFlight& f) {
-    write_all(output.file(), campaign_row(f));
+    if (write_error) return;
+    try {
+      output.write(campaign_row(f));
+    } catch (const OutputError&) {
+      write_error = std::current_exception();
+      stop = true;
+      return;
+    }
     ++done;
     failed += f.failed();
     const auto now = std::chrono::steady_clock::now();
     if (now - last_flush > std::chrono::milliseconds(500)) {  // a kill loses at most half a second of flights
-      output.flush();
+      try {
+        output.flush();
+      } catch (const OutputError&) {
+        write_error = std::current_exception();
+        stop = true;
+      }
       last_flush = now;
     }
     if (show && (now - last_shown > std::chrono::milliseconds(250) || done == todo)) {
@@ -237,6 +251,7 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
       next, end, kernels.width(c.base.precision), unsigned(a.threads),
       [&](std::int64_t first, std::int64_t last) {
         std::vector<CampaignFlight> packet;
+        if (stop) return packet;
         for (std::int64_t j = first; j < last; ++j) packet.push_back(campaign_flight(c, j));
         in_lanes += fly_campaign_packet(c, packet, kernels);
         return packet;
@@ -245,6 +260,7 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
         for (const CampaignFlight& f : packet) write_row(f);
       });
   if (show) std::fputc('\n', stderr);
+  if (write_error) std::rethrow_exception(write_error);
   std::fprintf(output.file(), "# complete: %" PRId64 " rows\n", end - begin);
   output.commit(output.target());
   forget_on_signal();

@@ -107,7 +107,7 @@ void forget_on_signal() { g_remove.store(false); }
 
 OutputFile::~OutputFile() {
   if (file_ != nullptr && file_ != stdout) std::fclose(file_);
-  if (file_ != nullptr && owned_) {
+  if (file_ != nullptr && owned_ && !keep_) {
     forget_on_signal();
     ::unlink(written_.c_str());
   }
@@ -161,14 +161,22 @@ void OutputFile::open(const std::string& path, const std::string& option, bool r
 }
 
 void OutputFile::fail(const std::string& what) {
-  const std::string message = option_ + ": " + what + " " + target_ + " failed: " + reason();
+  std::string message = option_ + ": " + what + " " + written_ + " failed: " + reason();
   if (file_ != nullptr && file_ != stdout) std::fclose(file_);
-  if (owned_) {
+  if (owned_ && !keep_) {
     forget_on_signal();
     ::unlink(written_.c_str());
+  } else if (atomic_ && keep_) {
+    forget_on_signal();
+    message += "; the finished flights are kept in " + shown(written_) +
+               ": make room, then run the same command with --resume";
   }
   file_ = nullptr;
   throw OutputError(message);
+}
+
+void OutputFile::write(const std::string& text) {
+  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) fail("writing");
 }
 
 void OutputFile::flush() {

@@ -49,6 +49,11 @@ class OutputFile {
   void commit(const std::string& final_path);
   /// Flushes what is written so far (a batch's finished rows); throws OutputError.
   void flush();
+  /// Writes `text`; throws OutputError naming the file and the reason.
+  void write(const std::string& text);
+  /// A failed write (a full disk) or an exception keeps the temporary: it holds finished flights
+  /// that --resume continues from (batches and campaign shards).
+  void keep_when_failed() { keep_ = true; }
 
   /// Where a regular-file output ends up: `path` with its symbolic links resolved.
   const std::string& target() const { return target_; }
@@ -59,6 +64,7 @@ class OutputFile {
   std::FILE* file_ = nullptr;
   bool atomic_ = false;
   bool owned_ = false;  // the temporary is this run's: removed when the run fails
+  bool keep_ = false;   // ... unless it holds finished flights (keep_when_failed)
 };
 
 /// Installs the handlers of SIGINT, SIGTERM, SIGHUP and SIGPIPE: they remove `temporary`

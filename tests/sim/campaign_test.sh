@@ -125,6 +125,20 @@ bad_merges)
   refused "is the shard a.csv" merge --out link.csv a.csv b.csv
   cmp a.csv a.kept || fail "a refused merge changed its input"
   "$exe" merge --out merged.csv a.csv b.csv >/dev/null 2>err.txt || fail "the good merge: $(cat err.txt)" ;;
+full_disk)
+  # a full disk mid-shard (a 5 KiB file-size limit: EFBIG, SIGXFSZ ignored) keeps its flights;
+  # --resume then completes the shard to a single run's bytes
+  "$exe" campaign small.toml --out whole.csv 2>err.txt || fail "single run: $(cat err.txt)"
+  mkdir full && cd full && cp ../small.toml . || fail "mkdir"
+  (trap '' XFSZ; ulimit -f 5; exec "$exe" campaign small.toml --out whole.csv) 2>err.txt
+  rc=$?
+  [ $rc = 1 ] || fail "exit $rc on a full disk, expected 1: $(cat err.txt)"
+  grep -q "whole.csv.partial failed: File too large; the finished flights are kept in whole.csv.partial" err.txt ||
+    fail "message: $(cat err.txt)"
+  [ ! -e whole.csv ] || fail "a shard that could not be written left a file that looks complete"
+  [ "$(grep -vc '^#' whole.csv.partial)" -gt 3 ] || fail "the finished flights are gone"
+  "$exe" campaign small.toml --out whole.csv --resume 2>err.txt || fail "resume once there is room: $(cat err.txt)"
+  cmp whole.csv ../whole.csv || fail "the resumed shard differs from a single run" ;;
 *)
   fail "unknown case $case" ;;
 esac

@@ -176,6 +176,21 @@ two_writers)
     fail "two resumes at once: exits $rc_one and $rc_two: $(cat one.txt two.txt)"
   cat one.txt two.txt | grep -q "being written by another run (process " || fail "message: $(cat one.txt two.txt)"
   cmp b.csv ../whole/b.csv || fail "the resumed batch differs from a single run" ;;
+full_disk)
+  # a full disk mid-batch: the finished flights stay in the temporary, and once there is room
+  # --resume completes it to a single run's bytes. A file-size limit stands in for the full
+  # disk (writes past 32 KiB fail with EFBIG, SIGXFSZ ignored): no mount needed.
+  batch=(--batch $flights --duration 2 --mc-mass-error 0.1 --seed 9 --out b.csv)
+  mkdir whole && (cd whole && "$exe" "${batch[@]}" 2>err.txt) || fail "uninterrupted batch failed"
+  (trap '' XFSZ; ulimit -f 32; exec "$exe" "${batch[@]}") 2>err.txt
+  rc=$?
+  [ $rc = 1 ] || fail "exit $rc on a full disk, expected 1: $(cat err.txt)"
+  grep -q "writing .*b.csv.partial failed: File too large; the finished flights are kept in .*b.csv.partial" err.txt ||
+    fail "message: $(cat err.txt)"
+  [ ! -e b.csv ] || fail "a batch that could not be written left a file that looks complete"
+  [ "$(grep -c '^[0-9]' b.csv.partial)" -gt 10 ] || fail "the finished flights are gone"
+  "$exe" "${batch[@]}" --resume 2>err.txt || fail "resume once there is room: $(cat err.txt)"
+  cmp b.csv whole/b.csv || fail "the resumed batch differs from a single run" ;;
 *) fail "unknown case $case" ;;
 esac
 echo "passed: $case"
