@@ -42,6 +42,7 @@ std::string resolve_links(const std::string& path, const std::string& option) {
 char g_temporary[PATH_MAX + 16];
 std::atomic<bool> g_remove{false};
 std::atomic<bool> g_keep{false};
+std::atomic<long> g_child{0};
 
 void write_all(const char* text) {
   const std::size_t n = std::strlen(text);
@@ -50,6 +51,7 @@ void write_all(const char* text) {
 }
 
 extern "C" void on_signal(int signal) {
+  if (const long child = g_child.load(); child > 0) ::kill(static_cast<pid_t>(child), SIGTERM);
   if (g_remove.load()) {
     if (g_keep.load()) {
       write_all("\nquad_sim: interrupted; the finished flights are kept in ");
@@ -105,6 +107,8 @@ void remove_on_signal(const std::string& temporary, bool keep) {
 
 void forget_on_signal() { g_remove.store(false); }
 
+void end_child_on_signal(long pid) { g_child.store(pid); }
+
 OutputFile::~OutputFile() {
   if (file_ != nullptr && file_ != stdout) std::fclose(file_);
   if (file_ != nullptr && owned_ && !keep_) {
@@ -123,7 +127,20 @@ void OutputFile::open(const std::string& path, const std::string& option, bool r
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
     // a device, a FIFO, a socket or /dev/stdout (through its links): written as it is, never replaced
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    int fd = -1;
+    if (S_ISFIFO(st.st_mode)) {  // opened without blocking: a FIFO nobody reads is waited for 10 s, not forever
+      for (int tries = 0; tries < 1000 && fd < 0; ++tries) {
+        fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+        if (fd < 0 && errno != ENXIO) break;
+        if (fd < 0) ::usleep(10000);
+      }
+      if (fd < 0 && errno == ENXIO) {
+        throw UsageError(option + ": no process reads the FIFO " + shown(path) + " (waited 10 s): start its reader first");
+      }
+      if (fd >= 0) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    } else {
+      fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    }
     if (fd < 0) throw UsageError(option + ": cannot write " + shown(path) + ": " + reason());
     file_ = ::fdopen(fd, "w");
     target_ = written_ = path;

@@ -1,7 +1,8 @@
 // Where quad_sim's output goes, written so that a file that looks complete is complete and
 // nothing quad_sim did not create is replaced:
 //  - "-" is standard output; a path that is not a regular file (a device, a FIFO, a socket,
-//    /dev/stdout) is written directly and never replaced;
+//    /dev/stdout) is written directly and never replaced; a FIFO is waited for a reader for at
+//    most 10 s, then refused;
 //  - a regular file (new, or an existing writable one the user named) is written as PATH.partial
 //    beside it, created exclusively with the umask's mode, and renamed over PATH once complete;
 //  - a symbolic link is followed: its target is the path, by the same rules;
@@ -73,5 +74,7 @@ class OutputFile {
 void remove_on_signal(const std::string& temporary, bool keep);
 /// After a commit: the signals have nothing left to remove.
 void forget_on_signal();
+/// A child process (gnuplot) the signals end with quad_sim (SIGTERM); 0: none.
+void end_child_on_signal(long pid);
 
 }  // namespace quadsmc::sim

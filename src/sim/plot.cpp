@@ -1,5 +1,7 @@
 #include "plot.hpp"
 
+#include "output_file.hpp"
+
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -54,8 +56,11 @@ int run_gnuplot(const std::string& definitions, const std::string& script) {
   const int rc = ::posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv, environ);
   if (rc != 0) throw std::runtime_error(std::string("--plot: cannot run gnuplot: ") + std::strerror(rc) +
                                         " (install it: apt-get install gnuplot-nox)");
+  end_child_on_signal(long(pid));  // a signal to quad_sim ends gnuplot too
   int status = 0;
-  if (::waitpid(pid, &status, 0) < 0) throw std::runtime_error("--plot: waitpid failed");
+  const pid_t waited = ::waitpid(pid, &status, 0);
+  end_child_on_signal(0);
+  if (waited < 0) throw std::runtime_error("--plot: waitpid failed");
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

@@ -176,6 +176,30 @@ two_writers)
     fail "two resumes at once: exits $rc_one and $rc_two: $(cat one.txt two.txt)"
   cat one.txt two.txt | grep -q "being written by another run (process " || fail "message: $(cat one.txt two.txt)"
   cmp b.csv ../whole/b.csv || fail "the resumed batch differs from a single run" ;;
+fifo_no_reader)
+  mkfifo pipe || skip "mkfifo refused here"
+  start=$(date +%s)
+  timeout 60 "$exe" "${short[@]}" --out pipe 2>err.txt
+  rc=$?
+  [ $rc = 2 ] || fail "exit $rc with no reader on the FIFO, expected 2 (124: it blocked)"
+  grep -q -- "--out: no process reads the FIFO pipe (waited 10 s)" err.txt || fail "message: $(cat err.txt)"
+  [ $(( $(date +%s) - start )) -lt 30 ] || fail "it waited more than the 10 s it says"
+  [ -p pipe ] || fail "the FIFO was replaced" ;;
+plot_child)
+  # SIGTERM while gnuplot draws ends gnuplot too (a stand-in gnuplot that records its pid and waits)
+  mkdir bin
+  printf '#!/bin/sh\necho $$ >"%s/gnuplot.pid"\nexec sleep 60\n' "$PWD" >bin/gnuplot
+  chmod +x bin/gnuplot
+  PATH="$PWD/bin:$PATH" "$exe" "${short[@]}" --out run.csv --plot figs 2>err.txt &
+  pid=$!
+  wait_for gnuplot.pid 1
+  kill -TERM $pid
+  wait $pid
+  rc=$?
+  [ $rc = 143 ] || fail "exit $rc after SIGTERM, expected 143: $(cat err.txt)"
+  child=$(cat gnuplot.pid)
+  for _ in $(seq 50); do kill -0 "$child" 2>/dev/null || break; sleep 0.1; done
+  if kill -0 "$child" 2>/dev/null; then kill -KILL "$child"; fail "gnuplot (pid $child) outlived quad_sim"; fi ;;
 full_disk)
   # a full disk mid-batch: the finished flights stay in the temporary, and once there is room
   # --resume completes it to a single run's bytes. A file-size limit stands in for the full
