@@ -208,7 +208,7 @@ if(TARGET quad_sim)
 
   # Output files, signals and resumed batches (bash: signals, FIFOs, device nodes).
   foreach(case device_node dev_full_stdout dev_stdout fifo symlink readonly umask signal_INT signal_TERM signal_HUP sigpipe
-               orphan batch_resume batch_signal failed_readonly two_writers full_disk fifo_no_reader plot_child)
+               orphan batch_resume batch_signal failed_readonly two_writers full_disk fifo_no_reader plot_child bad_resume_rows)
     add_test(NAME quad_sim_output_${case}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/output_safety.sh $<TARGET_FILE:quad_sim> ${cli_work}/output_${case} ${case}
             ${QUADSMC_SANITIZE})

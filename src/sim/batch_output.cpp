@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cinttypes>
+#include <cmath>
+#include <stdexcept>
 #include <sstream>
+
+#include "option_table.hpp"
 
 namespace quadsmc::sim {
 
@@ -77,6 +81,52 @@ bool to_integer(const std::string& text, Int& value) {
   return ec == std::errc() && ptr == text.data() + text.size();
 }
 
+// A number field as quad_sim writes it: finite, in [low, high], in its shortest round-trip form.
+bool written_number(const std::string& text, double low, double high, double& value) {
+  try {
+    value = parse_number(text);
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  return value >= low && value <= high && format_number(value) == text;
+}
+
+const char* const kBatchFields[] = {"flight", "seed", "mass_error", "inertia_error", "wind_x", "wind_y",
+                                    "rms_position", "max_position", "rms_yaw", "max_yaw", "saturation_time",
+                                    "steps", "diverged", "failure_time"};
+
+// Checks that `f` is the row flight `index` of this batch could have: its draws are recomputed
+// (they depend on the batch and the index only) and must match to the character, and its outcome
+// fields must be in range and in quad_sim's form. Returns the first field that is not, or -1.
+int check_flight_row(const std::vector<std::string>& f, const BatchSpec& spec, std::int64_t index,
+                     const SimOptions& o, FlightOutcome& out) {
+  if (f.size() != 14) return f.size() < 14 ? int(f.size()) : 13;
+  std::int64_t flight = -1;
+  if (!to_integer(f[0], flight) || flight != index || std::to_string(flight) != f[0]) return 0;
+  FlightOutcome draws;
+  batch_flight_options(spec, index, draws);
+  if (f[1] != std::to_string(draws.seed)) return 1;
+  const double drawn[] = {draws.mass_error, draws.inertia_error, draws.wind[0], draws.wind[1]};
+  for (int i = 0; i < 4; ++i) {
+    if (f[std::size_t(2 + i)] != format_number(drawn[i])) return 2 + i;
+  }
+  out = draws;
+  const double big = 1e300;
+  Summary& m = out.result.summary;
+  double* const figures[] = {&m.rms_position, &m.max_position, &m.rms_yaw, &m.max_yaw, &m.saturation_time};
+  for (int i = 0; i < 5; ++i) {
+    if (!written_number(f[std::size_t(6 + i)], 0.0, i == 4 ? o.duration : big, *figures[i])) return 6 + i;
+  }
+  const std::int64_t flight_steps = std::llround(o.duration / o.dt);
+  if (!to_integer(f[11], m.steps) || m.steps < 0 || m.steps > flight_steps || std::to_string(m.steps) != f[11]) return 11;
+  if (f[12] != "0" && f[12] != "1") return 12;
+  out.result.diverged = f[12] == "1";
+  double failure_time = 0;
+  if (!written_number(f[13], 0.0, out.result.diverged ? o.duration : 0.0, failure_time)) return 13;
+  out.result.failure_time = failure_time;
+  return -1;
+}
+
 }  // namespace
 
 ResumedBatch resume_batch(std::FILE* file, const std::string& path, const std::vector<std::string>& header,
@@ -102,17 +152,30 @@ ResumedBatch resume_batch(std::FILE* file, const std::string& path, const std::v
                      "remove it to start again");
   }
   const std::string expected = content.substr(0, columns + 1 + std::string(batch_columns()).size());
+  // every row kept must be one this batch could have written: the file is untrusted input
+  BatchSpec spec;
+  spec.base = o;
+  spec.flights = o.batch_flights;
+  spec.mass_error_sigma = o.mc_mass_error;
+  spec.inertia_error_sigma = o.mc_inertia_error;
+  spec.wind_sigma = o.mc_wind;
   ResumedBatch resumed;
   std::size_t at = expected.size(), kept = at;
-  for (std::size_t end; (end = content.find('\n', at)) != std::string::npos; at = end + 1) {
-    const std::vector<std::string> f = fields(content.substr(at, end - at));
-    std::int64_t index = -1, steps = 0;
-    if (f.size() != 14 || !to_integer(f[0], index) || index != resumed.next_flight || !to_integer(f[11], steps) ||
-        (f[12] != "0" && f[12] != "1")) {
-      throw UsageError("--resume: " + path + ": row " + std::to_string(resumed.next_flight) +
-                       " is not a flight row; remove the file to start again");
+  std::int64_t line = std::count(content.begin(), content.begin() + std::ptrdiff_t(at), '\n') + 1;
+  for (std::size_t end; (end = content.find('\n', at)) != std::string::npos; at = end + 1, ++line) {
+    const std::string row = content.substr(at, end - at);
+    if (resumed.next_flight >= o.batch_flights) {
+      throw UsageError("--resume: " + path + ":" + std::to_string(line) + ": a row beyond the batch's " +
+                       std::to_string(o.batch_flights) + " flights; remove the file to start again");
     }
-    resumed.summary.add(parse_number(f[6]), steps, f[12] == "1", o);
+    FlightOutcome flight;
+    const int bad = check_flight_row(fields(row), spec, resumed.next_flight, o, flight);
+    if (bad >= 0) {
+      throw UsageError("--resume: " + path + ":" + std::to_string(line) + ": field " + kBatchFields[bad] + " of " +
+                       echo(row) + " is not what flight " + std::to_string(resumed.next_flight) +
+                       " of this batch can have; remove the file to start again");
+    }
+    resumed.summary.add(flight.result.summary.rms_position, flight.result.summary.steps, flight.result.diverged, o);
     ++resumed.next_flight;
     kept = end + 1;
   }

@@ -176,6 +176,33 @@ two_writers)
     fail "two resumes at once: exits $rc_one and $rc_two: $(cat one.txt two.txt)"
   cat one.txt two.txt | grep -q "being written by another run (process " || fail "message: $(cat one.txt two.txt)"
   cmp b.csv ../whole/b.csv || fail "the resumed batch differs from a single run" ;;
+bad_resume_rows)
+  # a temporary is untrusted input: every row --resume keeps must be one the batch could have
+  # written; anything else is refused (exit 2) naming the line and the field, and left as it is
+  batch=(--batch 20 --duration 1 --mc-mass-error 0.1 --seed 4 --out b.csv)
+  mkdir whole && (cd whole && "$exe" "${batch[@]}" 2>err.txt) || fail "the batch failed"
+  head -n -1 whole/b.csv >good.partial   # all its rows, no complete line: what a kill at the end leaves
+  first=$(grep -n '^0,' good.partial | cut -d: -f1)
+  refused_resume() {  # refused_resume MESSAGE AWK_PROGRAM: the good temporary edited by the program
+    awk -F, -v OFS=, -v first="$first" "$2" good.partial >b.csv.partial
+    cp b.csv.partial before.partial
+    "$exe" "${batch[@]}" --resume 2>err.txt
+    local rc=$?
+    [ $rc = 2 ] || fail "exit $rc for '$2', expected 2: $(cat err.txt)"
+    grep -qF -- "$1" err.txt || fail "message for '$2': $(cat err.txt), expected '$1'"
+    cmp b.csv.partial before.partial || fail "a refused resume changed the temporary"
+    [ ! -e b.csv ] || fail "a refused resume wrote b.csv"
+  }
+  refused_resume "b.csv.partial:$((first + 3)): field rms_position" 'NR == first + 3 { $7 = "abc" } { print }'
+  refused_resume "b.csv.partial:$((first + 1)): field mass_error" 'NR == first + 1 { $3 = "0.5" } { print }'
+  refused_resume "field steps" 'NR == first + 2 { $12 = "-4" } { print }'
+  refused_resume "field rms_position" 'NR == first + 2 { $7 = "1e999" } { print }'
+  refused_resume "field flight" 'NR == first + 2 { $1 = "7" } { print }'
+  refused_resume "field failure_time" 'NR == first { $14 = "0.5" } { print }'
+  refused_resume "a row beyond the batch's 20 flights" '{ print } END { print "20,1,0,0,0,0,0,0,0,0,0,1000,0,0" }'
+  cp good.partial b.csv.partial
+  "$exe" "${batch[@]}" --resume 2>err.txt || fail "the good temporary: $(cat err.txt)"
+  cmp b.csv whole/b.csv || fail "the resumed batch differs" ;;
 fifo_no_reader)
   mkfifo pipe || skip "mkfifo refused here"
   start=$(date +%s)
