@@ -218,7 +218,7 @@ if(TARGET quad_sim)
 
   # Campaigns: shards and threads give the single run's bytes; resume after SIGKILL; report;
   # bad files and merges refused.
-  foreach(case shards_identical report resume bad_files bad_merges full_disk)
+  foreach(case shards_identical report resume bad_files bad_merges full_disk bad_resume_rows)
     add_test(NAME quad_sim_campaign_${case}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/campaign_test.sh $<TARGET_FILE:quad_sim> ${cli_work}/campaign_${case} ${case})
     set_tests_properties(quad_sim_campaign_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -81,16 +81,6 @@ bool to_integer(const std::string& text, Int& value) {
   return ec == std::errc() && ptr == text.data() + text.size();
 }
 
-// A number field as quad_sim writes it: finite, in [low, high], in its shortest round-trip form.
-bool written_number(const std::string& text, double low, double high, double& value) {
-  try {
-    value = parse_number(text);
-  } catch (const std::invalid_argument&) {
-    return false;
-  }
-  return value >= low && value <= high && format_number(value) == text;
-}
-
 const char* const kBatchFields[] = {"flight", "seed", "mass_error", "inertia_error", "wind_x", "wind_y",
                                     "rms_position", "max_position", "rms_yaw", "max_yaw", "saturation_time",
                                     "steps", "diverged", "failure_time"};

@@ -121,8 +121,48 @@ std::vector<std::string> shard_header(const Campaign& c, const CampaignArgs& a, 
 
 // The rows a killed shard wrote: checks its header, keeps its complete rows in order, cuts a
 // row the kill left half-written. Returns the next flight to fly.
+// Whether `row` is one flight `index` of the campaign could have: its point, swept and drawn
+// values recomputed (they depend on the campaign and the index only) and equal to the
+// character, its outcome fields in range and in quad_sim's form. Names the first field that is not.
+std::string bad_campaign_field(const Campaign& c, std::int64_t index, const std::string& row) {
+  std::vector<std::string> f;
+  for (std::size_t at = 0;;) {
+    const std::size_t comma = row.find(',', at);
+    f.push_back(row.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  const std::size_t values = c.sweep.size() + c.uncertain.size();
+  if (f.size() != values + 8) return "the number of fields";
+  if (f[0] != std::to_string(index)) return "flight";
+  const CampaignFlight expected = campaign_flight(c, index);
+  if (f[1] != std::to_string(expected.point)) return "point";
+  for (std::size_t i = 0; i < c.sweep.size(); ++i) {
+    if (f[2 + i] != format_number(expected.swept[i])) return c.sweep[i].name();
+  }
+  for (std::size_t i = 0; i < c.uncertain.size(); ++i) {
+    if (f[2 + c.sweep.size() + i] != format_number(expected.drawn[i])) return c.uncertain[i].target.name();
+  }
+  const char* const outcome_names[] = {"rms_position", "max_position", "max_tilt", "saturation_time"};
+  double value = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!written_number(f[2 + values + i], 0.0, 1e300, value)) return outcome_names[i];
+  }
+  std::int64_t steps = -1;
+  const std::string& steps_text = f[6 + values];
+  if (!whole(steps_text, steps) || steps < 0 || std::to_string(steps) != steps_text ||
+      double(steps) > std::round(expected.options.duration / expected.options.dt)) {
+    return "steps";
+  }
+  const std::string& outcome = f[7 + values];
+  for (const char* known : {"ok", "rms", "tilt", "saturation", "tracking_lost", "diverged", "refused"}) {
+    if (outcome == known) return "";
+  }
+  return "outcome";
+}
+
 std::int64_t resume_shard(std::FILE* f, const std::string& path, const std::string& expected_header,
-                          std::int64_t begin, std::size_t columns) {
+                          const Campaign& c, std::int64_t begin, std::int64_t end_flight) {
   std::rewind(f);
   const std::string content = read_all(f);
   // the "# file:" line may differ (a relative path from elsewhere): compare everything before it
@@ -135,14 +175,18 @@ std::int64_t resume_shard(std::FILE* f, const std::string& path, const std::stri
   if (at == std::string::npos) throw UsageError("--resume: " + path + " has no column line; remove it to start again");
   std::size_t kept = ++at;
   std::int64_t next = begin;
-  for (std::size_t end; (end = content.find('\n', at)) != std::string::npos; at = end + 1) {
+  std::int64_t line = std::count(content.begin(), content.begin() + std::ptrdiff_t(at), '\n') + 1;
+  for (std::size_t end; (end = content.find('\n', at)) != std::string::npos; at = end + 1, ++line) {
     const std::string row = content.substr(at, end - at);
-    std::int64_t index = -1;
-    const std::size_t comma = row.find(',');
-    if (comma == std::string::npos || !whole(row.substr(0, comma), index) || index != next ||
-        std::size_t(std::count(row.begin(), row.end(), ',')) + 1 != columns) {
-      throw UsageError("--resume: " + path + ": the row of flight " + std::to_string(next) +
-                       " is not a campaign row; remove the file to start again");
+    const std::string where = "--resume: " + path + ":" + std::to_string(line) + ": ";
+    if (next >= end_flight) {
+      throw UsageError(where + "a row beyond the shard's last flight " + std::to_string(end_flight - 1) +
+                       "; remove the file to start again");
+    }
+    const std::string bad = bad_campaign_field(c, next, row);
+    if (!bad.empty()) {
+      throw UsageError(where + "field " + bad + " of " + echo(row) + " is not what flight " + std::to_string(next) +
+                       " of this campaign can have; remove the file to start again");
     }
     ++next;
     kept = end + 1;
@@ -196,14 +240,13 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
   for (const std::string& l : shard_header(c, a, begin, end)) header += l + "\n";
   const std::string columns = campaign_columns(c);
   header += columns;
-  const std::size_t column_count = std::size_t(std::count(columns.begin(), columns.end(), ',')) + 1;
   const EngineKernels kernels = engine_kernels(a.engine);  // refused before any file is opened
   OutputFile output;
   output.open(out, "--out", a.resume);
   output.keep_when_failed();  // its finished flights resume
   std::int64_t next = begin;
   if (a.resume) {
-    next = resume_shard(output.file(), output.written_path(), header, begin, column_count);
+    next = resume_shard(output.file(), output.written_path(), header, c, begin, end);
   } else {
     output.write(header);
   }

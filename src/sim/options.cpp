@@ -345,4 +345,13 @@ std::string help_text() {
   return h.str();
 }
 
+bool written_number(const std::string& text, double low, double high, double& value) {
+  try {
+    value = parse_number(text);
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  return value >= low && value <= high && format_number(value) == text;
+}
+
 }  // namespace quadsmc::sim

@@ -118,5 +118,7 @@ std::string default_output_path(const SimOptions& o);
 double parse_number(const std::string& text);
 /// Shortest text that reads back to the same double.
 std::string format_number(double value);
+/// Whether `text` is a number as quad_sim writes it (format_number's form) in [low, high]; sets value.
+bool written_number(const std::string& text, double low, double high, double& value);
 
 }  // namespace quadsmc::sim

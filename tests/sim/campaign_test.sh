@@ -125,6 +125,32 @@ bad_merges)
   refused "is the shard a.csv" merge --out link.csv a.csv b.csv
   cmp a.csv a.kept || fail "a refused merge changed its input"
   "$exe" merge --out merged.csv a.csv b.csv >/dev/null 2>err.txt || fail "the good merge: $(cat err.txt)" ;;
+bad_resume_rows)
+  # a shard's temporary is untrusted input: a kept row must be one the campaign could have written
+  "$exe" campaign small.toml --out whole.csv 2>err.txt || fail "single run: $(cat err.txt)"
+  head -n -1 whole.csv >good.partial
+  first=$(grep -n '^0,' good.partial | cut -d: -f1)
+  refused_resume() {  # refused_resume MESSAGE AWK_PROGRAM
+    awk -F, -v OFS=, -v first="$first" "$2" good.partial >r.csv.partial
+    cp r.csv.partial before.partial
+    "$exe" campaign small.toml --out r.csv --resume >out.txt 2>err.txt
+    local rc=$?
+    [ $rc = 2 ] || fail "exit $rc for '$2', expected 2: $(cat err.txt)"
+    grep -qF -- "$1" err.txt || fail "message for '$2': $(cat err.txt), expected '$1'"
+    cmp r.csv.partial before.partial || fail "a refused resume changed the temporary"
+    [ ! -e r.csv ] || fail "a refused resume wrote r.csv"
+  }
+  refused_resume "r.csv.partial:$((first + 2)): field plant.mass_error" 'NR == first + 2 { $5 = "0.1" } { print }'
+  refused_resume "r.csv.partial:$((first + 4)): field rms_position" 'NR == first + 4 { $7 = "x" } { print }'
+  refused_resume "field point" 'NR == first + 1 { $2 = "-3" } { print }'
+  refused_resume "field lambda_xyz" 'NR == first { $3 = "2.5" } { print }'
+  refused_resume "field outcome" 'NR == first + 5 { $NF = "great" } { print }'
+  refused_resume "field the number of fields" 'NR == first + 5 { $0 = $0 ",1" } { print }'
+  refused_resume "a row beyond the shard's last flight 29" '{ print } END { print "30,0,2,2,0,0,0,0,0,0,1000,ok" }'
+  cp good.partial r.csv.partial
+  "$exe" campaign small.toml --out r.csv --resume 2>err.txt || fail "the good temporary: $(cat err.txt)"
+  tail -n +1 r.csv | grep -v '^# file: ' >a.txt; grep -v '^# file: ' whole.csv >b.txt
+  cmp a.txt b.txt || fail "the resumed shard differs" ;;
 full_disk)
   # a full disk mid-shard (a 5 KiB file-size limit: EFBIG, SIGXFSZ ignored) keeps its flights;
   # --resume then completes the shard to a single run's bytes
