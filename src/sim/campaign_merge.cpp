@@ -56,9 +56,44 @@ double number(const char* begin, const char* end) {
   return v;
 }
 
+// The first field of a shard's row that quad_sim campaign could not have written, or "": the
+// flight inside the shard's range, the grid point inside the grid, every number finite and in
+// quad_sim's own form, the outcome one of the criteria's.
+std::string bad_row_field(const std::string& line, const std::vector<std::string>& names, const Shard& s,
+                          std::int64_t points) {
+  std::vector<std::string> f;
+  for (std::size_t at = 0;;) {
+    const std::size_t comma = line.find(',', at);
+    f.push_back(line.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  const std::size_t n = names.size();
+  if (f.size() != n) return "the number of fields (" + std::to_string(f.size()) + ", expected " + std::to_string(n) + ")";
+  const auto whole = [](const std::string& t, std::int64_t low, std::int64_t high) {
+    std::int64_t v = 0;
+    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    return ec == std::errc() && ptr == t.data() + t.size() && std::to_string(v) == t && v >= low && v <= high;
+  };
+  if (!whole(f[0], s.begin, s.end - 1)) return names[0];
+  if (!whole(f[1], 0, points - 1)) return names[1];
+  double value = 0;
+  for (std::size_t i = 2; i + 6 < n; ++i) {
+    if (!written_number(f[i], -1e300, 1e300, value)) return names[i];
+  }
+  for (std::size_t i = n - 6; i < n - 2; ++i) {
+    if (!written_number(f[i], 0.0, 1e300, value)) return names[i];
+  }
+  if (!whole(f[n - 2], 0, std::numeric_limits<std::int64_t>::max())) return names[n - 2];
+  for (const char* known : {"ok", "rms", "tilt", "saturation", "tracking_lost", "diverged", "refused"}) {
+    if (f[n - 1] == known) return "";
+  }
+  return names[n - 1];
+}
+
 // Reads one shard: its header, and its rows into `rows` (by flight). Throws UsageError.
 Shard read_shard(const std::string& path, std::vector<Row>& rows, std::vector<std::int32_t>& owner, int shard_number,
-                 const std::vector<std::string>& paths, std::int64_t& read) {
+                 const std::vector<std::string>& paths, std::int64_t& read, const std::string& first_columns) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UsageError("merge: cannot read " + path + ": " + std::strerror(errno));
   Shard s;
@@ -67,7 +102,10 @@ Shard read_shard(const std::string& path, std::vector<Row>& rows, std::vector<st
   bool complete = false;
   std::int64_t rows_read = 0, rows_declared = -1;
   std::size_t fields = 0;
+  std::vector<std::string> names;
+  std::int64_t points = 0, line_number = 0;
   while (std::getline(in, line)) {
+    ++line_number;
     if (complete) throw UsageError("merge: " + path + ": lines after '# complete': not a campaign shard");
     if (line.rfind("# complete: ", 0) == 0) {
       complete = true;
@@ -94,6 +132,8 @@ Shard read_shard(const std::string& path, std::vector<Row>& rows, std::vector<st
           if (colon == std::string::npos) throw UsageError("merge: " + path + ": a bad campaign line");
           flights = std::strtoll(line.c_str() + colon + 2, nullptr, 10);
           s.flights = flights;
+          const std::size_t grid = line.find(" flights, ");
+          if (grid != std::string::npos) points = std::strtoll(line.c_str() + grid + 10, nullptr, 10);
         }
       }
       continue;
@@ -102,7 +142,23 @@ Shard read_shard(const std::string& path, std::vector<Row>& rows, std::vector<st
       s.columns = line;
       fields = std::size_t(std::count(line.begin(), line.end(), ',')) + 1;
       if (line.rfind("flight,point", 0) != 0) throw UsageError("merge: " + path + " is not a campaign shard (no flight column)");
+      if (!first_columns.empty() && line != first_columns) {
+        throw UsageError("merge: " + path + ":" + std::to_string(line_number) + ": its columns are not those of " +
+                         paths[0] + ": a shard of another campaign or version");
+      }
+      for (std::size_t at = 0;;) {
+        const std::size_t comma = line.find(',', at);
+        names.push_back(line.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+      }
+      if (names.size() < 8) throw UsageError("merge: " + path + " is not a campaign shard (too few columns)");
+      if (s.end <= s.begin || points < 1) throw UsageError("merge: " + path + " is not a campaign shard (no shard or campaign line)");
       continue;
+    }
+    if (const std::string bad = bad_row_field(line, names, s, points); !bad.empty()) {
+      throw UsageError("merge: " + path + ":" + std::to_string(line_number) + ": field " + bad + " of " + echo(line) +
+                       " is not what quad_sim campaign writes for this shard");
     }
     // flight,point,values...,rms_position,max_position,max_tilt,saturation_time,steps,outcome
     std::vector<const char*> cuts;
@@ -265,11 +321,49 @@ int merge_main(const std::vector<std::string>& args) {
             flights = std::strtoll(line.c_str() + line.find(": ") + 2, nullptr, 10);
           }
         }
-        if (flights < 1) throw UsageError("merge: " + a.shards[0] + " is not a campaign shard (no campaign line)");
+        if (flights < 1 || flights > 1000000000000LL) {
+          throw UsageError("merge: " + a.shards[0] + " is not a campaign shard (no campaign line of 1 to 1e12 flights)");
+        }
+        // the flights the shards say they hold, from their headers: a gap is refused before the
+        // campaign's rows are allocated
+        std::vector<std::pair<std::int64_t, std::int64_t>> ranges;
+        for (const std::string& path : a.shards) {
+          std::ifstream shard(path);
+          if (!shard) throw UsageError("merge: cannot read " + path + ": " + std::strerror(errno));
+          std::string l;
+          long long b = -1, e = -2, k = 0, n = 0;
+          while (std::getline(shard, l) && !l.empty() && l[0] == '#') {
+            if (l.rfind("# shard ", 0) == 0 && std::sscanf(l.c_str(), "# shard %lld/%lld: flights %lld to %lld", &k, &n, &b, &e) != 4) {
+              throw UsageError("merge: " + path + ": a bad shard line: " + echo(l));
+            }
+          }
+          if (b < 0 || e < b || e >= flights) {
+            throw UsageError("merge: " + path + " is not a shard of this campaign's " + std::to_string(flights) + " flights (its shard line)");
+          }
+          ranges.emplace_back(b, e + 1);
+        }
+        std::sort(ranges.begin(), ranges.end());
+        std::int64_t covered_to = 0, missing = 0;
+        std::vector<std::string> gaps;
+        const auto gap = [&](std::int64_t from, std::int64_t to) {
+          missing += to - from;
+          if (gaps.size() < 5) gaps.push_back(to - from == 1 ? std::to_string(from) : std::to_string(from) + " to " + std::to_string(to - 1));
+        };
+        for (const auto& [b, e] : ranges) {
+          if (b > covered_to) gap(covered_to, b);
+          covered_to = std::max(covered_to, e);
+        }
+        if (covered_to < flights) gap(covered_to, flights);
+        if (missing > 0) {
+          std::string list;
+          for (const std::string& g : gaps) list += (list.empty() ? "" : ", ") + g;
+          throw UsageError("merge: " + std::to_string(missing) + " of " + std::to_string(flights) + " flights missing: " + list +
+                           (gaps.size() == 5 ? ", ..." : "") + " (a shard not given?)");
+        }
         rows.resize(std::size_t(flights));
         owner.assign(std::size_t(flights), -1);
       }
-      shards.push_back(read_shard(a.shards[i], rows, owner, int(i), a.shards, read));
+      shards.push_back(read_shard(a.shards[i], rows, owner, int(i), a.shards, read, i == 0 ? "" : shards[0].columns));
       if (shards.back().identity != shards.front().identity) {
         throw UsageError("merge: " + a.shards[i] + " is a shard of another campaign (" + shards.back().campaign_line.substr(2) +
                          ") than " + a.shards[0] + " (" + shards.front().campaign_line.substr(2) + ")");

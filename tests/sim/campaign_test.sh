@@ -118,6 +118,17 @@ bad_merges)
   refused "flight 0 appears twice: in a.csv and in a.csv" merge --out merged.csv a.csv a.csv b.csv
   head -n -3 b.csv >cut.csv
   refused "cut.csv is incomplete" merge --out merged.csv a.csv cut.csv
+  # shards are untrusted input: rows a campaign could not have written are refused, naming the field
+  awk -F, -v OFS=, '/^[0-9]/ && ++n == 2 { $2 = "-1" } { print }' b.csv >neg.csv
+  refused "field point of" merge --out merged.csv a.csv neg.csv
+  awk -F, -v OFS=, '/^[0-9]/ && ++n == 3 { $7 = "nan" } { print }' b.csv >nan.csv
+  refused "field rms_position of" merge --out merged.csv a.csv nan.csv
+  awk -F, -v OFS=, '/^[0-9]/ && ++n == 1 { $1 = "3" } { print }' b.csv >outside.csv
+  refused "field flight of" merge --out merged.csv a.csv outside.csv
+  awk -F, -v OFS=, '/^flight,/ || /^[0-9]/ { $0 = $0 ",extra" } { print }' b.csv >extra.csv
+  refused "its columns are not those of a.csv" merge --out merged.csv a.csv extra.csv
+  sed 's/^\(# campaign [0-9a-f]*\): 30 flights/\1: 999999999999 flights/' a.csv >huge.csv
+  refused "999999999984 of 999999999999 flights missing: 15 to 999999999998" merge --out merged.csv huge.csv
   cp a.csv a.kept
   refused "--out: a.csv is the shard a.csv: the merge writes a new file and never replaces its inputs" \
     merge --out a.csv a.csv b.csv
