@@ -59,22 +59,6 @@ std::string BatchSummary::text(const SimOptions& o) const {
 
 namespace {
 
-// The comma-separated fields of a row.
-std::vector<std::string> fields(const std::string& row) {
-  std::vector<std::string> out;
-  std::string field;
-  for (char c : row) {
-    if (c == ',') {
-      out.push_back(field);
-      field.clear();
-    } else {
-      field += c;
-    }
-  }
-  out.push_back(field);
-  return out;
-}
-
 template <class Int>
 bool to_integer(const std::string& text, Int& value) {
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -159,7 +143,7 @@ ResumedBatch resume_batch(std::FILE* file, const std::string& path, const std::v
                        std::to_string(o.batch_flights) + " flights; remove the file to start again");
     }
     FlightOutcome flight;
-    const int bad = check_flight_row(fields(row), spec, resumed.next_flight, o, flight);
+    const int bad = check_flight_row(split_fields(row), spec, resumed.next_flight, o, flight);
     if (bad >= 0) {
       throw UsageError("--resume: " + path + ":" + std::to_string(line) + ": field " + kBatchFields[bad] + " of " +
                        echo(row) + " is not what flight " + std::to_string(resumed.next_flight) +

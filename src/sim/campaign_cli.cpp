@@ -125,13 +125,7 @@ std::vector<std::string> shard_header(const Campaign& c, const CampaignArgs& a, 
 // values recomputed (they depend on the campaign and the index only) and equal to the
 // character, its outcome fields in range and in quad_sim's form. Names the first field that is not.
 std::string bad_campaign_field(const Campaign& c, std::int64_t index, const std::string& row) {
-  std::vector<std::string> f;
-  for (std::size_t at = 0;;) {
-    const std::size_t comma = row.find(',', at);
-    f.push_back(row.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-    if (comma == std::string::npos) break;
-    at = comma + 1;
-  }
+  const std::vector<std::string> f = split_fields(row);
   const std::size_t values = c.sweep.size() + c.uncertain.size();
   if (f.size() != values + 8) return "the number of fields";
   if (f[0] != std::to_string(index)) return "flight";

@@ -61,13 +61,7 @@ double number(const char* begin, const char* end) {
 // quad_sim's own form, the outcome one of the criteria's.
 std::string bad_row_field(const std::string& line, const std::vector<std::string>& names, const Shard& s,
                           std::int64_t points) {
-  std::vector<std::string> f;
-  for (std::size_t at = 0;;) {
-    const std::size_t comma = line.find(',', at);
-    f.push_back(line.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-    if (comma == std::string::npos) break;
-    at = comma + 1;
-  }
+  const std::vector<std::string> f = split_fields(line);
   const std::size_t n = names.size();
   if (f.size() != n) return "the number of fields (" + std::to_string(f.size()) + ", expected " + std::to_string(n) + ")";
   const auto whole = [](const std::string& t, std::int64_t low, std::int64_t high) {
@@ -146,12 +140,7 @@ Shard read_shard(const std::string& path, std::vector<Row>& rows, std::vector<st
         throw UsageError("merge: " + path + ":" + std::to_string(line_number) + ": its columns are not those of " +
                          paths[0] + ": a shard of another campaign or version");
       }
-      for (std::size_t at = 0;;) {
-        const std::size_t comma = line.find(',', at);
-        names.push_back(line.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-        if (comma == std::string::npos) break;
-        at = comma + 1;
-      }
+      names = split_fields(line);
       if (names.size() < 8) throw UsageError("merge: " + path + " is not a campaign shard (too few columns)");
       if (s.end <= s.begin || points < 1) throw UsageError("merge: " + path + " is not a campaign shard (no shard or campaign line)");
       continue;

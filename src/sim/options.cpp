@@ -345,6 +345,16 @@ std::string help_text() {
   return h.str();
 }
 
+std::vector<std::string> split_fields(const std::string& row) {
+  std::vector<std::string> fields;
+  for (std::size_t at = 0;;) {
+    const std::size_t comma = row.find(',', at);
+    fields.push_back(row.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    if (comma == std::string::npos) return fields;
+    at = comma + 1;
+  }
+}
+
 bool written_number(const std::string& text, double low, double high, double& value) {
   try {
     value = parse_number(text);

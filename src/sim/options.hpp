@@ -118,6 +118,8 @@ std::string default_output_path(const SimOptions& o);
 double parse_number(const std::string& text);
 /// Shortest text that reads back to the same double.
 std::string format_number(double value);
+/// The comma-separated fields of a CSV row quad_sim wrote (no quoting: its fields have no commas).
+std::vector<std::string> split_fields(const std::string& row);
 /// Whether `text` is a number as quad_sim writes it (format_number's form) in [low, high]; sets value.
 bool written_number(const std::string& text, double low, double high, double& value);
 
