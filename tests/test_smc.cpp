@@ -342,3 +342,39 @@ TEST_CASE("Integral surface: winds up to exactly its anti-windup bound and no fu
   SlidingModeController<double> frozen(v, c);
   CHECK(frozen.update(s, sp, std::nan("")).surface[Channel::z] == Approx(lambda_e).epsilon(1e-12));
 }
+
+TEST_CASE("retune() takes new gains in flight: the same gains change nothing, an invalid set is refused, "
+          "an integral keeps its acceleration", "[smc][retune]") {
+  const VehicleParams<double> v = presets::crazyflie<double>();
+  const SmcConfig<double> config = quadsmc_test::designed_config(v, 100.0);
+  SlidingModeController<double> flown(v, config), retuned(v, config);
+  Setpoint<double> sp;
+  sp.position = Vector3<double>(0.3, 0.0, 1.0);
+  const BodyState<double> x = make_body_state<double>(Vector3<double>(0, 0, 1), Vector3<double>::Zero(),
+                                                      Vector3<double>::Zero(), Vector3<double>::Zero());
+  for (int k = 0; k < 200; ++k) {  // 2 s against a 0.3 m offset: the integrals and the filter build up
+    flown.update(x, sp, 0.01);
+    retuned.update(x, sp, 0.01);
+  }
+  REQUIRE(retuned.retune(config) == nullptr);
+  const ControlOutput<double> a = flown.update(x, sp, 0.01), b = retuned.update(x, sp, 0.01);
+  for (int i = 0; i < 4; ++i) CHECK(quadsmc_test::same_bits(a.rotor_speed[i], b.rotor_speed[i]));  // bit for bit
+
+  SmcConfig<double> bad = config;
+  bad.limits.max_tilt = -1.0;
+  REQUIRE(retuned.retune(bad) != nullptr);
+  CHECK(quadsmc_test::same_bits(retuned.config().limits.max_tilt, config.limits.max_tilt));  // nothing changed
+
+  // doubling lambda_I,x: the command moves by the law's own new term, (lambda_I' - lambda_I) e_x,
+  // as the kept integral gives the same lambda_I int(e); a restarted controller loses it
+  SmcConfig<double> doubled = config;
+  doubled.gains.integral_gain *= 2.0;
+  REQUIRE(retuned.retune(doubled) == nullptr);
+  const double kept = retuned.update(x, sp, 0.01).accel_command[0];
+  const double unchanged = flown.update(x, sp, 0.01).accel_command[0];
+  SlidingModeController<double> restarted(v, doubled);
+  const double fresh = restarted.update(x, sp, 0.01).accel_command[0];
+  const double new_term = config.gains.integral_gain[Channel::x] * 0.3;
+  CHECK(std::fabs((kept - unchanged) - new_term) < 0.05 * std::fabs(fresh - unchanged));
+  CHECK(std::fabs(new_term) > 0.2 * std::fabs(fresh - unchanged));
+}
