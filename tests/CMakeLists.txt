@@ -215,6 +215,9 @@ if(TARGET quad_sim)
     set_tests_properties(quad_sim_output_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
   set_tests_properties(quad_sim_output_batch_resume quad_sim_output_two_writers PROPERTIES RUN_SERIAL ON)
+  # three batches each: minutes under ASan on a loaded 2-core machine
+  set_tests_properties(quad_sim_output_batch_resume quad_sim_output_two_writers quad_sim_output_full_disk
+                       PROPERTIES TIMEOUT 600)
 
   # Campaigns: shards and threads give the single run's bytes; resume after SIGKILL; report;
   # bad files and merges refused.

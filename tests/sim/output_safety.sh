@@ -15,6 +15,8 @@ long=(--traj circle --duration 600 --log-every 1)   # about 20 s of flying: long
 # The killed batches: long enough that a kill after the first flushes (every 0.5 s) lands
 # mid-batch on a fast machine, short enough to fly three times under ASan on a slow one.
 case $sanitized in ON | on | 1 | TRUE | true) flights=800 ;; *) flights=6000 ;; esac
+# The cases that fly a batch three times (two writers, a full disk): a quarter of that under ASan.
+case $sanitized in ON | on | 1 | TRUE | true) repeated_flights=200 ;; *) repeated_flights=6000 ;; esac
 
 # Waits until FILE exists and holds at least BYTES bytes (at most 240 s: it returns as soon
 # as the file is there, so only a slow or sanitized build waits long).
@@ -142,7 +144,7 @@ failed_readonly)
 two_writers)
   # one writer at a time on a batch's output: a second run, a --resume while the first runs, and
   # two --resume of a killed batch at once; what is left is the bytes of a single run
-  batch=(--batch $flights --duration 2 --mc-mass-error 0.1 --seed 5 --out b.csv)
+  batch=(--batch $repeated_flights --duration 2 --mc-mass-error 0.1 --seed 5 --out b.csv)
   mkdir whole && (cd whole && "$exe" "${batch[@]}" 2>err.txt) || fail "uninterrupted batch failed"
   "$exe" "${batch[@]}" 2>first.txt &
   pid=$!
@@ -230,10 +232,10 @@ plot_child)
 full_disk)
   # a full disk mid-batch: the finished flights stay in the temporary, and once there is room
   # --resume completes it to a single run's bytes. A file-size limit stands in for the full
-  # disk (writes past 32 KiB fail with EFBIG, SIGXFSZ ignored): no mount needed.
-  batch=(--batch $flights --duration 2 --mc-mass-error 0.1 --seed 9 --out b.csv)
+  # disk (writes past 16 KiB, about 100 rows, fail with EFBIG, SIGXFSZ ignored): no mount needed.
+  batch=(--batch $repeated_flights --duration 2 --mc-mass-error 0.1 --seed 9 --out b.csv)
   mkdir whole && (cd whole && "$exe" "${batch[@]}" 2>err.txt) || fail "uninterrupted batch failed"
-  (trap '' XFSZ; ulimit -f 32; exec "$exe" "${batch[@]}") 2>err.txt
+  (trap '' XFSZ; ulimit -f 16; exec "$exe" "${batch[@]}") 2>err.txt
   rc=$?
   [ $rc = 1 ] || fail "exit $rc on a full disk, expected 1: $(cat err.txt)"
   grep -q "writing .*b.csv.partial failed: File too large; the finished flights are kept in .*b.csv.partial" err.txt ||
