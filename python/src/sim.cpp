@@ -186,8 +186,6 @@ nb::dict batch(const std::vector<std::string>& args, nb::handle progress) {
   std::atomic<bool> cancel{false};
   spec.cancel = &cancel;
   std::string text = header_text(provenance_header(o, recorded_command(args))) + batch_columns();
-  std::vector<FlightOutcome> rows;
-  rows.reserve(std::size_t(spec.flights));
   std::atomic<std::int64_t> done{0};
   std::int64_t steps = 0, in_lanes = 0;
   const auto start = std::chrono::steady_clock::now();
@@ -196,8 +194,6 @@ nb::dict batch(const std::vector<std::string>& args, nb::handle progress) {
         in_lanes = run_batch(spec, 0, [&](const FlightOutcome& f) {
           text += batch_row(f);
           steps += f.result.summary.steps;
-          rows.push_back(f);
-          rows.back().result.failure.clear();
           ++done;
         });
       },
