@@ -54,25 +54,60 @@ class SlidingModeController {
 
   /// A new configuration for the same vehicle, between two updates (gains changed in flight).
   /// What the controller has built up goes on where it keeps its meaning: an integral keeps the
-  /// acceleration it gives, lambda_I int(e) (int(e) rescaled; a channel whose lambda_I becomes 0
-  /// forgets it), the command filter keeps its angles and rates, the reference model its path,
-  /// the learnt drag rate stays within the new bound. An invalid configuration is refused and
-  /// nothing changes. Returns what is wrong (the vehicle's or the configuration's), or nullptr.
-  const char* retune(const SmcConfig<Scalar>& config) noexcept {
-    if (const char* error = validate(vehicle_)) return error;
+  /// force or torque it gives at rest, k sw(lambda_I int(e)) times the model's mass or inertia
+  /// (the z channel's with gravity: m (g + a)), so that a change of gains or of the vehicle's
+  /// mass is bumpless; a channel whose lambda_I becomes 0 forgets it. The command filter keeps
+  /// its angles and rates, the reference model its path, the learnt drag rate stays within the
+  /// new bound. An invalid configuration is refused and nothing changes. Returns what is wrong
+  /// (the vehicle's or the configuration's), or nullptr.
+  const char* retune(const SmcConfig<Scalar>& config) noexcept { return retune(vehicle_, config); }
+
+  /// The same with a new vehicle description as well (a mass or inertia corrected in flight):
+  /// both are checked before either is taken.
+  const char* retune(const VehicleParams<Scalar>& vehicle, const SmcConfig<Scalar>& config) noexcept {
+    if (const char* error = validate(vehicle)) return error;
     if (const char* error = validate(config)) return error;
     const bool was_valid = config_error_ == nullptr;
+    // what each integral gives at rest (eq. (25) with e = edot = 0), as a force or torque; a
+    // channel whose law, mass and gravity stay the same keeps its integral bit for bit
+    Scalar held_force[Channel::count], held_surface[Channel::count];
+    bool unchanged[Channel::count];
     for (int c = 0; c < Channel::count; ++c) {
-      const Scalar before = config_.gains.integral_gain[c], after = config.gains.integral_gain[c];
-      integral_[c] = before > Scalar(0) && after > Scalar(0) ? integral_[c] * (before / after) : Scalar(0);
+      const Scalar gain = config_.gains.integral_gain[c];
+      held_surface[c] = gain * integral_[c];
+      const Scalar accel =
+          was_valid && gain > Scalar(0) ? laws_[c].k * laws_[c].switch_term(config_.gains.switching, held_surface[c]) : Scalar(0);
+      held_force[c] = model_mass_of(vehicle_, c) * (c == Channel::z ? vehicle_.gravity + accel : accel);
+      unchanged[c] = same_value(gain, config.gains.integral_gain[c]) && same_value(laws_[c].k, config.gains.k[c]) &&
+                     same_value(laws_[c].boundary_layer, config.gains.boundary_layer[c]) &&
+                     config_.gains.switching == config.gains.switching &&
+                     same_value(model_mass_of(vehicle_, c), model_mass_of(vehicle, c)) &&
+                     same_value(vehicle_.gravity, vehicle.gravity);
     }
     drag_estimate_ = config.drag_adaptation_gain > Scalar(0)
                          ? clamp(drag_estimate_, -config.max_drag_adaptation, config.max_drag_adaptation)
                          : Scalar(0);
+    vehicle_ = vehicle;
     config_ = config;
     config_error_ = nullptr;
     command_filter_.set_frequency(config.gains.command_filter_frequency);
     precompute();
+    for (int c = 0; c < Channel::count; ++c) {
+      const Scalar gain = config.gains.integral_gain[c];
+      if (!(was_valid && gain > Scalar(0))) {
+        integral_[c] = Scalar(0);
+        continue;
+      }
+      const Scalar bound = config.limits.max_integral_accel / gain;
+      if (unchanged[c]) {
+        integral_[c] = clamp(integral_[c], -bound, bound);
+      } else {
+        const Scalar per_mass = held_force[c] / model_mass_of(vehicle, c);
+        const Scalar accel = c == Channel::z ? per_mass - vehicle.gravity : per_mass;
+        const Scalar surface = surface_for_switch_accel(laws_[c], config.gains.switching, accel, held_surface[c]);
+        integral_[c] = clamp(surface / gain, -bound, bound);
+      }
+    }
     if (!was_valid) reset();
     return nullptr;
   }
@@ -135,6 +170,14 @@ class SlidingModeController {
   };
 
   // Constants of the hot path, worked out once from a valid vehicle and configuration.
+  // What multiplies a channel's acceleration into the force or torque it commands: the mass for
+  // x, y, z, the inertia about the axis for psi (z), theta (y), phi (x).
+  static bool same_value(Scalar a, Scalar b) { return !(a < b) && !(a > b); }
+
+  static Scalar model_mass_of(const VehicleParams<Scalar>& v, int channel) {
+    return channel <= Channel::z ? v.mass : v.inertia[Channel::phi - channel];
+  }
+
   void precompute() {
     using std::tan;
     const SmcGains<Scalar>& g = config_.gains;

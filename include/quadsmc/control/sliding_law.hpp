@@ -75,6 +75,27 @@ Scalar integral_sliding_law(const SlidingLaw<Scalar>& law, SwitchingFunction kin
   return e.reference_accel + law.lambda * e.error_rate + law.integral_gain * e.error + law.k * law.switch_term(kind, s);
 }
 
+/// The surface S at which k sw(S) is `accel`: the inverse of the switching term, for an integral
+/// carried through a change of gains. Saturation and tanh are inverted within their range
+/// (clamped to it); sign has no inverse, and `surface_now` is kept.
+template <class Scalar>
+Scalar surface_for_switch_accel(const SlidingLaw<Scalar>& law, SwitchingFunction kind, Scalar accel, Scalar surface_now) {
+  using std::log;
+  if (!(law.k > Scalar(0))) return surface_now;
+  const Scalar ratio = accel / law.k;
+  switch (kind) {
+    case SwitchingFunction::saturation:
+      return law.boundary_layer * clamp_abs(ratio, Scalar(1));
+    case SwitchingFunction::tanh: {
+      const Scalar r = clamp_abs(ratio, Scalar(0.999));
+      return law.boundary_layer * Scalar(0.5) * log((Scalar(1) + r) / (Scalar(1) - r));  // atanh(r)
+    }
+    case SwitchingFunction::sign:
+      break;
+  }
+  return surface_now;
+}
+
 /// One step of I = int(e) dt with conditional integration (docs/gain-design.md): only near the
 /// surface (|S| < Phi, not while reaching it) and while `enabled`; then |lambda_I I| is bounded
 /// by max_integral_accel.
