@@ -158,6 +158,79 @@ TEST_CASE("An airframe that cannot fly is refused", "[airframe]") {
   CHECK(std::string(validate(v)) == "airframe.spin components must be +1 or -1");
 }
 
+TEST_CASE("A vehicle that cannot hover or whose rotors are nearly collinear is refused, at any scale", "[airframe]") {
+  // nearly collinear hubs: a spread across their line of 1/20 of that along it, in metres and
+  // in kilometres alike (the allocation's determinant test alone depends on the size)
+  for (const double scale : {1.0, 1e3}) {
+    VehicleParams<double> v = plus_as_custom(presets::paper<double>());
+    v.arm_length *= scale;
+    v.airframe.rotor_x = Vector4<double>(0.2, 0.01, -0.2, -0.01) * scale;
+    v.airframe.rotor_y = Vector4<double>(0.01, 0.005, -0.01, -0.005) * scale;
+    INFO("scale " << scale);
+    REQUIRE(validate(v) != nullptr);
+    CHECK(std::string(validate(v)).find("nearly collinear") != std::string::npos);
+    v.airframe.rotor_y = Vector4<double>(0.0, 0.2, 0.0, -0.2) * scale;  // the plus again
+    CHECK(validate(v) == nullptr);
+  }
+  // an idle speed at or above the hover speed
+  VehicleParams<double> cf = presets::crazyflie<double>();
+  cf.rotor.speed_min = hover_rotor_speed(cf) * 1.01;
+  REQUIRE(validate(cf) != nullptr);
+  CHECK(std::string(validate(cf)).find("rotor.speed_min is at or above a rotor's hover speed") != std::string::npos);
+  cf.rotor.speed_min = hover_rotor_speed(cf) * 0.99;
+  CHECK(validate(cf) == nullptr);
+  // one rotor too weak for its share of a level hover, though the four together lift the vehicle
+  cf = presets::crazyflie<double>();
+  const double lift_ratio = 4 * max_rotor_force(cf.rotor) / (cf.mass * cf.gravity);  // about 2
+  cf.airframe.thrust_scale[0] = cf.airframe.drag_scale[0] = 0.9 / lift_ratio;  // a smaller propeller
+  REQUIRE(cf.airframe.thrust_scale.sum() * max_rotor_force(cf.rotor) > cf.mass * cf.gravity);
+  REQUIRE(validate(cf) != nullptr);
+  CHECK(std::string(validate(cf)).find("cannot give its share of a level hover") != std::string::npos);
+  cf.airframe.thrust_scale[0] = cf.airframe.drag_scale[0] = 1.1 / lift_ratio;
+  CHECK(validate(cf) == nullptr);
+}
+
+TEST_CASE("The design refuses what it cannot fly, naming the rule, and designs nothing init refuses", "[design]") {
+  const VehicleParams<double> cf = presets::crazyflie<double>();
+  DesignSpec<double> spec;
+  CHECK(design_problem(cf, spec) == nullptr);
+  // the floor of 3 rad/s: a 1 m circle tracks at 8.7 mm at 10 Hz (pi rad/s) and is lost at 8 Hz
+  spec.control_rate = 9.0;
+  CHECK(std::string(design_problem(cf, spec)).find("control rate of at least 9.55 Hz") != std::string::npos);
+  spec.control_rate = 10.0;
+  CHECK(design_problem(cf, spec) == nullptr);
+  spec.control_rate = 500.0;
+  VehicleParams<double> slow = cf;
+  slow.rotor.time_constant = 0.2;  // 0.15 s tracks at 8 mm, 0.3 s at 58 mm, 1 s at 1.3 m
+  CHECK(std::string(design_problem(slow, spec)).find("time_constant at most 0.167 s") != std::string::npos);
+  slow.rotor.time_constant = 0.15;
+  CHECK(design_problem(slow, spec) == nullptr);
+  DesignSpec<double> windy = spec;
+  windy.budget.wind_speed = 50.0;
+  CHECK(std::string(design_problem(cf, windy)).find("wind budget") != std::string::npos);
+  windy.budget.wind_speed = 5.0;
+  CHECK(design_problem(cf, windy) == nullptr);
+  DesignSpec<double> none = spec;
+  none.budget = {0.0, 0.0, 0.0};
+  REQUIRE(design_problem(cf, none) != nullptr);
+  CHECK(std::string(design_problem(cf, none)).find("no switching gain") != std::string::npos);
+  CHECK(validate(design_config(cf, none)) != nullptr);  // what the design would give: init refuses it
+  // whatever it accepts, init accepts: every preset over rates and budgets
+  for (const VehicleParams<double>& v : {cf, presets::hummingbird<double>(), presets::paper<double>()}) {
+    for (const double rate : {10.0, 100.0, 1000.0}) {
+      for (const double budget : {0.01, 0.3, 0.8}) {
+        DesignSpec<double> s;
+        s.control_rate = rate;
+        s.budget = {budget, budget, 2.0 * budget};
+        if (design_problem(v, s) != nullptr) continue;
+        INFO("rate " << rate << ", budget " << budget);
+        CHECK(validate(design_config(v, s)) == nullptr);
+        CHECK(check_design(v, design_config(v, s), s) == nullptr);
+      }
+    }
+  }
+}
+
 TEST_CASE("A first-order rotor follows its command as 1 - exp(-t/tau)", "[rotors]") {
   PlantConfig<double> pc;
   pc.vehicle = presets::crazyflie<double>();

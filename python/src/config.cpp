@@ -26,9 +26,8 @@ Config design(const VehicleParams<double>& vehicle, double control_rate, const B
   if (!(control_rate > 0 && control_rate <= 1e6)) {
     throw nb::value_error(("control_rate must be in (0, 1e6] Hz, got " + std::to_string(control_rate)).c_str());
   }
-  const Config c = design_config(vehicle, spec_of(control_rate, budget));
-  if (const char* error = validate(c)) raise_value_error("designed configuration: ", error);
-  return c;
+  if (const char* error = design_problem(vehicle, spec_of(control_rate, budget))) raise_value_error("", error);
+  return design_config(vehicle, spec_of(control_rate, budget));
 }
 
 Config preset(const std::string& name, double control_rate) {

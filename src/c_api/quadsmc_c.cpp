@@ -295,8 +295,23 @@ int config_design(typename CTypes<Scalar>::Config* out, const typename CTypes<Sc
       !(budget_wind >= Scalar(0) && budget_wind <= Scalar(100))) {
     return QUADSMC_ERROR_ARGUMENT;
   }
+  if (design_problem(v, spec) != nullptr) return QUADSMC_ERROR_CONFIG;
   to_c(design_config(v, spec), *out);
   return QUADSMC_OK;
+}
+
+template <class Scalar>
+const char* design_problem_of(const typename CTypes<Scalar>::Vehicle* vehicle, Scalar control_rate, Scalar budget_mass,
+                              Scalar budget_inertia, Scalar budget_wind) {
+  if (vehicle == nullptr) return "quadsmc_design_problem: vehicle is NULL";
+  VehicleParams<Scalar> v;
+  if (!from_c<Scalar>(*vehicle, v)) {
+    return "vehicle.rotor.model or vehicle.airframe.layout is not a QUADSMC_ROTOR_* or QUADSMC_AIRFRAME_* value";
+  }
+  DesignSpec<Scalar> spec;
+  spec.control_rate = control_rate;
+  spec.budget = {budget_mass, budget_inertia, budget_wind};
+  return design_problem(v, spec);
 }
 
 template <class Scalar>
@@ -322,6 +337,30 @@ Instance<Scalar>* instance_of(typename CTypes<Scalar>::Storage* storage) {
   return magic == kMagic ? std::launder(reinterpret_cast<Instance<Scalar>*>(storage->storage.bytes)) : nullptr;
 }
 
+// The C vehicle and configuration as C++ ones, both validated: QUADSMC_OK, or the code with
+// what is wrong in `why`.
+template <class Scalar>
+int checked_from_c(const typename CTypes<Scalar>::Vehicle& vehicle, const typename CTypes<Scalar>::Config& config,
+                   VehicleParams<Scalar>& v, SmcConfig<Scalar>& c, const char*& why) {
+  if (!from_c<Scalar>(vehicle, v)) {
+    why = "vehicle.rotor.model or vehicle.airframe.layout is not a QUADSMC_ROTOR_* or QUADSMC_AIRFRAME_* value";
+    return QUADSMC_ERROR_ARGUMENT;
+  }
+  if (!from_c<Scalar>(config, c)) {
+    why = "config.switching, extraction or angle_derivatives is not a QUADSMC_* value";
+    return QUADSMC_ERROR_ARGUMENT;
+  }
+  if (const char* e = validate(v)) {
+    why = e;
+    return QUADSMC_ERROR_VEHICLE;
+  }
+  if (const char* e = validate(c)) {
+    why = e;
+    return QUADSMC_ERROR_CONFIG;
+  }
+  return QUADSMC_OK;
+}
+
 template <class Scalar>
 int init(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar>::Vehicle* vehicle,
          const typename CTypes<Scalar>::Config* config, int convention, const char** message) {
@@ -342,22 +381,7 @@ int init(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar
   }
   VehicleParams<Scalar> v;
   SmcConfig<Scalar> c;
-  if (!from_c<Scalar>(*vehicle, v)) {
-    why = "vehicle.rotor.model or vehicle.airframe.layout is not a QUADSMC_ROTOR_* or QUADSMC_AIRFRAME_* value";
-    return QUADSMC_ERROR_ARGUMENT;
-  }
-  if (!from_c<Scalar>(*config, c)) {
-    why = "config.switching, extraction or angle_derivatives is not a QUADSMC_* value";
-    return QUADSMC_ERROR_ARGUMENT;
-  }
-  if (const char* e = validate(v)) {
-    why = e;
-    return QUADSMC_ERROR_VEHICLE;
-  }
-  if (const char* e = validate(c)) {
-    why = e;
-    return QUADSMC_ERROR_CONFIG;
-  }
+  if (const int code = checked_from_c(*vehicle, *config, v, c, why)) return code;
   Instance<Scalar>* instance = ::new (static_cast<void*>(storage->storage.bytes)) Instance<Scalar>{0, frames, {v, c}, {}, {}, {}, {}, Vector4<Scalar>::Zero()};
   instance->magic = kMagic;
   return QUADSMC_OK;
@@ -399,6 +423,29 @@ void update(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Sca
   write_output(out, instance->converted.status, *output);
 }
 
+// A new vehicle and configuration for an initialised controller, kept flying: what it has built
+// up goes on (SlidingModeController::retune). A refused pair changes nothing.
+template <class Scalar>
+int retune(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar>::Vehicle* vehicle,
+           const typename CTypes<Scalar>::Config* config, const char** message) {
+  const char* unused = nullptr;
+  const char*& why = message != nullptr ? *message : unused;
+  if (storage == nullptr || vehicle == nullptr || config == nullptr) {
+    why = "quadsmc_retune: a pointer argument is NULL";
+    return QUADSMC_ERROR_NULL;
+  }
+  Instance<Scalar>* instance = instance_of<Scalar>(storage);
+  if (instance == nullptr) {
+    why = "quadsmc_retune: the controller was not initialised by a successful quadsmc_init";
+    return QUADSMC_ERROR_ARGUMENT;
+  }
+  VehicleParams<Scalar> v;
+  SmcConfig<Scalar> c;
+  if (const int code = checked_from_c(*vehicle, *config, v, c, why)) return code;
+  instance->controller.retune(v, c);  // validated above: taken
+  return QUADSMC_OK;
+}
+
 template <class Scalar>
 void reset(typename CTypes<Scalar>::Storage* storage) {
   if (Instance<Scalar>* instance = instance_of<Scalar>(storage)) instance->controller.reset();
@@ -420,6 +467,13 @@ int quadsmc_config_design_d(quadsmc_config_d* config, const quadsmc_vehicle_d* v
                             double inertia, double wind) {
   return config_design<double>(config, vehicle, rate, mass, inertia, wind);
 }
+const char* quadsmc_design_problem_f(const quadsmc_vehicle_f* vehicle, float rate, float mass, float inertia, float wind) {
+  return design_problem_of<float>(vehicle, rate, mass, inertia, wind);
+}
+const char* quadsmc_design_problem_d(const quadsmc_vehicle_d* vehicle, double rate, double mass, double inertia,
+                                     double wind) {
+  return design_problem_of<double>(vehicle, rate, mass, inertia, wind);
+}
 int quadsmc_init_f(quadsmc_controller_f* controller, const quadsmc_vehicle_f* vehicle, const quadsmc_config_f* config,
                    int frame_convention, const char** message) {
   return init<float>(controller, vehicle, config, frame_convention, message);
@@ -435,6 +489,14 @@ void quadsmc_update_f(quadsmc_controller_f* controller, const quadsmc_state_f* s
 void quadsmc_update_d(quadsmc_controller_d* controller, const quadsmc_state_d* state, const quadsmc_setpoint_d* setpoint,
                       double dt, quadsmc_output_d* output) {
   update<double>(controller, state, setpoint, dt, output);
+}
+int quadsmc_retune_f(quadsmc_controller_f* controller, const quadsmc_vehicle_f* vehicle, const quadsmc_config_f* config,
+                     const char** message) {
+  return retune<float>(controller, vehicle, config, message);
+}
+int quadsmc_retune_d(quadsmc_controller_d* controller, const quadsmc_vehicle_d* vehicle, const quadsmc_config_d* config,
+                     const char** message) {
+  return retune<double>(controller, vehicle, config, message);
 }
 void quadsmc_reset_f(quadsmc_controller_f* controller) { reset<float>(controller); }
 void quadsmc_reset_d(quadsmc_controller_d* controller) { reset<double>(controller); }

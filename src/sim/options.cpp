@@ -278,6 +278,10 @@ void finish_options(SimOptions& s) {
     DesignSpec<double> spec;
     spec.control_rate = s.control_rate;
     spec.budget = s.budget;
+    // a vehicle that is not valid is named by check_scenario; one that is gets the design's rules
+    if (validate(s.vehicle) == nullptr) {
+      if (const char* e = design_problem(s.vehicle, spec)) throw UsageError(std::string("--design-gains: ") + e);
+    }
     const SmcLimits<double> limits = s.controller.limits;
     const double max_integral = s.controller.limits.max_integral_accel;
     s.controller = design_config(s.vehicle, spec);

@@ -57,6 +57,14 @@ void check_scenario(const SimOptions& o) {
     plant.rotors = o.rotors;
     if (const char* e = validate(plant)) throw UsageError(std::string("--rotors: ") + e);
   }
+  // RK4 follows a first-order lag w' = (w_c - w) / tau closely only for dt <= tau / 2 (its
+  // stability ends at dt = 2.8 tau)
+  const double tau = plant_vehicle(o).rotor.time_constant;
+  if (o.rotors == RotorModel::first_order && !(o.dt <= 0.5 * tau)) {
+    throw UsageError("--dt: " + format_number(o.dt) + " s is above half the motor time constant " + format_number(tau) +
+                     " s, which RK4 cannot follow: --dt at most " + format_number(0.5 * tau) +
+                     " s, or --motor-time-constant at least " + format_number(2.0 * o.dt) + " s");
+  }
   const double control_period = 1.0 / o.control_rate;
   LoopConfig<double> loop;
   const LoopConfigError e = make_loop_config(0.0, o.dt, control_period, o.duration, loop);

@@ -201,6 +201,51 @@ static void init_errors(void) {
   CHECK(out.status == QUADSMC_STATUS_CONFIG_INVALID, "NULL controller: status %#lx", (unsigned long)out.status);
 }
 
+/* The design's rules reach C: a refused design names its rule, and a refused retune changes
+ * nothing the controller flies. */
+static void design_and_retune(void) {
+  quadsmc_vehicle_f vehicle, bad_vehicle;
+  quadsmc_config_f config;
+  static quadsmc_controller_f flown, retuned;
+  quadsmc_state_f state;
+  quadsmc_setpoint_f setpoint;
+  quadsmc_output_f a, b;
+  const char* message = NULL;
+  const char* rule;
+  int k;
+  quadsmc_vehicle_preset_f(&vehicle, QUADSMC_PRESET_CRAZYFLIE);
+  CHECK(quadsmc_config_design_f(&config, &vehicle, 5.0f, 0.5f, 0.3f, 2.0f) == QUADSMC_ERROR_CONFIG, "design at 5 Hz");
+  rule = quadsmc_design_problem_f(&vehicle, 5.0f, 0.5f, 0.3f, 2.0f);
+  CHECK(rule != NULL && strstr(rule, "at least 9.55 Hz") != NULL, "design at 5 Hz: rule '%s'", rule ? rule : "(none)");
+  rule = quadsmc_design_problem_f(&vehicle, 500.0f, 0.5f, 0.3f, 50.0f);
+  CHECK(rule != NULL && strstr(rule, "wind budget") != NULL, "50 m/s wind budget: rule '%s'", rule ? rule : "(none)");
+  CHECK(quadsmc_design_problem_f(&vehicle, 500.0f, 0.5f, 0.3f, 2.0f) == NULL, "the preset's design refused");
+  CHECK(quadsmc_config_design_f(&config, &vehicle, 500.0f, 0.5f, 0.3f, 2.0f) == QUADSMC_OK, "design at 500 Hz");
+
+  CHECK(quadsmc_retune_f(&flown, &vehicle, &config, &message) == QUADSMC_ERROR_ARGUMENT, "retune before init");
+  CHECK(quadsmc_init_f(&flown, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_OK, "init");
+  CHECK(quadsmc_init_f(&retuned, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_OK, "init");
+  memset(&state, 0, sizeof state);
+  memset(&setpoint, 0, sizeof setpoint);
+  state.quaternion[0] = 1.0f;
+  setpoint.position[0] = 0.3f;
+  for (k = 0; k < 500; ++k) {
+    quadsmc_update_f(&flown, &state, &setpoint, 0.002f, &a);
+    quadsmc_update_f(&retuned, &state, &setpoint, 0.002f, &b);
+  }
+  bad_vehicle = vehicle;
+  bad_vehicle.mass = 0.0f;
+  message = NULL;
+  CHECK(quadsmc_retune_f(&retuned, &bad_vehicle, &config, &message) == QUADSMC_ERROR_VEHICLE && message != NULL &&
+            strstr(message, "mass") != NULL,
+        "retune with mass 0: %s", message ? message : "(no message)");
+  CHECK(quadsmc_retune_f(&retuned, &vehicle, &config, &message) == QUADSMC_OK, "retune with the same values");
+  quadsmc_update_f(&flown, &state, &setpoint, 0.002f, &a);
+  quadsmc_update_f(&retuned, &state, &setpoint, 0.002f, &b);
+  CHECK(same_f(&a, &b), "a refused and a same-value retune changed the output");
+  CHECK(a.thrust > 0.1f, "not flying: thrust %g", (double)a.thrust);
+}
+
 int main(void) {
   fly_f(QUADSMC_FRAME_ENU_FLU);
   fly_f(QUADSMC_FRAME_NED_FRD);
@@ -209,6 +254,7 @@ int main(void) {
   bad_inputs_f();
   bad_inputs_d();
   init_errors();
+  design_and_retune();
   printf("%s: %d failures\n", g_failures ? "FAILED" : "passed", g_failures);
   return g_failures ? 1 : 0;
 }

@@ -86,3 +86,23 @@ def test_design_and_check_design_have_the_cpp_defaults():
     too_fast = quadsmc.design_config(v, control_rate=500)
     too_fast.gains.lambda_ = [x * 10 for x in too_fast.gains.lambda_]
     assert quadsmc.check_design(v, too_fast) is not None
+
+
+def test_configurations_that_cannot_fly_are_refused_naming_the_rule():
+    import quadsmc.sim as quadsmc_sim
+
+    v = quadsmc.Vehicle.preset("crazyflie")
+    with pytest.raises(ValueError, match=r"a control rate of at least 9.55 Hz"):
+        quadsmc.design_config(v, control_rate=5)
+    with pytest.raises(ValueError, match="the wind budget's drag"):
+        quadsmc.design_config(v, budget=quadsmc.Budget(wind_speed=50))
+    slow = quadsmc.Vehicle.preset("crazyflie")
+    slow.rotor.time_constant = 1.0
+    with pytest.raises(ValueError, match=r"time_constant at most 0.167 s"):
+        quadsmc.design_config(slow)
+    idle = quadsmc.Vehicle.preset("crazyflie")
+    idle.rotor.speed_min = 2000.0  # above the Crazyflie's hover speed
+    with pytest.raises(ValueError, match="at or above a rotor's hover speed"):
+        idle.validate()
+    with pytest.raises(ValueError, match=r"--dt: 0.001 s is above half the motor time constant"):
+        quadsmc_sim.fly(vehicle="crazyflie", motor_time_constant=0.0001, duration=1)

@@ -207,10 +207,19 @@ extern "C" {
   int quadsmc_config_preset_##S(quadsmc_config_##S* config, int preset, T control_rate_hz);            \
   int quadsmc_config_design_##S(quadsmc_config_##S* config, const quadsmc_vehicle_##S* vehicle,        \
                                 T control_rate_hz, T budget_mass, T budget_inertia, T budget_wind_speed); \
+  /* Why quadsmc_config_design_S refuses (QUADSMC_ERROR_CONFIG) or would refuse these arguments:   \
+     the design rule or the vehicle's value, as a static string; NULL when it designs. */           \
+  const char* quadsmc_design_problem_##S(const quadsmc_vehicle_##S* vehicle, T control_rate_hz,       \
+                                         T budget_mass, T budget_inertia, T budget_wind_speed);        \
   int quadsmc_init_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,          \
                        const quadsmc_config_##S* config, int frame_convention, const char** message);  \
   void quadsmc_update_##S(quadsmc_controller_##S* controller, const quadsmc_state_##S* state,           \
                           const quadsmc_setpoint_##S* setpoint, T dt, quadsmc_output_##S* output);     \
+  /* A new vehicle and configuration between two updates, the controller kept flying: integrals  \
+     keep their acceleration, the command filter its angles. A refused pair changes nothing;       \
+     *message names the value (set only on failure). */                                            \
+  int quadsmc_retune_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,        \
+                         const quadsmc_config_##S* config, const char** message);                      \
   void quadsmc_reset_##S(quadsmc_controller_##S* controller);
 
 QUADSMC_C_TYPES(f, float, QUADSMC_CONTROLLER_F_SIZE)

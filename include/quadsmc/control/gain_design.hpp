@@ -89,6 +89,8 @@ constexpr double hover_authority_fraction = 0.5;  ///< k_theta, k_phi <= half th
 constexpr double reference_position_ratio = 2.0;  ///< reference model w_r = 2 w_p
 constexpr double reference_tilt_share = 0.45;     ///< A = 0.45 g tan(max_tilt)
 constexpr double drag_adaptation_gain = 1.0;      ///< gamma (1/m^2)
+constexpr double min_attitude_bandwidth = 3.0;    ///< w_a >= 3 rad/s: the slowest the design flies
+constexpr double wind_tilt_share = 0.5;           ///< the wind's drag <= g tan(max_tilt) / 2
 }  // namespace design
 
 /// Largest matched acceleration the position laws must reject (m/s^2): the thrust error of a
@@ -173,6 +175,15 @@ const char* check_design(const VehicleParams<Scalar>& v, const SmcConfig<Scalar>
   return nullptr;
 }
 
+/// Names why no flyable configuration can be designed for this vehicle, control rate and budget,
+/// or nullptr (docs/gain-design.md, "What the design refuses"): the vehicle's validate(), the
+/// spec's ranges, an attitude bandwidth min(w_m / 2, pi f_c / 10) below 3 rad/s (slower, the
+/// Crazyflie loses a 1 m circle), a wind budget whose drag needs more than half the tilt
+/// limit's acceleration, a budget that leaves the position laws no switching gain, and any
+/// rule the designed configuration itself would break (validate(), check_design()).
+template <class Scalar>
+const char* design_problem(const VehicleParams<Scalar>& v, const DesignSpec<Scalar>& spec);
+
 /// A configuration for this vehicle, control rate and budget by the rules above: the rigid-body
 /// extraction, the command filter, integral surfaces on x, y and z, the position reference model.
 template <class Scalar>
@@ -240,6 +251,42 @@ SmcConfig<Scalar> design_config(const VehicleParams<Scalar>& v, const DesignSpec
   c.drag_adaptation_gain = Scalar(design::drag_adaptation_gain);
   c.max_drag_adaptation = Scalar(2) * modelled_drag_rate > Scalar(0.5) ? Scalar(2) * modelled_drag_rate : Scalar(0.5);
   return c;
+}
+
+template <class Scalar>
+const char* design_problem(const VehicleParams<Scalar>& v, const DesignSpec<Scalar>& spec) {
+  if (const char* e = validate(v)) return e;
+  if (!(spec.control_rate > Scalar(0) && spec.control_rate <= Scalar(1e6)) ||
+      !(spec.budget.mass >= Scalar(0) && spec.budget.mass <= Scalar(0.8)) ||
+      !(spec.budget.inertia >= Scalar(0) && spec.budget.inertia <= Scalar(0.8)) ||
+      !(spec.budget.wind_speed >= Scalar(0) && spec.budget.wind_speed <= Scalar(100))) {
+    return "design spec: control_rate must be in (0, 1e6] Hz, budget.mass and budget.inertia in [0, 0.8], "
+           "wind_speed in [0, 100] m/s";
+  }
+  const Scalar floor = Scalar(design::min_attitude_bandwidth);
+  if (Scalar(design::nyquist_fraction) * Scalar(3.14159265358979323846) * spec.control_rate < floor) {
+    return "design: the control rate allows an attitude bandwidth pi f_c / 10 below 3 rad/s, the slowest the design "
+           "flies: a control rate of at least 9.55 Hz";
+  }
+  if (Scalar(design::motor_fraction) * motor_bandwidth(v, SmcGains<Scalar>{}.rotor_speed_gain) < floor) {
+    return "design: the motors allow an attitude bandwidth w_m / 2 below 3 rad/s, the slowest the design flies: "
+           "faster motors (first order: time_constant at most 0.167 s)";
+  }
+  const Scalar hover = hover_rotor_speed(v);
+  const Scalar body_drag = v.translational_drag[0] > v.translational_drag[1] ? v.translational_drag[0] : v.translational_drag[1];
+  const Scalar wind_accel =
+      (Scalar(4) * v.rotor.rotor_drag_coeff * hover + body_drag) * spec.budget.wind_speed / (v.mass * (Scalar(1) - spec.budget.mass));
+  if (wind_accel > Scalar(design::wind_tilt_share) * v.gravity * std::tan(SmcLimits<Scalar>{}.max_tilt)) {
+    return "design: the wind budget's drag on the lightest vehicle needs more than half the acceleration the tilt "
+           "limit gives (g tan(max_tilt) / 2): a smaller budget.wind_speed";
+  }
+  if (!(matched_position_uncertainty(v, spec.budget) > Scalar(0))) {
+    return "design: budget.mass and budget.wind_speed of 0 leave the position laws no switching gain: give the "
+           "uncertainty the gains must cover";
+  }
+  const SmcConfig<Scalar> c = design_config(v, spec);
+  if (const char* e = validate(c)) return e;
+  return check_design(v, c, spec);
 }
 
 namespace presets {

@@ -167,6 +167,24 @@ const char* validate(const Airframe<Scalar>& a, Scalar arm_length, const RotorPa
     return "airframe.layout is not one of plus, x, custom, px4_quad_x, betaflight_quad_x";
   }
   const RotorGeometry<Scalar> g = RotorGeometry<Scalar>::from(a, arm_length, rotor);
+  // the hubs' spread across their principal line against the spread along it (metres over
+  // metres, so no unit or size enters): under 1/10, one of roll and pitch has next to no lever
+  {
+    const Scalar mean_x = g.x.mean(), mean_y = g.y.mean();
+    Scalar sxx = Scalar(0), syy = Scalar(0), sxy = Scalar(0);
+    for (int i = 0; i < 4; ++i) {
+      sxx += (g.x[i] - mean_x) * (g.x[i] - mean_x);
+      syy += (g.y[i] - mean_y) * (g.y[i] - mean_y);
+      sxy += (g.x[i] - mean_x) * (g.y[i] - mean_y);
+    }
+    const Scalar half_trace = Scalar(0.5) * (sxx + syy);
+    const Scalar root = std::sqrt(Scalar(0.25) * (sxx - syy) * (sxx - syy) + sxy * sxy);
+    const Scalar along = half_trace + root, across = half_trace - root;  // eigenvalues of the spread
+    if (!(across > Scalar(0.01) * along)) {
+      return "airframe: the rotors are nearly collinear (their hubs spread across their line by under a tenth of "
+             "their spread along it): no roll or pitch authority";
+    }
+  }
   const Eigen::Matrix<Scalar, 4, 4> b = allocation_matrix(g);
   // invertible and not nearly singular: |det B| against Hadamard's bound, the product of the
   // row norms (1 for orthogonal rows), so that the test does not depend on the units

@@ -172,6 +172,20 @@ const char* validate(const VehicleParams<Scalar>& p) {
   if (!(p.airframe.thrust_scale.sum() * max_rotor_force(p.rotor) > p.mass * p.gravity)) {
     return "rotors cannot lift the vehicle: sum kf_i w_max^2 <= m g";
   }
+  // each rotor's share of a level hover, F_h = B^-1 (m g, 0, 0, 0), within what it can give
+  const RotorGeometry<Scalar> g = RotorGeometry<Scalar>::from(p.airframe, p.arm_length, p.rotor);
+  const Eigen::Matrix<Scalar, 4, 4> inverse = allocation_matrix(g).inverse();
+  const Scalar lowest_speed = min_rotor_speed(p.rotor);
+  for (int i = 0; i < 4; ++i) {
+    const Scalar hover_force = inverse(i, 0) * p.mass * p.gravity;
+    if (!(hover_force < p.airframe.thrust_scale[i] * max_rotor_force(p.rotor))) {
+      return "a rotor cannot give its share of a level hover (B^-1 (m g, 0, 0, 0) reaches kf_i w_max^2)";
+    }
+    if (!(hover_force > g.thrust_coeff[i] * lowest_speed * lowest_speed)) {
+      return "rotor.speed_min is at or above a rotor's hover speed (idle thrust kf_i w_min^2 reaches its share of a "
+             "level hover): the vehicle cannot hover or descend";
+    }
+  }
   return nullptr;
 }
 
