@@ -47,6 +47,7 @@ if(QUADSMC_TOP_LEVEL)
   # targets and the apps.
   set(QUADSMC_STRICT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
       -Wold-style-cast -Wnon-virtual-dtor -Wfloat-equal -Wdouble-promotion)
+  set(QUADSMC_STRICT_C_WARNINGS ${QUADSMC_STRICT_WARNINGS})
   add_library(quadsmc_warnings INTERFACE)
   # Same bits from gcc and clang at any -O: no fused multiply-add behind the code's back.
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -77,7 +78,10 @@ if(QUADSMC_TOP_LEVEL)
     add_compile_definitions(QUADSMC_INSTRUMENTED=1)
   endif()
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(quadsmc_warnings INTERFACE ${QUADSMC_STRICT_WARNINGS} $<$<BOOL:${QUADSMC_WERROR}>:-Werror>)
+    # C sources (the Crazyflie app's) get the list less its C++-only warnings
+    list(REMOVE_ITEM QUADSMC_STRICT_C_WARNINGS -Wold-style-cast -Wnon-virtual-dtor)
+    target_compile_options(quadsmc_warnings INTERFACE "$<$<COMPILE_LANGUAGE:CXX>:${QUADSMC_STRICT_WARNINGS}>"
+                           "$<$<COMPILE_LANGUAGE:C>:${QUADSMC_STRICT_C_WARNINGS}>" $<$<BOOL:${QUADSMC_WERROR}>:-Werror>)
   endif()
 endif()
 

@@ -25,8 +25,10 @@ set_source_files_properties(c_api/reference.cpp PROPERTIES COMPILE_OPTIONS "${QU
 target_compile_options(quadsmc_c_api_test PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${QUADSMC_STRICT_WARNINGS};-Werror>)
 add_test(NAME c_api_from_c99_bit_identical_to_cpp COMMAND quadsmc_c_api_test)
 
-# The Crazyflie app's conversion header, on the host (no firmware sources needed).
-add_executable(quadsmc_crazyflie_tests test_crazyflie_conversion.cpp)
+# The Crazyflie app's conversion header and its logic flown in the loop, on the host (no firmware
+# sources needed).
+add_executable(quadsmc_crazyflie_tests test_crazyflie_conversion.cpp test_crazyflie_app.cpp
+               ${PROJECT_SOURCE_DIR}/examples/crazyflie/src/quadsmc_app.c)
 target_link_libraries(quadsmc_crazyflie_tests PRIVATE quadsmc::c quadsmc_warnings quadsmc_test_main)
 target_include_directories(quadsmc_crazyflie_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/crazyflie/src)
 catch_discover_tests(quadsmc_crazyflie_tests PROPERTIES ${QUADSMC_CATCH_PROPERTIES})

@@ -79,10 +79,10 @@ TEST_CASE("Crazyflie setpoints become quadsmc's by their modes", "[crazyflie]") 
   cf_setpoint_memory memory{};
   quadsmc_setpoint_f out{};
 
-  SECTION("z disabled: nothing to fly") {
+  SECTION("z disabled with no thrust (the firmware's null setpoint): motors off") {
     cf_setpoint_view v = hover_view();
     v.mode_z = CF_MODE_DISABLE;
-    CHECK(cf_setpoint_to_quadsmc(&v, &s, 0.002f, &memory, &out) == 0);
+    CHECK(cf_setpoint_to_quadsmc(&v, &s, 0.002f, &memory, &out) == CF_SETPOINT_OFF);
     CHECK(memory.flying == 0);
   }
   SECTION("absolute position, velocity, acceleration and yaw in degrees") {
@@ -91,7 +91,7 @@ TEST_CASE("Crazyflie setpoints become quadsmc's by their modes", "[crazyflie]") 
     v.velocity[1] = 0.4f;
     v.acceleration[0] = -0.7f;
     v.yaw_deg = 45.0f;
-    REQUIRE(cf_setpoint_to_quadsmc(&v, &s, 0.002f, &memory, &out) == 1);
+    REQUIRE(cf_setpoint_to_quadsmc(&v, &s, 0.002f, &memory, &out) == CF_SETPOINT_FLY);
     CHECK(out.position[0] == Approx(1.5f).margin(0));
     CHECK(out.position[2] == Approx(1.0f).margin(0));
     CHECK(out.velocity[1] == Approx(0.4f).margin(0));
@@ -104,7 +104,7 @@ TEST_CASE("Crazyflie setpoints become quadsmc's by their modes", "[crazyflie]") 
     v.mode_x = v.mode_y = CF_MODE_VELOCITY;
     v.velocity[0] = 1.0f;  // forward in the body's yaw frame: world +y
     v.velocity_body = 1;
-    for (int k = 0; k < 500; ++k) REQUIRE(cf_setpoint_to_quadsmc(&v, &s, 0.002f, &memory, &out) == 1);
+    for (int k = 0; k < 500; ++k) REQUIRE(cf_setpoint_to_quadsmc(&v, &s, 0.002f, &memory, &out) == CF_SETPOINT_FLY);
     CHECK(out.velocity[0] == Approx(0.0f).margin(1e-6));
     CHECK(out.velocity[1] == Approx(1.0f));
     CHECK(out.position[0] == Approx(0.5f).margin(1e-5));   // held where it took off
@@ -152,7 +152,7 @@ TEST_CASE("The Crazyflie app's path hovers the Crazyflie preset: thrust m g, no 
   v.position[0] = 0.5f;
   v.position[1] = -0.25f;
   quadsmc_setpoint_f sp{};
-  REQUIRE(cf_setpoint_to_quadsmc(&v, &s, 0.002f, &memory, &sp) == 1);
+  REQUIRE(cf_setpoint_to_quadsmc(&v, &s, 0.002f, &memory, &sp) == CF_SETPOINT_FLY);
   quadsmc_output_f out;
   quadsmc_update_f(&controller, &s, &sp, 0.002f, &out);
   CHECK(out.status == 0u);
