@@ -203,6 +203,15 @@ if(TARGET quad_sim)
                 STDERR "warning: gains: attitude bandwidth above half the motor bandwidth")
   quad_sim_case(budget_range 2 "--budget-mass|0.9|--no-output"
                 STDERR "--budget-mass: expected a number in \\[0, 0.8\\], got 0.9")
+  # configurations that cannot fly are refused before anything flies, naming the rule
+  quad_sim_case(design_control_rate 2 "--vehicle|crazyflie|--design-gains|--control-rate|5|--no-output"
+                STDERR "--design-gains: design: the control rate allows an attitude bandwidth pi f_c / 10 below 3 rad/s")
+  quad_sim_case(design_slow_motors 2 "--vehicle|crazyflie|--design-gains|--motor-time-constant|1|--no-output"
+                STDERR "time_constant at most 0.167 s")
+  quad_sim_case(design_wind_budget 2 "--vehicle|crazyflie|--design-gains|--budget-wind|50|--no-output"
+                STDERR "the wind budget's drag on the lightest vehicle")
+  quad_sim_case(motor_lag_below_step 2 "--vehicle|crazyflie|--motor-time-constant|0.0001|--no-output"
+                STDERR "--dt: 0.001 s is above half the motor time constant 1e-04 s")
   quad_sim_case(dc_rotors_need_dc_motor 2 "--vehicle|crazyflie|--rotors|dc|--no-output"
                 STDERR "--rotors: plant rotors dc_motor: the vehicle's rotor has no DC-motor constants")
   quad_sim_case(plot 0 "--duration|2|--out|p.csv|--plot|figs"
@@ -210,10 +219,11 @@ if(TARGET quad_sim)
 
   # Output files, signals and resumed batches (bash: signals, FIFOs, device nodes).
   foreach(case device_node dev_full_stdout dev_stdout fifo symlink readonly umask signal_INT signal_TERM signal_HUP sigpipe
-               orphan batch_resume batch_signal failed_readonly two_writers full_disk fifo_no_reader plot_child bad_resume_rows)
+               orphan batch_resume batch_signal failed_readonly two_writers full_disk fifo_no_reader plot_child bad_resume_rows
+               flight_two_writers)
     add_test(NAME quad_sim_output_${case}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/output_safety.sh $<TARGET_FILE:quad_sim> ${cli_work}/output_${case} ${case}
-            ${QUADSMC_SANITIZE})
+            $<OR:$<BOOL:${QUADSMC_SANITIZE}>,$<BOOL:${QUADSMC_TSAN}>>)
     set_tests_properties(quad_sim_output_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
   set_tests_properties(quad_sim_output_batch_resume quad_sim_output_two_writers PROPERTIES RUN_SERIAL ON)
@@ -223,12 +233,13 @@ if(TARGET quad_sim)
 
   # Campaigns: shards and threads give the single run's bytes; resume after SIGKILL; report;
   # bad files and merges refused.
-  foreach(case shards_identical report resume bad_files bad_merges full_disk bad_resume_rows)
+  foreach(case shards_identical report resume bad_files bad_merges full_disk bad_resume_rows two_writers)
     add_test(NAME quad_sim_campaign_${case}
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/campaign_test.sh $<TARGET_FILE:quad_sim> ${cli_work}/campaign_${case} ${case})
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/campaign_test.sh $<TARGET_FILE:quad_sim> ${cli_work}/campaign_${case} ${case}
+              $<OR:$<BOOL:${QUADSMC_SANITIZE}>,$<BOOL:${QUADSMC_TSAN}>>)
     set_tests_properties(quad_sim_campaign_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
-  set_tests_properties(quad_sim_campaign_resume PROPERTIES RUN_SERIAL ON)
+  set_tests_properties(quad_sim_campaign_resume quad_sim_campaign_two_writers PROPERTIES RUN_SERIAL ON)
   # A one-node Slurm cluster brought up and stopped by the test (root, slurm-wlm and munge).
   add_test(NAME slurm_campaign_four_shards
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:quad_sim> ${PROJECT_SOURCE_DIR}

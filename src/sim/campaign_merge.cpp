@@ -2,6 +2,7 @@
 // bytes of a single run) and reported: failure rates with Wilson intervals, percentiles, the worst
 // flights with the command that replays each alone, and figures.
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cinttypes>
@@ -38,6 +39,7 @@ struct Row {
 
 struct Shard {
   std::string path, identity, campaign_line, file;  // identity: the header up to the shard line
+  std::string version = "an unknown version";       // "quadsmc X.Y.Z", from the first header line
   std::vector<std::string> head;                    // the campaign's header lines
   std::string columns;
   std::int64_t begin = 0, end = 0, flights = 0;
@@ -119,6 +121,15 @@ Shard read_shard(const std::string& path, std::vector<Row>& rows, std::vector<st
       } else {
         s.head.push_back(line);
         identity += line + "\n";
+        const std::string writer = "(quadsmc ";
+        if (const auto at = line.find(writer); line.rfind("# quad_sim ", 0) == 0 && at != std::string::npos) {
+          const auto close = line.find(')', at);
+          const std::string named = close == std::string::npos ? "" : line.substr(at + 1, close - at - 1);
+          const bool plain = named.size() <= 40 && std::all_of(named.begin() + 8, named.end(), [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+';
+          });
+          if (close != std::string::npos && plain) s.version = named;  // untrusted: only a version's characters
+        }
         if (line.rfind("# campaign ", 0) == 0) {
           s.campaign_line = line;
           long long flights = 0;
@@ -138,7 +149,8 @@ Shard read_shard(const std::string& path, std::vector<Row>& rows, std::vector<st
       if (line.rfind("flight,point", 0) != 0) throw UsageError("merge: " + path + " is not a campaign shard (no flight column)");
       if (!first_columns.empty() && line != first_columns) {
         throw UsageError("merge: " + path + ":" + std::to_string(line_number) + ": its columns are not those of " +
-                         paths[0] + ": a shard of another campaign or version");
+                         paths[0] + ": a shard of another campaign or version (this shard: " + s.version +
+                         "; this merge: quadsmc " QUADSMC_VERSION_STRING ")");
       }
       names = split_fields(line);
       if (names.size() < 8) throw UsageError("merge: " + path + " is not a campaign shard (too few columns)");
@@ -355,7 +367,8 @@ int merge_main(const std::vector<std::string>& args) {
       shards.push_back(read_shard(a.shards[i], rows, owner, int(i), a.shards, read, i == 0 ? "" : shards[0].columns));
       if (shards.back().identity != shards.front().identity) {
         throw UsageError("merge: " + a.shards[i] + " is a shard of another campaign (" + shards.back().campaign_line.substr(2) +
-                         ") than " + a.shards[0] + " (" + shards.front().campaign_line.substr(2) + ")");
+                         ", written by " + shards.back().version + ") than " + a.shards[0] + " (" +
+                         shards.front().campaign_line.substr(2) + ", written by " + shards.front().version + ")");
       }
     }
     // completeness: every flight once

@@ -9,6 +9,8 @@
 #include <climits>
 #include <csignal>
 #include <cstdlib>
+#include <cctype>
+#include <cstdio>
 #include <cstring>
 
 #include "option_table.hpp"
@@ -38,8 +40,10 @@ std::string resolve_links(const std::string& path, const std::string& option) {
   return resolved;
 }
 
-// The handlers' state: the temporary to remove, in storage a signal handler may read.
+// The handlers' state: the temporary to remove and the writer's note, in storage a signal
+// handler may read.
 char g_temporary[PATH_MAX + 16];
+char g_writer_note[PATH_MAX + 16];
 std::atomic<bool> g_remove{false};
 std::atomic<bool> g_keep{false};
 std::atomic<long> g_child{0};
@@ -52,6 +56,7 @@ void write_all(const char* text) {
 
 extern "C" void on_signal(int signal) {
   if (const long child = g_child.load(); child > 0) ::kill(static_cast<pid_t>(child), SIGTERM);
+  if (g_writer_note[0] != '\0') ::unlink(g_writer_note);
   if (g_remove.load()) {
     if (g_keep.load()) {
       write_all("\nquad_sim: interrupted; the finished flights are kept in ");
@@ -87,9 +92,54 @@ bool lock_for_writing(int fd) {
   return ::fcntl(fd, F_SETLK, &lock) == 0;
 }
 
+// The writer's note beside a temporary, PATH.partial.writer: "host NAME process PID", which the
+// lock itself cannot say (a lock names a process, not its host).
+std::string writer_note_path(const std::string& written) { return written + ".writer"; }
+
+void write_writer_note(const std::string& written) {
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) return;  // the host is named where known
+  const std::string note = "host " + std::string(host) + " process " + std::to_string(::getpid()) + "\n";
+  const std::string path = writer_note_path(written);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) return;
+  const bool whole = ::write(fd, note.data(), note.size()) == static_cast<ssize_t>(note.size());
+  ::close(fd);
+  if (!whole || path.size() >= sizeof g_writer_note) {
+    ::unlink(path.c_str());
+    return;
+  }
+  std::memcpy(g_writer_note, path.c_str(), path.size() + 1);
+}
+
+void remove_writer_note() {
+  if (g_writer_note[0] == '\0') return;
+  ::unlink(g_writer_note);
+  g_writer_note[0] = '\0';
+}
+
+// The host the note names for the lock's process `pid`, or "" (no note, another process's, or
+// not a note this program writes: it is untrusted input).
+std::string noted_host(const std::string& written, long pid) {
+  std::FILE* f = std::fopen(writer_note_path(written).c_str(), "re");
+  if (f == nullptr) return "";
+  char line[320] = {};
+  const bool read = std::fgets(line, sizeof line, f) != nullptr;
+  std::fclose(f);
+  char host[256] = {};
+  long noted_pid = 0;
+  if (!read || std::sscanf(line, "host %255s process %ld", host, &noted_pid) != 2) return "";
+  for (const char* c = host; *c != '\0'; ++c) {
+    if (!(std::isalnum(static_cast<unsigned char>(*c)) || *c == '.' || *c == '-' || *c == '_')) return "";
+  }
+  return pid <= 0 || noted_pid == pid ? host : "";
+}
+
 std::string other_writer(const std::string& written, long pid) {
-  return shown(written) + " is being written by another run (process " + std::to_string(pid) +
-         (pid > 0 ? "" : ", on another host") + "): one writer at a time; wait for it to end";
+  const std::string host = noted_host(written, pid);
+  std::string who = pid > 0 ? "process " + std::to_string(pid) : "a process";
+  who += host.empty() ? (pid > 0 ? "" : ", on another host") : " on host " + host;
+  return shown(written) + " is being written by another run (" + who + "): one writer at a time; wait for it to end";
 }
 
 }  // namespace
@@ -110,6 +160,7 @@ void forget_on_signal() { g_remove.store(false); }
 void end_child_on_signal(long pid) { g_child.store(pid); }
 
 OutputFile::~OutputFile() {
+  if (atomic_) remove_writer_note();
   if (file_ != nullptr && file_ != stdout) std::fclose(file_);
   if (file_ != nullptr && owned_ && !keep_) {
     forget_on_signal();
@@ -171,6 +222,7 @@ void OutputFile::open(const std::string& path, const std::string& option, bool r
     ::close(fd);
     throw UsageError((resume ? std::string("--resume") : option) + ": " + other_writer(written_, pid));
   }
+  write_writer_note(written_);
   file_ = ::fdopen(fd, resume ? "a+" : "w");
   atomic_ = true;
   owned_ = !resume;
@@ -179,6 +231,7 @@ void OutputFile::open(const std::string& path, const std::string& option, bool r
 
 void OutputFile::fail(const std::string& what) {
   std::string message = option_ + ": " + what + " " + written_ + " failed: " + reason();
+  if (atomic_) remove_writer_note();
   if (file_ != nullptr && file_ != stdout) std::fclose(file_);
   if (owned_ && !keep_) {
     forget_on_signal();
@@ -238,6 +291,7 @@ void OutputFile::commit(const std::string& final_path) {
     throw OutputError(message);
   }
   forget_on_signal();
+  remove_writer_note();
   atomic_ = owned_ = false;
   const int closed = std::fclose(file_);
   file_ = nullptr;

@@ -2,9 +2,9 @@
 # Campaigns as a user runs them: any split into shards, on any thread count, merges to the bytes of
 # a single run; a killed shard resumes to the same bytes; bad campaign files and bad merges are
 # refused with exit 2, a message, and no output.
-#   campaign_test.sh QUAD_SIM WORK_DIR CASE      exit 0 passed, 77 skipped, else failed
+#   campaign_test.sh QUAD_SIM WORK_DIR CASE [SANITIZED]   exit 0 passed, 77 skipped, else failed
 set -u
-exe=$1 work=$2 case=$3
+exe=$1 work=$2 case=$3 sanitized=${4:-OFF}
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail() { echo "FAILED: $*"; exit 1; }
@@ -114,6 +114,11 @@ bad_merges)
   sed 's/seed = 11/seed = 12/' small.toml >other.toml
   "$exe" campaign other.toml --shard 1/2 --out c.csv 2>/dev/null || fail "other campaign"
   refused "is a shard of another campaign" merge --out merged.csv a.csv c.csv
+  # a shard of another version is refused naming the versions
+  sed '1s/(quadsmc [^)]*)/(quadsmc 0.0.1)/' b.csv >old.csv
+  refused "written by quadsmc 0.0.1) than a.csv (" merge --out merged.csv a.csv old.csv
+  version=$(sed -n '1s/.*(quadsmc \([^)]*\)).*/\1/p' a.csv)
+  [ -n "$version" ] && grep -qF "written by quadsmc $version)" err.txt || fail "the versions are not named: $(cat err.txt)"
   refused "15 of 30 flights missing: 15 to 29 (a shard not given?)" merge --out merged.csv a.csv
   refused "flight 0 appears twice: in a.csv and in a.csv" merge --out merged.csv a.csv a.csv b.csv
   head -n -3 b.csv >cut.csv
@@ -126,7 +131,7 @@ bad_merges)
   awk -F, -v OFS=, '/^[0-9]/ && ++n == 1 { $1 = "3" } { print }' b.csv >outside.csv
   refused "field flight of" merge --out merged.csv a.csv outside.csv
   awk -F, -v OFS=, '/^flight,/ || /^[0-9]/ { $0 = $0 ",extra" } { print }' b.csv >extra.csv
-  refused "its columns are not those of a.csv" merge --out merged.csv a.csv extra.csv
+  refused "its columns are not those of a.csv: a shard of another campaign or version (this shard: quadsmc " merge --out merged.csv a.csv extra.csv
   sed 's/^\(# campaign [0-9a-f]*\): 30 flights/\1: 999999999999 flights/' a.csv >huge.csv
   refused "999999999984 of 999999999999 flights missing: 15 to 999999999998" merge --out merged.csv huge.csv
   cp a.csv a.kept
@@ -176,6 +181,24 @@ full_disk)
   [ "$(grep -vc '^#' whole.csv.partial)" -gt 3 ] || fail "the finished flights are gone"
   "$exe" campaign small.toml --out whole.csv --resume 2>err.txt || fail "resume once there is room: $(cat err.txt)"
   cmp whole.csv ../whole.csv || fail "the resumed shard differs from a single run" ;;
+two_writers)
+  # one writer at a time on a shard: a --resume beside the running shard is refused naming the
+  # process and host, and the shard is the bytes of a single run
+  # long enough that the second writer comes while the first runs, short enough under sanitizers
+  case $sanitized in ON | on | 1 | TRUE | true) per_point=300 ;; *) per_point=5000 ;; esac
+  sed "s/^flights = 5/flights = $per_point/; s/^duration = 1.0/duration = 2.0/" small.toml >big.toml
+  mkdir whole && cp big.toml whole/ && (cd whole && "$exe" campaign big.toml --shard 1/2 --out s.csv 2>err.txt) || fail "single run"
+  "$exe" campaign big.toml --shard 1/2 --out s.csv 2>first.txt &
+  pid=$!
+  for _ in $(seq 2400); do [ -s s.csv.partial ] && break; sleep 0.1; done
+  "$exe" campaign big.toml --shard 1/2 --out s.csv --resume >out.txt 2>err.txt
+  rc=$?
+  [ $rc = 2 ] && grep -qF "s.csv.partial is being written by another run (process $pid on host $(uname -n))" err.txt ||
+    fail "a --resume beside the running shard: exit $rc: $(cat err.txt)"
+  kill -0 $pid 2>/dev/null || fail "the shard ended before the second writer was tried: a faster machine needs more flights"
+  wait $pid || fail "the first shard failed: $(cat first.txt)"
+  cmp s.csv whole/s.csv || fail "the shard differs from a single run"
+  [ ! -e s.csv.partial.writer ] || fail "the writer's note outlived the run" ;;
 *)
   fail "unknown case $case" ;;
 esac

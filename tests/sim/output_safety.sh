@@ -151,15 +151,16 @@ two_writers)
   wait_for b.csv.partial 3000
   "$exe" "${batch[@]}" --resume 2>err.txt
   rc=$?
-  [ $rc = 2 ] && grep -q "b.csv.partial is being written by another run (process $pid)" err.txt ||
+  [ $rc = 2 ] && grep -q "b.csv.partial is being written by another run (process $pid on host $(uname -n))" err.txt ||
     fail "a --resume beside the running batch: exit $rc: $(cat err.txt)"
   "$exe" "${batch[@]}" 2>err.txt
   rc=$?
-  [ $rc = 2 ] && grep -q "being written by another run (process $pid)" err.txt ||
+  [ $rc = 2 ] && grep -q "being written by another run (process $pid on host $(uname -n))" err.txt ||
     fail "a second run beside the running batch: exit $rc: $(cat err.txt)"
   kill -0 $pid 2>/dev/null || fail "the batch ended before the second writers were tried: a faster machine needs more flights"
   wait $pid || fail "the first batch failed: $(cat first.txt)"
   cmp b.csv whole/b.csv || fail "the batch differs from a single run"
+  [ ! -e b.csv.partial.writer ] || fail "the writer's note outlived the run"
   mkdir killed && cd killed || fail "mkdir"
   "$exe" "${batch[@]}" 2>err.txt &
   pid=$!
@@ -178,6 +179,19 @@ two_writers)
     fail "two resumes at once: exits $rc_one and $rc_two: $(cat one.txt two.txt)"
   cat one.txt two.txt | grep -q "being written by another run (process " || fail "message: $(cat one.txt two.txt)"
   cmp b.csv ../whole/b.csv || fail "the resumed batch differs from a single run" ;;
+flight_two_writers)
+  # one writer at a time on a single flight's output too
+  "$exe" --duration 3000 --log-every 1000 --out f.csv 2>first.txt &
+  pid=$!
+  wait_for f.csv.partial
+  "$exe" --duration 1 --out f.csv 2>err.txt
+  rc=$?
+  [ $rc = 2 ] && grep -qF "f.csv.partial is being written by another run (process $pid on host $(uname -n))" err.txt ||
+    fail "a second flight on the same output: exit $rc: $(cat err.txt)"
+  kill -0 $pid 2>/dev/null || fail "the first flight ended before the second was tried"
+  kill -TERM $pid
+  wait $pid 2>/dev/null
+  [ ! -e f.csv.partial ] && [ ! -e f.csv.partial.writer ] || fail "the interrupted flight left its temporary or note" ;;
 bad_resume_rows)
   # a temporary is untrusted input: every row --resume keeps must be one the batch could have
   # written; anything else is refused (exit 2) naming the line and the field, and left as it is
