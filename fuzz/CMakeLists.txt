@@ -1,7 +1,7 @@
 # Fuzz targets. Every build replays the corpus and the kept crash inputs through each target
 # (ctest fuzz_*_replay); with clang and QUADSMC_FUZZ=ON they are also libFuzzer executables:
 #   CXX=clang++ cmake -S . -B build-fuzz -DQUADSMC_FUZZ=ON && cmake --build build-fuzz && fuzz/run.sh 60 build-fuzz
-set(fuzz_targets cli config trajectory controller batch_resume merge campaign)
+set(fuzz_targets cli config trajectory controller batch_resume merge campaign campaign_resume)
 foreach(t ${fuzz_targets})
   if(t STREQUAL "controller")
     set(libs quadsmc::quadsmc)

@@ -7,7 +7,7 @@ seconds=${1:-30}
 build=${2:-build-fuzz}
 here=$(cd "$(dirname "$0")" && pwd)
 status=0
-for t in cli config trajectory controller batch_resume merge campaign; do
+for t in cli config trajectory controller batch_resume merge campaign campaign_resume; do
   corpus="$build/fuzz-corpus/$t"
   mkdir -p "$corpus"
   cp "$here/corpus/$t/"* "$corpus/" 2>/dev/null

@@ -159,14 +159,25 @@ std::int64_t resume_shard(std::FILE* f, const std::string& path, const std::stri
                           const Campaign& c, std::int64_t begin, std::int64_t end_flight) {
   std::rewind(f);
   const std::string content = read_all(f);
-  // the "# file:" line may differ (a relative path from elsewhere): compare everything before it
+  // the "# file:" line's path may differ (a relative path from elsewhere): everything before it
+  // is compared, and the line must be one
   const std::size_t file_line = expected_header.find("\n# file: ");
-  if (content.compare(0, file_line, expected_header, 0, file_line) != 0) {
+  if (content.compare(0, file_line, expected_header, 0, file_line) != 0 ||
+      content.compare(file_line, 9, "\n# file: ") != 0) {
     throw UsageError("--resume: " + path + " is not this shard of this campaign (its header differs); remove it to start again");
   }
-  std::size_t at = content.find('\n', file_line + 1);
-  at = content.find('\n', at + 1);  // past the column line
-  if (at == std::string::npos) throw UsageError("--resume: " + path + " has no column line; remove it to start again");
+  std::size_t at = content.find('\n', file_line + 1);  // the end of the "# file:" line
+  const std::size_t columns_end = at == std::string::npos ? at : content.find('\n', at + 1);
+  if (columns_end == std::string::npos) {
+    throw UsageError("--resume: " + path + " has no column line; remove it to start again");
+  }
+  // the header ends with the column line and its newline
+  const std::size_t columns_begin = expected_header.rfind('\n', expected_header.size() - 2) + 1;
+  const std::size_t columns_length = expected_header.size() - 1 - columns_begin;
+  if (content.compare(at + 1, columns_end - at - 1, expected_header, columns_begin, columns_length) != 0) {
+    throw UsageError("--resume: " + path + ": its column line is not this campaign's; remove it to start again");
+  }
+  at = columns_end;
   std::size_t kept = ++at;
   std::int64_t next = begin;
   std::int64_t line = std::count(content.begin(), content.begin() + std::ptrdiff_t(at), '\n') + 1;

@@ -163,6 +163,7 @@ bad_resume_rows)
   refused_resume "field outcome" 'NR == first + 5 { $NF = "great" } { print }'
   refused_resume "field the number of fields" 'NR == first + 5 { $0 = $0 ",1" } { print }'
   refused_resume "a row beyond the shard's last flight 29" '{ print } END { print "30,0,2,2,0,0,0,0,0,0,1000,ok" }'
+  refused_resume "its column line is not this campaign's" 'NR == first - 1 { $3 = "lambda_xy" } { print }'
   cp good.partial r.csv.partial
   "$exe" campaign small.toml --out r.csv --resume 2>err.txt || fail "the good temporary: $(cat err.txt)"
   tail -n +1 r.csv | grep -v '^# file: ' >a.txt; grep -v '^# file: ' whole.csv >b.txt
