@@ -93,15 +93,21 @@ constexpr double min_attitude_bandwidth = 3.0;    ///< w_a >= 3 rad/s: the slowe
 constexpr double wind_tilt_share = 0.5;           ///< the wind's drag <= g tan(max_tilt) / 2
 }  // namespace design
 
+/// The budget's wind drag on the lightest vehicle (m/s^2): the rotors' H-forces at hover and
+/// the body's drag, per m/s of wind, times the wind speed, over m (1 - delta).
+template <class Scalar>
+Scalar wind_drag_acceleration(const VehicleParams<Scalar>& v, const UncertaintyBudget<Scalar>& b) {
+  const Scalar hover = hover_rotor_speed(v);
+  const Scalar body_drag = v.translational_drag[0] > v.translational_drag[1] ? v.translational_drag[0] : v.translational_drag[1];
+  const Scalar drag = Scalar(4) * v.rotor.rotor_drag_coeff * hover + body_drag;  // N per m/s of wind
+  return drag * b.wind_speed / (v.mass * (Scalar(1) - b.mass));
+}
+
 /// Largest matched acceleration the position laws must reject (m/s^2): the thrust error of a
 /// mass error at hover, delta/(1 - delta) g, and the wind's drag on the lightest vehicle.
 template <class Scalar>
 Scalar matched_position_uncertainty(const VehicleParams<Scalar>& v, const UncertaintyBudget<Scalar>& b) {
-  const Scalar hover = hover_rotor_speed(v);
-  const Scalar body_drag = v.translational_drag[0] > v.translational_drag[1] ? v.translational_drag[0] : v.translational_drag[1];
-  const Scalar drag = Scalar(4) * v.rotor.rotor_drag_coeff * hover + body_drag;  // N per m/s of wind
-  const Scalar lightest = v.mass * (Scalar(1) - b.mass);
-  return b.mass / (Scalar(1) - b.mass) * v.gravity + drag * b.wind_speed / lightest;
+  return b.mass / (Scalar(1) - b.mass) * v.gravity + wind_drag_acceleration(v, b);
 }
 
 /// Roll/pitch angular acceleration around the hover of the lightest, most inert vehicle of the
@@ -272,11 +278,8 @@ const char* design_problem(const VehicleParams<Scalar>& v, const DesignSpec<Scal
     return "design: the motors allow an attitude bandwidth w_m / 2 below 3 rad/s, the slowest the design flies: "
            "faster motors (first order: time_constant at most 0.167 s)";
   }
-  const Scalar hover = hover_rotor_speed(v);
-  const Scalar body_drag = v.translational_drag[0] > v.translational_drag[1] ? v.translational_drag[0] : v.translational_drag[1];
-  const Scalar wind_accel =
-      (Scalar(4) * v.rotor.rotor_drag_coeff * hover + body_drag) * spec.budget.wind_speed / (v.mass * (Scalar(1) - spec.budget.mass));
-  if (wind_accel > Scalar(design::wind_tilt_share) * v.gravity * std::tan(SmcLimits<Scalar>{}.max_tilt)) {
+  const Scalar tilt_accel = v.gravity * std::tan(SmcLimits<Scalar>{}.max_tilt);
+  if (wind_drag_acceleration(v, spec.budget) > Scalar(design::wind_tilt_share) * tilt_accel) {
     return "design: the wind budget's drag on the lightest vehicle needs more than half the acceleration the tilt "
            "limit gives (g tan(max_tilt) / 2): a smaller budget.wind_speed";
   }
