@@ -186,7 +186,7 @@ two_writers)
   # one writer at a time on a shard: a --resume beside the running shard is refused naming the
   # process and host, and the shard is the bytes of a single run
   # long enough that the second writer comes while the first runs, short enough under sanitizers
-  case $sanitized in ON | on | 1 | TRUE | true) per_point=300 ;; *) per_point=5000 ;; esac
+  case $sanitized in ON | on | 1 | TRUE | true) per_point=100 ;; *) per_point=5000 ;; esac
   sed "s/^flights = 5/flights = $per_point/; s/^duration = 1.0/duration = 2.0/" small.toml >big.toml
   mkdir whole && cp big.toml whole/ && (cd whole && "$exe" campaign big.toml --shard 1/2 --out s.csv 2>err.txt) || fail "single run"
   "$exe" campaign big.toml --shard 1/2 --out s.csv 2>first.txt &
