@@ -290,11 +290,7 @@ int config_design(typename CTypes<Scalar>::Config* out, const typename CTypes<Sc
   DesignSpec<Scalar> spec;
   spec.control_rate = control_rate;
   spec.budget = {budget_mass, budget_inertia, budget_wind};
-  if (!(control_rate > Scalar(0) && control_rate <= Scalar(1e6)) || !(budget_mass >= Scalar(0) && budget_mass <= Scalar(0.8)) ||
-      !(budget_inertia >= Scalar(0) && budget_inertia <= Scalar(0.8)) ||
-      !(budget_wind >= Scalar(0) && budget_wind <= Scalar(100))) {
-    return QUADSMC_ERROR_ARGUMENT;
-  }
+  if (validate(spec) != nullptr) return QUADSMC_ERROR_ARGUMENT;
   if (design_problem(v, spec) != nullptr) return QUADSMC_ERROR_CONFIG;
   to_c(design_config(v, spec), *out);
   return QUADSMC_OK;

@@ -123,12 +123,14 @@ Shard read_shard(const std::string& path, std::vector<Row>& rows, std::vector<st
         identity += line + "\n";
         const std::string writer = "(quadsmc ";
         if (const auto at = line.find(writer); line.rfind("# quad_sim ", 0) == 0 && at != std::string::npos) {
+          // "quadsmc X.Y.Z" up to the ')'; untrusted: kept only when made of a version's characters
           const auto close = line.find(')', at);
           const std::string named = close == std::string::npos ? "" : line.substr(at + 1, close - at - 1);
-          const bool plain = named.size() <= 40 && std::all_of(named.begin() + 8, named.end(), [](char c) {
-            return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+';
-          });
-          if (close != std::string::npos && plain) s.version = named;  // untrusted: only a version's characters
+          const bool plain = named.size() > 8 && named.size() <= 40 &&
+                             std::all_of(named.begin() + 8, named.end(), [](char c) {
+                               return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+';
+                             });
+          if (plain) s.version = named;
         }
         if (line.rfind("# campaign ", 0) == 0) {
           s.campaign_line = line;

@@ -5,12 +5,12 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <csignal>
-#include <cstdlib>
-#include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "option_table.hpp"

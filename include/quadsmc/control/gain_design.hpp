@@ -37,6 +37,19 @@ struct DesignSpec {
   UncertaintyBudget<Scalar> budget;
 };
 
+/// Names what is out of range in a design spec, or nullptr.
+template <class Scalar>
+const char* validate(const DesignSpec<Scalar>& spec) {
+  if (!(spec.control_rate > Scalar(0) && spec.control_rate <= Scalar(1e6)) ||
+      !(spec.budget.mass >= Scalar(0) && spec.budget.mass <= Scalar(0.8)) ||
+      !(spec.budget.inertia >= Scalar(0) && spec.budget.inertia <= Scalar(0.8)) ||
+      !(spec.budget.wind_speed >= Scalar(0) && spec.budget.wind_speed <= Scalar(100))) {
+    return "design spec: control_rate must be in (0, 1e6] Hz, budget.mass and budget.inertia in [0, 0.8], "
+           "wind_speed in [0, 100] m/s";
+  }
+  return nullptr;
+}
+
 /// The loop bandwidths of a configuration, the poles its gains place (rad/s).
 template <class Scalar>
 struct LoopBandwidths {
@@ -131,11 +144,7 @@ Scalar hover_attitude_authority(const VehicleParams<Scalar>& v, const Uncertaint
 template <class Scalar>
 const char* check_design(const VehicleParams<Scalar>& v, const SmcConfig<Scalar>& c, const DesignSpec<Scalar>& spec) {
   if (validate(v) || validate(c)) return "the vehicle or configuration is invalid (validate())";
-  if (!(spec.control_rate > Scalar(0)) || !(spec.budget.mass >= Scalar(0) && spec.budget.mass <= Scalar(0.8)) ||
-      !(spec.budget.inertia >= Scalar(0) && spec.budget.inertia <= Scalar(0.8)) ||
-      !(spec.budget.wind_speed >= Scalar(0) && spec.budget.wind_speed <= Scalar(100))) {
-    return "design spec: control_rate must be > 0, budget.mass and budget.inertia in [0, 0.8], wind_speed in [0, 100] m/s";
-  }
+  if (const char* e = validate(spec)) return e;
   const LoopBandwidths<Scalar> w = loop_bandwidths(v, c, spec.control_rate);
   const Scalar slack = Scalar(1.001);  // the designer's own numbers pass
   if (w.attitude > Scalar(design::motor_fraction) * w.motor * slack) {
@@ -262,13 +271,7 @@ SmcConfig<Scalar> design_config(const VehicleParams<Scalar>& v, const DesignSpec
 template <class Scalar>
 const char* design_problem(const VehicleParams<Scalar>& v, const DesignSpec<Scalar>& spec) {
   if (const char* e = validate(v)) return e;
-  if (!(spec.control_rate > Scalar(0) && spec.control_rate <= Scalar(1e6)) ||
-      !(spec.budget.mass >= Scalar(0) && spec.budget.mass <= Scalar(0.8)) ||
-      !(spec.budget.inertia >= Scalar(0) && spec.budget.inertia <= Scalar(0.8)) ||
-      !(spec.budget.wind_speed >= Scalar(0) && spec.budget.wind_speed <= Scalar(100))) {
-    return "design spec: control_rate must be in (0, 1e6] Hz, budget.mass and budget.inertia in [0, 0.8], "
-           "wind_speed in [0, 100] m/s";
-  }
+  if (const char* e = validate(spec)) return e;
   const Scalar floor = Scalar(design::min_attitude_bandwidth);
   if (Scalar(design::nyquist_fraction) * Scalar(3.14159265358979323846) * spec.control_rate < floor) {
     return "design: the control rate allows an attitude bandwidth pi f_c / 10 below 3 rad/s, the slowest the design "
