@@ -4,12 +4,12 @@
 # usage: fuzz/run.sh [SECONDS] [BUILD_DIR]      (BUILD_DIR configured with clang and -DQUADSMC_FUZZ=ON)
 set -u
 seconds=${1:-30}
-build=${2:-build-fuzz}
+build=$(cd "${2:-build-fuzz}" && pwd)  # absolute: some targets work in a directory of their own
 here=$(cd "$(dirname "$0")" && pwd)
 status=0
 for t in cli config trajectory controller batch_resume merge campaign campaign_resume; do
   corpus="$build/fuzz-corpus/$t"
-  mkdir -p "$corpus"
+  mkdir -p "$corpus" "$here/regressions/$t"
   cp "$here/corpus/$t/"* "$corpus/" 2>/dev/null
   echo "fuzz_$t: $seconds s"
   if ! "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \

@@ -65,7 +65,9 @@ report)
     grep -qF "RMS $row_rms m" replay.txt || fail "replay of flight $flight: RMS $row_rms expected: $(cat replay.txt)"
   fi ;;
 resume)
-  sed 's/duration = 1.0/duration = 4.0/; s/flights = 5/flights = 40/' small.toml >long.toml
+  # 240 flights, killed after 20; flights of 2 s under sanitizers (a minute and a half of ASan at 4 s)
+  case $sanitized in ON | on | 1 | TRUE | true) seconds=2.0 ;; *) seconds=4.0 ;; esac
+  sed "s/duration = 1.0/duration = $seconds/; s/flights = 5/flights = 40/" small.toml >long.toml
   "$exe" campaign long.toml --threads 2 --out whole.csv 2>err.txt || fail "run: $(cat err.txt)"
   "$exe" campaign long.toml --threads 2 --out killed.csv 2>err.txt &
   pid=$!

@@ -14,7 +14,7 @@ long=(--traj circle --duration 600 --log-every 1)   # about 20 s of flying: long
 
 # The killed batches: long enough that a kill after the first flushes (every 0.5 s) lands
 # mid-batch on a fast machine, short enough to fly three times under ASan on a slow one.
-case $sanitized in ON | on | 1 | TRUE | true) flights=800 ;; *) flights=6000 ;; esac
+case $sanitized in ON | on | 1 | TRUE | true) flights=300 ;; *) flights=6000 ;; esac
 # The cases that fly a batch three times (two writers, a full disk): a quarter of that under ASan.
 case $sanitized in ON | on | 1 | TRUE | true) repeated_flights=200 ;; *) repeated_flights=6000 ;; esac
 
