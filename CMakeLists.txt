@@ -95,6 +95,7 @@ endif()
 
 if(QUADSMC_BUILD_APPS)
   add_subdirectory(apps)
+  add_subdirectory(tools)
 endif()
 
 if(QUADSMC_BUILD_PYTHON)

@@ -12,7 +12,7 @@
 #include "full_step.hpp"
 #include "lean_step.hpp"
 #include "reference_step.hpp"
-#include "sim/batch.hpp"
+#include "batch/batch.hpp"
 
 using namespace quadsmc;
 using quadsmc_bench::FullStep;

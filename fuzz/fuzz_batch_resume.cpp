@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/batch_output.hpp"
-#include "sim/options.hpp"
-#include "sim/simulation.hpp"
+#include "batch/batch_output.hpp"
+#include "scenario/options.hpp"
+#include "flight/simulation.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace quadsmc::sim;

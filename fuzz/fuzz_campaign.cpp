@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim/campaign.hpp"
-#include "sim/options.hpp"
+#include "campaign/campaign.hpp"
+#include "scenario/options.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

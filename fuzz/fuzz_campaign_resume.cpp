@@ -16,7 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/campaign.hpp"
+#include "campaign/campaign.hpp"
+#include "cli/commands.hpp"
 
 namespace {
 
@@ -90,7 +91,7 @@ bool same_as_checked(const std::vector<std::string>& got, const std::vector<std:
 int run_quietly(const std::vector<std::string>& args) {
   const int saved = ::dup(2), null = ::open("/dev/null", O_WRONLY);
   ::dup2(null, 2);
-  const int rc = quadsmc::sim::campaign_main(args);
+  const int rc = quadsmc::sim::campaign_command(args);
   ::dup2(saved, 2);
   ::close(null);
   ::close(saved);

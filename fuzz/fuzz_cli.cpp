@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/options.hpp"
-#include "sim/simulation.hpp"
+#include "scenario/options.hpp"
+#include "flight/simulation.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> args(1);

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/options.hpp"
-#include "sim/simulation.hpp"
+#include "scenario/options.hpp"
+#include "flight/simulation.hpp"
 
 namespace {
 std::string as_toml(const std::vector<std::string>& lines) {

@@ -8,7 +8,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim/campaign.hpp"
+#include "campaign/campaign.hpp"
+#include "cli/commands.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   char path[] = "/tmp/quadsmc_fuzz_merge_XXXXXX";
@@ -19,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::fclose(file);
   std::FILE* quiet = std::freopen("/dev/null", "w", stdout);  // the merge's summary
   static_cast<void>(quiet);
-  const int rc = quadsmc::sim::merge_main({path});
+  const int rc = quadsmc::sim::merge_command({path});
   ::unlink(path);
   if (rc != 0 && rc != 2) std::abort();
   return 0;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/options.hpp"
-#include "sim/simulation.hpp"
+#include "scenario/options.hpp"
+#include "flight/simulation.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const char* const names[] = {"--traj", "--radius", "--rate", "--climb-rate", "--center", "--step-offset",

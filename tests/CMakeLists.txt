@@ -64,6 +64,11 @@ add_test(NAME headers_stay_in_their_layers
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
           -DEIGEN_DIR=${EIGEN3_INCLUDE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.cmake)
 
+# quad_sim's rooms are its layer diagram too (apps/quad_sim/README.md).
+add_test(NAME program_stays_in_its_rooms
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM_DIR=${PROJECT_SOURCE_DIR}/apps/quad_sim -DTOOLS_DIR=${PROJECT_SOURCE_DIR}/tools
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/program_layers_test.cmake)
+
 # The version in core/version.hpp is the project's version.
 add_test(NAME version_header_matches_project
   COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_SOURCE_DIR}/include/quadsmc/core/version.hpp
@@ -76,7 +81,7 @@ add_test(NAME package_find_package_and_add_subdirectory
 set_tests_properties(package_find_package_and_add_subdirectory PROPERTIES TIMEOUT 600)
 
 if(TARGET quad_sim)
-  add_executable(quadsmc_sim_tests test_sim.cpp test_lanes.cpp)
+  add_executable(quadsmc_sim_tests test_sim.cpp test_lanes.cpp quad_sim/test_statistics.cpp quad_sim/test_arguments.cpp)
   target_link_libraries(quadsmc_sim_tests PRIVATE quadsmc_sim quadsmc_warnings quadsmc_test_main)
   target_compile_definitions(quadsmc_sim_tests PRIVATE QUAD_SIM_EXE="$<TARGET_FILE:quad_sim>")
   add_dependencies(quadsmc_sim_tests quad_sim)
@@ -142,6 +147,9 @@ if(TARGET quad_sim)
   # one policy for repeated options: refused, --config's keys overridden by the command line
   quad_sim_case(repeated_option 2 "--dt|0.001|--dt|0.002" STDERR "--dt: given twice")
   quad_sim_case(repeated_out 2 "--out|a.csv|--out|b.csv" STDERR "--out: given twice" ABSENT "a.csv|b.csv")
+  quad_sim_case(out_equals 0 "--duration|0.01|--out=a.csv" PRESENT "a.csv")
+  # the vehicle preset is applied first wherever it stands: the vehicle's fields override it
+  quad_sim_case(preset_after_field 0 "--mass|0.04|--vehicle|crazyflie|--duration|0.01|--out|-" STDOUT "# mass = 0.04\n")
   # the ranges --help prints are the library's, and messages name the option
   quad_sim_case(library_range 2 "--boundary-layer|1e-7,1,1,1,1,1"
                 STDERR "--boundary-layer: expected a number in \\[1e-06, 10000\\] m/s \\| rad/s, got 1e-7")
@@ -233,7 +241,8 @@ if(TARGET quad_sim)
 
   # Campaigns: shards and threads give the single run's bytes; resume after SIGKILL; report;
   # bad files and merges refused.
-  foreach(case shards_identical report resume bad_files bad_merges full_disk bad_resume_rows two_writers)
+  foreach(case shards_identical report resume bad_files bad_merges full_disk bad_resume_rows two_writers grammar
+               flight_diverges degenerate_uncertain short_flights)
     add_test(NAME quad_sim_campaign_${case}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/campaign_test.sh $<TARGET_FILE:quad_sim> ${cli_work}/campaign_${case} ${case}
               $<OR:$<BOOL:${QUADSMC_SANITIZE}>,$<BOOL:${QUADSMC_TSAN}>>)

@@ -9,10 +9,10 @@
 #include <random>
 #include <vector>
 
-#include "sim/flight.hpp"
-#include "sim/lanes/pack.hpp"
-#include "sim/lanes_engine.hpp"
-#include "sim/options.hpp"
+#include "flight/flight.hpp"
+#include "engine/lanes/pack.hpp"
+#include "engine/lanes_engine.hpp"
+#include "scenario/options.hpp"
 #include "support.hpp"
 
 using namespace quadsmc;

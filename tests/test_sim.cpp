@@ -14,9 +14,9 @@
 #include <utility>
 #include <vector>
 
-#include "sim/options.hpp"
+#include "scenario/options.hpp"
 #include "support.hpp"
-#include "sim/simulation.hpp"
+#include "flight/simulation.hpp"
 
 using namespace quadsmc::sim;
 

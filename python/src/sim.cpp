@@ -1,5 +1,5 @@
 // quad_sim from Python: one flight, a batch or a campaign shard, through the same code as the
-// program (src/sim), so the CSV is the same bytes. Batches and campaigns fly on every core with
+// program (apps/quad_sim), so the CSV is the same bytes. Batches and campaigns fly on every core with
 // the GIL released; the calling thread wakes every 0.1 s to report progress and to see Ctrl-C,
 // which stops the flights not yet started and raises KeyboardInterrupt.
 #include <stdio.h>
@@ -15,11 +15,11 @@
 
 #include "convert.hpp"
 
-#include "sim/batch.hpp"
-#include "sim/batch_output.hpp"
-#include "sim/campaign.hpp"
-#include "sim/ordered_pool.hpp"
-#include "sim/simulation.hpp"
+#include "batch/batch.hpp"
+#include "batch/batch_output.hpp"
+#include "campaign/campaign.hpp"
+#include "engine/ordered_pool.hpp"
+#include "flight/simulation.hpp"
 
 namespace quadsmc::python {
 

@@ -202,6 +202,45 @@ two_writers)
   wait $pid || fail "the first shard failed: $(cat first.txt)"
   cmp s.csv whole/s.csv || fail "the shard differs from a single run"
   [ ! -e s.csv.partial.writer ] || fail "the writer's note outlived the run" ;;
+grammar)
+  # one argument grammar in every command: --k=v, each option once, --help exits 0
+  "$exe" campaign small.toml --threads=1 --out=c.csv 2>err.txt || fail "campaign --out=FILE: $(cat err.txt)"
+  [ -f c.csv ] || fail "campaign --out=c.csv wrote no c.csv"
+  "$exe" merge --out=m.csv --report=r c.csv >out.txt 2>err.txt || fail "merge --out=FILE: $(cat err.txt)"
+  [ -f m.csv ] && [ -f r/points.csv ] || fail "merge --out=m.csv --report=r wrote $(ls)"
+  refused "--threads: given twice" campaign small.toml --threads 1 --threads=2 --out result.csv
+  refused "--out: given twice" merge --out merged.csv --out=merged.csv c.csv
+  refused "--resume: takes no value" campaign small.toml --resume=yes --out result.csv
+  for command in campaign merge; do
+    "$exe" $command --help >help.txt 2>err.txt || fail "$command --help: exit $?"
+    grep -q "^usage: quad_sim $command" help.txt || fail "$command --help printed: $(cat help.txt)"
+  done ;;
+flight_diverges)
+  # a campaign's flight flown alone is written as quad_sim writes a flight: kept as .FAILED.csv, exit 3
+  sed 's/^model = "rigid"/model = "rigid"\ndisturbance_torque = [2.0, 0.0, 0.0]\n[controller]\nmax_tracking_tilt = 3.0/' \
+    small.toml >diverging.toml
+  "$exe" campaign diverging.toml --flight 3 --out f.csv 2>err.txt
+  rc=$?
+  [ $rc = 3 ] || fail "exit $rc for a diverging --flight, expected 3: $(cat err.txt)"
+  grep -q "quad_sim campaign: the flight diverged at t = " err.txt || fail "message: $(cat err.txt)"
+  [ ! -e f.csv ] && grep -q "^# FAILED at t = " f.FAILED.csv || fail "the diverged flight is not in f.FAILED.csv: $(ls)" ;;
+degenerate_uncertain)
+  # an uncertain parameter with low == high is uncertain, not swept: the report's grid is the sweeps'
+  awk '/^\[\[campaign.uncertain\]\]/ && !done { print "[[campaign.uncertain]]\nkey = \"plant.inertia_error\"\ndistribution = \"uniform\"\nlow = 0.1\nhigh = 0.1\n"; done = 1 } { print }' \
+    small.toml >degenerate.toml
+  "$exe" campaign degenerate.toml --out d.csv 2>err.txt || fail "run: $(cat err.txt)"
+  grep -q "^flight,point,lambda_xyz,gains.k\[2\],plant.inertia_error," d.csv || fail "columns: $(grep ^flight d.csv)"
+  "$exe" merge --report r d.csv >out.txt 2>err.txt || fail "merge: $(cat err.txt)"
+  [ "$(head -1 r/points.csv | cut -d, -f1-4)" = "point,lambda_xyz,gains.k[2],flights" ] ||
+    fail "points.csv's grid columns: $(head -1 r/points.csv)"
+  [ -f r/failure_map.png ] || fail "two sweeps draw a failure map: $(ls r)" ;;
+short_flights)
+  # flights that end before settle_time measure no error: the report says so instead of failing on the CDF
+  sed 's/^settle_time = 0.5/settle_time = 5.0/' small.toml >short.toml
+  "$exe" campaign short.toml --out s.csv 2>err.txt || fail "run: $(cat err.txt)"
+  "$exe" merge --report r s.csv >out.txt 2>err.txt || fail "merge exit $?: $(cat err.txt)"
+  grep -q "no flight has an RMS error above 0" err.txt || fail "message: $(cat err.txt)"
+  [ -f r/points.csv ] && [ ! -e r/cdf_rms.png ] || fail "report: $(ls r)" ;;
 *)
   fail "unknown case $case" ;;
 esac

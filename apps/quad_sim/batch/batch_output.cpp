@@ -1,0 +1,164 @@
+#include "batch/batch_output.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cinttypes>
+#include <cmath>
+#include <stdexcept>
+#include <sstream>
+
+#include "scenario/option_table.hpp"
+
+namespace quadsmc::sim {
+
+const char* batch_columns() {
+  return "flight,seed,mass_error,inertia_error,wind_x,wind_y,rms_position,max_position,rms_yaw,max_yaw,"
+         "saturation_time,steps,diverged,failure_time\n";
+}
+
+std::string batch_row(const FlightOutcome& f) {
+  const Summary& m = f.result.summary;
+  std::string row = std::to_string(f.index) + "," + std::to_string(f.seed);
+  for (double v : {f.mass_error, f.inertia_error, f.wind[0], f.wind[1], m.rms_position, m.max_position, m.rms_yaw,
+                   m.max_yaw, m.saturation_time}) {
+    row += "," + format_number(v);
+  }
+  row += "," + std::to_string(m.steps) + "," + (f.result.diverged ? "1" : "0") + "," +
+         format_number(f.result.diverged ? f.result.failure_time : 0.0) + "\n";
+  return row;
+}
+
+void BatchSummary::add(double rms_position, std::int64_t flight_steps, bool flight_diverged, const SimOptions& o) {
+  ++flights;
+  steps += flight_steps;
+  // the error figures start at --settle-time: t = k dt for k = 0..steps
+  if (double(flight_steps) * o.dt >= o.settle_time) ++measured;
+  if (flight_diverged) {
+    ++diverged;
+  } else {
+    worst_rms = std::max(worst_rms, rms_position);
+    sum_rms += rms_position;
+  }
+}
+
+std::string BatchSummary::text(const SimOptions& o) const {
+  std::ostringstream t;
+  t << "quad_sim: batch of " << flights << " flights: " << diverged << " diverged; ";
+  const std::int64_t kept = flights - diverged;
+  if (measured > 0) {
+    t << "RMS position error (t >= " << format_number(o.settle_time) << " s) mean "
+      << format_number(kept ? sum_rms / double(kept) : 0.0) << " m, worst " << format_number(worst_rms) << " m\n";
+  } else {  // a 0 here would read as perfect tracking
+    t << "position error: none measured, the flights end before --settle-time " << format_number(o.settle_time)
+      << " s\n";
+  }
+  return t.str();
+}
+
+namespace {
+
+template <class Int>
+bool to_integer(const std::string& text, Int& value) {
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && ptr == text.data() + text.size();
+}
+
+const char* const kBatchFields[] = {"flight", "seed", "mass_error", "inertia_error", "wind_x", "wind_y",
+                                    "rms_position", "max_position", "rms_yaw", "max_yaw", "saturation_time",
+                                    "steps", "diverged", "failure_time"};
+
+// Checks that `f` is the row flight `index` of this batch could have: its draws are recomputed
+// (they depend on the batch and the index only) and must match to the character, and its outcome
+// fields must be in range and in quad_sim's form. Returns the first field that is not, or -1.
+int check_flight_row(const std::vector<std::string>& f, const BatchSpec& spec, std::int64_t index,
+                     const SimOptions& o, FlightOutcome& out) {
+  if (f.size() != 14) return f.size() < 14 ? int(f.size()) : 13;
+  std::int64_t flight = -1;
+  if (!to_integer(f[0], flight) || flight != index || std::to_string(flight) != f[0]) return 0;
+  FlightOutcome draws;
+  batch_flight_options(spec, index, draws);
+  if (f[1] != std::to_string(draws.seed)) return 1;
+  const double drawn[] = {draws.mass_error, draws.inertia_error, draws.wind[0], draws.wind[1]};
+  for (int i = 0; i < 4; ++i) {
+    if (f[std::size_t(2 + i)] != format_number(drawn[i])) return 2 + i;
+  }
+  out = draws;
+  const double big = 1e300;
+  Summary& m = out.result.summary;
+  double* const figures[] = {&m.rms_position, &m.max_position, &m.rms_yaw, &m.max_yaw, &m.saturation_time};
+  for (int i = 0; i < 5; ++i) {
+    if (!written_number(f[std::size_t(6 + i)], 0.0, i == 4 ? o.duration : big, *figures[i])) return 6 + i;
+  }
+  const std::int64_t flight_steps = std::llround(o.duration / o.dt);
+  if (!to_integer(f[11], m.steps) || m.steps < 0 || m.steps > flight_steps || std::to_string(m.steps) != f[11]) return 11;
+  if (f[12] != "0" && f[12] != "1") return 12;
+  out.result.diverged = f[12] == "1";
+  double failure_time = 0;
+  if (!written_number(f[13], 0.0, out.result.diverged ? o.duration : 0.0, failure_time)) return 13;
+  out.result.failure_time = failure_time;
+  return -1;
+}
+
+}  // namespace
+
+ResumedBatch resume_batch(std::FILE* file, const std::string& path, const std::vector<std::string>& header,
+                          const SimOptions& o) {
+  std::rewind(file);
+  std::string content;
+  char buffer[65536];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, file)) > 0;) content.append(buffer, n);
+  if (std::ferror(file)) throw UsageError("--resume: cannot read " + path);
+  // the parameters must be this command's (the command line may differ: --threads, --resume)
+  std::string parameters;
+  bool inside = false;
+  for (const std::string& line : header) {
+    if (line == "# BEGIN parameters") inside = true;
+    if (inside) parameters += line + "\n";
+    if (line == "# END parameters") inside = false;
+  }
+  const std::size_t begin = content.find("\n# BEGIN parameters\n");
+  const std::size_t columns = content.find(std::string("\n") + batch_columns());
+  if (begin == std::string::npos || columns == std::string::npos || columns < begin ||
+      content.compare(begin + 1, parameters.size(), parameters) != 0) {
+    throw UsageError("--resume: " + path + " is not a batch of these parameters (its header differs); "
+                     "remove it to start again");
+  }
+  const std::string expected = content.substr(0, columns + 1 + std::string(batch_columns()).size());
+  // every row kept must be one this batch could have written: the file is untrusted input
+  BatchSpec spec;
+  spec.base = o;
+  spec.flights = o.batch_flights;
+  spec.mass_error_sigma = o.mc_mass_error;
+  spec.inertia_error_sigma = o.mc_inertia_error;
+  spec.wind_sigma = o.mc_wind;
+  ResumedBatch resumed;
+  std::size_t at = expected.size(), kept = at;
+  std::int64_t line = std::count(content.begin(), content.begin() + std::ptrdiff_t(at), '\n') + 1;
+  for (std::size_t end; (end = content.find('\n', at)) != std::string::npos; at = end + 1, ++line) {
+    const std::string row = content.substr(at, end - at);
+    if (resumed.next_flight >= o.batch_flights) {
+      throw UsageError("--resume: " + path + ":" + std::to_string(line) + ": a row beyond the batch's " +
+                       std::to_string(o.batch_flights) + " flights; remove the file to start again");
+    }
+    FlightOutcome flight;
+    const int bad = check_flight_row(split_fields(row), spec, resumed.next_flight, o, flight);
+    if (bad >= 0) {
+      throw UsageError("--resume: " + path + ":" + std::to_string(line) + ": field " + kBatchFields[bad] + " of " +
+                       echo(row) + " is not what flight " + std::to_string(resumed.next_flight) +
+                       " of this batch can have; remove the file to start again");
+    }
+    resumed.summary.add(flight.result.summary.rms_position, flight.result.summary.steps, flight.result.diverged, o);
+    ++resumed.next_flight;
+    kept = end + 1;
+  }
+  // a row cut by the kill is dropped: that flight is flown again
+  if (std::fflush(file) != 0 || ::ftruncate(::fileno(file), static_cast<off_t>(kept)) != 0) {
+    throw UsageError("--resume: cannot truncate " + path);
+  }
+  std::fseek(file, 0, SEEK_END);
+  return resumed;
+}
+
+}  // namespace quadsmc::sim

@@ -1,0 +1,128 @@
+// quad_sim [OPTIONS]: one flight written as a CSV (and its figures), or a batch of flights as
+// one row each, resumable.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "batch/batch.hpp"
+#include "batch/batch_output.hpp"
+#include "cli/commands.hpp"
+#include "cli/flight_output.hpp"
+#include "cli/run_command.hpp"
+#include "flight/simulation.hpp"
+#include "io/output_file.hpp"
+#include "scenario/options.hpp"
+
+namespace quadsmc::sim {
+
+namespace {
+
+void write_lines(std::FILE* f, const std::vector<std::string>& lines) {
+  for (const std::string& line : lines) std::fprintf(f, "%s\n", line.c_str());
+}
+
+// Batch mode: one row per flight, written in flight order as flights finish (a killed batch
+// keeps them, and --resume completes it), then the summary and the throughput on stderr.
+int run_batch_mode(const SimOptions& options, const std::string& command_line) {
+  BatchSpec spec = batch_spec(options);  // before any file is opened: an --engine it lacks is refused
+  const std::vector<std::string> header = provenance_header(options, command_line);
+  OutputFile output;
+  ResumedBatch resumed;
+  if (!options.no_output) {
+    output.open(default_output_path(options), "--out", options.resume);
+    output.keep_when_failed();  // its finished flights resume
+    if (options.resume) {
+      resumed = resume_batch(output.file(), output.written_path(), header, options);
+    } else {
+      write_lines(output.file(), header);
+      std::fputs(batch_columns(), output.file());
+    }
+    // a batch's temporary is kept on a signal: it holds finished flights to resume from
+    if (output.is_replaced_atomically()) remove_on_signal(output.written_path(), true);
+  }
+  std::FILE* const csv = output.file();
+  const bool show = options.progress || ::isatty(2);
+  const std::int64_t step = std::max<std::int64_t>(1, spec.flights / 100);
+  BatchSummary summary = resumed.summary;
+  std::int64_t flown_steps = 0;
+  auto last_flush = std::chrono::steady_clock::now();
+  const auto start = last_flush;
+  // a write error (a full disk) stops the batch: caught on whichever worker wrote, raised once
+  // the workers have stopped; the flights written so far stay for --resume
+  std::atomic<bool> stop{false};
+  std::exception_ptr write_error;
+  spec.cancel = &stop;
+  const std::int64_t in_lanes = run_batch(spec, resumed.next_flight, [&](const FlightOutcome& f) {
+    if (write_error) return;
+    summary.add(f.result.summary.rms_position, f.result.summary.steps, f.result.diverged, options);
+    flown_steps += f.result.summary.steps;
+    if (csv != nullptr) {
+      try {
+        output.write(batch_row(f));
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_flush > std::chrono::milliseconds(500)) {  // a kill loses at most half a second of flights
+          output.flush();
+          last_flush = now;
+        }
+      } catch (const OutputError&) {
+        write_error = std::current_exception();
+        stop = true;
+        return;
+      }
+    }
+    if (show && (summary.flights % step == 0 || summary.flights == spec.flights)) {
+      std::fprintf(stderr, "\r  batch: %" PRId64 " / %" PRId64 " flights", summary.flights, spec.flights);
+    }
+  });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (show) std::fputc('\n', stderr);
+  if (write_error) std::rethrow_exception(write_error);
+  if (csv != nullptr) {
+    std::fprintf(csv, "# complete: %" PRId64 " rows\n", spec.flights);
+    output.commit(output.target());
+  }
+  std::fputs(summary.text(options).c_str(), stderr);
+  if (resumed.next_flight > 0) {
+    std::fprintf(stderr, "  resumed: %" PRId64 " flights were kept, %" PRId64 " flown now\n", resumed.next_flight,
+                 spec.flights - resumed.next_flight);
+  }
+  std::fprintf(stderr, "  %" PRId64 " flight-steps in %.3f s: %.4g flight-steps/s\n", flown_steps, seconds,
+               seconds > 0 ? double(flown_steps) / seconds : 0.0);
+  std::fprintf(stderr, "  engine: %s (%" PRId64 " of %" PRId64 " flights flown in lanes)\n",
+               engine_name(spec.kernels, options.precision).c_str(), in_lanes, spec.flights - resumed.next_flight);
+  if (csv != nullptr && !output.to_stdout()) std::fprintf(stderr, "  wrote %s\n", output.target().c_str());
+  return kExitDone;
+}
+
+}  // namespace
+
+int fly_command(const std::vector<std::string>& args) {
+  remove_on_signal("", false);  // a signal before any output exists: 128 + its number, nothing to remove
+  return run_command("quad_sim", [&] {
+    const SimOptions options = parse_options(args);
+    if (options.help || options.version) {
+      const std::string version = "quad_sim " QUADSMC_VERSION_STRING " (quadsmc " QUADSMC_VERSION_STRING ")\n";
+      return write_to_stdout("quad_sim", (options.help ? help_text() : "") + (options.version ? version : ""));
+    }
+    check_scenario(options);
+    if (const char* w = quadsmc::warning(options.vehicle)) std::fprintf(stderr, "quad_sim: warning: vehicle: %s\n", w);
+    if (options.vehicle_preset != "paper" || options.design_gains) {  // the paper's gains are the paper's
+      quadsmc::DesignSpec<double> spec;
+      spec.control_rate = options.control_rate;
+      spec.budget = options.budget;
+      if (const char* w = quadsmc::check_design(options.vehicle, options.controller, spec)) {
+        std::fprintf(stderr, "quad_sim: warning: gains: %s (--design-gains designs them from the vehicle)\n", w);
+      }
+    }
+    const std::string command_line = recorded_command(args);
+    return options.batch_flights > 0 ? run_batch_mode(options, command_line) : write_flight(options, command_line, "quad_sim");
+  });
+}
+
+}  // namespace quadsmc::sim

@@ -1,0 +1,20 @@
+// Numbers and fields as quad_sim writes and reads them: locale-independent, shortest round-trip
+// form, comma-separated rows without quoting (its fields hold no commas).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace quadsmc::sim {
+
+/// Locale-independent number parsing: the whole string, finite. Throws std::invalid_argument.
+double parse_number(const std::string& text);
+/// Shortest text that reads back to the same double.
+std::string format_number(double value);
+/// Whether `text` is a number as quad_sim writes it (format_number's form) in [low, high]; sets value.
+bool written_number(const std::string& text, double low, double high, double& value);
+/// The comma-separated fields of a CSV row quad_sim wrote.
+std::vector<std::string> split_fields(const std::string& row);
+/// A value as messages quote it: 'text', cut to about 80 characters.
+std::string echo(const std::string& text);
+
+}  // namespace quadsmc::sim

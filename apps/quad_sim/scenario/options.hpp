@@ -1,0 +1,116 @@
+// quad_sim's settings, read from the command line and the TOML parameter file through one table
+// of options (option_table.hpp), so that they, --help and the CSV's provenance cannot disagree.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <quadsmc/quadsmc.hpp>
+
+#include "io/errors.hpp"
+#include "io/text.hpp"
+
+namespace quadsmc::sim {
+
+using Vec3 = Vector3<double>;
+
+
+enum class TrajectoryKind { hover, step, circle, helix, figure8, waypoints };
+
+/// The scalar a flight's plant, controller and RK4 compute in.
+enum class Precision : std::uint8_t {
+  double_precision,
+  single_precision,  // float, as a flight controller's firmware computes
+};
+
+/// How a batch or a campaign integrates its flights' plants; each flight's result is the same.
+enum class Engine : std::uint8_t {
+  automatic,  // the widest SIMD lanes this processor has
+  scalar,     // one flight at a time
+  sse2,       // packets of 2 flights
+  avx2,       // packets of 4 flights
+};
+
+struct SimOptions {
+  // scenario
+  TrajectoryKind trajectory = TrajectoryKind::circle;
+  PathParams<double> path;            // sizes and periods of the analytic paths
+  std::vector<Vec3> waypoints = {Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(1, 1, 1.5), Vec3(0, 1, 1), Vec3(0, 0, 1)};
+  double segment_time = 4.0;          // s per waypoint segment
+  YawParams<double> yaw;
+  double duration = 20.0;             // s
+  double dt = 0.001;                  // physics step (s)
+  Precision precision = Precision::double_precision;
+  double control_rate = 0.0;          // Hz; 0: the physics rate 1/dt
+  PlantModel plant = PlantModel::paper;
+  RotorModel rotors = RotorModel::dc_motor;
+  bool rotor_feedback = true;
+  bool aerodynamic_friction = true;
+  bool gyroscopic = true;
+  bool rotor_drag = true, inflow = true;
+  Vec3 wind_velocity = Vec3::Zero();  // m/s, inertial
+  // vehicle and controller (the controller's model of the vehicle; the plant may differ)
+  VehicleParams<double> vehicle = presets::paper<double>();
+  SmcConfig<double> controller = presets::paper_config<double>();
+  bool extraction_set = false;        // else chosen from the plant
+  std::string vehicle_preset = "paper";  // paper, crazyflie or hummingbird: applied before the vehicle's fields
+  bool plant_set = false, rotors_set = false;  // else the preset's (paper: paper plant, DC rotors)
+  bool design_gains = false;          // replace the gains by design_config() of the vehicle
+  UncertaintyBudget<double> budget;   // for --design-gains and the design check
+  // initial state
+  Vec3 initial_position = Vec3::Zero();
+  Vec3 initial_velocity = Vec3::Zero();
+  Vec3 initial_attitude = Vec3::Zero();  // psi, theta, phi (rad)
+  // measurement noise (standard deviations) and its seed
+  double noise_attitude = 0, noise_rates = 0, noise_position = 0, noise_velocity = 0;
+  std::uint64_t seed = 1;
+  // disturbances and model mismatch (plant = controller's model scaled by 1 + error)
+  Vec3 wind_force = Vec3::Zero();
+  Vec3 disturbance_torque = Vec3::Zero();
+  double mass_error = 0, inertia_error = 0;
+  double rotor_drag_error = 0;  // plant rotor_drag_coeff = vehicle's x (1 + this)
+  // output
+  std::string out;                    // empty: quad_sim_<traj>.csv
+  std::int64_t log_every = 1;
+  std::string plot_dir;
+  bool no_output = false;
+  double settle_time = 5.0;           // s, start of the error statistics
+  std::string config_file;
+  // resource budgets: a run beyond them is refused unless they are raised
+  std::int64_t max_steps = 1000000000;      // physics steps of the run (all flights of a batch)
+  std::int64_t max_output = 2000000000;     // bytes of CSV, predicted from the rows and their widest form
+  // batch (Monte-Carlo) mode: batch_flights > 0
+  std::int64_t batch_flights = 0;
+  std::int64_t threads = 0;           // 0: every core
+  double mc_mass_error = 0, mc_inertia_error = 0, mc_wind = 0;  // standard deviations
+  bool progress = false;
+  bool resume = false;                // complete a killed batch from its temporary
+  Engine engine = Engine::automatic;  // how a batch's flights are integrated (the results do not depend on it)
+  // actions
+  bool help = false, version = false;
+};
+
+/// Reads the TOML file named by --config (if any), then the command line over it.
+/// Throws UsageError.
+SimOptions parse_options(const std::vector<std::string>& args);
+
+/// Applies a TOML parameter text (what --config reads); `path` names it in messages.
+/// Throws UsageError with the line number.
+void apply_config_text(SimOptions& s, const std::string& text, const std::string& path);
+/// The same, leaving out the table `skip_section` (a campaign file's [campaign]).
+void apply_config_text(SimOptions& s, const std::string& text, const std::string& path, const std::string& skip_section);
+
+/// What parse_options does after reading every option: the defaults that depend on others
+/// (control rate, the preset's plant and rotors, designed gains, the desired-tilt formula).
+void finish_options(SimOptions& s);
+
+/// Every option and its current value as "key = value" lines (TOML syntax).
+std::vector<std::string> describe_options(const SimOptions& o);
+
+std::string help_text();
+std::string trajectory_name(TrajectoryKind k);
+std::string default_output_path(const SimOptions& o);
+
+}  // namespace quadsmc::sim
