@@ -196,8 +196,16 @@ if(TARGET quad_sim)
                 STDERR "noise.seed: expected a whole number \\(an integer\\), got a floating-point number")
   quad_sim_case(config_overridden 0 "--config|config.toml|--duration|0.5|--out|o.csv" CONFIG_TEXT "[scenario]\nduration = 2.0\n"
                 LAST_LINE "^# complete: 501 rows$" LAST_LINE_FILE o.csv)
-  quad_sim_case(locale_ignored 0 "--dt|0.002|--duration|0.5|--out|o.csv" ENV "LC_ALL=de_DE.UTF-8"
-                LAST_LINE "^# complete: 251 rows$" LAST_LINE_FILE o.csv)
+  # A locale with a decimal comma, made in the build tree (localedef, from Debian's locales
+  # package) for the tests that show numbers do not follow the locale; they fail without it.
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/locale)
+  add_test(NAME comma_locale COMMAND localedef -i de_DE -f UTF-8 ${CMAKE_CURRENT_BINARY_DIR}/locale/de_DE.UTF-8)
+  set_tests_properties(comma_locale PROPERTIES FIXTURES_SETUP comma_locale)
+  add_test(NAME sim_numbers_in_a_comma_locale COMMAND quadsmc_sim_tests "Numbers parse and print the same whatever the locale")
+  add_test(NAME quad_sim_locale_ignored
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/locale_case.sh $<TARGET_FILE:quad_sim> ${cli_work}/locale_ignored)
+  set_tests_properties(sim_numbers_in_a_comma_locale quad_sim_locale_ignored PROPERTIES FIXTURES_REQUIRED comma_locale
+                       ENVIRONMENT "LOCPATH=${CMAKE_CURRENT_BINARY_DIR}/locale" FAIL_REGULAR_EXPRESSION "No tests ran")
   quad_sim_case(diverged 3 "--plant|rigid|--disturbance-torque|2,0,0|--max-tracking-tilt|3|--out|run.csv"
                 STDERR "diverged at t = [0-9.]+ s: tilt beyond 1.4 rad" ABSENT run.csv PRESENT run.FAILED.csv
                 LAST_LINE "^# FAILED at t = " LAST_LINE_FILE run.FAILED.csv)

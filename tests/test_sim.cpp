@@ -145,16 +145,14 @@ TEST_CASE("Wind, disturbance torque and noise degrade tracking without breaking 
   CHECK(noisy.summary.thrust_variation_rate > 10 * nominal.summary.thrust_variation_rate);
 }
 
-TEST_CASE("Numbers parse and print the same whatever the locale", "[sim]") {
-  const char* comma_locales[] = {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8"};
-  const char* found = nullptr;
-  for (const char* name : comma_locales) {
-    if (std::setlocale(LC_ALL, name) != nullptr) {
-      found = name;
-      break;
-    }
-  }
-  if (found == nullptr) WARN("no comma-decimal locale installed: checked in the C locale only");
+// Hidden from the default run: ctest runs it as sim_numbers_in_a_comma_locale, with LOCPATH
+// naming the de_DE.UTF-8 locale the comma_locale fixture made (tests/CMakeLists.txt).
+TEST_CASE("Numbers parse and print the same whatever the locale", "[.][locale]") {
+  REQUIRE(std::setlocale(LC_ALL, "de_DE.UTF-8") != nullptr);
+  // the locale is in force: the C library itself now writes a decimal comma
+  char probe[16];
+  std::snprintf(probe, sizeof probe, "%.1f", 0.5);
+  REQUIRE(std::string(probe) == "0,5");
   for (const double v : {0.5, -1.25e-7, 3.0, 0.1, 1e300, 6.02214076e23}) {
     CHECK(quadsmc_test::same_bits(parse_number(format_number(v)), v));
   }
