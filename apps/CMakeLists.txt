@@ -11,7 +11,7 @@ add_library(quadsmc_sim STATIC
   quad_sim/engine/lanes_engine.cpp quad_sim/engine/lanes/scalar_side.cpp quad_sim/engine/lanes/kernel_sse2.cpp
   quad_sim/batch/batch.cpp quad_sim/batch/batch_output.cpp
   quad_sim/campaign/campaign.cpp quad_sim/campaign/statistics.cpp quad_sim/campaign/merge.cpp
-  quad_sim/cli/fly_command.cpp quad_sim/cli/flight_output.cpp quad_sim/cli/campaign_command.cpp
+  quad_sim/cli/fly_command.cpp quad_sim/cli/flight_output.cpp quad_sim/cli/row_stream.cpp quad_sim/cli/campaign_command.cpp
   quad_sim/cli/merge_command.cpp)
 # The batch engine's AVX2 kernels, in a file of their own built for AVX2 without FMA (the same
 # bits as the scalar code); the program picks them at run time where the processor has AVX2.

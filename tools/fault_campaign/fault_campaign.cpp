@@ -1,6 +1,7 @@
 #include "fault_campaign.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -36,42 +37,60 @@ class FaultInjectingController {
 
   void update(ControlOutput<Scalar>& out, const BodyState<Scalar>& state, const Setpoint<Scalar>& setpoint_in,
               Scalar dt_in, const Vector4<Scalar>* rotor_speed_in) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    const double inf = std::numeric_limits<double>::infinity();
-    Random& d = draw_;
-    Setpoint<Scalar> sp = setpoint_in;
-    bool bad_setpoint = false, bad_dt = false, bad_speed = false;
-    if (d.chance(fault_rate_ / 2)) {
-      sp.velocity[d.index(3)] = Scalar(nan);
-      bad_setpoint = true;
-      ++result_.injected[fault_nan_setpoint];
-    }
-    Scalar dt = dt_in;
-    if (d.chance(0.3)) {
-      dt = Scalar(double(dt_in) * d.uniform(0.5, 1.5));
-      ++result_.injected[fault_dt_jitter];
-    }
-    if (d.chance(fault_rate_ / 2)) {
-      const Scalar bad[] = {Scalar(0), Scalar(-1e-3), Scalar(nan), Scalar(inf), Scalar(5)};
-      dt = bad[d.index(5)];
-      bad_dt = true;
-      ++result_.injected[fault_bad_dt];
-    }
+    const Corrupted in = corrupt(setpoint_in, dt_in, *rotor_speed_in);
     // a finite measured value can overflow the controller's own precision
     bool nonfinite = state_faults_.nonfinite, out_of_range = state_faults_.out_of_range;
     for (int i = 0; i < StateIndex::body_size; ++i) {
       if (std::isfinite(state_faults_.measured[i]) && !std::isfinite(state[i])) nonfinite = false, out_of_range = true;
     }
-    Vector4<Scalar> speed = *rotor_speed_in;
+    controller_.update(out, state, in.setpoint, in.dt, &in.rotor_speed);
+    record(check(out, in, nonfinite, out_of_range));
+    // the plant flies what the rotors get
+    if (failed_rotor_ >= 0) out.voltage[failed_rotor_] = stuck_full_ ? controller_.vehicle().rotor.voltage_max : Scalar(0);
+  }
+
+ private:
+  // What one update receives after the attack, and which of its inputs were made invalid.
+  struct Corrupted {
+    Setpoint<Scalar> setpoint;
+    Scalar dt;
+    Vector4<Scalar> rotor_speed;
+    bool bad_setpoint = false, bad_dt = false, bad_speed = false;
+  };
+
+  Corrupted corrupt(const Setpoint<Scalar>& setpoint_in, Scalar dt_in, const Vector4<Scalar>& speed_in) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    Random& d = draw_;
+    Corrupted in{setpoint_in, dt_in, speed_in};
+    if (d.chance(fault_rate_ / 2)) {
+      in.setpoint.velocity[d.index(3)] = Scalar(nan);
+      in.bad_setpoint = true;
+      ++result_.injected[fault_nan_setpoint];
+    }
+    if (d.chance(0.3)) {
+      in.dt = Scalar(double(dt_in) * d.uniform(0.5, 1.5));
+      ++result_.injected[fault_dt_jitter];
+    }
+    if (d.chance(fault_rate_ / 2)) {
+      const Scalar bad[] = {Scalar(0), Scalar(-1e-3), Scalar(nan), Scalar(inf), Scalar(5)};
+      in.dt = bad[d.index(5)];
+      in.bad_dt = true;
+      ++result_.injected[fault_bad_dt];
+    }
     if (d.chance(fault_rate_ / 2)) {
       const Scalar bad[] = {Scalar(nan), Scalar(inf), Scalar(1e30), Scalar(-1e30), Scalar(5000)};
-      speed[d.index(4)] = bad[d.index(5)];
-      bad_speed = true;
+      in.rotor_speed[d.index(4)] = bad[d.index(5)];
+      in.bad_speed = true;
       ++result_.injected[fault_bad_rotor_speed];
     }
-    controller_.update(out, state, sp, dt, &speed);
+    return in;
+  }
 
-    bool broke[check_count] = {};
+  // The output against the invariants, and the status against what was injected.
+  std::array<bool, check_count> check(const ControlOutput<Scalar>& out, const Corrupted& in, bool nonfinite,
+                                      bool out_of_range) const {
+    std::array<bool, check_count> broke{};
     const std::uint32_t invariants = bounds_.violations(out);
     broke[check_output_finite] = (invariants & invariant_finite) != 0;
     broke[check_thrust_bound] = (invariants & invariant_thrust) != 0;
@@ -82,13 +101,17 @@ class FaultInjectingController {
     broke[check_status_names_nonfinite_state] = nonfinite && !(out.status & status_state_nonfinite);
     broke[check_status_names_out_of_range_state] =
         !nonfinite && out_of_range && !(out.status & (status_state_out_of_range | status_state_nonfinite));
-    broke[check_status_names_bad_setpoint] = bad_setpoint && !(out.status & status_setpoint_nonfinite);
-    broke[check_status_names_bad_dt] = bad_dt && !(out.status & status_dt_invalid);
+    broke[check_status_names_bad_setpoint] = in.bad_setpoint && !(out.status & status_setpoint_nonfinite);
+    broke[check_status_names_bad_dt] = in.bad_dt && !(out.status & status_dt_invalid);
     // a refused state gives the fallback, which ignores the readings: nothing to name then
     broke[check_status_names_bad_rotor_speed] =
-        bad_speed && !out.is_fallback() && !(out.status & status_rotor_feedback_invalid);
+        in.bad_speed && !out.is_fallback() && !(out.status & status_rotor_feedback_invalid);
+    return broke;
+  }
+
+  void record(const std::array<bool, check_count>& broke) {
     for (int c = 0; c < check_count; ++c) {
-      if (!broke[c]) continue;
+      if (!broke[std::size_t(c)]) continue;
       ++result_.violations[std::size_t(c)];
       if (result_.first_failing_scenario < 0) {
         result_.first_failing_scenario = scenario_;
@@ -97,11 +120,8 @@ class FaultInjectingController {
     }
     ++updates_;
     ++result_.updates;
-    // the plant flies what the rotors get
-    if (failed_rotor_ >= 0) out.voltage[failed_rotor_] = stuck_full_ ? controller_.vehicle().rotor.voltage_max : Scalar(0);
   }
 
- private:
   SlidingModeController<Scalar>& controller_;
   Random& draw_;
   CampaignResult& result_;
@@ -114,13 +134,10 @@ class FaultInjectingController {
   std::int64_t updates_ = 0;
 };
 
-template <class Scalar>
-void fly(Random& d, std::int64_t updates, CampaignResult& r, std::int64_t index) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const double inf = std::numeric_limits<double>::infinity();
-  const VehicleParams<double> nominal = presets::paper<double>();
+// The plant: either model, DC rotors, and half the time a vehicle other than the controller's.
+PlantConfig<double> draw_plant(Random& d, CampaignResult& r) {
   PlantConfig<double> config;
-  config.vehicle = nominal;
+  config.vehicle = presets::paper<double>();
   config.model = d.chance(0.5) ? PlantModel::rigid_body : PlantModel::paper;
   config.rotors = RotorModel::dc_motor;
   if (d.chance(0.5)) {
@@ -128,10 +145,11 @@ void fly(Random& d, std::int64_t updates, CampaignResult& r, std::int64_t index)
     config.vehicle.inertia *= d.uniform(0.5, 2.0);
     ++r.injected[fault_mismatch];
   }
-  SmcConfig<Scalar> smc = presets::paper_config<Scalar>(extraction_for(config.model));
-  smc.gains.switching = static_cast<SwitchingFunction>(d.index(3));
-  SlidingModeController<Scalar> ctl(nominal.cast<Scalar>(), smc);
+  return config;
+}
 
+// Any path and yaw reference, sometimes hundreds of turns of yaw.
+Reference<double> draw_reference(Random& d, CampaignResult& r) {
   Reference<double> ref;
   ref.path.kind = static_cast<PathKind>(d.index(5));
   ref.path.radius = d.uniform(0.1, 5);
@@ -143,10 +161,13 @@ void fly(Random& d, std::int64_t updates, CampaignResult& r, std::int64_t index)
     ref.yaw.yaw0 = d.uniform(-1000, 1000);  // hundreds of turns
     ++r.injected[fault_many_turns_yaw];
   }
-  ClosedLoopSpec<double> spec;
-  spec.loop = {0.0, 1e-3, updates - 1, 1};  // one update per physics step at 1 kHz
-  PlantState<double>& x = spec.initial_state;
-  x = hover_state(config.vehicle, Vector3<double>(d.uniform(-5, 5), d.uniform(-5, 5), d.uniform(0, 5)), d.uniform(-3, 3));
+  return ref;
+}
+
+// A start anywhere, sometimes near or past 90 degrees of tilt or inverted, spinning.
+PlantState<double> draw_initial_state(Random& d, CampaignResult& r, const VehicleParams<double>& vehicle) {
+  PlantState<double> x =
+      hover_state(vehicle, Vector3<double>(d.uniform(-5, 5), d.uniform(-5, 5), d.uniform(0, 5)), d.uniform(-3, 3));
   if (d.chance(0.3)) {  // near and past 90 degrees of tilt
     x[StateIndex::theta] = d.uniform(-1.5, 1.5);
     x[StateIndex::phi] = d.uniform(-1.57, 1.57);
@@ -156,6 +177,22 @@ void fly(Random& d, std::int64_t updates, CampaignResult& r, std::int64_t index)
     ++r.injected[fault_inverted];
   }
   for (int i = StateIndex::psi_dot; i <= StateIndex::phi_dot; i += 2) x[i] = d.uniform(-5, 5);
+  return x;
+}
+
+template <class Scalar>
+void fly(Random& d, std::int64_t updates, CampaignResult& r, std::int64_t index) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const VehicleParams<double> nominal = presets::paper<double>();
+  const PlantConfig<double> config = draw_plant(d, r);
+  SmcConfig<Scalar> smc = presets::paper_config<Scalar>(extraction_for(config.model));
+  smc.gains.switching = static_cast<SwitchingFunction>(d.index(3));
+  SlidingModeController<Scalar> ctl(nominal.cast<Scalar>(), smc);
+  const Reference<double> ref = draw_reference(d, r);
+  ClosedLoopSpec<double> spec;
+  spec.loop = {0.0, 1e-3, updates - 1, 1};  // one update per physics step at 1 kHz
+  spec.initial_state = draw_initial_state(d, r, config.vehicle);
   const int failed_rotor = d.chance(0.2) ? d.index(4) : -1;
   const bool stuck_full = failed_rotor >= 0 && d.chance(0.3);
   if (failed_rotor >= 0) ++r.injected[stuck_full ? fault_rotor_stuck_full : fault_rotor_failure];

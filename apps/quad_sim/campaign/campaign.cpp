@@ -149,130 +149,130 @@ std::vector<double> Campaign::point_values(std::int64_t point) const {
   return v;
 }
 
-Campaign parse_campaign(const std::string& text, const std::string& path) {
-  Campaign c;
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw UsageError("campaign: " + path + ":" + std::to_string(e.source().begin.line) + ": " +
-                     std::string(e.description()));
-  }
-  const toml::table* campaign = root["campaign"].as_table();
-  if (campaign == nullptr) throw UsageError("campaign: " + path + ": no [campaign] table (what to draw, sweep and judge)");
-  apply_config_text(c.base, text, path, "campaign");
-  finish_options(c.base);
-  check_scenario(c.base);
+namespace {
+
+// [campaign]'s own keys, its flights per grid point and its seed.
+void read_counts(const toml::table& campaign, const std::string& path, Campaign& c) {
   const std::string where = "campaign: " + path + ": [campaign] ";
-  for (const auto& [key, node] : *campaign) {
+  for (const auto& [key, node] : campaign) {
     const std::string k(key.str());
     if (k != "flights" && k != "seed" && k != "criteria" && k != "uncertain" && k != "sweep") {
       refuse(line_of(path, node), "campaign." + k + ": unknown key (flights, seed, criteria, uncertain, sweep)");
     }
   }
   // flights per grid point
-  const toml::node* flights = campaign->get("flights");
+  const toml::node* flights = campaign.get("flights");
   if (flights == nullptr || !flights->is_integer()) refuse(where, "flights: expected a whole number of flights per grid point");
   c.flights_per_point = flights->as_integer()->get();
   if (c.flights_per_point < 1 || c.flights_per_point > 100000000) {
     refuse(line_of(path, *flights), "campaign.flights: expected a whole number in [1, 100000000], got " +
                                         std::to_string(c.flights_per_point));
   }
-  if (const toml::node* seed = campaign->get("seed")) {
+  if (const toml::node* seed = campaign.get("seed")) {
     if (!seed->is_integer() || seed->as_integer()->get() < 0) refuse(line_of(path, *seed), "campaign.seed: expected a whole number >= 0");
     c.seed = std::uint64_t(seed->as_integer()->get());
   }
-  // uncertain parameters
-  if (const toml::node* u = campaign->get("uncertain")) {
-    const toml::array* list = u->as_array();
-    if (list == nullptr) refuse(line_of(path, *u), "campaign.uncertain: expected [[campaign.uncertain]] tables");
-    for (const toml::node& entry : *list) {
-      const toml::table* t = entry.as_table();
-      const std::string at = line_of(path, entry) + "campaign.uncertain: ";
-      if (t == nullptr) refuse(at, "expected a table with key, distribution and its parameters");
-      UncertainParameter p;
-      const auto* key_node = t->get_as<std::string>("key");
-      if (key_node == nullptr) refuse(at, "missing key (the parameter, e.g. \"plant.mass_error\")");
-      p.target = parameter_of(key_node->get(), at);
-      const auto* dist = t->get_as<std::string>("distribution");
-      const std::string d = dist ? dist->get() : "";
-      if (d == "uniform") {
-        p.distribution = Distribution::uniform;
-        p.a = number_at(*t, "low", at);
-        p.b = number_at(*t, "high", at);
-        if (!(p.a <= p.b)) refuse(at, "uniform: low must not exceed high");
-        for (const double bound : {p.a, p.b}) {  // every draw must be a valid value of the option
-          SimOptions probe = c.base;
-          try {
-            set_parameter(probe, p.target, bound);
-          } catch (const std::invalid_argument& e) {
-            refuse(at, p.target.name() + ": the bound " + format_number(bound) + " is outside the option's range: " + e.what());
-          }
-        }
-      } else if (d == "normal") {
-        p.distribution = Distribution::normal;
-        p.a = number_at(*t, "mean", at);
-        p.b = number_at(*t, "sigma", at);
-        if (!(p.b >= 0)) refuse(at, "normal: sigma must be >= 0");
-      } else {
-        refuse(at, "distribution: expected \"uniform\" (low, high) or \"normal\" (mean, sigma), got " + echo(d));
+}
+
+// One [[campaign.uncertain]] table: every draw of a uniform one must be a valid value of its
+// option (checked at the bounds on `base`).
+UncertainParameter read_uncertain(const toml::node& entry, const std::string& path, const SimOptions& base) {
+  const toml::table* t = entry.as_table();
+  const std::string at = line_of(path, entry) + "campaign.uncertain: ";
+  if (t == nullptr) refuse(at, "expected a table with key, distribution and its parameters");
+  UncertainParameter p;
+  const auto* key_node = t->get_as<std::string>("key");
+  if (key_node == nullptr) refuse(at, "missing key (the parameter, e.g. \"plant.mass_error\")");
+  p.target = parameter_of(key_node->get(), at);
+  const auto* dist = t->get_as<std::string>("distribution");
+  const std::string d = dist ? dist->get() : "";
+  if (d == "uniform") {
+    p.distribution = Distribution::uniform;
+    p.a = number_at(*t, "low", at);
+    p.b = number_at(*t, "high", at);
+    if (!(p.a <= p.b)) refuse(at, "uniform: low must not exceed high");
+    for (const double bound : {p.a, p.b}) {  // every draw must be a valid value of the option
+      SimOptions probe = base;
+      try {
+        set_parameter(probe, p.target, bound);
+      } catch (const std::invalid_argument& e) {
+        refuse(at, p.target.name() + ": the bound " + format_number(bound) + " is outside the option's range: " + e.what());
       }
-      for (const auto& [k, n] : *t) {
-        const std::string name(k.str());
-        const bool known = name == "key" || name == "distribution" ||
-                           (p.distribution == Distribution::uniform ? (name == "low" || name == "high")
-                                                                    : (name == "mean" || name == "sigma"));
-        if (!known) refuse(line_of(path, n) + "campaign.uncertain: ", name + ": unknown key for this distribution");
+    }
+  } else if (d == "normal") {
+    p.distribution = Distribution::normal;
+    p.a = number_at(*t, "mean", at);
+    p.b = number_at(*t, "sigma", at);
+    if (!(p.b >= 0)) refuse(at, "normal: sigma must be >= 0");
+  } else {
+    refuse(at, "distribution: expected \"uniform\" (low, high) or \"normal\" (mean, sigma), got " + echo(d));
+  }
+  for (const auto& [k, n] : *t) {
+    const std::string name(k.str());
+    const bool known = name == "key" || name == "distribution" ||
+                       (p.distribution == Distribution::uniform ? (name == "low" || name == "high")
+                                                                : (name == "mean" || name == "sigma"));
+    if (!known) refuse(line_of(path, n) + "campaign.uncertain: ", name + ": unknown key for this distribution");
+  }
+  return p;
+}
+
+// One [[campaign.sweep]] table: every value must be valid for each of its keys.
+SweptParameter read_sweep(const toml::node& entry, const std::string& path, const SimOptions& base) {
+  const toml::table* t = entry.as_table();
+  const std::string at = line_of(path, entry) + "campaign.sweep: ";
+  if (t == nullptr) refuse(at, "expected a table with keys and values");
+  SweptParameter p;
+  const toml::array* keys = t->get_as<toml::array>("keys");
+  if (keys == nullptr || keys->empty()) refuse(at, "keys: expected a non-empty array of parameters, e.g. [\"gains.k[0]\"]");
+  for (const toml::node& k : *keys) {
+    if (!k.is_string()) refuse(at, "keys: expected strings");
+    p.targets.push_back(parameter_of(k.as_string()->get(), at));
+  }
+  const toml::array* values = t->get_as<toml::array>("values");
+  if (values == nullptr || values->empty()) refuse(at, "values: expected a non-empty array of numbers (an empty grid flies nothing)");
+  for (const toml::node& v : *values) {
+    if (!v.is_number()) refuse(at, "values: expected numbers");
+    p.values.push_back(v.is_integer() ? double(v.as_integer()->get()) : v.as_floating_point()->get());
+  }
+  for (const double v : p.values) {
+    SimOptions probe = base;
+    for (const CampaignParameter& target : p.targets) {
+      try {
+        set_parameter(probe, target, v);
+      } catch (const std::invalid_argument& e) {
+        refuse(at, target.name() + " = " + format_number(v) + ": " + e.what());
       }
-      c.uncertain.push_back(p);
     }
   }
-  // grid
-  if (const toml::node* sw = campaign->get("sweep")) {
-    const toml::array* list = sw->as_array();
-    if (list == nullptr) refuse(line_of(path, *sw), "campaign.sweep: expected [[campaign.sweep]] tables");
-    for (const toml::node& entry : *list) {
-      const toml::table* t = entry.as_table();
-      const std::string at = line_of(path, entry) + "campaign.sweep: ";
-      if (t == nullptr) refuse(at, "expected a table with keys and values");
-      SweptParameter p;
-      const toml::array* keys = t->get_as<toml::array>("keys");
-      if (keys == nullptr || keys->empty()) refuse(at, "keys: expected a non-empty array of parameters, e.g. [\"gains.k[0]\"]");
-      for (const toml::node& k : *keys) {
-        if (!k.is_string()) refuse(at, "keys: expected strings");
-        p.targets.push_back(parameter_of(k.as_string()->get(), at));
-      }
-      const toml::array* values = t->get_as<toml::array>("values");
-      if (values == nullptr || values->empty()) refuse(at, "values: expected a non-empty array of numbers (an empty grid flies nothing)");
-      for (const toml::node& v : *values) {
-        if (!v.is_number()) refuse(at, "values: expected numbers");
-        p.values.push_back(v.is_integer() ? double(v.as_integer()->get()) : v.as_floating_point()->get());
-      }
-      for (const double v : p.values) {
-        SimOptions probe = c.base;
-        for (const CampaignParameter& target : p.targets) {
-          try {
-            set_parameter(probe, target, v);
-          } catch (const std::invalid_argument& e) {
-            refuse(at, target.name() + " = " + format_number(v) + ": " + e.what());
-          }
-        }
-      }
-      if (const toml::node* label = t->get("name")) {
-        if (!label->is_string() || label->as_string()->get().empty() ||
-            label->as_string()->get().find_first_of(",\n\"") != std::string::npos) {
-          refuse(at, "name: expected a non-empty string without commas or quotes (the column's name)");
-        }
-        p.label = label->as_string()->get();
-      }
-      for (const auto& [k, n] : *t) {
-        if (k.str() != "keys" && k.str() != "values" && k.str() != "name") {
-          refuse(line_of(path, n) + "campaign.sweep: ", std::string(k.str()) + ": unknown key (keys, values, name)");
-        }
-      }
-      c.sweep.push_back(p);
+  if (const toml::node* label = t->get("name")) {
+    if (!label->is_string() || label->as_string()->get().empty() ||
+        label->as_string()->get().find_first_of(",\n\"") != std::string::npos) {
+      refuse(at, "name: expected a non-empty string without commas or quotes (the column's name)");
+    }
+    p.label = label->as_string()->get();
+  }
+  for (const auto& [k, n] : *t) {
+    if (k.str() != "keys" && k.str() != "values" && k.str() != "name") {
+      refuse(line_of(path, n) + "campaign.sweep: ", std::string(k.str()) + ": unknown key (keys, values, name)");
     }
   }
+  return p;
+}
+
+// The tables of an array of tables `key` ([[campaign.KEY]]), read by `read`.
+template <class Read>
+void for_each_table(const toml::table& campaign, const char* key, const std::string& path, Read&& read) {
+  const toml::node* node = campaign.get(key);
+  if (node == nullptr) return;
+  const toml::array* list = node->as_array();
+  if (list == nullptr) refuse(line_of(path, *node), std::string("campaign.") + key + ": expected [[campaign." + key + "]] tables");
+  for (const toml::node& entry : *list) read(entry);
+}
+
+// The grid's size without overflow, each parameter drawn or swept once, and the budgets of a
+// --batch for the whole campaign, before anything flies.
+void check_campaign_size(const Campaign& c, const std::string& where) {
   // the grid's size, multiplied without overflow: at most 1e12 flights
   constexpr std::int64_t kMaxFlights = 1000000000000LL;
   std::int64_t flight_count = c.flights_per_point;
@@ -293,7 +293,6 @@ Campaign parse_campaign(const std::string& text, const std::string& path) {
   for (const SweptParameter& s : c.sweep) {
     for (const CampaignParameter& t : s.targets) claim(t.name(), "swept (campaign.sweep " + s.name() + ")");
   }
-  // the budgets of a --batch, for the whole campaign, before anything flies
   const double steps = double(flight_count) * std::round(c.base.duration / c.base.dt);
   if (steps > double(c.base.max_steps)) {
     refuse(where, "the campaign needs " + format_number(steps) + " physics steps (" + std::to_string(flight_count) +
@@ -308,23 +307,26 @@ Campaign parse_campaign(const std::string& text, const std::string& path) {
                       std::to_string(flight_count) + " rows), more than max_output " + std::to_string(c.base.max_output) +
                       " ([output] max_output raises it)");
   }
-  // criteria
-  if (const toml::node* cr = campaign->get("criteria")) {
-    const toml::table* t = cr->as_table();
-    const std::string at = line_of(path, *cr) + "campaign.criteria: ";
-    if (t == nullptr) refuse(at, "expected a table");
-    for (const auto& [k, n] : *t) {
-      const std::string name(k.str());
-      double* field = name == "max_rms_position" ? &c.criteria.max_rms_position
-                      : name == "max_tilt"        ? &c.criteria.max_tilt
-                      : name == "max_saturation_time" ? &c.criteria.max_saturation_time
-                                                      : nullptr;
-      if (field == nullptr) refuse(at, name + ": unknown criterion (max_rms_position, max_tilt, max_saturation_time; tracking lost and divergence always fail)");
-      *field = number_at(*t, name.c_str(), at);
-      if (!(*field > 0)) refuse(at, name + " must be > 0");
-    }
+}
+
+void read_criteria(const toml::node& criteria, const std::string& path, Criteria& out) {
+  const toml::table* t = criteria.as_table();
+  const std::string at = line_of(path, criteria) + "campaign.criteria: ";
+  if (t == nullptr) refuse(at, "expected a table");
+  for (const auto& [k, n] : *t) {
+    const std::string name(k.str());
+    double* field = name == "max_rms_position" ? &out.max_rms_position
+                    : name == "max_tilt"        ? &out.max_tilt
+                    : name == "max_saturation_time" ? &out.max_saturation_time
+                                                    : nullptr;
+    if (field == nullptr) refuse(at, name + ": unknown criterion (max_rms_position, max_tilt, max_saturation_time; tracking lost and divergence always fail)");
+    *field = number_at(*t, name.c_str(), at);
+    if (!(*field > 0)) refuse(at, name + " must be > 0");
   }
-  // the identity: every scenario parameter and the campaign, in a fixed form
+}
+
+// The identity: every scenario parameter and the campaign, in a fixed form.
+std::string canonical_text(const Campaign& c) {
   std::ostringstream canon;
   for (const std::string& l : describe_options(c.base)) canon << l << "\n";
   canon << "[campaign]\nflights = " << c.flights_per_point << "\nseed = " << c.seed << "\n";
@@ -341,7 +343,31 @@ Campaign parse_campaign(const std::string& text, const std::string& path) {
   }
   canon << "criteria = " << format_number(c.criteria.max_rms_position) << " " << format_number(c.criteria.max_tilt) << " "
         << format_number(c.criteria.max_saturation_time) << "\n";
-  c.canonical = canon.str();
+  return canon.str();
+}
+
+}  // namespace
+
+Campaign parse_campaign(const std::string& text, const std::string& path) {
+  Campaign c;
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw UsageError("campaign: " + path + ":" + std::to_string(e.source().begin.line) + ": " +
+                     std::string(e.description()));
+  }
+  const toml::table* campaign = root["campaign"].as_table();
+  if (campaign == nullptr) throw UsageError("campaign: " + path + ": no [campaign] table (what to draw, sweep and judge)");
+  apply_config_text(c.base, text, path, "campaign");
+  finish_options(c.base);
+  check_scenario(c.base);
+  read_counts(*campaign, path, c);
+  for_each_table(*campaign, "uncertain", path, [&](const toml::node& t) { c.uncertain.push_back(read_uncertain(t, path, c.base)); });
+  for_each_table(*campaign, "sweep", path, [&](const toml::node& t) { c.sweep.push_back(read_sweep(t, path, c.base)); });
+  check_campaign_size(c, "campaign: " + path + ": [campaign] ");
+  if (const toml::node* criteria = campaign->get("criteria")) read_criteria(*criteria, path, c.criteria);
+  c.canonical = canonical_text(c);
   c.id = fnv1a(c.canonical);
   return c;
 }

@@ -17,6 +17,7 @@
 #include "campaign/campaign.hpp"
 #include "cli/commands.hpp"
 #include "cli/flight_output.hpp"
+#include "cli/row_stream.hpp"
 #include "cli/run_command.hpp"
 #include "io/arguments.hpp"
 #include "flight/observers.hpp"
@@ -235,20 +236,20 @@ int fly_one(const Campaign& c, const CampaignArgs& a) {
   return write_flight(o, "quad_sim campaign " + a.file + " --flight " + std::to_string(a.flight), "quad_sim campaign");
 }
 
-int run_shard(const Campaign& c, const CampaignArgs& a) {
-  const std::int64_t flights = c.flights();
-  const std::int64_t begin = shard_begin(flights, a.shard, a.shards), end = shard_begin(flights, a.shard + 1, a.shards);
-  const std::string out = !a.out.empty() ? a.out
-                          : a.shards == 1 ? stem_of(a.file) + ".csv"
-                                          : stem_of(a.file) + ".shard" + std::to_string(a.shard) + "of" +
-                                                std::to_string(a.shards) + ".csv";
+// The shard's CSV: --out, else the campaign file's stem .csv (or .shardIofK.csv).
+std::string shard_path(const CampaignArgs& a) {
+  if (!a.out.empty()) return a.out;
+  if (a.shards == 1) return stem_of(a.file) + ".csv";
+  return stem_of(a.file) + ".shard" + std::to_string(a.shard) + "of" + std::to_string(a.shards) + ".csv";
+}
+
+// Opens the shard's output with its header, or (--resume) the killed run's temporary, checked;
+// returns the first flight still to fly. The temporary is kept on a signal: it resumes.
+std::int64_t open_shard(OutputFile& output, const Campaign& c, const CampaignArgs& a, std::int64_t begin, std::int64_t end) {
   std::string header;
   for (const std::string& l : shard_header(c, a, begin, end)) header += l + "\n";
-  const std::string columns = campaign_columns(c);
-  header += columns;
-  const EngineKernels kernels = engine_kernels(a.engine);  // refused before any file is opened
-  OutputFile output;
-  output.open(out, "--out", a.resume);
+  header += campaign_columns(c);
+  output.open(shard_path(a), "--out", a.resume);
   output.keep_when_failed();  // its finished flights resume
   std::int64_t next = begin;
   if (a.resume) {
@@ -256,46 +257,33 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
   } else {
     output.write(header);
   }
-  if (output.is_replaced_atomically()) remove_on_signal(output.written_path(), true);  // kept: it resumes
-  const bool show = a.progress || ::isatty(2);
-  const auto start = std::chrono::steady_clock::now();
-  auto last_flush = start, last_shown = start;
+  if (output.is_replaced_atomically()) remove_on_signal(output.written_path(), true);
+  return next;
+}
+
+int run_shard(const Campaign& c, const CampaignArgs& a) {
+  const std::int64_t flights = c.flights();
+  const std::int64_t begin = shard_begin(flights, a.shard, a.shards), end = shard_begin(flights, a.shard + 1, a.shards);
+  const EngineKernels kernels = engine_kernels(a.engine);  // refused before any file is opened
+  OutputFile output;
+  const std::int64_t next = open_shard(output, c, a, begin, end);
+  RowStream rows(output, a.progress || ::isatty(2));
   std::int64_t done = 0, failed = 0;
   const std::int64_t todo = end - next;
   std::atomic<std::int64_t> in_lanes{0};
-  // a write error (a full disk) stops the shard: caught here, on whichever worker wrote, and
-  // raised once the workers have stopped
-  std::atomic<bool> stop{false};
-  std::exception_ptr write_error;
   const auto write_row = [&](const CampaignFlight& f) {
-    if (write_error) return;
-    try {
-      output.write(campaign_row(f));
-    } catch (const OutputError&) {
-      write_error = std::current_exception();
-      stop = true;
-      return;
-    }
+    if (!rows.write(campaign_row(f))) return;
     ++done;
     failed += f.failed();
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_flush > std::chrono::milliseconds(500)) {  // a kill loses at most half a second of flights
-      try {
-        output.flush();
-      } catch (const OutputError&) {
-        write_error = std::current_exception();
-        stop = true;
-      }
-      last_flush = now;
-    }
-    if (show && (now - last_shown > std::chrono::milliseconds(250) || done == todo)) {
-      const double seconds = std::chrono::duration<double>(now - start).count();
-      const double rate = seconds > 0 ? double(done) / seconds : 0;
-      std::fprintf(stderr, "\r  campaign shard %" PRId64 "/%" PRId64 ": %" PRId64 " / %" PRId64 " flights, %.0f flights/s, %.0f s left   ",
-                   a.shard, a.shards, done, todo, rate, rate > 0 ? double(todo - done) / rate : 0.0);
-      last_shown = now;
-    }
+    rows.progress(done == todo, [&] {
+      const double seconds = rows.seconds(), rate = seconds > 0 ? double(done) / seconds : 0;
+      char line[200];
+      std::snprintf(line, sizeof line, "campaign shard %" PRId64 "/%" PRId64 ": %" PRId64 " / %" PRId64 " flights, %.0f flights/s, %.0f s left   ",
+                    a.shard, a.shards, done, todo, rate, rate > 0 ? double(todo - done) / rate : 0.0);
+      return std::string(line);
+    });
   };
+  std::atomic<bool>& stop = *rows.cancel();
   ordered_parallel_for_blocks(
       next, end, kernels.width(c.base.precision), unsigned(a.threads),
       [&](std::int64_t first, std::int64_t last) {
@@ -308,12 +296,8 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
       [&](std::vector<CampaignFlight>&& packet) {
         for (const CampaignFlight& f : packet) write_row(f);
       });
-  if (show) std::fputc('\n', stderr);
-  if (write_error) std::rethrow_exception(write_error);
-  std::fprintf(output.file(), "# complete: %" PRId64 " rows\n", end - begin);
-  output.commit(output.target());
-  forget_on_signal();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rows.finish(end - begin);
+  const double seconds = rows.seconds();
   std::fprintf(stderr, "quad_sim campaign: shard %" PRId64 "/%" PRId64 ", flights %" PRId64 " to %" PRId64
                        ": %" PRId64 " flown (%" PRId64 " failed the criteria) in %.1f s; wrote %s\n",
                a.shard, a.shards, begin, end - 1, done, failed, seconds, output.target().c_str());

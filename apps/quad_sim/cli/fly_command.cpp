@@ -14,6 +14,7 @@
 #include "batch/batch_output.hpp"
 #include "cli/commands.hpp"
 #include "cli/flight_output.hpp"
+#include "cli/row_stream.hpp"
 #include "cli/run_command.hpp"
 #include "flight/simulation.hpp"
 #include "io/output_file.hpp"
@@ -46,47 +47,21 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
     // a batch's temporary is kept on a signal: it holds finished flights to resume from
     if (output.is_replaced_atomically()) remove_on_signal(output.written_path(), true);
   }
-  std::FILE* const csv = output.file();
-  const bool show = options.progress || ::isatty(2);
-  const std::int64_t step = std::max<std::int64_t>(1, spec.flights / 100);
+  const bool writes_csv = output.file() != nullptr;
+  RowStream rows(output, options.progress || ::isatty(2));
   BatchSummary summary = resumed.summary;
   std::int64_t flown_steps = 0;
-  auto last_flush = std::chrono::steady_clock::now();
-  const auto start = last_flush;
-  // a write error (a full disk) stops the batch: caught on whichever worker wrote, raised once
-  // the workers have stopped; the flights written so far stay for --resume
-  std::atomic<bool> stop{false};
-  std::exception_ptr write_error;
-  spec.cancel = &stop;
+  spec.cancel = rows.cancel();
   const std::int64_t in_lanes = run_batch(spec, resumed.next_flight, [&](const FlightOutcome& f) {
-    if (write_error) return;
+    if (!rows.write(batch_row(f))) return;
     summary.add(f.result.summary.rms_position, f.result.summary.steps, f.result.diverged, options);
     flown_steps += f.result.summary.steps;
-    if (csv != nullptr) {
-      try {
-        output.write(batch_row(f));
-        const auto now = std::chrono::steady_clock::now();
-        if (now - last_flush > std::chrono::milliseconds(500)) {  // a kill loses at most half a second of flights
-          output.flush();
-          last_flush = now;
-        }
-      } catch (const OutputError&) {
-        write_error = std::current_exception();
-        stop = true;
-        return;
-      }
-    }
-    if (show && (summary.flights % step == 0 || summary.flights == spec.flights)) {
-      std::fprintf(stderr, "\r  batch: %" PRId64 " / %" PRId64 " flights", summary.flights, spec.flights);
-    }
+    rows.progress(summary.flights == spec.flights, [&] {
+      return "batch: " + std::to_string(summary.flights) + " / " + std::to_string(spec.flights) + " flights";
+    });
   });
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (show) std::fputc('\n', stderr);
-  if (write_error) std::rethrow_exception(write_error);
-  if (csv != nullptr) {
-    std::fprintf(csv, "# complete: %" PRId64 " rows\n", spec.flights);
-    output.commit(output.target());
-  }
+  const double seconds = rows.seconds();
+  rows.finish(spec.flights);
   std::fputs(summary.text(options).c_str(), stderr);
   if (resumed.next_flight > 0) {
     std::fprintf(stderr, "  resumed: %" PRId64 " flights were kept, %" PRId64 " flown now\n", resumed.next_flight,
@@ -96,7 +71,7 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
                seconds > 0 ? double(flown_steps) / seconds : 0.0);
   std::fprintf(stderr, "  engine: %s (%" PRId64 " of %" PRId64 " flights flown in lanes)\n",
                engine_name(spec.kernels, options.precision).c_str(), in_lanes, spec.flights - resumed.next_flight);
-  if (csv != nullptr && !output.to_stdout()) std::fprintf(stderr, "  wrote %s\n", output.target().c_str());
+  if (writes_csv) std::fprintf(stderr, "  wrote %s\n", output.target().c_str());
   return kExitDone;
 }
 
