@@ -13,9 +13,16 @@
 
 namespace quadsmc::sim {
 
-const char* batch_columns() {
-  return "flight,seed,mass_error,inertia_error,wind_x,wind_y,rms_position,max_position,rms_yaw,max_yaw,"
-         "saturation_time,steps,diverged,failure_time\n";
+namespace batch_column {
+const char* const names[count] = {"flight", "seed", "mass_error", "inertia_error", "wind_x", "wind_y",
+                                  "rms_position", "max_position", "rms_yaw", "max_yaw", "saturation_time",
+                                  "steps", "diverged", "failure_time"};
+}  // namespace batch_column
+
+std::string batch_columns() {
+  std::string line;
+  for (const char* name : batch_column::names) line += (line.empty() ? "" : ",") + std::string(name);
+  return line + "\n";
 }
 
 std::string batch_row(const FlightOutcome& f) {
@@ -65,38 +72,39 @@ bool to_integer(const std::string& text, Int& value) {
   return ec == std::errc() && ptr == text.data() + text.size();
 }
 
-const char* const kBatchFields[] = {"flight", "seed", "mass_error", "inertia_error", "wind_x", "wind_y",
-                                    "rms_position", "max_position", "rms_yaw", "max_yaw", "saturation_time",
-                                    "steps", "diverged", "failure_time"};
-
 // Checks that `f` is the row flight `index` of this batch could have: its draws are recomputed
 // (they depend on the batch and the index only) and must match to the character, and its outcome
-// fields must be in range and in quad_sim's form. Returns the first field that is not, or -1.
+// fields must be in range and in quad_sim's form. Returns the first column that is not, or -1.
 int check_flight_row(const std::vector<std::string>& f, const BatchSpec& spec, std::int64_t index,
                      const SimOptions& o, FlightOutcome& out) {
-  if (f.size() != 14) return f.size() < 14 ? int(f.size()) : 13;
+  namespace c = batch_column;
+  if (f.size() != c::count) return f.size() < c::count ? int(f.size()) : int(c::count - 1);
   std::int64_t flight = -1;
-  if (!to_integer(f[0], flight) || flight != index || std::to_string(flight) != f[0]) return 0;
+  if (!to_integer(f[c::flight], flight) || flight != index || std::to_string(flight) != f[c::flight]) return c::flight;
   FlightOutcome draws;
   batch_flight_options(spec, index, draws);
-  if (f[1] != std::to_string(draws.seed)) return 1;
-  const double drawn[] = {draws.mass_error, draws.inertia_error, draws.wind[0], draws.wind[1]};
-  for (int i = 0; i < 4; ++i) {
-    if (f[std::size_t(2 + i)] != format_number(drawn[i])) return 2 + i;
+  if (f[c::seed] != std::to_string(draws.seed)) return c::seed;
+  const std::pair<std::size_t, double> drawn[] = {{c::mass_error, draws.mass_error}, {c::inertia_error, draws.inertia_error},
+                                                  {c::wind_x, draws.wind[0]}, {c::wind_y, draws.wind[1]}};
+  for (const auto& [column, value] : drawn) {
+    if (f[column] != format_number(value)) return int(column);
   }
   out = draws;
-  const double big = 1e300;
   Summary& m = out.result.summary;
-  double* const figures[] = {&m.rms_position, &m.max_position, &m.rms_yaw, &m.max_yaw, &m.saturation_time};
-  for (int i = 0; i < 5; ++i) {
-    if (!written_number(f[std::size_t(6 + i)], 0.0, i == 4 ? o.duration : big, *figures[i])) return 6 + i;
+  const std::pair<std::size_t, double*> figures[] = {{c::rms_position, &m.rms_position}, {c::max_position, &m.max_position},
+                                                     {c::rms_yaw, &m.rms_yaw}, {c::max_yaw, &m.max_yaw},
+                                                     {c::saturation_time, &m.saturation_time}};
+  for (const auto& [column, value] : figures) {
+    if (!written_number(f[column], 0.0, column == c::saturation_time ? o.duration : 1e300, *value)) return int(column);
   }
   const std::int64_t flight_steps = std::llround(o.duration / o.dt);
-  if (!to_integer(f[11], m.steps) || m.steps < 0 || m.steps > flight_steps || std::to_string(m.steps) != f[11]) return 11;
-  if (f[12] != "0" && f[12] != "1") return 12;
-  out.result.diverged = f[12] == "1";
+  if (!to_integer(f[c::steps], m.steps) || m.steps < 0 || m.steps > flight_steps || std::to_string(m.steps) != f[c::steps]) {
+    return c::steps;
+  }
+  if (f[c::diverged] != "0" && f[c::diverged] != "1") return c::diverged;
+  out.result.diverged = f[c::diverged] == "1";
   double failure_time = 0;
-  if (!written_number(f[13], 0.0, out.result.diverged ? o.duration : 0.0, failure_time)) return 13;
+  if (!written_number(f[c::failure_time], 0.0, out.result.diverged ? o.duration : 0.0, failure_time)) return c::failure_time;
   out.result.failure_time = failure_time;
   return -1;
 }
@@ -145,7 +153,7 @@ ResumedBatch resume_batch(std::FILE* file, const std::string& path, const std::v
     FlightOutcome flight;
     const int bad = check_flight_row(split_fields(row), spec, resumed.next_flight, o, flight);
     if (bad >= 0) {
-      throw UsageError("--resume: " + path + ":" + std::to_string(line) + ": field " + kBatchFields[bad] + " of " +
+      throw UsageError("--resume: " + path + ":" + std::to_string(line) + ": field " + batch_column::names[bad] + " of " +
                        echo(row) + " is not what flight " + std::to_string(resumed.next_flight) +
                        " of this batch can have; remove the file to start again");
     }

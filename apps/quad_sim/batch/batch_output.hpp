@@ -11,8 +11,19 @@
 
 namespace quadsmc::sim {
 
+/// The columns of a batch's CSV, the one schema of its writer and of --resume's reader.
+namespace batch_column {
+enum : std::size_t {
+  flight, seed, mass_error, inertia_error, wind_x, wind_y,  // which flight, and its draws
+  rms_position, max_position, rms_yaw, max_yaw, saturation_time, steps, diverged, failure_time,
+  count
+};
+/// Each column's name, in order.
+extern const char* const names[count];
+}  // namespace batch_column
+
 /// The column line of a batch's CSV.
-const char* batch_columns();
+std::string batch_columns();
 
 /// One flight's row, newline included.
 std::string batch_row(const FlightOutcome& f);

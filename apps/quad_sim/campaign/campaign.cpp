@@ -408,7 +408,7 @@ CampaignFlight campaign_flight(const Campaign& c, std::int64_t index) {
     }
   }
   f.options.seed = splitmix64(c.seed ^ 0x9e3779b97f4a7c15ULL, std::uint64_t(index));  // the flight's noise
-  if (refused) f.outcome = "refused";
+  if (refused) f.outcome = Outcome::refused;
   return f;
 }
 
@@ -421,15 +421,15 @@ void judge(const Campaign& c, CampaignFlight& f, const RunResult& r) {
   f.steps = r.summary.steps;
   const Criteria& k = c.criteria;
   if (r.diverged) {
-    f.outcome = r.failure.rfind("tracking lost", 0) == 0 ? "tracking_lost" : "diverged";
+    f.outcome = r.tracking_lost ? Outcome::tracking_lost : Outcome::diverged;
   } else if (!(f.rms_position <= k.max_rms_position)) {
-    f.outcome = "rms";
+    f.outcome = Outcome::rms;
   } else if (!(f.max_tilt <= k.max_tilt)) {
-    f.outcome = "tilt";
+    f.outcome = Outcome::tilt;
   } else if (!(f.saturation_time <= k.max_saturation_time)) {
-    f.outcome = "saturation";
+    f.outcome = Outcome::saturation;
   } else {
-    f.outcome = "ok";
+    f.outcome = Outcome::ok;
   }
 }
 }  // namespace
@@ -439,7 +439,7 @@ std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>&
   std::vector<SimOptions> options;
   std::vector<CampaignFlight*> flying;
   for (CampaignFlight& f : flights) {
-    if (f.outcome == "refused") continue;
+    if (f.outcome == Outcome::refused) continue;
     options.push_back(f.options);
     flying.push_back(&f);
   }
@@ -447,7 +447,7 @@ std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>&
   const std::vector<PacketFlight> flown = fly_packet(kernels, options, in_lanes);
   for (std::size_t i = 0; i < flying.size(); ++i) {
     if (flown[i].refused) {
-      flying[i]->outcome = "refused";  // a draw that made the scenario invalid (a plant that cannot fly)
+      flying[i]->outcome = Outcome::refused;  // a draw that made the scenario invalid (a plant that cannot fly)
     } else {
       judge(c, *flying[i], flown[i].result);
     }
@@ -455,11 +455,37 @@ std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>&
   return in_lanes;
 }
 
+namespace {
+constexpr const char* kOutcomeNames[] = {"ok", "rms", "tilt", "saturation", "tracking_lost", "diverged", "refused"};
+}  // namespace
+
+const char* outcome_name(Outcome o) { return kOutcomeNames[static_cast<int>(o)]; }
+
+bool outcome_named(const std::string& name, Outcome& out) {
+  for (int i = 0; i <= static_cast<int>(Outcome::refused); ++i) {
+    if (name == kOutcomeNames[i]) {
+      out = static_cast<Outcome>(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool is_lost(Outcome o) { return o == Outcome::diverged || o == Outcome::tracking_lost || o == Outcome::refused; }
+
+CampaignColumns columns_of(const Campaign& c) {
+  CampaignColumns columns;
+  columns.swept = c.sweep.size();
+  columns.drawn = c.uncertain.size();
+  return columns;
+}
+
 std::string campaign_columns(const Campaign& c) {
   std::string line = "flight,point";
   for (const SweptParameter& s : c.sweep) line += "," + s.name();
   for (const UncertainParameter& u : c.uncertain) line += "," + u.target.name();
-  return line + ",rms_position,max_position,max_tilt,saturation_time,steps,outcome\n";
+  for (const char* name : CampaignColumns::measured_names) line += std::string(",") + name;
+  return line + "\n";
 }
 
 std::string campaign_row(const CampaignFlight& f) {
@@ -467,7 +493,7 @@ std::string campaign_row(const CampaignFlight& f) {
   for (const double v : f.swept) row += "," + format_number(v);
   for (const double v : f.drawn) row += "," + format_number(v);
   for (const double v : {f.rms_position, f.max_position, f.max_tilt, f.saturation_time}) row += "," + format_number(v);
-  return row + "," + std::to_string(f.steps) + "," + f.outcome + "\n";
+  return row + "," + std::to_string(f.steps) + "," + outcome_name(f.outcome) + "\n";
 }
 
 std::int64_t shard_begin(std::int64_t flights, std::int64_t shard, std::int64_t shards) {

@@ -63,6 +63,31 @@ struct Campaign {
 Campaign read_campaign(const std::string& path);
 Campaign parse_campaign(const std::string& text, const std::string& path);
 
+/// How a campaign's flight ended, as its row's last field names it.
+enum class Outcome : std::uint8_t { ok, rms, tilt, saturation, tracking_lost, diverged, refused };
+/// The row's spelling: "ok", "rms", "tilt", "saturation", "tracking_lost", "diverged", "refused".
+const char* outcome_name(Outcome o);
+/// The outcome `name` spells; false for a name quad_sim campaign does not write.
+bool outcome_named(const std::string& name, Outcome& out);
+/// Lost: diverged, left the tracking envelope, or refused (no error measured).
+bool is_lost(Outcome o);
+
+/// The columns of a campaign's CSV, the one schema of its writer and of its readers (resume,
+/// merge): flight, point, the swept values, the drawn values, then what the flight measured.
+struct CampaignColumns {
+  std::size_t swept = 0, drawn = 0;
+  static constexpr std::size_t flight = 0, point = 1, first_value = 2;
+  static constexpr const char* measured_names[] = {"rms_position", "max_position", "max_tilt", "saturation_time", "steps",
+                                                   "outcome"};
+  std::size_t rms_position() const { return first_value + swept + drawn; }
+  std::size_t max_position() const { return rms_position() + 1; }
+  std::size_t max_tilt() const { return rms_position() + 2; }
+  std::size_t saturation_time() const { return rms_position() + 3; }
+  std::size_t steps() const { return rms_position() + 4; }
+  std::size_t outcome() const { return rms_position() + 5; }
+  std::size_t count() const { return rms_position() + 6; }
+};
+
 /// One flight's inputs and outcome.
 struct CampaignFlight {
   std::int64_t index = 0, point = 0;
@@ -71,8 +96,8 @@ struct CampaignFlight {
   // outcome
   double rms_position = 0, max_position = 0, max_tilt = 0, saturation_time = 0;
   std::int64_t steps = 0;
-  std::string outcome;  // ok, rms, tilt, saturation, tracking_lost, diverged, refused
-  bool failed() const { return outcome != "ok"; }
+  Outcome outcome = Outcome::ok;
+  bool failed() const { return outcome != Outcome::ok; }
 };
 
 /// The inputs of flight j: a pure function of (campaign, j).
@@ -82,6 +107,8 @@ CampaignFlight campaign_flight(const Campaign& c, std::int64_t index);
 std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>& flights,
                                  const EngineKernels& kernels);
 
+/// The schema of campaign `c`'s CSV.
+CampaignColumns columns_of(const Campaign& c);
 /// The CSV of a campaign's flights: the column line and one row per flight.
 std::string campaign_columns(const Campaign& c);
 std::string campaign_row(const CampaignFlight& f);

@@ -12,6 +12,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "campaign/campaign.hpp"
 #include "campaign/statistics.hpp"
 #include "io/output_file.hpp"
 #include "io/plot.hpp"
@@ -38,30 +39,28 @@ double number(const char* begin, const char* end) {
 // The first field of a shard's row that quad_sim campaign could not have written, or "": the
 // flight inside the shard's range, the grid point inside the grid, every number finite and in
 // quad_sim's own form, the outcome one of the criteria's.
-std::string bad_row_field(const std::string& line, const std::vector<std::string>& names, const ShardHeader& s,
-                          std::int64_t points) {
-  const std::vector<std::string> f = split_fields(line);
-  const std::size_t n = names.size();
-  if (f.size() != n) return "the number of fields (" + std::to_string(f.size()) + ", expected " + std::to_string(n) + ")";
+std::string bad_row_field(const std::vector<std::string>& f, const std::vector<std::string>& names, const ShardHeader& s) {
+  const CampaignColumns col = s.columns_schema();
+  if (f.size() != col.count()) {
+    return "the number of fields (" + std::to_string(f.size()) + ", expected " + std::to_string(col.count()) + ")";
+  }
   const auto whole = [](const std::string& t, std::int64_t low, std::int64_t high) {
     std::int64_t v = 0;
     const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     return ec == std::errc() && ptr == t.data() + t.size() && std::to_string(v) == t && v >= low && v <= high;
   };
-  if (!whole(f[0], s.begin, s.end - 1)) return names[0];
-  if (!whole(f[1], 0, points - 1)) return names[1];
+  if (!whole(f[col.flight], s.begin, s.end - 1)) return names[col.flight];
+  if (!whole(f[col.point], 0, s.points - 1)) return names[col.point];
   double value = 0;
-  for (std::size_t i = 2; i + 6 < n; ++i) {
+  for (std::size_t i = col.first_value; i < col.rms_position(); ++i) {
     if (!written_number(f[i], -1e300, 1e300, value)) return names[i];
   }
-  for (std::size_t i = n - 6; i < n - 2; ++i) {
+  for (const std::size_t i : {col.rms_position(), col.max_position(), col.max_tilt(), col.saturation_time()}) {
     if (!written_number(f[i], 0.0, 1e300, value)) return names[i];
   }
-  if (!whole(f[n - 2], 0, std::numeric_limits<std::int64_t>::max())) return names[n - 2];
-  for (const char* known : {"ok", "rms", "tilt", "saturation", "tracking_lost", "diverged", "refused"}) {
-    if (f[n - 1] == known) return "";
-  }
-  return names[n - 1];
+  if (!whole(f[col.steps()], 0, std::numeric_limits<std::int64_t>::max())) return names[col.steps()];
+  Outcome outcome = Outcome::ok;
+  return outcome_named(f[col.outcome()], outcome) ? "" : names[col.outcome()];
 }
 
 // "quadsmc X.Y.Z" from the first header line; untrusted: kept only when made of a version's characters.
@@ -124,25 +123,24 @@ void read_columns(const std::string& line, std::int64_t line_number, ShardHeader
   names = split_fields(line);
   if (names.size() < 8) throw UsageError("merge: " + s.path + " is not a campaign shard (too few columns)");
   if (s.end <= s.begin || s.points < 1) throw UsageError("merge: " + s.path + " is not a campaign shard (no shard or campaign line)");
-  if (names.size() != 8 + s.swept + s.uncertain) {
+  if (names.size() != s.columns_schema().count()) {
     throw UsageError("merge: " + s.path + ":" + std::to_string(line_number) + ": " + std::to_string(names.size() - 8) +
                      " value columns, but its campaign has " + std::to_string(s.swept) + " sweeps and " +
                      std::to_string(s.uncertain) + " uncertain parameters");
   }
 }
 
-// flight,point,values...,rms_position,max_position,max_tilt,saturation_time,steps,outcome: a row
-// bad_row_field() accepted. Sets `flight`.
-MergedRow parse_row(const std::string& line, std::size_t fields, std::int64_t& flight) {
-  const std::vector<std::string> f = split_fields(line);
+// A row bad_row_field() accepted, read by the schema. Sets `flight`.
+MergedRow parse_row(const std::string& line, const std::vector<std::string>& f, const CampaignColumns& col,
+                    std::int64_t& flight) {
   const auto value = [&](std::size_t i) { return number(f[i].data(), f[i].data() + f[i].size()); };
   MergedRow r;
-  flight = std::strtoll(f[0].c_str(), nullptr, 10);
-  r.point = std::strtoll(f[1].c_str(), nullptr, 10);
-  for (std::size_t i = 2; i + 6 < fields; ++i) r.values.push_back(value(i));
-  r.rms = value(fields - 6);
-  r.tilt = value(fields - 4);
-  r.outcome = f[fields - 1];
+  flight = std::strtoll(f[col.flight].c_str(), nullptr, 10);
+  r.point = std::strtoll(f[col.point].c_str(), nullptr, 10);
+  for (std::size_t i = col.first_value; i < col.rms_position(); ++i) r.values.push_back(value(i));
+  r.rms = value(col.rms_position());
+  r.tilt = value(col.max_tilt());
+  outcome_named(f[col.outcome()], r.outcome);
   r.text = line + "\n";
   return r;
 }
@@ -174,12 +172,13 @@ ShardHeader read_shard(const std::string& path, int shard_number, const std::vec
     } else if (s.columns.empty()) {
       read_columns(line, line_number, s, paths[0], first_columns, names);
     } else {
-      if (const std::string bad = bad_row_field(line, names, s, s.points); !bad.empty()) {
+      const std::vector<std::string> fields = split_fields(line);
+      if (const std::string bad = bad_row_field(fields, names, s); !bad.empty()) {
         throw UsageError("merge: " + path + ":" + std::to_string(line_number) + ": field " + bad + " of " + echo(line) +
                          " is not what quad_sim campaign writes for this shard");
       }
       std::int64_t flight = -1;
-      MergedRow r = parse_row(line, names.size(), flight);
+      MergedRow r = parse_row(line, fields, s.columns_schema(), flight);
       if (flight < 0 || flight >= std::int64_t(rows.size())) {
         throw UsageError("merge: " + path + ": flight " + std::to_string(flight) + " is not in the campaign (0 to " +
                          std::to_string(rows.size() - 1) + ")");
@@ -285,9 +284,9 @@ MergedCampaign read_shards(const std::vector<std::string>& paths) {
   }
   refuse_gaps(gaps, flights);
   const ShardHeader& first = m.shards.front();
-  m.value_names = split_fields(first.columns);
-  m.value_names.erase(m.value_names.begin(), m.value_names.begin() + 2);
-  m.value_names.resize(m.value_names.size() - 6);
+  const std::vector<std::string> names = split_fields(first.columns);
+  const CampaignColumns col = first.columns_schema();
+  m.value_names.assign(names.begin() + std::ptrdiff_t(col.first_value), names.begin() + std::ptrdiff_t(col.rms_position()));
   m.swept = first.swept;
   m.read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return m;
@@ -406,8 +405,8 @@ std::pair<std::string, std::string> worst_flights(const MergedCampaign& m) {
     const std::string replay = "quad_sim campaign " + file + " --flight " + std::to_string(j) + " --out flight_" + std::to_string(j) + ".csv";
     worst << j << "," << r.point;
     for (const double v : r.values) worst << "," << num(v);
-    worst << "," << num(r.rms) << "," << num(r.tilt) << "," << r.outcome << "," << replay << "\n";
-    summary << "    flight " << j << ": " << r.outcome << ", RMS " << num(r.rms) << " m: " << replay << "\n";
+    worst << "," << num(r.rms) << "," << num(r.tilt) << "," << outcome_name(r.outcome) << "," << replay << "\n";
+    summary << "    flight " << j << ": " << outcome_name(r.outcome) << ", RMS " << num(r.rms) << " m: " << replay << "\n";
   }
   return {worst.str(), summary.str()};
 }

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "campaign/campaign.hpp"
+
 namespace quadsmc::sim {
 
 /// One flight's row of a shard, as the report reads it.
@@ -14,10 +16,10 @@ struct MergedRow {
   std::int64_t point = 0;
   std::vector<double> values;  // swept, then uncertain
   double rms = 0, tilt = 0;
-  std::string outcome;
+  Outcome outcome = Outcome::ok;
   std::string text;            // the row as written, newline included
-  bool failed() const { return outcome != "ok"; }
-  bool lost() const { return outcome == "diverged" || outcome == "tracking_lost" || outcome == "refused"; }
+  bool failed() const { return outcome != Outcome::ok; }
+  bool lost() const { return is_lost(outcome); }
 };
 
 /// A shard's header, as read.
@@ -28,6 +30,8 @@ struct ShardHeader {
   std::string columns;
   std::int64_t begin = 0, end = 0, flights = 0, points = 0;
   std::size_t swept = 0, uncertain = 0;             // the campaign's sweeps and uncertain parameters
+  /// The columns its header declares.
+  CampaignColumns columns_schema() const { return {swept, uncertain}; }
 };
 
 struct MergedCampaign {

@@ -144,33 +144,29 @@ std::vector<std::string> shard_header(const Campaign& c, const CampaignArgs& a, 
 // character, its outcome fields in range and in quad_sim's form. Names the first field that is not.
 std::string bad_campaign_field(const Campaign& c, std::int64_t index, const std::string& row) {
   const std::vector<std::string> f = split_fields(row);
-  const std::size_t values = c.sweep.size() + c.uncertain.size();
-  if (f.size() != values + 8) return "the number of fields";
-  if (f[0] != std::to_string(index)) return "flight";
+  const CampaignColumns col = columns_of(c);
+  if (f.size() != col.count()) return "the number of fields";
+  if (f[col.flight] != std::to_string(index)) return "flight";
   const CampaignFlight expected = campaign_flight(c, index);
-  if (f[1] != std::to_string(expected.point)) return "point";
-  for (std::size_t i = 0; i < c.sweep.size(); ++i) {
-    if (f[2 + i] != format_number(expected.swept[i])) return c.sweep[i].name();
+  if (f[col.point] != std::to_string(expected.point)) return "point";
+  for (std::size_t i = 0; i < col.swept; ++i) {
+    if (f[col.first_value + i] != format_number(expected.swept[i])) return c.sweep[i].name();
   }
-  for (std::size_t i = 0; i < c.uncertain.size(); ++i) {
-    if (f[2 + c.sweep.size() + i] != format_number(expected.drawn[i])) return c.uncertain[i].target.name();
+  for (std::size_t i = 0; i < col.drawn; ++i) {
+    if (f[col.first_value + col.swept + i] != format_number(expected.drawn[i])) return c.uncertain[i].target.name();
   }
-  const char* const outcome_names[] = {"rms_position", "max_position", "max_tilt", "saturation_time"};
   double value = 0;
-  for (std::size_t i = 0; i < 4; ++i) {
-    if (!written_number(f[2 + values + i], 0.0, 1e300, value)) return outcome_names[i];
+  for (const std::size_t i : {col.rms_position(), col.max_position(), col.max_tilt(), col.saturation_time()}) {
+    if (!written_number(f[i], 0.0, 1e300, value)) return CampaignColumns::measured_names[i - col.rms_position()];
   }
   std::int64_t steps = -1;
-  const std::string& steps_text = f[6 + values];
+  const std::string& steps_text = f[col.steps()];
   if (!whole(steps_text, steps) || steps < 0 || std::to_string(steps) != steps_text ||
       double(steps) > std::round(expected.options.duration / expected.options.dt)) {
     return "steps";
   }
-  const std::string& outcome = f[7 + values];
-  for (const char* known : {"ok", "rms", "tilt", "saturation", "tracking_lost", "diverged", "refused"}) {
-    if (outcome == known) return "";
-  }
-  return "outcome";
+  Outcome outcome = Outcome::ok;
+  return outcome_named(f[col.outcome()], outcome) ? "" : "outcome";
 }
 
 std::int64_t resume_shard(std::FILE* f, const std::string& path, const std::string& expected_header,
@@ -227,7 +223,7 @@ int fly_one(const Campaign& c, const CampaignArgs& a) {
                      std::to_string(a.flight));
   }
   CampaignFlight f = campaign_flight(c, a.flight);
-  if (f.outcome == "refused") {
+  if (f.outcome == Outcome::refused) {
     throw UsageError("--flight " + std::to_string(a.flight) + ": its draws leave an option's range: not a flight");
   }
   SimOptions o = f.options;

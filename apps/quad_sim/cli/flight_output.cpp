@@ -3,6 +3,7 @@
 #include "cli/flight_output.hpp"
 
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "cli/run_command.hpp"
@@ -64,10 +65,10 @@ int write_flight(const SimOptions& options, const std::string& command_line, con
     }
   }
   if (result.diverged) {
-    const bool lost = result.failure.rfind("tracking lost", 0) == 0;
+    const bool lost = result.tracking_lost;
     std::fprintf(stderr, lost ? "%s: tracking lost at t = %s s: %s\n" : "%s: the flight diverged at t = %s s: %s\n",
                  program.c_str(), format_number(result.failure_time).c_str(),
-                 lost ? result.failure.c_str() + 15 : result.failure.c_str());
+                 result.failure.c_str() + (lost ? std::strlen(DivergenceMonitor<double>::tracking_lost_prefix) : 0));
     return kExitDiverged;
   }
   if (!options.plot_dir.empty()) {

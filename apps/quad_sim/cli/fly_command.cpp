@@ -42,7 +42,7 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
       resumed = resume_batch(output.file(), output.written_path(), header, options);
     } else {
       write_lines(output.file(), header);
-      std::fputs(batch_columns(), output.file());
+      std::fputs(batch_columns().c_str(), output.file());
     }
     // a batch's temporary is kept on a signal: it holds finished flights to resume from
     if (output.is_replaced_atomically()) remove_on_signal(output.written_path(), true);

@@ -102,6 +102,7 @@ RunResult Flight<Scalar>::result(const LoopResult<PlantState<Scalar>>& r) const 
   result.summary.rows = rows_.rows();
   result.diverged = monitor_.diverged();
   result.failure = monitor_.failure();
+  result.tracking_lost = monitor_.tracking_lost();
   result.failure_time = monitor_.failure_time();
   return result;
 }

@@ -129,7 +129,8 @@ bool DivergenceMonitor<Scalar>::operator()(const FlightTick<Scalar>& tick) {
   } else if ((in_double(tick.setpoint.position) - position(x)).norm() > abort_distance) {
     why = "more than " + format_number(abort_distance) + " m from the reference";
   } else if (tick.control_tick && (tick.control.status & status_tracking_lost)) {
-    why = "tracking lost: error " + format_number(std::round((in_double(tick.setpoint.position) - position(x)).norm() * 1e6) / 1e6) +
+    tracking_lost_ = true;
+    why = std::string(tracking_lost_prefix) + "error " + format_number(std::round((in_double(tick.setpoint.position) - position(x)).norm() * 1e6) / 1e6) +
           " m, tilt " + format_number(std::round(std::acos(std::cos(x[StateIndex::theta]) * std::cos(x[StateIndex::phi])) * 1e6) / 1e6) +
           " rad (the controller's envelope: --max-tracking-error, --max-tracking-tilt)";
   }

@@ -82,16 +82,21 @@ class CsvRows {
 template <class Scalar>
 class DivergenceMonitor {
  public:
+  /// How failure() begins when the controller reported tracking lost (left its envelope).
+  static constexpr const char* tracking_lost_prefix = "tracking lost: ";
   static constexpr double abort_tilt = 1.4;        // rad, |theta| or |phi|
   static constexpr double abort_distance = 1000.0; // m from the reference
   bool operator()(const FlightTick<Scalar>& tick);
   bool diverged() const { return !failure_.empty(); }
+  /// The flight left the controller's tracking envelope (a kind of divergence).
+  bool tracking_lost() const { return tracking_lost_; }
   double failure_time() const { return failure_time_; }
   const std::string& failure() const { return failure_; }
 
  private:
   std::string failure_;
   double failure_time_ = 0;
+  bool tracking_lost_ = false;
 };
 
 }  // namespace quadsmc::sim
