@@ -49,7 +49,7 @@ CampaignParameter parameter_of(const std::string& text, const std::string& where
   p.key = name.substr(dot + 1);
   const Option* o = option_of(p.section, p.key);
   if (o == nullptr) refuse(where, echo(text) + " is not a quad_sim parameter (see quad_sim --help for the keys)");
-  if (o->kind != ValueKind::number && o->kind != ValueKind::numbers) {
+  if ((o->kind != ValueKind::number && o->kind != ValueKind::numbers) || o->set_value == nullptr) {
     refuse(where, echo(text) + " is not a number or a vector of numbers");
   }
   if ((o->kind == ValueKind::numbers) != (p.index >= 0)) {
@@ -60,35 +60,11 @@ CampaignParameter parameter_of(const std::string& text, const std::string& where
   return p;
 }
 
-std::vector<double> numbers_of(const std::string& toml_array) {  // "[1, 2, 3]"
-  std::vector<double> v;
-  std::string cell;
-  for (char c : toml_array) {
-    if (c == '[' || c == ' ') continue;
-    if (c == ',' || c == ']') {
-      if (!cell.empty()) v.push_back(parse_number(cell));
-      cell.clear();
-    } else {
-      cell += c;
-    }
-  }
-  return v;
-}
-
 // Sets one parameter to `value` through the option table (so the option's own range applies).
 // Throws std::invalid_argument with the range.
 void set_parameter(SimOptions& s, const CampaignParameter& p, double value) {
   const Option* o = option_of(p.section, p.key);
-  if (p.index < 0) {
-    o->set(s, format_number(value), *o);
-    return;
-  }
-  std::vector<double> v = numbers_of(o->get(s, *o));
-  if (p.index >= int(v.size())) throw std::invalid_argument("component " + std::to_string(p.index) + " out of range");
-  v[std::size_t(p.index)] = value;
-  std::string text;
-  for (std::size_t i = 0; i < v.size(); ++i) text += (i ? "," : "") + format_number(v[i]);
-  o->set(s, text, *o);
+  o->set_value(s, p.index, value, *o);
 }
 
 double number_at(const toml::table& t, const char* key, const std::string& where) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <iterator>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -49,6 +50,13 @@ std::vector<std::string> split(const std::string& text, char sep) {
   }
   parts.push_back(current);
   return parts;
+}
+
+double checked_value(double v, const Range& r, const char* unit) {
+  if (!std::isfinite(v) || !r.contains(v)) {
+    bad_value(with_unit("expected a number in " + range_text(r), unit) + ", got " + format_number(v));
+  }
+  return v;
 }
 
 template <int N>
@@ -145,12 +153,20 @@ struct Number {
   static constexpr ValueKind kind = ValueKind::number;
   static void set(SimOptions& s, const std::string& v, const Option& o) { F::of(s) = checked_number(v, *o.range, o.unit); }
   static std::string get(const SimOptions& s, const Option&) { return toml_number(F::of(s)); }
+  static void set_value(SimOptions& s, int index, double v, const Option& o) {
+    if (index >= 0) bad_value("a number has no component " + std::to_string(index));
+    F::of(s) = checked_value(v, *o.range, o.unit);
+  }
 };
 template <class F, int N>
 struct Vector {
   static constexpr ValueKind kind = ValueKind::numbers;
   static void set(SimOptions& s, const std::string& v, const Option& o) { F::of(s) = checked_vector<N>(v, *o.range, o.unit); }
   static std::string get(const SimOptions& s, const Option&) { return vector_text<N>(F::of(s)); }
+  static void set_value(SimOptions& s, int index, double v, const Option& o) {
+    if (index < 0 || index >= N) bad_value("expected a component in [0, " + std::to_string(N - 1) + "], got " + std::to_string(index));
+    F::of(s)[index] = checked_value(v, *o.range, o.unit);
+  }
 };
 template <class F>
 struct Whole {  // a whole number within the row's range
@@ -247,16 +263,28 @@ struct Remembered {  // a choice that records that it was made, else a default o
   static std::string get(const SimOptions& s, const Option& o) { return Base::get(s, o); }
 };
 
+// Codec::set_value where the codec has one (numbers and vectors), else nullptr.
+template <class Codec, class = void>
+struct ValueSetter {
+  static constexpr void (*set)(SimOptions&, int, double, const Option&) = nullptr;
+};
+template <class Codec>
+struct ValueSetter<Codec, std::void_t<decltype(&Codec::set_value)>> {
+  static constexpr void (*set)(SimOptions&, int, double, const Option&) = &Codec::set_value;
+};
+
 template <class Codec>
 constexpr Option row(const char* name, const char* section, const char* key, const char* metavar, const char* unit,
                      const Range* range, const char* help, bool flag = false) {
-  return {name, section, key, metavar, unit, help, range, &Codec::set, &Codec::get, flag, true, Codec::kind};
+  return {name, section, key, metavar, unit, help, range, &Codec::set, &Codec::get, ValueSetter<Codec>::set, flag, true,
+          Codec::kind};
 }
 // An option that says how to run, not what to fly: left out of the provenance's parameters.
 template <class Codec>
 constexpr Option how_to_run(const char* name, const char* section, const char* key, const char* metavar,
                             const Range* range, const char* help, bool flag = false) {
-  return {name, section, key, metavar, "", help, range, &Codec::set, &Codec::get, flag, false, Codec::kind};
+  return {name, section, key, metavar, "", help, range, &Codec::set, &Codec::get, ValueSetter<Codec>::set, flag, false,
+          Codec::kind};
 }
 
 using S = SimOptions;
