@@ -83,8 +83,8 @@ BENCHMARK_TEMPLATE(BM_FullStep, float)->Arg(0)->Arg(1);
 // Arg 0/1: paper model / rigid body; arg 0/1: Euler-Lagrange / Newton-Euler rotation.
 void BM_ReferenceFullStep(benchmark::State& state) {
   const bool lagrange = state.range(1) == 0;
-  quadsmc_bench::ReferenceStep r(state.range(0) == 0, lagrange ? quadsmc_bench::Rotation::euler_lagrange
-                                                              : quadsmc_bench::Rotation::newton_euler);
+  quadsmc_bench::ReferenceStep r(
+      state.range(0) == 0, lagrange ? quadsmc_bench::Rotation::euler_lagrange : quadsmc_bench::Rotation::newton_euler);
   std::int64_t k = 0;
   for (auto _ : state) {
     r.step(k++);
@@ -152,7 +152,8 @@ BENCHMARK(BM_Batch)
     ->ArgNames({"flights", "threads", "lanes", "float"})
     ->Args({1, 1, 0, 0})
     ->ArgsProduct({{64, 1000, 10000}, {1, 2}, {0, 1}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Prints, after the table, the ratio of each full step to the straightforward one.
 class RatioReporter : public benchmark::ConsoleReporter {

@@ -17,7 +17,12 @@ class LeanStep {
  public:
   explicit LeanStep(bool paper) : paper_(paper) {
     for (int i = 0; i < 16; ++i) x[i] = T(0);
-    x[0] = T(0.9); x[2] = T(0.1); x[4] = T(1); x[8] = T(0.02); x[10] = T(-0.03); x[7] = T(0.1);
+    x[0] = T(0.9);
+    x[2] = T(0.1);
+    x[4] = T(1);
+    x[8] = T(0.02);
+    x[10] = T(-0.03);
+    x[7] = T(0.1);
     for (int i = 0; i < 4; ++i) x[12 + i] = std::sqrt(m * g / (T(4) * kf));
     for (int i = 0; i < 3; ++i) inv_inertia[i] = T(1) / inertia[i];
   }
@@ -77,8 +82,18 @@ class LeanStep {
     const T v0 = torque[0] * inv_inertia[0] - td[0], v1 = torque[1] * inv_inertia[1] - td[1],
             v2 = torque[2] * inv_inertia[2] - td[2];
     const T psidd = (sp * v1 + cp * v2) / ct;
-    d[0] = s[1]; d[1] = acc[0]; d[2] = s[3]; d[3] = acc[1]; d[4] = s[5]; d[5] = acc[2];
-    d[6] = psid; d[7] = psidd; d[8] = thd; d[9] = cp * v1 - sp * v2; d[10] = phd; d[11] = v0 + st * psidd;
+    d[0] = s[1];
+    d[1] = acc[0];
+    d[2] = s[3];
+    d[3] = acc[1];
+    d[4] = s[5];
+    d[5] = acc[2];
+    d[6] = psid;
+    d[7] = psidd;
+    d[8] = thd;
+    d[9] = cp * v1 - sp * v2;
+    d[10] = phd;
+    d[11] = v0 + st * psidd;
     for (int i = 0; i < 4; ++i) {
       const T V = std::min(std::max(volts[i], T(0)), vmax);
       T a = b * V - beta0 - beta1 * s[12 + i] - beta2 * s[12 + i] * s[12 + i];
@@ -135,7 +150,8 @@ class LeanStep {
     const T ed3[3] = {psid_d - psid_x, refd[0] - thd, refd[1] - phd};
     const T dd3[3] = {psid_dd, refdd[0], refdd[1]};
     T tt[3];
-    for (int i = 0; i < 3; ++i) tt[i] = dd3[i] + lambda[3 + i] * ed3[i] + k[3 + i] * sat(ed3[i] + lambda[3 + i] * e3[i], 3 + i);
+    for (int i = 0; i < 3; ++i)
+      tt[i] = dd3[i] + lambda[3 + i] * ed3[i] + k[3 + i] * sat(ed3[i] + lambda[3 + i] * e3[i], 3 + i);
     const T u = m * a[2] / std::max(T(0.5), ct * cp);
     // tau_b = I (T tau~ + Tdot etadot) + w x I w
     const T w[3] = {phd - st * psid_x, ct * sp * psid_x + cp * thd, ct * cp * psid_x - sp * thd};
@@ -143,7 +159,8 @@ class LeanStep {
                      ct * sp * tt[0] + cp * tt[1] - st * sp * thd * psid_x + ct * cp * phd * psid_x - sp * phd * thd,
                      ct * cp * tt[0] - sp * tt[1] - st * cp * thd * psid_x - ct * sp * phd * psid_x - cp * phd * thd};
     const T iw[3] = {inertia[0] * w[0], inertia[1] * w[1], inertia[2] * w[2]};
-    const T tau[3] = {inertia[0] * wd[0] + w[1] * iw[2] - w[2] * iw[1], inertia[1] * wd[1] + w[2] * iw[0] - w[0] * iw[2],
+    const T tau[3] = {inertia[0] * wd[0] + w[1] * iw[2] - w[2] * iw[1],
+                      inertia[1] * wd[1] + w[2] * iw[0] - w[0] * iw[2],
                       inertia[2] * wd[2] + w[0] * iw[1] - w[1] * iw[0]};
     // plain inverse of eqs. (9)-(12), clamped; voltages by eq. (14) with the speed loop
     const T quarter_u = T(0.25) * u, pitch = tau[1] * half_inv_l, roll = tau[0] * half_inv_l, yaw = tau[2] * inv_yaw;

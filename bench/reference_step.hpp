@@ -25,7 +25,12 @@ class ReferenceStep {
 
   ReferenceStep(bool paper, Rotation rotation) : paper_(paper), lagrange_(rotation == Rotation::euler_lagrange) {
     x.setZero();
-    x[0] = 0.9; x[2] = 0.1; x[4] = 1.0; x[8] = 0.02; x[10] = -0.03; x[7] = 0.1;
+    x[0] = 0.9;
+    x[2] = 0.1;
+    x[4] = 1.0;
+    x[8] = 0.02;
+    x[10] = -0.03;
+    x[7] = 0.1;
     for (int i = 0; i < 4; ++i) x[12 + i] = std::sqrt(m * g / (4 * kf));
     lambda << 3, 3, 3, 5, 8, 8;
     k << 2, 2, 2, 4, 16, 16;
@@ -85,7 +90,10 @@ class ReferenceStep {
     const Trig a(th, ph);
     const V3 etad(s[7], s[9], s[11]);
     double F[4], u = 0;
-    for (int i = 0; i < 4; ++i) { F[i] = kf * s[12 + i] * s[12 + i]; u += F[i]; }
+    for (int i = 0; i < 4; ++i) {
+      F[i] = kf * s[12 + i] * s[12 + i];
+      u += F[i];
+    }
     const V3 tau(l * (F[1] - F[3]), l * (F[2] - F[0]),
                  kd * (s[12] * s[12] - s[13] * s[13] + s[14] * s[14] - s[15] * s[15]));
     V3 acc, etadd;
@@ -100,14 +108,15 @@ class ReferenceStep {
       }
     } else {
       const Eigen::Matrix3d R = (Eigen::AngleAxisd(psi, V3::UnitZ()) * Eigen::AngleAxisd(th, V3::UnitY()) *
-                                 Eigen::AngleAxisd(ph, V3::UnitX())).toRotationMatrix();
+                                 Eigen::AngleAxisd(ph, V3::UnitX()))
+                                    .toRotationMatrix();
       const V3 v(s[1], s[3], s[5]);
       acc = (u * R.col(2) - kft.cwiseProduct(v)) / m - V3(0, 0, g);
       const V3 w = T(a) * etad;
       const double omega_r = -s[12] + s[13] - s[14] + s[15];
       const V3 gyro = -jr * omega_r * w.cross(V3::UnitZ());
-      const V3 wdot = inertia.cwiseInverse().cwiseProduct(
-          tau + gyro - w.cross(inertia.cwiseProduct(w)) - kfa.cwiseProduct(w.cwiseProduct(w.cwiseAbs())));
+      const V3 wdot = inertia.cwiseInverse().cwiseProduct(tau + gyro - w.cross(inertia.cwiseProduct(w)) -
+                                                          kfa.cwiseProduct(w.cwiseProduct(w.cwiseAbs())));
       etadd = T(a).inverse() * (wdot - Tdot(a, etad) * etad);
     }
     State d;
@@ -128,7 +137,8 @@ class ReferenceStep {
     const double w = 0.5;
     const V3 pd(std::cos(w * t), std::sin(w * t), 1), vd(-w * std::sin(w * t), w * std::cos(w * t), 0),
         ad(-w * w * std::cos(w * t), -w * w * std::sin(w * t), 0);
-    const double psid = 0.5 * std::sin(0.5 * t), psid_d = 0.25 * std::cos(0.5 * t), psid_dd = -0.125 * std::sin(0.5 * t);
+    const double psid = 0.5 * std::sin(0.5 * t), psid_d = 0.25 * std::cos(0.5 * t),
+                 psid_dd = -0.125 * std::sin(0.5 * t);
     const V3 p(x[0], x[2], x[4]), v(x[1], x[3], x[5]);
     V3 a;
     for (int i = 0; i < 3; ++i) {
@@ -137,13 +147,17 @@ class ReferenceStep {
     }
     a[2] = std::max(a[2] + g, 2.0);
     const double h = std::hypot(a[0], a[1]), hmax = a[2] * std::tan(0.6);
-    if (h > hmax) { a[0] *= hmax / h; a[1] *= hmax / h; }
+    if (h > hmax) {
+      a[0] *= hmax / h;
+      a[1] *= hmax / h;
+    }
     double th_d, ph_d;
     if (paper_) {
       ph_d = std::atan(a[1] / a[2]);
       th_d = std::atan(-a[0] * std::cos(x[10]) / a[2]);  // (a cosine the Trig below computes again)
     } else {
-      const double fw = std::cos(x[6]) * a[0] + std::sin(x[6]) * a[1], lf = -std::sin(x[6]) * a[0] + std::cos(x[6]) * a[1];
+      const double fw = std::cos(x[6]) * a[0] + std::sin(x[6]) * a[1],
+                   lf = -std::sin(x[6]) * a[0] + std::cos(x[6]) * a[1];
       th_d = std::atan(fw / a[2]);
       ph_d = std::atan2(-lf, std::sqrt(fw * fw + a[2] * a[2]));
     }
@@ -152,7 +166,8 @@ class ReferenceStep {
     const double wn = 50, target[2] = {th_d, ph_d};
     double ref[2], refd[2], refdd[2];
     for (int i = 0; i < 2; ++i) {
-      ref[i] = fa[i]; refd[i] = fr[i];
+      ref[i] = fa[i];
+      refd[i] = fr[i];
       refdd[i] = wn * wn * (target[i] - fa[i]) - 2 * wn * fr[i];
       const double off = fa[i] - target[i], mode = fr[i] + wn * off;
       fa[i] = target[i] + (off + mode * dt) * std::exp(-wn * dt);
@@ -160,10 +175,12 @@ class ReferenceStep {
     }
     const V3 etad(x[7], x[9], x[11]);
     double ey = std::remainder(psid - x[6], 2 * M_PI);
-    const double e3[3] = {ey, ref[0] - x[8], ref[1] - x[10]}, ed3[3] = {psid_d - etad[0], refd[0] - etad[1], refd[1] - etad[2]};
+    const double e3[3] = {ey, ref[0] - x[8], ref[1] - x[10]},
+                 ed3[3] = {psid_d - etad[0], refd[0] - etad[1], refd[1] - etad[2]};
     const double dd3[3] = {psid_dd, refdd[0], refdd[1]};
     V3 tt;
-    for (int i = 0; i < 3; ++i) tt[i] = dd3[i] + lambda[3 + i] * ed3[i] + k[3 + i] * sat(ed3[i] + lambda[3 + i] * e3[i], 3 + i);
+    for (int i = 0; i < 3; ++i)
+      tt[i] = dd3[i] + lambda[3 + i] * ed3[i] + k[3 + i] * sat(ed3[i] + lambda[3 + i] * e3[i], 3 + i);
     const Trig at(x[8], x[10]);
     const double u = m * a[2] / std::max(0.5, at.ct * at.cp);
     V3 tau;

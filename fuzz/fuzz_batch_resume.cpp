@@ -15,8 +15,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace quadsmc::sim;
   // the batch of the corpus's files: quad_sim --batch 20 --duration 1 --mc-mass-error 0.1 --seed 4
-  static const std::vector<std::string> args = {"--batch", "20", "--duration", "1", "--mc-mass-error", "0.1",
-                                                "--seed", "4", "--out", "b.csv"};
+  static const std::vector<std::string> args = {"--batch", "20",     "--duration", "1",     "--mc-mass-error",
+                                                "0.1",     "--seed", "4",          "--out", "b.csv"};
   static const SimOptions options = parse_options(args);
   static const std::vector<std::string> header = provenance_header(options, recorded_command(args));
   std::FILE* file = std::tmpfile();

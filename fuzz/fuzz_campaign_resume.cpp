@@ -78,7 +78,8 @@ bool same_as_checked(const std::vector<std::string>& got, const std::vector<std:
     } else if (w.empty() || w[0] == '#' || w.rfind("flight,", 0) == 0) {
       if (got[i] != w) return false;
       if (w.rfind("flight,", 0) == 0) {
-        identity_fields = std::size_t(std::count(w.begin(), w.begin() + std::ptrdiff_t(w.find(",rms_position")), ',')) + 1;
+        identity_fields =
+            std::size_t(std::count(w.begin(), w.begin() + std::ptrdiff_t(w.find(",rms_position")), ',')) + 1;
       }
     } else if (identity_of(got[i], identity_fields) != identity_of(w, identity_fields)) {
       return false;
@@ -104,7 +105,8 @@ const std::vector<std::string>& reference() {  // an uninterrupted run of the sh
     if (::mkdtemp(dir) == nullptr || ::chdir(dir) != 0) std::abort();
     static std::string made = dir;
     std::atexit([] {  // what the target made goes with it
-      for (const char* f : {"small.toml", "whole.csv", "s.csv", "s.csv.partial", "s.csv.partial.writer"}) std::remove(f);
+      for (const char* f : {"small.toml", "whole.csv", "s.csv", "s.csv.partial", "s.csv.partial.writer"})
+        std::remove(f);
       ::rmdir(made.c_str());
     });
     std::ofstream("small.toml") << kCampaign;

@@ -11,9 +11,10 @@
 #include "flight/simulation.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const char* const names[] = {"--traj", "--radius", "--rate", "--climb-rate", "--center", "--step-offset",
-                                      "--step-time", "--waypoints", "--segment-time", "--yaw", "--yaw0",
-                                      "--yaw-rate", "--yaw-amplitude", "--yaw-frequency", "--duration"};
+  static const char* const names[] = {"--traj",          "--radius",        "--rate",      "--climb-rate",
+                                      "--center",        "--step-offset",   "--step-time", "--waypoints",
+                                      "--segment-time",  "--yaw",           "--yaw0",      "--yaw-rate",
+                                      "--yaw-amplitude", "--yaw-frequency", "--duration"};
   // input: (name index byte, value bytes up to NUL)*
   std::vector<std::string> args;
   std::size_t i = 0;

@@ -17,7 +17,8 @@ float touch_everything(const BodyState<float>& s, const Setpoint<float>& sp) {
   const auto a = AttitudeTrig<float>::from(s[StateIndex::theta], s[StateIndex::phi]);
   const Matrix3<float> r = rotation_matrix(s[StateIndex::psi], a);
   const OutputBounds<float> bounds = OutputBounds<float>::from(v, ctl.config().limits);
-  const ConvertedState<float> from_ned = from_estimator(to_estimator(s, FrameConvention::ned_frd), FrameConvention::ned_frd);
+  const ConvertedState<float> from_ned =
+      from_estimator(to_estimator(s, FrameConvention::ned_frd), FrameConvention::ned_frd);
   return m.wrench.thrust + r.sum() + wrap_pi(o.theta_ref) + float(bounds.violations(o)) + from_ned.state.sum() +
          switching(SwitchingFunction::tanh, o.surface[0], 0.1f) + steady_state_voltage(v.rotor, 200.0f) +
          rotor_acceleration(v.rotor, 200.0f, 7.0f) + (validate(v) == nullptr ? 0.0f : 1.0f);
@@ -30,10 +31,11 @@ template <class Scalar>
 constexpr bool update_is_noexcept() {
   using namespace quadsmc;
   return noexcept(std::declval<SlidingModeController<Scalar>&>().update(
-             std::declval<ControlOutput<Scalar>&>(), std::declval<const BodyState<Scalar>&>(),
-             std::declval<const Setpoint<Scalar>&>(), Scalar(0), nullptr)) &&
-         noexcept(std::declval<SlidingModeController<Scalar>&>().update(
-             std::declval<const BodyState<Scalar>&>(), std::declval<const Setpoint<Scalar>&>(), Scalar(0), nullptr));
+      std::declval<ControlOutput<Scalar>&>(), std::declval<const BodyState<Scalar>&>(),
+      std::declval<const Setpoint<Scalar>&>(), Scalar(0),
+      nullptr))&& noexcept(std::declval<SlidingModeController<Scalar>&>()
+                               .update(std::declval<const BodyState<Scalar>&>(),
+                                       std::declval<const Setpoint<Scalar>&>(), Scalar(0), nullptr));
 }
 static_assert(update_is_noexcept<float>() && update_is_noexcept<double>(), "SlidingModeController::update is noexcept");
 }  // namespace quadsmc_float_core

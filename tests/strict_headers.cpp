@@ -19,8 +19,9 @@ Scalar fly_one_second() {
   spec.initial_state = hover_state(config.vehicle, Vector3<Scalar>::Zero());
   const auto r = simulate_closed_loop(spec, plant, ctl, ref, PerfectMeasurement<Scalar>{},
                                       [](const Tick<Scalar>& tick) { return all_finite(tick.state); });
-  const Matrix3<Scalar> c = coriolis_matrix(AttitudeTrig<Scalar>::from(Scalar(0.1), Scalar(0.2)), config.vehicle.inertia,
-                                            Vector3<Scalar>(Scalar(0.3), Scalar(0.1), Scalar(-0.2)));
+  const Matrix3<Scalar> c =
+      coriolis_matrix(AttitudeTrig<Scalar>::from(Scalar(0.1), Scalar(0.2)), config.vehicle.inertia,
+                      Vector3<Scalar>(Scalar(0.3), Scalar(0.1), Scalar(-0.2)));
   return r.final_state.sum() + c.sum();
 }
 template float fly_one_second<float>();

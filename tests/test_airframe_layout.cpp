@@ -123,7 +123,8 @@ TEST_CASE("An airframe layout beyond the named ones is refused", "[airframe]") {
   CHECK(std::string(e).find("airframe.layout") != std::string::npos);
 }
 
-TEST_CASE("The output invariants' torque bounds are what the layout's rotors can give: sqrt(2) l F_max on X", "[airframe][invariants]") {
+TEST_CASE("The output invariants' torque bounds are what the layout's rotors can give: sqrt(2) l F_max on X",
+          "[airframe][invariants]") {
   for (const bool x_layout : {false, true}) {
     const VehicleParams<double> v = x_layout ? presets::crazyflie<double>() : presets::paper<double>();
     const double force_max = max_rotor_force(v.rotor), l = v.arm_length;

@@ -60,7 +60,8 @@ CircleFlight fly_circle(const VehicleParams<double>& v, double control_rate, dou
     if (t.time > 5 && t.control_tick) {
       sum += (t.setpoint.position - position(t.state)).squaredNorm();
       ++samples;
-      f.max_tilt = std::max(f.max_tilt, std::acos(std::cos(t.state[StateIndex::theta]) * std::cos(t.state[StateIndex::phi])));
+      f.max_tilt =
+          std::max(f.max_tilt, std::acos(std::cos(t.state[StateIndex::theta]) * std::cos(t.state[StateIndex::phi])));
       if (t.control.status & status_mixer_saturated_mask) f.saturated_time += 1.0 / control_rate;
       f.status |= t.control.status;
     }
@@ -92,8 +93,9 @@ TEST_CASE("The allocation inverts the wrench on the plus, X and a given airframe
   VehicleParams<double> skewed = plus_as_custom(presets::paper<double>());
   skewed.airframe.rotor_x = Vector4<double>(0.21, 0.02, -0.19, -0.01);  // a bent frame
   skewed.airframe.thrust_scale = Vector4<double>(1.0, 0.97, 1.02, 1.0);
-  for (const VehicleParams<double>& v : {presets::paper<double>(), with_layout(presets::paper<double>(), AirframeLayout::x),
-                                         presets::crazyflie<double>(), presets::hummingbird<double>(), skewed}) {
+  for (const VehicleParams<double>& v :
+       {presets::paper<double>(), with_layout(presets::paper<double>(), AirframeLayout::x),
+        presets::crazyflie<double>(), presets::hummingbird<double>(), skewed}) {
     REQUIRE(validate(v) == nullptr);
     const MixerConstants<double> c = MixerConstants<double>::from(v);
     const double hover = v.mass * v.gravity;
@@ -118,7 +120,8 @@ TEST_CASE("On the plus layout the generic allocation equals the paper's closed f
     // requests inside and well beyond the rotors' range, so that every priority acts
     const double thrust = random.uniform(-2, 30);
     const Vector3<double> torque(random.uniform(-1.5, 1.5) * closed.roll_pitch_max,
-                                 random.uniform(-1.5, 1.5) * closed.roll_pitch_max, random.uniform(-2, 2) * closed.yaw_max);
+                                 random.uniform(-1.5, 1.5) * closed.roll_pitch_max,
+                                 random.uniform(-2, 2) * closed.yaw_max);
     const MixerOutput<double> a = allocate(closed, thrust, torque), b = allocate(generic, thrust, torque);
     saturated += a.saturation != mixer_ok;
     CHECK(a.saturation == b.saturation);
@@ -182,7 +185,7 @@ TEST_CASE("A vehicle that cannot hover or whose rotors are nearly collinear is r
   // one rotor too weak for its share of a level hover, though the four together lift the vehicle
   cf = presets::crazyflie<double>();
   const double lift_ratio = 4 * max_rotor_force(cf.rotor) / (cf.mass * cf.gravity);  // about 2
-  cf.airframe.thrust_scale[0] = cf.airframe.drag_scale[0] = 0.9 / lift_ratio;  // a smaller propeller
+  cf.airframe.thrust_scale[0] = cf.airframe.drag_scale[0] = 0.9 / lift_ratio;        // a smaller propeller
   REQUIRE(cf.airframe.thrust_scale.sum() * max_rotor_force(cf.rotor) > cf.mass * cf.gravity);
   REQUIRE(validate(cf) != nullptr);
   CHECK(std::string(validate(cf)).find("cannot give its share of a level hover") != std::string::npos);
@@ -300,7 +303,8 @@ TEST_CASE("Rotor drag and inflow match their closed forms", "[aerodynamics]") {
     const Plant<double> plant(pc);
     PlantState<double> x = hover_state(v, Vector3<double>(0, 0, 1));
     x[StateIndex::z_dot] = 1.5;
-    CHECK(plant.derivative(x, cmd)[StateIndex::z_dot] == Approx((thrust - 4 * cz * w * 1.5) / m - v.gravity).epsilon(1e-12));
+    CHECK(plant.derivative(x, cmd)[StateIndex::z_dot] ==
+          Approx((thrust - 4 * cz * w * 1.5) / m - v.gravity).epsilon(1e-12));
   }
   SECTION("pure roll rate: inflow damps it by c_z w p sum y_i^2, the H-forces by 4 c_h w p h^2") {
     const Plant<double> plant(pc);
@@ -412,10 +416,10 @@ TEST_CASE("Designed gains recover from a tilt and offsets, and fly a 1 m step", 
       };
       const auto r = simulate_closed_loop(loop, plant, controller, ref, PerfectMeasurement<double>{}, observe);
       const Vector3<double> error = ref(8.0).position - position(r.final_state);
-      INFO((step ? "step" : "recovery") << " of the " << v.mass << " kg preset: final error " << error.norm() << " m, max tilt "
-                                        << max_tilt);
+      INFO((step ? "step" : "recovery") << " of the " << v.mass << " kg preset: final error " << error.norm()
+                                        << " m, max tilt " << max_tilt);
       CHECK(error.norm() < 2e-3);  // measured 0.6 mm after the step, 0.02 mm after the recovery
-      CHECK(max_tilt < 0.9);  // |phi| + |theta|, measured 0.66 rad in the step
+      CHECK(max_tilt < 0.9);       // |phi| + |theta|, measured 0.66 rad in the step
     }
   }
 }
@@ -443,11 +447,12 @@ TEST_CASE("Every preset flies a hover with its default configuration", "[presets
     PlantModel model;
     RotorModel rotors;
   };
-  for (const Case& k : {Case{presets::paper<double>(), presets::paper_config<double>(), PlantModel::paper, RotorModel::dc_motor},
-                        Case{presets::crazyflie<double>(), presets::crazyflie_config<double>(), PlantModel::rigid_body,
-                             RotorModel::first_order},
-                        Case{presets::hummingbird<double>(), presets::hummingbird_config<double>(), PlantModel::rigid_body,
-                             RotorModel::first_order}}) {
+  for (const Case& k :
+       {Case{presets::paper<double>(), presets::paper_config<double>(), PlantModel::paper, RotorModel::dc_motor},
+        Case{presets::crazyflie<double>(), presets::crazyflie_config<double>(), PlantModel::rigid_body,
+             RotorModel::first_order},
+        Case{presets::hummingbird<double>(), presets::hummingbird_config<double>(), PlantModel::rigid_body,
+             RotorModel::first_order}}) {
     PlantConfig<double> pc;
     pc.vehicle = k.vehicle;
     pc.model = k.model;

@@ -70,7 +70,7 @@ TEST_CASE("benchmark lean step: the same flight as the reference step", "[bench]
         gap_float = std::max(gap_float, std::abs(double(lean_float.x[i]) - reference.x[i]));
       }
     }
-    CHECK(gap < 1e-12);         // measured 0 to 4e-15, depending on the compiler's flags
-    CHECK(gap_float < 1e-4);    // float's round-off over 20 s: measured 3.2e-5
+    CHECK(gap < 1e-12);       // measured 0 to 4e-15, depending on the compiler's flags
+    CHECK(gap_float < 1e-4);  // float's round-off over 20 s: measured 3.2e-5
   }
 }

@@ -12,10 +12,10 @@ using namespace quadsmc;
 namespace {
 
 struct Flight {
-  double rms_position = 0;  // m, over t > 5 s
-  double max_position = 0;  // m, over t > 5 s
-  double rms_yaw = 0;       // rad, over t > 5 s
-  std::uint32_t status = 0; // union of the controller's status over the flight
+  double rms_position = 0;   // m, over t > 5 s
+  double max_position = 0;   // m, over t > 5 s
+  double rms_yaw = 0;        // rad, over t > 5 s
+  std::uint32_t status = 0;  // union of the controller's status over the flight
   PlantState<double> final_state;
   bool finite = true;
 };
@@ -70,13 +70,13 @@ Flight fly(const FlightSetup& setup) {
   spec.initial_state = hover_state(config.vehicle, Vector3<double>::Zero());
   Flight f;
   ErrorStats stats;
-  const auto result = simulate_closed_loop(spec, plant, ctl, ref, PerfectMeasurement<double>{},
-                                           [&](const Tick<double>& tick) {
-                                             f.status |= tick.control.status;
-                                             stats.add(tick.time, tick.setpoint, tick.state);
-                                             f.finite = f.finite && all_finite(tick.state);
-                                             return f.finite;
-                                           });
+  const auto result =
+      simulate_closed_loop(spec, plant, ctl, ref, PerfectMeasurement<double>{}, [&](const Tick<double>& tick) {
+        f.status |= tick.control.status;
+        stats.add(tick.time, tick.setpoint, tick.state);
+        f.finite = f.finite && all_finite(tick.state);
+        return f.finite;
+      });
   REQUIRE(result.steps_done == 20000);
   stats.write(f);
   f.final_state = result.final_state;
@@ -143,10 +143,9 @@ TEST_CASE("A float controller flies the double plant as firmware would", "[close
   REQUIRE(make_loop_config(0.0, 1e-3, 1e-3, 20.0, spec.loop) == LoopConfigError::none);
   spec.initial_state = hover_state(config.vehicle, Vector3<double>::Zero());
   ErrorStats stats;
-  const auto result = simulate_closed_loop(spec, plant, ctl, ref, PerfectMeasurement<double>{},
-                                           [&](const Tick<double, float>& tick) {
-                                             stats.add(tick.time, tick.setpoint, tick.state);
-                                           });
+  const auto result =
+      simulate_closed_loop(spec, plant, ctl, ref, PerfectMeasurement<double>{},
+                           [&](const Tick<double, float>& tick) { stats.add(tick.time, tick.setpoint, tick.state); });
   REQUIRE(result.steps_done == 20000);
   Flight f;
   stats.write(f);
@@ -175,9 +174,13 @@ double fly_printed(bool printed_switching_sign, bool printed_pitch_sign) {
       const double s = edot + g.lambda[c] * e;
       return accel + g.lambda[c] * edot + switching_sign * g.k[c] * clamp(s / g.boundary_layer[c], -1.0, 1.0);
     };
-    const double ux = law(0, sp.position[0] - x[StateIndex::x], sp.velocity[0] - x[StateIndex::x_dot], sp.acceleration[0]);
-    const double uy = law(1, sp.position[1] - x[StateIndex::y], sp.velocity[1] - x[StateIndex::y_dot], sp.acceleration[1]);
-    const double uz = law(2, sp.position[2] - x[StateIndex::z], sp.velocity[2] - x[StateIndex::z_dot], sp.acceleration[2]) + v.gravity;
+    const double ux =
+        law(0, sp.position[0] - x[StateIndex::x], sp.velocity[0] - x[StateIndex::x_dot], sp.acceleration[0]);
+    const double uy =
+        law(1, sp.position[1] - x[StateIndex::y], sp.velocity[1] - x[StateIndex::y_dot], sp.acceleration[1]);
+    const double uz =
+        law(2, sp.position[2] - x[StateIndex::z], sp.velocity[2] - x[StateIndex::z_dot], sp.acceleration[2]) +
+        v.gravity;
     const double phi_d = std::atan(uy / uz);
     const double theta_d = pitch_sign * std::atan(ux * std::cos(x[StateIndex::phi]) / uz);
     const Vector3<double> angular(law(3, -x[StateIndex::psi], -x[StateIndex::psi_dot], 0),
@@ -201,12 +204,13 @@ double fly_printed(bool printed_switching_sign, bool printed_pitch_sign) {
 
 }  // namespace
 
-TEST_CASE("The paper's printed signs diverge while the corrected ones of docs/model.md track", "[closed-loop][errata]") {
+TEST_CASE("The paper's printed signs diverge while the corrected ones of docs/model.md track",
+          "[closed-loop][errata]") {
   const double corrected = fly_printed(false, false);
   const double printed_switching = fly_printed(true, false);
   const double printed_pitch = fly_printed(false, true);
   INFO("max position error after 10 s: corrected " << corrected << " m, printed switching sign " << printed_switching
-                                        << " m, printed eq. (34) " << printed_pitch << " m");
+                                                   << " m, printed eq. (34) " << printed_pitch << " m");
   CHECK(corrected < 4e-3);  // measured 1.9 mm
   CHECK(printed_switching > 10);
   CHECK(printed_pitch > 10);

@@ -22,8 +22,9 @@ TEST_CASE("The command filter follows the analytic step response of a critically
   for (int k = 1; k <= 500; ++k) {
     filter.update(one, dt, true, out);  // outputs the state at t = (k - 1) dt
     const double t = double(k - 1) * dt, e = std::exp(-wn * t);
-    worst = std::max({worst, std::abs(out[0].angle - (1 - (1 + wn * t) * e)), std::abs(out[0].rate - wn * wn * t * e) / wn,
-                      std::abs(out[0].accel - wn * wn * (1 - wn * t) * e) / (wn * wn)});
+    worst =
+        std::max({worst, std::abs(out[0].angle - (1 - (1 + wn * t) * e)), std::abs(out[0].rate - wn * wn * t * e) / wn,
+                  std::abs(out[0].accel - wn * wn * (1 - wn * t) * e) / (wn * wn)});
   }
   INFO("worst error, scaled by wn^n: " << worst);
   CHECK(worst < 1e-12);

@@ -35,8 +35,8 @@ std::vector<double> outside(const Range& r) {
 }
 
 template <class Params>
-void check_field(const Params& valid, const Range& range, const char* field, const std::function<void(Params&, double)>& set,
-                 const char* (*check)(const Params&)) {
+void check_field(const Params& valid, const Range& range, const char* field,
+                 const std::function<void(Params&, double)>& set, const char* (*check)(const Params&)) {
   for (double bad : outside(range)) {
     Params p = valid;
     set(p, bad);
@@ -61,22 +61,42 @@ TEST_CASE("Every controller range is refused outside and stated in validate()'s 
   const C valid = presets::paper_config<double>();
   const auto v = [](const C& c) { return validate(c); };
   const char* (*check)(const C&) = v;
-  check_field<C>(valid, ranges::lambda, "gains.lambda", [](C& c, double x) { c.gains.lambda[2] = x; }, check);
-  check_field<C>(valid, ranges::switching_gain, "gains.k", [](C& c, double x) { c.gains.k[4] = x; }, check);
-  check_field<C>(valid, ranges::boundary_layer, "gains.boundary_layer", [](C& c, double x) { c.gains.boundary_layer[0] = x; }, check);
-  check_field<C>(valid, ranges::integral_gain, "gains.integral_gain", [](C& c, double x) { c.gains.integral_gain[5] = x; }, check);
-  check_field<C>(valid, ranges::command_filter_frequency, "gains.command_filter_frequency",
-                 [](C& c, double x) { c.gains.command_filter_frequency = x; }, check);
-  check_field<C>(valid, ranges::rotor_speed_gain, "gains.rotor_speed_gain", [](C& c, double x) { c.gains.rotor_speed_gain = x; }, check);
-  check_field<C>(valid, ranges::max_tilt, "limits.max_tilt", [](C& c, double x) { c.limits.max_tilt = x; }, check);
-  check_field<C>(valid, ranges::min_vertical_accel, "limits.min_vertical_accel", [](C& c, double x) { c.limits.min_vertical_accel = x; }, check);
-  check_field<C>(valid, ranges::min_thrust_cosine, "limits.min_thrust_cosine", [](C& c, double x) { c.limits.min_thrust_cosine = x; }, check);
-  check_field<C>(valid, ranges::max_dt, "limits.max_dt", [](C& c, double x) { c.limits.max_dt = x; }, check);
-  check_field<C>(valid, ranges::max_integral_accel, "limits.max_integral_accel", [](C& c, double x) { c.limits.max_integral_accel = x; }, check);
-  check_field<C>(valid, ranges::max_position, "limits.max_position", [](C& c, double x) { c.limits.max_position = x; }, check);
-  check_field<C>(valid, ranges::max_speed, "limits.max_speed", [](C& c, double x) { c.limits.max_speed = x; }, check);
-  check_field<C>(valid, ranges::max_angle, "limits.max_angle", [](C& c, double x) { c.limits.max_angle = x; }, check);
-  check_field<C>(valid, ranges::max_rate, "limits.max_rate", [](C& c, double x) { c.limits.max_rate = x; }, check);
+  check_field<C>(
+      valid, ranges::lambda, "gains.lambda", [](C& c, double x) { c.gains.lambda[2] = x; }, check);
+  check_field<C>(
+      valid, ranges::switching_gain, "gains.k", [](C& c, double x) { c.gains.k[4] = x; }, check);
+  check_field<C>(
+      valid, ranges::boundary_layer, "gains.boundary_layer", [](C& c, double x) { c.gains.boundary_layer[0] = x; },
+      check);
+  check_field<C>(
+      valid, ranges::integral_gain, "gains.integral_gain", [](C& c, double x) { c.gains.integral_gain[5] = x; }, check);
+  check_field<C>(
+      valid, ranges::command_filter_frequency, "gains.command_filter_frequency",
+      [](C& c, double x) { c.gains.command_filter_frequency = x; }, check);
+  check_field<C>(
+      valid, ranges::rotor_speed_gain, "gains.rotor_speed_gain", [](C& c, double x) { c.gains.rotor_speed_gain = x; },
+      check);
+  check_field<C>(
+      valid, ranges::max_tilt, "limits.max_tilt", [](C& c, double x) { c.limits.max_tilt = x; }, check);
+  check_field<C>(
+      valid, ranges::min_vertical_accel, "limits.min_vertical_accel",
+      [](C& c, double x) { c.limits.min_vertical_accel = x; }, check);
+  check_field<C>(
+      valid, ranges::min_thrust_cosine, "limits.min_thrust_cosine",
+      [](C& c, double x) { c.limits.min_thrust_cosine = x; }, check);
+  check_field<C>(
+      valid, ranges::max_dt, "limits.max_dt", [](C& c, double x) { c.limits.max_dt = x; }, check);
+  check_field<C>(
+      valid, ranges::max_integral_accel, "limits.max_integral_accel",
+      [](C& c, double x) { c.limits.max_integral_accel = x; }, check);
+  check_field<C>(
+      valid, ranges::max_position, "limits.max_position", [](C& c, double x) { c.limits.max_position = x; }, check);
+  check_field<C>(
+      valid, ranges::max_speed, "limits.max_speed", [](C& c, double x) { c.limits.max_speed = x; }, check);
+  check_field<C>(
+      valid, ranges::max_angle, "limits.max_angle", [](C& c, double x) { c.limits.max_angle = x; }, check);
+  check_field<C>(
+      valid, ranges::max_rate, "limits.max_rate", [](C& c, double x) { c.limits.max_rate = x; }, check);
 }
 
 TEST_CASE("Every vehicle and rotor range is refused outside and stated in validate()'s message", "[config]") {
@@ -84,20 +104,36 @@ TEST_CASE("Every vehicle and rotor range is refused outside and stated in valida
   const V valid = presets::paper<double>();
   const auto v = [](const V& p) { return validate(p); };
   const char* (*check)(const V&) = v;
-  check_field<V>(valid, ranges::mass, "mass", [](V& p, double x) { p.mass = x; }, check);
-  check_field<V>(valid, ranges::arm_length, "arm_length", [](V& p, double x) { p.arm_length = x; }, check);
-  check_field<V>(valid, ranges::gravity, "gravity", [](V& p, double x) { p.gravity = x; }, check);
-  check_field<V>(valid, ranges::inertia, "inertia", [](V& p, double x) { p.inertia.setConstant(x); }, check);
-  check_field<V>(valid, ranges::rotational_friction, "rotational_friction", [](V& p, double x) { p.rotational_friction[1] = x; }, check);
-  check_field<V>(valid, ranges::translational_drag, "translational_drag", [](V& p, double x) { p.translational_drag[2] = x; }, check);
-  check_field<V>(valid, ranges::thrust_coeff, "rotor.thrust_coeff", [](V& p, double x) { p.rotor.thrust_coeff = x; }, check);
-  check_field<V>(valid, ranges::drag_coeff, "rotor.drag_coeff", [](V& p, double x) { p.rotor.drag_coeff = x; }, check);
-  check_field<V>(valid, ranges::rotor_inertia, "rotor.rotor_inertia", [](V& p, double x) { p.rotor.rotor_inertia = x; }, check);
+  check_field<V>(
+      valid, ranges::mass, "mass", [](V& p, double x) { p.mass = x; }, check);
+  check_field<V>(
+      valid, ranges::arm_length, "arm_length", [](V& p, double x) { p.arm_length = x; }, check);
+  check_field<V>(
+      valid, ranges::gravity, "gravity", [](V& p, double x) { p.gravity = x; }, check);
+  check_field<V>(
+      valid, ranges::inertia, "inertia", [](V& p, double x) { p.inertia.setConstant(x); }, check);
+  check_field<V>(
+      valid, ranges::rotational_friction, "rotational_friction", [](V& p, double x) { p.rotational_friction[1] = x; },
+      check);
+  check_field<V>(
+      valid, ranges::translational_drag, "translational_drag", [](V& p, double x) { p.translational_drag[2] = x; },
+      check);
+  check_field<V>(
+      valid, ranges::thrust_coeff, "rotor.thrust_coeff", [](V& p, double x) { p.rotor.thrust_coeff = x; }, check);
+  check_field<V>(
+      valid, ranges::drag_coeff, "rotor.drag_coeff", [](V& p, double x) { p.rotor.drag_coeff = x; }, check);
+  check_field<V>(
+      valid, ranges::rotor_inertia, "rotor.rotor_inertia", [](V& p, double x) { p.rotor.rotor_inertia = x; }, check);
   // a DC motor's drive must be > 0; the ranges admit 0, the value of rotors without one
   const Range dc_drive_gain{0, ranges::motor_gain.hi, true, false}, dc_supply{0, ranges::voltage_max.hi, true, false};
-  check_field<V>(valid, dc_drive_gain, "rotor.motor_gain", [](V& p, double x) { p.rotor.motor_gain = x; }, check);
-  check_field<V>(valid, ranges::friction_const, "rotor.friction_const", [](V& p, double x) { p.rotor.friction_const = x; }, check);
-  check_field<V>(valid, ranges::friction_lin, "rotor.friction_lin", [](V& p, double x) { p.rotor.friction_lin = x; }, check);
-  check_field<V>(valid, ranges::friction_quad, "rotor.friction_quad", [](V& p, double x) { p.rotor.friction_quad = x; }, check);
-  check_field<V>(valid, dc_supply, "rotor.voltage_max", [](V& p, double x) { p.rotor.voltage_max = x; }, check);
+  check_field<V>(
+      valid, dc_drive_gain, "rotor.motor_gain", [](V& p, double x) { p.rotor.motor_gain = x; }, check);
+  check_field<V>(
+      valid, ranges::friction_const, "rotor.friction_const", [](V& p, double x) { p.rotor.friction_const = x; }, check);
+  check_field<V>(
+      valid, ranges::friction_lin, "rotor.friction_lin", [](V& p, double x) { p.rotor.friction_lin = x; }, check);
+  check_field<V>(
+      valid, ranges::friction_quad, "rotor.friction_quad", [](V& p, double x) { p.rotor.friction_quad = x; }, check);
+  check_field<V>(
+      valid, dc_supply, "rotor.voltage_max", [](V& p, double x) { p.rotor.voltage_max = x; }, check);
 }

@@ -84,7 +84,8 @@ struct Harness {
     const double max_force = vehicle.rotor.thrust_coeff * vehicle.rotor.speed_max * vehicle.rotor.speed_max;
     for (int m = 0; m < 4; ++m) {
       double force = double(w.thrust_N) / 4.0 + signs[m][0] * double(w.torque_Nm[0]) / (4.0 * arm) +
-                     signs[m][1] * double(w.torque_Nm[1]) / (4.0 * arm) + signs[m][2] * double(w.torque_Nm[2]) / (4.0 * c);
+                     signs[m][1] * double(w.torque_Nm[1]) / (4.0 * arm) +
+                     signs[m][2] * double(w.torque_Nm[2]) / (4.0 * c);
       force = std::min(std::max(force, 0.0), max_force);
       command.rotor_speed[m] = std::sqrt(force / vehicle.rotor.thrust_coeff);
     }
@@ -93,8 +94,8 @@ struct Harness {
   // One stabilizer tick: the controller at every second one, then 1 ms of physics.
   void step(const cf_setpoint_view& setpoint) {
     if (tick % 2 == 0) {
-      const EstimatorState<double> e = to_estimator(BodyState<double>(x.head<StateIndex::body_size>()),
-                                                    FrameConvention::enu_flu);
+      const EstimatorState<double> e =
+          to_estimator(BodyState<double>(x.head<StateIndex::body_size>()), FrameConvention::enu_flu);
       const float p[3] = {float(e.position_W[0]), float(e.position_W[1]), float(e.position_W[2])};
       const float v[3] = {float(e.velocity_W[0]), float(e.velocity_W[1]), float(e.velocity_W[2])};
       const float q[4] = {float(e.q_WB.x), float(e.q_WB.y), float(e.q_WB.z), float(e.q_WB.w)};
@@ -249,7 +250,7 @@ TEST_CASE("Every setpoint mode is flown or refused with its reason, and in fligh
   long combinations = 0;
   for (int code = 0; code < 4 * 4 * 4 * 4 * 4 * 4 * 4; ++code) {
     int mode[7], rest = code;  // x, y, z, roll, pitch, yaw, quat; 3 is no stab_mode_t
-    for (int &m : mode) {
+    for (int& m : mode) {
       m = rest % 4;
       rest /= 4;
     }
@@ -270,7 +271,7 @@ TEST_CASE("Every setpoint mode is flown or refused with its reason, and in fligh
         const bool xy_flown = (mode[0] == 1 || mode[0] == 2) && (mode[1] == 1 || mode[1] == 2);
         const bool stop = mode[2] == CF_MODE_DISABLE && thrust < 1.0f;
         INFO("modes x y z roll pitch yaw quat " << mode[0] << mode[1] << mode[2] << mode[3] << mode[4] << mode[5]
-                                                  << mode[6] << ", thrust " << thrust << ", flying " << flying);
+                                                << mode[6] << ", thrust " << thrust << ", flying " << flying);
         REQUIRE(result == ((stop || (!z_flown && !flying)) ? CF_SETPOINT_OFF : CF_SETPOINT_FLY));
         // what is refused, and why
         bool unknown = false;

@@ -44,7 +44,8 @@ cf_setpoint_view hover_view() {
 
 }  // namespace
 
-TEST_CASE("A Crazyflie attitude reads as the same ZYX angles through the quaternion and the legacy attitude", "[crazyflie]") {
+TEST_CASE("A Crazyflie attitude reads as the same ZYX angles through the quaternion and the legacy attitude",
+          "[crazyflie]") {
   const float yaw = 30 * kDeg, pitch = 20 * kDeg, roll = -10 * kDeg;  // pitch > 0: nose down in FLU
   const quadsmc_state_f s = state_at(yaw, pitch, roll);
   quadsmc::EstimatorState<float> e;
@@ -107,7 +108,7 @@ TEST_CASE("Crazyflie setpoints become quadsmc's by their modes", "[crazyflie]") 
     for (int k = 0; k < 500; ++k) REQUIRE(cf_setpoint_to_quadsmc(&v, &s, 0.002f, &memory, &out) == CF_SETPOINT_FLY);
     CHECK(out.velocity[0] == Approx(0.0f).margin(1e-6));
     CHECK(out.velocity[1] == Approx(1.0f));
-    CHECK(out.position[0] == Approx(0.5f).margin(1e-5));   // held where it took off
+    CHECK(out.position[0] == Approx(0.5f).margin(1e-5));            // held where it took off
     CHECK(out.position[1] == Approx(-0.25f + 1.0f).epsilon(1e-5));  // 1 s at 1 m/s
     CHECK(out.position[2] == Approx(1.0f).margin(0));
   }
@@ -119,7 +120,7 @@ TEST_CASE("Crazyflie setpoints become quadsmc's by their modes", "[crazyflie]") 
     CHECK(out.yaw_rate == Approx(90 * kDeg));
     CHECK(out.yaw == Approx(135 * kDeg).epsilon(1e-4));
     for (int k = 0; k < 1000; ++k) cf_setpoint_to_quadsmc(&v, &s, 0.002f, &memory, &out);  // 2 s more: 315 deg
-    CHECK(out.yaw == Approx(-45 * kDeg).margin(1e-3));  // kept in (-pi, pi]
+    CHECK(out.yaw == Approx(-45 * kDeg).margin(1e-3));                                     // kept in (-pi, pi]
   }
   SECTION("quaternion yaw mode") {
     cf_setpoint_view v = hover_view();

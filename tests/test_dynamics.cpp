@@ -25,7 +25,8 @@ Matrix3<double> model_md_coriolis(double theta, double phi, const Vector3<double
   Matrix3<double> c;
   c(0, 0) = -(phid * sp * ct + thetad * st * cp) * cp * ct;
   c(0, 1) = -(4 * phid * cp * cp * ct + 4 * psid * st * cp * cp * ct - thetad * std::cos(2 * phi - theta) +
-              thetad * std::cos(2 * phi + theta)) / 4;
+              thetad * std::cos(2 * phi + theta)) /
+            4;
   c(0, 2) = -(psid * sp * ct + thetad * cp) * cp * ct;
   c(1, 0) = -(phid * cp * cp - phid - psid * st * cp * cp) * ct;
   c(1, 1) = phid * std::sin(2 * phi) / 2;
@@ -61,7 +62,8 @@ TEMPLATE_TEST_CASE("Euler-Lagrange rotation equals Newton-Euler at random states
   CHECK(worst <= double(Tol<Scalar>::relative) * (std::is_same<Scalar, float>::value ? 50 : 1));
 }
 
-TEST_CASE("C from the Christoffel symbols equals the closed form of docs/model.md for Iyy = Ixx, Izz = 2 Ixx", "[model]") {
+TEST_CASE("C from the Christoffel symbols equals the closed form of docs/model.md for Iyy = Ixx, Izz = 2 Ixx",
+          "[model]") {
   Rng rng(7);
   const double ixx = 0.0218;
   const Vector3<double> inertia(ixx, ixx, 2 * ixx);
@@ -116,9 +118,10 @@ TEMPLATE_TEST_CASE("Hover with the DC rotors at the hover voltage is a fixed poi
     const PlantState<Scalar> d = plant_derivative(c, x, cmd);
     INFO("model " << int(model) << ", derivative " << d.transpose());
     // accelerations relative to g, rotor acceleration relative to b V
-    CHECK(double(d.template head<StateIndex::body_size>().norm()) <= double(Tol<Scalar>::relative) * 10 * double(c.vehicle.gravity));
-    CHECK(double(d.template tail<4>().norm()) <= double(Tol<Scalar>::relative) * 10 *
-                                                      double(c.vehicle.rotor.motor_gain * cmd.voltage[0]));
+    CHECK(double(d.template head<StateIndex::body_size>().norm()) <=
+          double(Tol<Scalar>::relative) * 10 * double(c.vehicle.gravity));
+    CHECK(double(d.template tail<4>().norm()) <=
+          double(Tol<Scalar>::relative) * 10 * double(c.vehicle.rotor.motor_gain * cmd.voltage[0]));
     // the hover voltage is docs/model.md's ~7.0 V, the speed ~206.7 rad/s
     CHECK(double(cmd.voltage[0]) == Approx(7.0).margin(0.05));
     CHECK(double(speed) == Approx(206.7).margin(0.1));
@@ -144,7 +147,9 @@ TEMPLATE_TEST_CASE("Free fall with the rotors off matches the analytic parabola"
     REQUIRE(make_loop_config(Scalar(0), Scalar(0.01), Scalar(0.01), Scalar(2), loop) == LoopConfigError::none);
     const auto result = run_fixed_step(
         loop, x0, [](std::int64_t, Scalar, const PlantState<Scalar>&) { return ActuatorCommand<Scalar>{}; },
-        [&](Scalar, const PlantState<Scalar>& x, const ActuatorCommand<Scalar>& u) { return plant_derivative(c, x, u); },
+        [&](Scalar, const PlantState<Scalar>& x, const ActuatorCommand<Scalar>& u) {
+          return plant_derivative(c, x, u);
+        },
         [](std::int64_t, Scalar, const PlantState<Scalar>&, const ActuatorCommand<Scalar>&) { return true; },
         [](const PlantState<Scalar>& x) { return project_plant_state(x); });
     REQUIRE(result.steps_done == 200);

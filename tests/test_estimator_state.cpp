@@ -38,11 +38,12 @@ TEMPLATE_TEST_CASE("A controller state survives the round trip through either co
       s[StateIndex::psi] = wrap_pi(s[StateIndex::psi]);
       s[StateIndex::phi] = wrap_pi(s[StateIndex::phi]);
       const EstimatorState<Scalar> e = to_estimator(s, c);
-      const Scalar norm = std::sqrt(e.q_WB.w * e.q_WB.w + e.q_WB.x * e.q_WB.x + e.q_WB.y * e.q_WB.y + e.q_WB.z * e.q_WB.z);
+      const Scalar norm =
+          std::sqrt(e.q_WB.w * e.q_WB.w + e.q_WB.x * e.q_WB.x + e.q_WB.y * e.q_WB.y + e.q_WB.z * e.q_WB.z);
       CHECK(std::abs(norm - Scalar(1)) < tolerance);
       const ConvertedState<Scalar> back = from_estimator(e, c);
-      const ConvertedState<Scalar> back_negated = from_estimator(EstimatorState<Scalar>{e.position_W, e.velocity_W,
-                                                                                          negated(e.q_WB), e.rate_B}, c);
+      const ConvertedState<Scalar> back_negated =
+          from_estimator(EstimatorState<Scalar>{e.position_W, e.velocity_W, negated(e.q_WB), e.rate_B}, c);
       CHECK(back.status == conversion_ok);
       BodyState<Scalar> d = back.state - s;
       d[StateIndex::psi] = wrap_pi(d[StateIndex::psi]);
@@ -69,8 +70,8 @@ TEST_CASE("Known attitudes read the same in ENU/FLU and NED/FRD", "[estimator]")
   REQUIRE(c.status == conversion_ok);
   const BodyState<double>& s = c.state;
   CHECK(s[StateIndex::psi] == Approx(pi<double>() / 2 - yaw).epsilon(1e-12));  // ENU yaw from east, anticlockwise
-  CHECK(s[StateIndex::theta] == Approx(-pitch_up).epsilon(1e-12));  // FLU: positive pitch is nose down
-  CHECK(s[StateIndex::phi] == Approx(roll_right).epsilon(1e-12));   // FLU: positive roll is right wing down too
+  CHECK(s[StateIndex::theta] == Approx(-pitch_up).epsilon(1e-12));             // FLU: positive pitch is nose down
+  CHECK(s[StateIndex::phi] == Approx(roll_right).epsilon(1e-12));  // FLU: positive roll is right wing down too
   CHECK(position(s).isApprox(Vector3<double>(2, 1, 3), 1e-15));
   CHECK(velocity(s).isApprox(Vector3<double>(0, 0.5, 0), 1e-15));  // north is ENU's +y
   // FLU body rates are (p, -q, -r) of FRD
@@ -95,7 +96,8 @@ TEMPLATE_TEST_CASE("At pitch +-90 degrees the state is finite and flagged", "[es
         s[StateIndex::psi_dot] = 0.2;
         s[StateIndex::phi_dot] = 0.5;
         const EstimatorState<double> e = to_estimator(s, c);
-        EstimatorState<Scalar> es{e.position_W.cast<Scalar>(), e.velocity_W.cast<Scalar>(),
+        EstimatorState<Scalar> es{e.position_W.cast<Scalar>(),
+                                  e.velocity_W.cast<Scalar>(),
                                   {Scalar(e.q_WB.w), Scalar(e.q_WB.x), Scalar(e.q_WB.y), Scalar(e.q_WB.z)},
                                   e.rate_B.cast<Scalar>()};
         const ConvertedState<Scalar> back = from_estimator(es, c);
@@ -117,8 +119,9 @@ TEST_CASE("An invalid quaternion gives a state the controller refuses, never a l
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const VehicleParams<double> v = presets::paper<double>();
   SlidingModeController<double> ctl(v, presets::paper_config<double>());
-  for (const AttitudeQuaternion<double>& q : {AttitudeQuaternion<double>{0, 0, 0, 0}, AttitudeQuaternion<double>{nan, 0, 0, 0},
-                                              AttitudeQuaternion<double>{2, 0, 0, 0}, AttitudeQuaternion<double>{0.5, 0.5, 0, 0}}) {
+  for (const AttitudeQuaternion<double>& q :
+       {AttitudeQuaternion<double>{0, 0, 0, 0}, AttitudeQuaternion<double>{nan, 0, 0, 0},
+        AttitudeQuaternion<double>{2, 0, 0, 0}, AttitudeQuaternion<double>{0.5, 0.5, 0, 0}}) {
     EstimatorState<double> e;
     e.q_WB = q;
     const ConvertedState<double> c = from_estimator(e, FrameConvention::enu_flu);

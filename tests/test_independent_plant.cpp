@@ -25,7 +25,8 @@ struct QuadrotorNedFrd {
 
   static QuadrotorNedFrd crazyflie() {
     // the same published figures as presets::crazyflie(), typed in again
-    QuadrotorNedFrd q{0.027, 9.81, 2.8816e-8, 7.2404e-10, 9.1785e-7, 10.311e-7, 0.072, 2274, Vec3(1.4e-5, 1.4e-5, 2.17e-5), {}, {}};
+    QuadrotorNedFrd q{
+        0.027, 9.81, 2.8816e-8, 7.2404e-10, 9.1785e-7, 10.311e-7, 0.072, 2274, Vec3(1.4e-5, 1.4e-5, 2.17e-5), {}, {}};
     const double d = 0.0397 / std::sqrt(2.0);
     // front right, back right, back left, front left (crazyflie-firmware M1 to M4); front right and
     // back left counter-clockwise seen from above: angular momentum along -z_FRD
@@ -98,7 +99,8 @@ double fly_independent_circle(double control_rate) {
       estimate.velocity_W = s.segment<3>(3);
       estimate.q_WB = {s[6], s[7], s[8], s[9]};
       estimate.rate_B = s.segment<3>(10);
-      const quadsmc::ConvertedState<double> converted = quadsmc::from_estimator(estimate, quadsmc::FrameConvention::ned_frd);
+      const quadsmc::ConvertedState<double> converted =
+          quadsmc::from_estimator(estimate, quadsmc::FrameConvention::ned_frd);
       const quadsmc::Setpoint<double> setpoint = reference(t);
       const quadsmc::ControlOutput<double> out = controller.update(converted.state, setpoint, 1.0 / control_rate);
       command = out.rotor_speed;  // the X preset's rotor order is this plant's
@@ -119,7 +121,8 @@ double fly_independent_circle(double control_rate) {
 
 // Measured: 3.5 mm at 100 Hz, 3.8 mm at 500 Hz (3.5 and 3.9 mm on quadsmc's own plant, whose
 // derivative the next test holds equal to this one's).
-TEST_CASE("Designed gains fly the circle on an independent quaternion plant in NED/FRD", "[design][flight][independent]") {
+TEST_CASE("Designed gains fly the circle on an independent quaternion plant in NED/FRD",
+          "[design][flight][independent]") {
   for (const double rate : {100.0, 500.0}) {
     const double rms = fly_independent_circle(rate);
     INFO(rate << " Hz: RMS " << rms << " m");

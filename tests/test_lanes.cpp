@@ -40,17 +40,30 @@ PlantConfig<Scalar> plant_of(int structure) {
   PlantConfig<Scalar> c;
   switch (structure % 5) {
     case 0: c.vehicle = presets::paper<Scalar>(); break;  // paper model, DC motors
-    case 1: c.vehicle = presets::paper<Scalar>(); c.model = PlantModel::rigid_body; break;
-    case 2: c.vehicle = presets::crazyflie<Scalar>(); c.model = PlantModel::rigid_body; c.rotors = RotorModel::first_order;
-            c.aerodynamics.rotor_drag = c.aerodynamics.inflow = true; break;
-    case 3: c.vehicle = presets::hummingbird<Scalar>(); c.model = PlantModel::rigid_body; c.rotors = RotorModel::ideal;
-            c.aerodynamics.rotor_drag = true; break;
-    default: c.vehicle = presets::paper<Scalar>(); c.model = PlantModel::rigid_body;  // uneven custom airframe
-            c.vehicle.airframe.layout = AirframeLayout::custom;
-            c.vehicle.airframe.rotor_x = Vector4<Scalar>(Scalar(0.2), Scalar(-0.01), Scalar(-0.21), Scalar(0.02));
-            c.vehicle.airframe.rotor_y = Vector4<Scalar>(Scalar(0.01), Scalar(0.2), Scalar(-0.02), Scalar(-0.19));
-            c.vehicle.airframe.thrust_scale = Vector4<Scalar>(Scalar(1), Scalar(1.1), Scalar(0.9), Scalar(1));
-            break;
+    case 1:
+      c.vehicle = presets::paper<Scalar>();
+      c.model = PlantModel::rigid_body;
+      break;
+    case 2:
+      c.vehicle = presets::crazyflie<Scalar>();
+      c.model = PlantModel::rigid_body;
+      c.rotors = RotorModel::first_order;
+      c.aerodynamics.rotor_drag = c.aerodynamics.inflow = true;
+      break;
+    case 3:
+      c.vehicle = presets::hummingbird<Scalar>();
+      c.model = PlantModel::rigid_body;
+      c.rotors = RotorModel::ideal;
+      c.aerodynamics.rotor_drag = true;
+      break;
+    default:
+      c.vehicle = presets::paper<Scalar>();
+      c.model = PlantModel::rigid_body;  // uneven custom airframe
+      c.vehicle.airframe.layout = AirframeLayout::custom;
+      c.vehicle.airframe.rotor_x = Vector4<Scalar>(Scalar(0.2), Scalar(-0.01), Scalar(-0.21), Scalar(0.02));
+      c.vehicle.airframe.rotor_y = Vector4<Scalar>(Scalar(0.01), Scalar(0.2), Scalar(-0.02), Scalar(-0.19));
+      c.vehicle.airframe.thrust_scale = Vector4<Scalar>(Scalar(1), Scalar(1.1), Scalar(0.9), Scalar(1));
+      break;
   }
   return c;
 }
@@ -58,7 +71,8 @@ PlantConfig<Scalar> plant_of(int structure) {
 // A random plant of the structure, a random state with angles from level to beyond the fast
 // range of the sine, and a random command.
 template <class Scalar>
-void draw(std::mt19937_64& rng, int structure, PlantConfig<Scalar>& c, PlantState<Scalar>& x, ActuatorCommand<Scalar>& u) {
+void draw(std::mt19937_64& rng, int structure, PlantConfig<Scalar>& c, PlantState<Scalar>& x,
+          ActuatorCommand<Scalar>& u) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const auto r = [&](double scale) { return Scalar(scale * unit(rng)); };
   c = plant_of<Scalar>(structure);
@@ -68,8 +82,8 @@ void draw(std::mt19937_64& rng, int structure, PlantConfig<Scalar>& c, PlantStat
   c.wind_force = Vector3<Scalar>(r(0.5), r(0.5), r(0.1));
   c.disturbance_torque = Vector3<Scalar>(r(1e-3), r(1e-3), r(1e-4));
   const double speed = double(max_rotor_speed(c.vehicle.rotor));
-  for (int i = 0; i < 6; i += 2) x[i] = r(10);            // x, y, z
-  for (int i = 1; i < 6; i += 2) x[i] = r(3);             // velocities
+  for (int i = 0; i < 6; i += 2) x[i] = r(10);                                  // x, y, z
+  for (int i = 1; i < 6; i += 2) x[i] = r(3);                                   // velocities
   const double angle_scale[3] = {std::pow(10.0, 3 * unit(rng) + 1), 1.2, 1.2};  // psi up to 1e4 rad
   for (int i = 0; i < 3; ++i) {
     x[6 + 2 * i] = r(angle_scale[i]);
@@ -126,7 +140,9 @@ void check_kernel(const lanes::Kernel<Scalar>& kernel) {
     plant.step(state.data(), speed.data(), voltage.data(), dt);
     for (std::size_t i = 0; i < std::size_t(w); ++i) {
       for (int j = 0; j < StateIndex::plant_size; ++j) {
-        INFO(kernel.isa << " x" << w << " trial " << trial << " lane " << i << " state " << j << ": " << double(x[i][j]) << " vs " << double(expected[i][j]) << " psi " << double(x[i][StateIndex::psi]) << " theta " << double(x[i][StateIndex::theta]) << " phi " << double(x[i][StateIndex::phi]));
+        INFO(kernel.isa << " x" << w << " trial " << trial << " lane " << i << " state " << j << ": " << double(x[i][j])
+                        << " vs " << double(expected[i][j]) << " psi " << double(x[i][StateIndex::psi]) << " theta "
+                        << double(x[i][StateIndex::theta]) << " phi " << double(x[i][StateIndex::phi]));
         // a NaN is a NaN: which operand's sign and payload an operation passes on is the
         // compiler's choice of operand order, in scalar code as in packs
         const bool both_nan = std::isnan(x[i][j]) && std::isnan(expected[i][j]);
@@ -143,10 +159,17 @@ SimOptions options_of(const std::vector<std::string>& args) { return parse_optio
 
 void check_same_result(const RunResult& a, const RunResult& b) {
   const Summary &s = a.summary, &t = b.summary;
-  for (auto [x, y] : {std::pair{s.rms_position, t.rms_position}, {s.max_position, t.max_position}, {s.rms_yaw, t.rms_yaw},
-                      {s.max_yaw, t.max_yaw}, {s.mean_thrust, t.mean_thrust}, {s.rms_torque, t.rms_torque},
-                      {s.thrust_variation_rate, t.thrust_variation_rate}, {s.saturation_time, t.saturation_time},
-                      {s.tilt_limit_time, t.tilt_limit_time}, {s.max_tilt, t.max_tilt}, {a.failure_time, b.failure_time}}) {
+  for (auto [x, y] : {std::pair{s.rms_position, t.rms_position},
+                      {s.max_position, t.max_position},
+                      {s.rms_yaw, t.rms_yaw},
+                      {s.max_yaw, t.max_yaw},
+                      {s.mean_thrust, t.mean_thrust},
+                      {s.rms_torque, t.rms_torque},
+                      {s.thrust_variation_rate, t.thrust_variation_rate},
+                      {s.saturation_time, t.saturation_time},
+                      {s.tilt_limit_time, t.tilt_limit_time},
+                      {s.max_tilt, t.max_tilt},
+                      {a.failure_time, b.failure_time}}) {
     CHECK(quadsmc_test::same_bits(x, y));
   }
   CHECK(s.steps == t.steps);
@@ -186,9 +209,18 @@ TEST_CASE("Sine and cosine on packs have the bits of the scalar functions", "[la
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   using P = lanes::Pack<double, 4, lanes::isa::host>;
-  const double specials[] = {0.0, -0.0, 0.7853981633974483, -0.7853981633974483, 0.7853981633974484,
-                             1e5, -1e5, 1.0000000000000002e5, std::numeric_limits<double>::infinity(),
-                             std::numeric_limits<double>::quiet_NaN(), 1e300, -3.141592653589793};
+  const double specials[] = {0.0,
+                             -0.0,
+                             0.7853981633974483,
+                             -0.7853981633974483,
+                             0.7853981633974484,
+                             1e5,
+                             -1e5,
+                             1.0000000000000002e5,
+                             std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::quiet_NaN(),
+                             1e300,
+                             -3.141592653589793};
   std::vector<double> values(std::begin(specials), std::end(specials));
   for (int i = 0; i < 20000; ++i) values.push_back(unit(rng) * std::pow(10.0, 6 * std::fabs(unit(rng)) - 1));
   while (values.size() % 4) values.push_back(0.5);
@@ -206,7 +238,8 @@ TEST_CASE("Sine and cosine on packs have the bits of the scalar functions", "[la
 TEST_CASE("A packet of flights ends exactly as the flights flown one by one", "[lanes][sim]") {
   for (const char* precision : {"double", "float"}) {
     std::vector<SimOptions> flights;
-    const std::vector<std::string> base = {"--traj", "circle", "--duration", "3", "--plant", "rigid", "--precision", precision};
+    const std::vector<std::string> base = {"--traj",  "circle", "--duration",  "3",
+                                           "--plant", "rigid",  "--precision", precision};
     for (int i = 0; i < 9; ++i) {
       std::vector<std::string> args = base;
       // flight 2 in a gale: tracking lost, it stops early

@@ -80,8 +80,7 @@ TEST_CASE("Time comes from the step count: t = t0 + k dt, bit for bit", "[loop]"
   CHECK(mismatches == 0);
 }
 
-TEST_CASE("Zero-order hold: the controller runs every control_every steps and its command holds in between",
-          "[loop]") {
+TEST_CASE("Zero-order hold: the controller runs every control_every steps and its command holds in between", "[loop]") {
   LoopConfig<double> loop;
   REQUIRE(make_loop_config(0.0, 1e-3, 4e-3, 1.0, loop) == LoopConfigError::none);
   REQUIRE(loop.control_every == 4);

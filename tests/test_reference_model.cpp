@@ -26,8 +26,8 @@ ReferenceModelParams<double> params(double bandwidth, double max_accel = 1e3, do
 }
 
 struct StepFlight {
-  double overshoot = 0;      // beyond the step's target along x (m)
-  double settle_time = 0;    // last time the position error exceeded 5 cm, from the step (s)
+  double overshoot = 0;    // beyond the step's target along x (m)
+  double settle_time = 0;  // last time the position error exceeded 5 cm, from the step (s)
   bool finite = true;
 };
 
@@ -104,20 +104,24 @@ double circle_rms(const VehicleParams<double>& v, double control_rate, double pl
   double sum = 0;
   long samples = 0;
   bool finite = true;
-  fly(v, control_rate, true, ref, hover_state(v, ref(0.0).position), 25.0, [&](const Tick<double>& t) {
-    finite = finite && all_finite(t.state);
-    if (t.time > 5 && t.control_tick) {
-      sum += (t.setpoint.position - position(t.state)).squaredNorm();
-      ++samples;
-    }
-    return finite;
-  }, plant_drag_scale);
+  fly(
+      v, control_rate, true, ref, hover_state(v, ref(0.0).position), 25.0,
+      [&](const Tick<double>& t) {
+        finite = finite && all_finite(t.state);
+        if (t.time > 5 && t.control_tick) {
+          sum += (t.setpoint.position - position(t.state)).squaredNorm();
+          ++samples;
+        }
+        return finite;
+      },
+      plant_drag_scale);
   return finite ? std::sqrt(sum / double(samples)) : 1e9;
 }
 
 }  // namespace
 
-TEST_CASE("Unbounded, the model approaches a still setpoint as (1 + w t) e^(-w t), to first order in dt", "[reference_model]") {
+TEST_CASE("Unbounded, the model approaches a still setpoint as (1 + w t) e^(-w t), to first order in dt",
+          "[reference_model]") {
   const double w = 5, step = 0.3;
   const Vector3<double> target(step, -step, 2 * step);
   const auto worst_departure = [&](double dt) {
@@ -166,7 +170,8 @@ TEST_CASE("The model joins a moving setpoint and then is the setpoint", "[refere
   CHECK_FALSE(joining_late);
 }
 
-TEST_CASE("The model's added velocity and acceleration stay within their bounds, with no overshoot", "[reference_model]") {
+TEST_CASE("The model's added velocity and acceleration stay within their bounds, with no overshoot",
+          "[reference_model]") {
   const double w = 5.7, max_accel = 3, max_speed = 2 * max_accel / w, dt = 2e-3;
   Model model;
   const Vector3<double> target(10, 0, 0);
@@ -215,7 +220,8 @@ TEST_CASE("Designed gains step 1 m without overshoot and recover from an offset"
   const StepFlight with = fly_step(vehicle, rate, true);
   const StepFlight without = fly_step(vehicle, rate, false);
   INFO("step with the model: overshoot " << with.overshoot << " m, settled after " << with.settle_time
-                                          << " s; without: " << without.overshoot << " m, " << without.settle_time << " s");
+                                         << " s; without: " << without.overshoot << " m, " << without.settle_time
+                                         << " s");
   REQUIRE(with.finite);
   CHECK(with.overshoot < 9e-3);
   CHECK(with.settle_time < 1.5);

@@ -16,7 +16,8 @@ TEMPLATE_TEST_CASE("Integrating eq. (14) at constant voltage reaches its closed-
   for (const Scalar volts : {Scalar(0.5), Scalar(3), Scalar(7), Scalar(12)}) {
     Scalar speed = Scalar(0);
     const auto f = [&](Scalar, const Scalar& w) { return rotor_acceleration(r, w, volts); };
-    for (int k = 0; k < 3000; ++k) speed = std::max(Scalar(0), rk4_step(f, Scalar(k) * Scalar(1e-3), speed, Scalar(1e-3)));
+    for (int k = 0; k < 3000; ++k)
+      speed = std::max(Scalar(0), rk4_step(f, Scalar(k) * Scalar(1e-3), speed, Scalar(1e-3)));
     const Scalar expected = steady_state_rotor_speed(r, volts);
     INFO("V = " << volts << " speed " << speed << " expected " << expected);
     CHECK(double(speed) == Approx(double(expected)).epsilon(double(Tol<Scalar>::loose)).margin(1e-6));
@@ -56,7 +57,8 @@ TEMPLATE_TEST_CASE("Mixer round trip recovers thrust and torques when not satura
     const RotorWrench<Scalar> w = rotor_wrench(v, m.rotor_speed);
     CHECK(double(w.thrust) == Approx(double(thrust)).epsilon(double(Tol<Scalar>::relative) * 10));
     for (int i = 0; i < 3; ++i) {
-      CHECK(double(w.torque[i]) == Approx(double(torque[i])).margin(double(Tol<Scalar>::relative) * 10 * double(thrust)));
+      CHECK(double(w.torque[i]) ==
+            Approx(double(torque[i])).margin(double(Tol<Scalar>::relative) * 10 * double(thrust)));
     }
   }
 }

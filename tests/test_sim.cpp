@@ -84,14 +84,14 @@ TEST_CASE("Every trajectory ends with the tracking figures the core promises", "
     std::vector<std::string> extra;
   };
   const std::vector<Case> cases = {
-      {"hover", 6e-6, 1e-8, {}},                              // 2.7e-6 m, 0 rad
-      {"step", 2e-5, 1e-8, {"--settle-time", "6"}},           // 9.2e-6 m, 1e-9 rad
-      {"circle", 0.6e-3, 1.3e-7, {}},                         // 0.31 mm, 6.3e-8 rad
-      {"helix", 0.6e-3, 1.3e-7, {}},                          // 0.31 mm, 6.3e-8 rad
-      {"figure8", 1.8e-3, 5.5e-7, {}},                        // 0.87 mm, 2.7e-7 rad
-      {"waypoints", 1.4e-3, 5e-6, {}},                        // 0.69 mm, 2.4e-6 rad
-      {"circle", 4.5e-3, 3e-5, {"--plant", "rigid", "--yaw", "sinusoid"}},  // 2.2 mm, 1.5e-5 rad
-      {"circle", 0.6e-3, 1e-8, {"--rotors", "ideal"}},        // 0.31 mm, 1e-9 rad
+      {"hover", 6e-6, 1e-8, {}},                                                                // 2.7e-6 m, 0 rad
+      {"step", 2e-5, 1e-8, {"--settle-time", "6"}},                                             // 9.2e-6 m, 1e-9 rad
+      {"circle", 0.6e-3, 1.3e-7, {}},                                                           // 0.31 mm, 6.3e-8 rad
+      {"helix", 0.6e-3, 1.3e-7, {}},                                                            // 0.31 mm, 6.3e-8 rad
+      {"figure8", 1.8e-3, 5.5e-7, {}},                                                          // 0.87 mm, 2.7e-7 rad
+      {"waypoints", 1.4e-3, 5e-6, {}},                                                          // 0.69 mm, 2.4e-6 rad
+      {"circle", 4.5e-3, 3e-5, {"--plant", "rigid", "--yaw", "sinusoid"}},                      // 2.2 mm, 1.5e-5 rad
+      {"circle", 0.6e-3, 1e-8, {"--rotors", "ideal"}},                                          // 0.31 mm, 1e-9 rad
       {"helix", 5e-3, 7.5e-6, {"--plant", "rigid", "--yaw", "ramp", "--control-rate", "500"}},  // 2.5 mm, 3.6e-6 rad
   };
   for (const Case& c : cases) {
@@ -119,8 +119,8 @@ TEST_CASE("A mass error leaves the boundary layer's predicted offset, the integr
   // measured 4.9, 4.7 and 8.8 mm RMS
   const std::pair<const char*, double> errors[] = {{"-0.2", 10e-3}, {"0.2", 10e-3}, {"0.4", 18e-3}};
   for (const auto& [error, bound] : errors) {
-    const RunResult r = fly({"--plant", "rigid", "--mass-error", error, "--integral", "0,0,2,0,0,0", "--k",
-                             "2,2,4,4,16,16"});
+    const RunResult r =
+        fly({"--plant", "rigid", "--mass-error", error, "--integral", "0,0,2,0,0,0", "--k", "2,2,4,4,16,16"});
     INFO("mass error " << error << ": RMS " << r.summary.rms_position << " m");
     CHECK_FALSE(r.diverged);
     CHECK(r.summary.rms_position <= bound);

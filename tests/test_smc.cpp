@@ -47,58 +47,63 @@ TEMPLATE_TEST_CASE("Sliding condition S Sdot < 0 outside the boundary layer, eve
   const VehicleParams<Scalar> v = presets::paper<Scalar>();
   Rng rng(5);
   for (const bool integral : {false, true})
-  for (const SwitchingFunction sw : {SwitchingFunction::sign, SwitchingFunction::saturation, SwitchingFunction::tanh}) {
-    SlidingModeController<Scalar> ctl(v, test_config<Scalar>(sw, AttitudeExtraction::paper_model, integral));
-    REQUIRE(ctl.config_error() == nullptr);
-    const SmcGains<Scalar>& g = ctl.config().gains;
-    int outside = 0;
-    for (int trial = 0; trial < 400; ++trial) {
-      Setpoint<Scalar> sp;
-      sp.position = rng.vec3<Scalar>(-2, 2);
-      sp.velocity = rng.vec3<Scalar>(-0.3, 0.3);
-      sp.acceleration = rng.vec3<Scalar>(-0.3, 0.3);
-      sp.yaw = Scalar(rng.uniform(-3, 3));
-      sp.yaw_rate = Scalar(rng.uniform(-0.3, 0.3));
-      sp.yaw_accel = Scalar(rng.uniform(-0.3, 0.3));
-      const BodyState<Scalar> s = near_hover(rng, sp);
-      ctl.reset();
-      const ControlOutput<Scalar> o = ctl.update(s, sp, Scalar(0.001));
-      // the laws hold as written only where no limit engaged (rare at these errors)
-      if ((o.status & (status_tilt_limited | status_vertical_accel_limited)) != 0u) continue;
-      // Each channel as the double integrator the law was designed on (eq. (23)):
-      // xdd = u_x, ydd = u_y, zdd = U_z - g, psidd = tau~_psi, thetadd = tau~_theta, phidd = tau~_phi.
-      const Scalar ref_accel[6] = {sp.acceleration[0], sp.acceleration[1], sp.acceleration[2], sp.yaw_accel,
-                                   Scalar(0), Scalar(0)};
-      const Scalar plant_accel[6] = {o.accel_command[0], o.accel_command[1], o.accel_command[2] - v.gravity,
-                                     o.angular_accel_command[0], o.angular_accel_command[1],
-                                     o.angular_accel_command[2]};
-      const Scalar error_rate[6] = {sp.velocity[0] - s[StateIndex::x_dot], sp.velocity[1] - s[StateIndex::y_dot],
-                                    sp.velocity[2] - s[StateIndex::z_dot], sp.yaw_rate - s[StateIndex::psi_dot],
-                                    -s[StateIndex::theta_dot], -s[StateIndex::phi_dot]};
-      // with an integral surface, Sdot gains lambda_I e
-      const Scalar error[6] = {sp.position[0] - s[StateIndex::x], sp.position[1] - s[StateIndex::y],
-                               sp.position[2] - s[StateIndex::z], wrap_pi(sp.yaw - s[StateIndex::psi]),
-                               o.theta_ref - s[StateIndex::theta], o.phi_ref - s[StateIndex::phi]};
-      for (int c = 0; c < Channel::count; ++c) {
-        const Scalar surface = o.surface[c];
-        // Sdot = xdd_d - xdd + lambda edot
-        const Scalar surface_rate =
-            ref_accel[c] - plant_accel[c] + g.lambda[c] * error_rate[c] + g.integral_gain[c] * error[c];
-        if (std::abs(surface) > g.boundary_layer[c]) {
-          ++outside;
-          INFO("integral " << integral << " switching " << int(sw) << " channel " << c << " S " << surface << " Sdot " << surface_rate);
-          CHECK(surface * surface_rate < Scalar(0));
-          // and |Sdot| = k for sign and sat outside the layer (reaching law of docs/model.md)
-          if (sw != SwitchingFunction::tanh) {
-            CHECK(double(std::abs(surface_rate)) == Approx(double(g.k[c])).epsilon(double(Tol<Scalar>::loose)));
+    for (const SwitchingFunction sw :
+         {SwitchingFunction::sign, SwitchingFunction::saturation, SwitchingFunction::tanh}) {
+      SlidingModeController<Scalar> ctl(v, test_config<Scalar>(sw, AttitudeExtraction::paper_model, integral));
+      REQUIRE(ctl.config_error() == nullptr);
+      const SmcGains<Scalar>& g = ctl.config().gains;
+      int outside = 0;
+      for (int trial = 0; trial < 400; ++trial) {
+        Setpoint<Scalar> sp;
+        sp.position = rng.vec3<Scalar>(-2, 2);
+        sp.velocity = rng.vec3<Scalar>(-0.3, 0.3);
+        sp.acceleration = rng.vec3<Scalar>(-0.3, 0.3);
+        sp.yaw = Scalar(rng.uniform(-3, 3));
+        sp.yaw_rate = Scalar(rng.uniform(-0.3, 0.3));
+        sp.yaw_accel = Scalar(rng.uniform(-0.3, 0.3));
+        const BodyState<Scalar> s = near_hover(rng, sp);
+        ctl.reset();
+        const ControlOutput<Scalar> o = ctl.update(s, sp, Scalar(0.001));
+        // the laws hold as written only where no limit engaged (rare at these errors)
+        if ((o.status & (status_tilt_limited | status_vertical_accel_limited)) != 0u) continue;
+        // Each channel as the double integrator the law was designed on (eq. (23)):
+        // xdd = u_x, ydd = u_y, zdd = U_z - g, psidd = tau~_psi, thetadd = tau~_theta, phidd = tau~_phi.
+        const Scalar ref_accel[6] = {sp.acceleration[0], sp.acceleration[1], sp.acceleration[2],
+                                     sp.yaw_accel,       Scalar(0),          Scalar(0)};
+        const Scalar plant_accel[6] = {
+            o.accel_command[0],         o.accel_command[1],         o.accel_command[2] - v.gravity,
+            o.angular_accel_command[0], o.angular_accel_command[1], o.angular_accel_command[2]};
+        const Scalar error_rate[6] = {sp.velocity[0] - s[StateIndex::x_dot],
+                                      sp.velocity[1] - s[StateIndex::y_dot],
+                                      sp.velocity[2] - s[StateIndex::z_dot],
+                                      sp.yaw_rate - s[StateIndex::psi_dot],
+                                      -s[StateIndex::theta_dot],
+                                      -s[StateIndex::phi_dot]};
+        // with an integral surface, Sdot gains lambda_I e
+        const Scalar error[6] = {sp.position[0] - s[StateIndex::x],  sp.position[1] - s[StateIndex::y],
+                                 sp.position[2] - s[StateIndex::z],  wrap_pi(sp.yaw - s[StateIndex::psi]),
+                                 o.theta_ref - s[StateIndex::theta], o.phi_ref - s[StateIndex::phi]};
+        for (int c = 0; c < Channel::count; ++c) {
+          const Scalar surface = o.surface[c];
+          // Sdot = xdd_d - xdd + lambda edot
+          const Scalar surface_rate =
+              ref_accel[c] - plant_accel[c] + g.lambda[c] * error_rate[c] + g.integral_gain[c] * error[c];
+          if (std::abs(surface) > g.boundary_layer[c]) {
+            ++outside;
+            INFO("integral " << integral << " switching " << int(sw) << " channel " << c << " S " << surface << " Sdot "
+                             << surface_rate);
+            CHECK(surface * surface_rate < Scalar(0));
+            // and |Sdot| = k for sign and sat outside the layer (reaching law of docs/model.md)
+            if (sw != SwitchingFunction::tanh) {
+              CHECK(double(std::abs(surface_rate)) == Approx(double(g.k[c])).epsilon(double(Tol<Scalar>::loose)));
+            }
+          } else if (sw != SwitchingFunction::sign) {
+            CHECK(surface * surface_rate <= Scalar(0));
           }
-        } else if (sw != SwitchingFunction::sign) {
-          CHECK(surface * surface_rate <= Scalar(0));
         }
       }
+      CHECK(outside > 100);  // the check above ran on many points
     }
-    CHECK(outside > 100);  // the check above ran on many points
-  }
 }
 
 TEMPLATE_TEST_CASE("Desired roll and pitch make the model's acceleration equal the position laws' command", "[smc]",
@@ -241,11 +246,10 @@ TEMPLATE_TEST_CASE("Bad numbers give finite, bounded outputs and a status that n
   }
   SECTION("singular and extreme attitudes: gimbal lock, 90 degrees of roll, inverted") {
     const Scalar half_pi = pi<Scalar>() / Scalar(2);
-    for (const Vector3<Scalar>& eta : {Vector3<Scalar>(Scalar(0), half_pi, Scalar(0)),
-                                      Vector3<Scalar>(Scalar(0), -half_pi, Scalar(0.3)),
-                                      Vector3<Scalar>(Scalar(0), Scalar(0), half_pi),
-                                      Vector3<Scalar>(Scalar(1), Scalar(0), pi<Scalar>()),
-                                      Vector3<Scalar>(Scalar(0), Scalar(2), Scalar(0.3))}) {
+    for (const Vector3<Scalar>& eta :
+         {Vector3<Scalar>(Scalar(0), half_pi, Scalar(0)), Vector3<Scalar>(Scalar(0), -half_pi, Scalar(0.3)),
+          Vector3<Scalar>(Scalar(0), Scalar(0), half_pi), Vector3<Scalar>(Scalar(1), Scalar(0), pi<Scalar>()),
+          Vector3<Scalar>(Scalar(0), Scalar(2), Scalar(0.3))}) {
       BodyState<Scalar> s = good;
       s[StateIndex::psi] = eta[0];
       s[StateIndex::theta] = eta[1];
@@ -343,8 +347,10 @@ TEST_CASE("Integral surface: winds up to exactly its anti-windup bound and no fu
   CHECK(frozen.update(s, sp, std::nan("")).surface[Channel::z] == Approx(lambda_e).epsilon(1e-12));
 }
 
-TEST_CASE("retune() takes new gains in flight: the same gains change nothing, an invalid set is refused, "
-          "an integral keeps its acceleration", "[smc][retune]") {
+TEST_CASE(
+    "retune() takes new gains in flight: the same gains change nothing, an invalid set is refused, "
+    "an integral keeps its acceleration",
+    "[smc][retune]") {
   const VehicleParams<double> v = presets::crazyflie<double>();
   const SmcConfig<double> config = quadsmc_test::designed_config(v, 100.0);
   SlidingModeController<double> flown(v, config), retuned(v, config);

@@ -40,8 +40,9 @@ Config preset(const std::string& name, double control_rate) {
   }
   if (name == "crazyflie") return design(presets::crazyflie<double>(), control_rate, Budget{});
   if (name == "hummingbird") return design(presets::hummingbird<double>(), control_rate, Budget{});
-  throw nb::value_error(("configuration preset '" + name +
-                         "' is unknown (paper, paper_rigid_body, robust, crazyflie, hummingbird)").c_str());
+  throw nb::value_error(
+      ("configuration preset '" + name + "' is unknown (paper, paper_rigid_body, robust, crazyflie, hummingbird)")
+          .c_str());
 }
 
 }  // namespace
@@ -51,7 +52,8 @@ void bind_config(nb::module_& m) {
       .value("sign", SwitchingFunction::sign, "sign(S): ideal sliding mode")
       .value("saturation", SwitchingFunction::saturation, "sat(S / Phi)")
       .value("tanh", SwitchingFunction::tanh, "tanh(S / Phi)");
-  nb::enum_<AttitudeExtraction>(m, "AttitudeExtraction", "How the desired roll and pitch are deduced from the position laws.")
+  nb::enum_<AttitudeExtraction>(m, "AttitudeExtraction",
+                                "How the desired roll and pitch are deduced from the position laws.")
       .value("paper_model", AttitudeExtraction::paper_model, "eqs. (33)-(34), for the paper's plant only")
       .value("rigid_body", AttitudeExtraction::rigid_body, "from u R e3 = m (u_x, u_y, U_z): every physical vehicle");
   nb::enum_<DesiredAngleDerivatives>(m, "DesiredAngleDerivatives", "Where the desired angles' rates come from.")
@@ -63,7 +65,8 @@ void bind_config(nb::module_& m) {
   vector_field<6>(gains, "lambda_", &Gains::lambda, "surface slopes lambda (1/s)");
   vector_field<6>(gains, "k", &Gains::k, "switching gains (m/s^2, rad/s^2)");
   vector_field<6>(gains, "boundary_layer", &Gains::boundary_layer, "Phi (m/s, rad/s)");
-  vector_field<6>(gains, "integral_gain", &Gains::integral_gain, "lambda_I of the integral surface (1/s^2); 0: the paper's law");
+  vector_field<6>(gains, "integral_gain", &Gains::integral_gain,
+                  "lambda_I of the integral surface (1/s^2); 0: the paper's law");
   gains.def_rw("switching", &Gains::switching, "SwitchingFunction")
       .def_rw("command_filter_frequency", &Gains::command_filter_frequency, "rad/s")
       .def_rw("rotor_speed_gain", &Gains::rotor_speed_gain, "rotor speed loop bandwidth (1/s)");
@@ -112,13 +115,17 @@ void bind_config(nb::module_& m) {
           "Raises ValueError naming the first invalid field and its range.")
       .def("error", [](const Config& c) -> const char* { return validate(c); })
       .def("__copy__", [](const Config& c) { return c; })
-      .def("__deepcopy__", [](const Config& c, nb::handle) { return c; }, nb::arg("memo"));
+      .def(
+          "__deepcopy__", [](const Config& c, nb::handle) { return c; }, nb::arg("memo"));
 
   nb::class_<Budget>(m, "Budget", "What designed gains must tolerate: model errors and wind.")
       .def(nb::init<>())
-      .def("__init__",
-           [](Budget* b, double mass, double inertia, double wind_speed) { new (b) Budget{mass, inertia, wind_speed}; },
-           nb::arg("mass") = 0.5, nb::arg("inertia") = 0.3, nb::arg("wind_speed") = 2.0)
+      .def(
+          "__init__",
+          [](Budget* b, double mass, double inertia, double wind_speed) {
+            new (b) Budget{mass, inertia, wind_speed};
+          },
+          nb::arg("mass") = 0.5, nb::arg("inertia") = 0.3, nb::arg("wind_speed") = 2.0)
       .def_rw("mass", &Budget::mass, "|true / model mass - 1| up to this, in [0, 0.8]")
       .def_rw("inertia", &Budget::inertia, "the same for each principal inertia, in [0, 0.8]")
       .def_rw("wind_speed", &Budget::wind_speed, "steady wind up to this (m/s)");

@@ -147,8 +147,12 @@ void bind_controller(nb::module_& m) {
           "__init__",
           [](Setpoint<double>* s, nb::handle position, nb::handle velocity, nb::handle acceleration, double yaw,
              double yaw_rate, double yaw_accel) {
-            new (s) Setpoint<double>{read_vector<3>(position, "position"), read_vector<3>(velocity, "velocity"),
-                                     read_vector<3>(acceleration, "acceleration"), yaw, yaw_rate, yaw_accel};
+            new (s) Setpoint<double>{read_vector<3>(position, "position"),
+                                     read_vector<3>(velocity, "velocity"),
+                                     read_vector<3>(acceleration, "acceleration"),
+                                     yaw,
+                                     yaw_rate,
+                                     yaw_accel};
           },
           nb::arg("position") = nb::make_tuple(0, 0, 0), nb::arg("velocity") = nb::make_tuple(0, 0, 0),
           nb::arg("acceleration") = nb::make_tuple(0, 0, 0), nb::arg("yaw") = 0.0, nb::arg("yaw_rate") = 0.0,
@@ -161,9 +165,11 @@ void bind_controller(nb::module_& m) {
   vector_field<3>(setpoint, "acceleration", &Setpoint<double>::acceleration, "m/s^2");
 
   nb::class_<Output>(m, "Output", "One update's commands, the quantities behind them and the status bits.")
-      .def_prop_ro("thrust", [](const Output& o) { return o.out.thrust; }, "u the rotor speeds produce (N)")
+      .def_prop_ro(
+          "thrust", [](const Output& o) { return o.out.thrust; }, "u the rotor speeds produce (N)")
       .def_prop_ro("torque", vector_getter(&ControlOutput<double>::torque), "tau_b, host body frame (N m)")
-      .def_prop_ro("thrust_request", [](const Output& o) { return o.out.thrust_request; }, "u before the mixer (N)")
+      .def_prop_ro(
+          "thrust_request", [](const Output& o) { return o.out.thrust_request; }, "u before the mixer (N)")
       .def_prop_ro("torque_request", vector_getter(&ControlOutput<double>::torque_request), "before the mixer (N m)")
       .def_prop_ro("rotor_speed", vector_getter(&ControlOutput<double>::rotor_speed), "commanded w_i (rad/s)")
       .def_prop_ro("voltage", vector_getter(&ControlOutput<double>::voltage), "V_i; 0 without a DC-motor model")
@@ -172,24 +178,37 @@ void bind_controller(nb::module_& m) {
       .def_prop_ro("accel_command", vector_getter(&ControlOutput<double>::accel_command), "(u_x, u_y, U_z), ENU")
       .def_prop_ro("angular_accel_command", vector_getter(&ControlOutput<double>::angular_accel_command),
                    "(psidd, thetadd, phidd) (rad/s^2)")
-      .def_prop_ro("theta_ref", [](const Output& o) { return o.out.theta_ref; }, "desired pitch (rad)")
-      .def_prop_ro("phi_ref", [](const Output& o) { return o.out.phi_ref; }, "desired roll (rad)")
-      .def_prop_ro("status_bits", [](const Output& o) { return o.out.status; }, "ControlStatus bits (int)")
-      .def_prop_ro("conversion_status_bits", [](const Output& o) { return o.conversion_status; },
-                   "the quaternion's conversion bits (int)")
-      .def_prop_ro("is_fallback", [](const Output& o) { return o.out.is_fallback(); },
-                   "the output is the safe fallback, not the laws' result");
+      .def_prop_ro(
+          "theta_ref", [](const Output& o) { return o.out.theta_ref; }, "desired pitch (rad)")
+      .def_prop_ro(
+          "phi_ref", [](const Output& o) { return o.out.phi_ref; }, "desired roll (rad)")
+      .def_prop_ro(
+          "status_bits", [](const Output& o) { return o.out.status; }, "ControlStatus bits (int)")
+      .def_prop_ro(
+          "conversion_status_bits", [](const Output& o) { return o.conversion_status; },
+          "the quaternion's conversion bits (int)")
+      .def_prop_ro(
+          "is_fallback", [](const Output& o) { return o.out.is_fallback(); },
+          "the output is the safe fallback, not the laws' result");
 
   nb::dict bits;
   const std::pair<const char*, std::uint32_t> status_names[] = {
-      {"CONFIG_INVALID", status_config_invalid},       {"STATE_NONFINITE", status_state_nonfinite},
-      {"SETPOINT_NONFINITE", status_setpoint_nonfinite}, {"DT_INVALID", status_dt_invalid},
-      {"TILT_LIMITED", status_tilt_limited},           {"VERTICAL_ACCEL_LIMITED", status_vertical_accel_limited},
-      {"THRUST_TILT_LIMITED", status_thrust_tilt_limited}, {"ATTITUDE_SINGULAR", status_attitude_singular},
-      {"THRUST_SATURATED", status_thrust_saturated},   {"ROLL_PITCH_SATURATED", status_roll_pitch_saturated},
-      {"YAW_SATURATED", status_yaw_saturated},         {"ROTOR_FEEDBACK_INVALID", status_rotor_feedback_invalid},
-      {"INTERNAL_NONFINITE", status_internal_nonfinite}, {"STATE_OUT_OF_RANGE", status_state_out_of_range},
-      {"SETPOINT_OUT_OF_RANGE", status_setpoint_out_of_range}, {"TRACKING_LOST", status_tracking_lost}};
+      {"CONFIG_INVALID", status_config_invalid},
+      {"STATE_NONFINITE", status_state_nonfinite},
+      {"SETPOINT_NONFINITE", status_setpoint_nonfinite},
+      {"DT_INVALID", status_dt_invalid},
+      {"TILT_LIMITED", status_tilt_limited},
+      {"VERTICAL_ACCEL_LIMITED", status_vertical_accel_limited},
+      {"THRUST_TILT_LIMITED", status_thrust_tilt_limited},
+      {"ATTITUDE_SINGULAR", status_attitude_singular},
+      {"THRUST_SATURATED", status_thrust_saturated},
+      {"ROLL_PITCH_SATURATED", status_roll_pitch_saturated},
+      {"YAW_SATURATED", status_yaw_saturated},
+      {"ROTOR_FEEDBACK_INVALID", status_rotor_feedback_invalid},
+      {"INTERNAL_NONFINITE", status_internal_nonfinite},
+      {"STATE_OUT_OF_RANGE", status_state_out_of_range},
+      {"SETPOINT_OUT_OF_RANGE", status_setpoint_out_of_range},
+      {"TRACKING_LOST", status_tracking_lost}};
   for (const auto& [name, bit] : status_names) bits[name] = bit;
   m.attr("STATUS_BITS") = bits;
   m.attr("STATUS_FALLBACK_MASK") = status_fallback_mask;
@@ -198,7 +217,9 @@ void bind_controller(nb::module_& m) {
   conversion["ATTITUDE_SINGULAR"] = std::uint32_t(conversion_attitude_singular);
   m.attr("CONVERSION_BITS") = conversion;
 
-  nb::class_<Controller>(m, "Controller", "The sliding-mode controller, in float or double, fed the estimator state of a frame convention.")
+  nb::class_<Controller>(
+      m, "Controller",
+      "The sliding-mode controller, in float or double, fed the estimator state of a frame convention.")
       .def(nb::init<const Vehicle&, const Config&, const std::string&, const std::string&>(), nb::arg("vehicle"),
            nb::arg("config"), nb::arg("frame") = "enu_flu", nb::arg("precision") = "double")
       .def("update", &Controller::update, nb::arg("position"), nb::arg("velocity"), nb::arg("quaternion"),

@@ -9,14 +9,54 @@ namespace {
 bool buffer_number(const char* format, const char* item, double& out) {
   const char code = format == nullptr ? 'B' : format[format[0] == '<' || format[0] == '=' || format[0] == '@' ? 1 : 0];
   switch (code) {
-    case 'd': { double v; std::memcpy(&v, item, sizeof v); out = v; return true; }
-    case 'f': { float v; std::memcpy(&v, item, sizeof v); out = double(v); return true; }
-    case 'l': { long v; std::memcpy(&v, item, sizeof v); out = double(v); return true; }
-    case 'q': { long long v; std::memcpy(&v, item, sizeof v); out = double(v); return true; }
-    case 'i': { int v; std::memcpy(&v, item, sizeof v); out = double(v); return true; }
-    case 'L': { unsigned long v; std::memcpy(&v, item, sizeof v); out = double(v); return true; }
-    case 'Q': { unsigned long long v; std::memcpy(&v, item, sizeof v); out = double(v); return true; }
-    case 'I': { unsigned v; std::memcpy(&v, item, sizeof v); out = double(v); return true; }
+    case 'd': {
+      double v;
+      std::memcpy(&v, item, sizeof v);
+      out = v;
+      return true;
+    }
+    case 'f': {
+      float v;
+      std::memcpy(&v, item, sizeof v);
+      out = double(v);
+      return true;
+    }
+    case 'l': {
+      long v;
+      std::memcpy(&v, item, sizeof v);
+      out = double(v);
+      return true;
+    }
+    case 'q': {
+      long long v;
+      std::memcpy(&v, item, sizeof v);
+      out = double(v);
+      return true;
+    }
+    case 'i': {
+      int v;
+      std::memcpy(&v, item, sizeof v);
+      out = double(v);
+      return true;
+    }
+    case 'L': {
+      unsigned long v;
+      std::memcpy(&v, item, sizeof v);
+      out = double(v);
+      return true;
+    }
+    case 'Q': {
+      unsigned long long v;
+      std::memcpy(&v, item, sizeof v);
+      out = double(v);
+      return true;
+    }
+    case 'I': {
+      unsigned v;
+      std::memcpy(&v, item, sizeof v);
+      out = double(v);
+      return true;
+    }
     default: return false;
   }
 }
@@ -47,8 +87,10 @@ void read_numbers(nb::handle obj, const char* name, double* out, Py_ssize_t n) {
       const std::string shape = view.ndim == 0 ? "()" : shape_text(view);
       const std::string format = view.format == nullptr ? "B" : view.format;
       PyBuffer_Release(&view);
-      if (!fits) throw nb::value_error((expected() + " (shape (" + std::to_string(n) + ",)), got shape " + shape).c_str());
-      throw nb::type_error((expected() + ", got an array of format '" + format + "' (real numbers: float64, float32 or int)").c_str());
+      if (!fits)
+        throw nb::value_error((expected() + " (shape (" + std::to_string(n) + ",)), got shape " + shape).c_str());
+      throw nb::type_error(
+          (expected() + ", got an array of format '" + format + "' (real numbers: float64, float32 or int)").c_str());
     }
     PyErr_Clear();
   }
@@ -70,7 +112,8 @@ void read_numbers(nb::handle obj, const char* name, double* out, Py_ssize_t n) {
       const double v = PyFloat_AsDouble(items[i]);
       if (v == -1.0 && PyErr_Occurred() != nullptr) {
         PyErr_Clear();
-        throw nb::type_error((expected() + ": item " + std::to_string(i) + " is a " + Py_TYPE(items[i])->tp_name).c_str());
+        throw nb::type_error(
+            (expected() + ": item " + std::to_string(i) + " is a " + Py_TYPE(items[i])->tp_name).c_str());
       }
       out[i] = v;
     }

@@ -35,7 +35,8 @@ void refuse_program_options(const std::vector<std::string>& args, const char* fu
       const std::string n(name);
       if (a == n || a.rfind(n + "=", 0) == 0) {
         throw nb::value_error((std::string(function) + ": " + n.substr(2) +
-                               " is quad_sim's, not an option here (the result's save() writes the CSV)").c_str());
+                               " is quad_sim's, not an option here (the result's save() writes the CSV)")
+                                  .c_str());
       }
     }
   }
@@ -222,7 +223,8 @@ nb::dict campaign(const std::string& file, std::int64_t shard, std::int64_t shar
   }
   if (!(shards >= 1 && shard >= 0 && shard < shards)) {
     throw nb::value_error(("campaign: shard must be in [0, shards - 1] with shards >= 1, got " + std::to_string(shard) +
-                           " of " + std::to_string(shards)).c_str());
+                           " of " + std::to_string(shards))
+                              .c_str());
   }
   if (threads < 0) throw nb::value_error("campaign: threads must be >= 0 (0: every core)");
   const std::int64_t begin = shard_begin(c.flights(), shard, shards), end = shard_begin(c.flights(), shard + 1, shards);

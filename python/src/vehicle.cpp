@@ -17,8 +17,8 @@ Vehicle preset(const std::string& name) {
   if (name == "paper_identified_inertia") return presets::paper_identified_inertia<double>();
   if (name == "crazyflie") return presets::crazyflie<double>();
   if (name == "hummingbird") return presets::hummingbird<double>();
-  throw nb::value_error(("vehicle preset '" + name +
-                         "' is unknown (paper, paper_identified_inertia, crazyflie, hummingbird)").c_str());
+  throw nb::value_error(
+      ("vehicle preset '" + name + "' is unknown (paper, paper_identified_inertia, crazyflie, hummingbird)").c_str());
 }
 
 }  // namespace
@@ -87,14 +87,17 @@ void bind_vehicle(nb::module_& m) {
           },
           "Raises ValueError naming the first non-physical field and its range; warns (UserWarning) of what "
           "is accepted but worth a look.")
-      .def("error", [](const Vehicle& v) -> const char* { return validate(v); },
-           "The first non-physical field and its range, or None.")
-      .def("warning", [](const Vehicle& v) -> const char* { return warning(v); },
-           "What is accepted but worth a look, or None.")
-      .def("hover_rotor_speed", [](const Vehicle& v) { return hover_rotor_speed(v); },
-           "sqrt(m g / (4 kf)) (rad/s)")
+      .def(
+          "error", [](const Vehicle& v) -> const char* { return validate(v); },
+          "The first non-physical field and its range, or None.")
+      .def(
+          "warning", [](const Vehicle& v) -> const char* { return warning(v); },
+          "What is accepted but worth a look, or None.")
+      .def(
+          "hover_rotor_speed", [](const Vehicle& v) { return hover_rotor_speed(v); }, "sqrt(m g / (4 kf)) (rad/s)")
       .def("__copy__", [](const Vehicle& v) { return v; })
-      .def("__deepcopy__", [](const Vehicle& v, nb::handle) { return v; }, nb::arg("memo"));
+      .def(
+          "__deepcopy__", [](const Vehicle& v, nb::handle) { return v; }, nb::arg("memo"));
 }
 
 }  // namespace quadsmc::python

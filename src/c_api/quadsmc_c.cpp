@@ -28,7 +28,8 @@ using namespace quadsmc;
 static_assert(QUADSMC_STATUS_CONFIG_INVALID == status_config_invalid &&
                   QUADSMC_STATUS_STATE_NONFINITE == status_state_nonfinite &&
                   QUADSMC_STATUS_SETPOINT_NONFINITE == status_setpoint_nonfinite &&
-                  QUADSMC_STATUS_DT_INVALID == status_dt_invalid && QUADSMC_STATUS_TILT_LIMITED == status_tilt_limited &&
+                  QUADSMC_STATUS_DT_INVALID == status_dt_invalid &&
+                  QUADSMC_STATUS_TILT_LIMITED == status_tilt_limited &&
                   QUADSMC_STATUS_VERTICAL_ACCEL_LIMITED == status_vertical_accel_limited &&
                   QUADSMC_STATUS_THRUST_TILT_LIMITED == status_thrust_tilt_limited &&
                   QUADSMC_STATUS_ATTITUDE_SINGULAR == status_attitude_singular &&
@@ -141,9 +142,9 @@ void to_c(const VehicleParams<Scalar>& v, typename CTypes<Scalar>::Vehicle& c) {
   copy_to(c.rotational_friction, v.rotational_friction);
   copy_to(c.translational_drag, v.translational_drag);
   const RotorParams<Scalar>& r = v.rotor;
-  c.rotor = {r.thrust_coeff,  r.drag_coeff,    r.rotor_inertia,  r.motor_gain,        r.friction_const,
-             r.friction_lin,  r.friction_quad, r.voltage_max,    c_rotor_model(r.model), r.time_constant,
-             r.speed_min,     r.speed_max,     r.thrust_curve,   r.rotor_drag_coeff,  r.inflow_coeff};
+  c.rotor = {r.thrust_coeff, r.drag_coeff,    r.rotor_inertia, r.motor_gain,           r.friction_const,
+             r.friction_lin, r.friction_quad, r.voltage_max,   c_rotor_model(r.model), r.time_constant,
+             r.speed_min,    r.speed_max,     r.thrust_curve,  r.rotor_drag_coeff,     r.inflow_coeff};
   c.airframe.layout = static_cast<int>(v.airframe.layout);
   copy_to(c.airframe.rotor_x, v.airframe.rotor_x);
   copy_to(c.airframe.rotor_y, v.airframe.rotor_y);
@@ -273,7 +274,9 @@ int config_preset(typename CTypes<Scalar>::Config* out, int preset, Scalar contr
   if (!(control_rate > Scalar(0) && control_rate <= Scalar(1e6))) return QUADSMC_ERROR_ARGUMENT;
   switch (preset) {
     // the paper's gains with the rigid-body tilt: a physical vehicle's
-    case QUADSMC_PRESET_PAPER: to_c(presets::paper_config<Scalar>(AttitudeExtraction::rigid_body), *out); return QUADSMC_OK;
+    case QUADSMC_PRESET_PAPER:
+      to_c(presets::paper_config<Scalar>(AttitudeExtraction::rigid_body), *out);
+      return QUADSMC_OK;
     case QUADSMC_PRESET_CRAZYFLIE: to_c(presets::crazyflie_config<Scalar>(control_rate), *out); return QUADSMC_OK;
     case QUADSMC_PRESET_HUMMINGBIRD: to_c(presets::hummingbird_config<Scalar>(control_rate), *out); return QUADSMC_OK;
     default: return QUADSMC_ERROR_ARGUMENT;
@@ -378,7 +381,8 @@ int init(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar
   VehicleParams<Scalar> v;
   SmcConfig<Scalar> c;
   if (const int code = checked_from_c(*vehicle, *config, v, c, why)) return code;
-  Instance<Scalar>* instance = ::new (static_cast<void*>(storage->storage.bytes)) Instance<Scalar>{0, frames, {v, c}, {}, {}, {}, {}, Vector4<Scalar>::Zero()};
+  Instance<Scalar>* instance = ::new (static_cast<void*>(storage->storage.bytes))
+      Instance<Scalar>{0, frames, {v, c}, {}, {}, {}, {}, Vector4<Scalar>::Zero()};
   instance->magic = kMagic;
   return QUADSMC_OK;
 }
@@ -453,8 +457,12 @@ extern "C" {
 
 int quadsmc_vehicle_preset_f(quadsmc_vehicle_f* vehicle, int preset) { return vehicle_preset<float>(vehicle, preset); }
 int quadsmc_vehicle_preset_d(quadsmc_vehicle_d* vehicle, int preset) { return vehicle_preset<double>(vehicle, preset); }
-int quadsmc_config_preset_f(quadsmc_config_f* config, int preset, float rate) { return config_preset<float>(config, preset, rate); }
-int quadsmc_config_preset_d(quadsmc_config_d* config, int preset, double rate) { return config_preset<double>(config, preset, rate); }
+int quadsmc_config_preset_f(quadsmc_config_f* config, int preset, float rate) {
+  return config_preset<float>(config, preset, rate);
+}
+int quadsmc_config_preset_d(quadsmc_config_d* config, int preset, double rate) {
+  return config_preset<double>(config, preset, rate);
+}
 int quadsmc_config_design_f(quadsmc_config_f* config, const quadsmc_vehicle_f* vehicle, float rate, float mass,
                             float inertia, float wind) {
   return config_design<float>(config, vehicle, rate, mass, inertia, wind);
@@ -463,7 +471,8 @@ int quadsmc_config_design_d(quadsmc_config_d* config, const quadsmc_vehicle_d* v
                             double inertia, double wind) {
   return config_design<double>(config, vehicle, rate, mass, inertia, wind);
 }
-const char* quadsmc_design_problem_f(const quadsmc_vehicle_f* vehicle, float rate, float mass, float inertia, float wind) {
+const char* quadsmc_design_problem_f(const quadsmc_vehicle_f* vehicle, float rate, float mass, float inertia,
+                                     float wind) {
   return design_problem_of<float>(vehicle, rate, mass, inertia, wind);
 }
 const char* quadsmc_design_problem_d(const quadsmc_vehicle_d* vehicle, double rate, double mass, double inertia,
@@ -478,12 +487,12 @@ int quadsmc_init_d(quadsmc_controller_d* controller, const quadsmc_vehicle_d* ve
                    int frame_convention, const char** message) {
   return init<double>(controller, vehicle, config, frame_convention, message);
 }
-void quadsmc_update_f(quadsmc_controller_f* controller, const quadsmc_state_f* state, const quadsmc_setpoint_f* setpoint,
-                      float dt, quadsmc_output_f* output) {
+void quadsmc_update_f(quadsmc_controller_f* controller, const quadsmc_state_f* state,
+                      const quadsmc_setpoint_f* setpoint, float dt, quadsmc_output_f* output) {
   update<float>(controller, state, setpoint, dt, output);
 }
-void quadsmc_update_d(quadsmc_controller_d* controller, const quadsmc_state_d* state, const quadsmc_setpoint_d* setpoint,
-                      double dt, quadsmc_output_d* output) {
+void quadsmc_update_d(quadsmc_controller_d* controller, const quadsmc_state_d* state,
+                      const quadsmc_setpoint_d* setpoint, double dt, quadsmc_output_d* output) {
   update<double>(controller, state, setpoint, dt, output);
 }
 int quadsmc_retune_f(quadsmc_controller_f* controller, const quadsmc_vehicle_f* vehicle, const quadsmc_config_f* config,

@@ -33,8 +33,8 @@ SmcConfig<Scalar> config_of(int preset, Scalar rate) {
 
 template <class Scalar>
 void init(Reference<Scalar>& r, int preset, Scalar rate, int convention) {
-  r.controller = ::new (static_cast<void*>(r.storage)) SlidingModeController<Scalar>(vehicle_of<Scalar>(preset),
-                                                                                      config_of<Scalar>(preset, rate));
+  r.controller = ::new (static_cast<void*>(r.storage))
+      SlidingModeController<Scalar>(vehicle_of<Scalar>(preset), config_of<Scalar>(preset, rate));
   r.convention = convention == QUADSMC_FRAME_NED_FRD ? FrameConvention::ned_frd : FrameConvention::enu_flu;
 }
 
@@ -49,7 +49,7 @@ void update(Reference<Scalar>& r, const State* in, const SetpointC* sp_in, Scala
   Setpoint<Scalar> sp;
   const bool ned = r.convention == FrameConvention::ned_frd;
   // NED (north, east, down) to ENU (east, north, up); yaw from north clockwise to from east
-  const auto world = [&](const Scalar (&v)[3]) {
+  const auto world = [&](const Scalar(&v)[3]) {
     return ned ? Vector3<Scalar>(v[1], v[0], -v[2]) : Vector3<Scalar>(v[0], v[1], v[2]);
   };
   sp.position = world(sp_in->position);
@@ -59,7 +59,8 @@ void update(Reference<Scalar>& r, const State* in, const SetpointC* sp_in, Scala
   sp.yaw_rate = ned ? -sp_in->yaw_rate : sp_in->yaw_rate;
   sp.yaw_accel = ned ? -sp_in->yaw_accel : sp_in->yaw_accel;
   const Vector4<Scalar> measured(in->rotor_speed[0], in->rotor_speed[1], in->rotor_speed[2], in->rotor_speed[3]);
-  const ControlOutput<Scalar> o = r.controller->update(converted.state, sp, dt, in->rotor_speed_valid == 1 ? &measured : nullptr);
+  const ControlOutput<Scalar> o =
+      r.controller->update(converted.state, sp, dt, in->rotor_speed_valid == 1 ? &measured : nullptr);
   const Vector3<Scalar> torque = body_vector_to(r.convention, o.torque);
   const Vector3<Scalar> request = body_vector_to(r.convention, o.torque_request);
   out->thrust = o.thrust;

@@ -37,9 +37,9 @@ float float_of(std::uint32_t b) {
 std::string output_line(int k, const ControlOutput<float>& o) {
   char buf[32];
   std::string line = "OUT " + std::to_string(k);
-  const float values[] = {o.thrust,         o.torque[0],     o.torque[1],     o.torque[2],
+  const float values[] = {o.thrust,         o.torque[0],      o.torque[1],      o.torque[2],
                           o.rotor_speed[0], o.rotor_speed[1], o.rotor_speed[2], o.rotor_speed[3],
-                          o.voltage[0],     o.voltage[1],    o.voltage[2],    o.voltage[3]};
+                          o.voltage[0],     o.voltage[1],     o.voltage[2],     o.voltage[3]};
   for (float v : values) {
     std::snprintf(buf, sizeof buf, " %08x", static_cast<unsigned>(bits_of(v)));
     line += buf;
@@ -173,10 +173,18 @@ int compare(const std::string& expected_path, const std::string& actual_path, do
   }
   const VehicleParams<double> v = presets::paper<double>();
   const double force_max = max_rotor_force(v.rotor), speed_max = max_rotor_speed(v.rotor);
-  const double full_scale[12] = {4 * force_max, v.arm_length * force_max, v.arm_length * force_max,
+  const double full_scale[12] = {4 * force_max,
+                                 v.arm_length * force_max,
+                                 v.arm_length * force_max,
                                  2 * v.rotor.drag_coeff / v.rotor.thrust_coeff * force_max,
-                                 speed_max, speed_max, speed_max, speed_max,
-                                 v.rotor.voltage_max, v.rotor.voltage_max, v.rotor.voltage_max, v.rotor.voltage_max};
+                                 speed_max,
+                                 speed_max,
+                                 speed_max,
+                                 speed_max,
+                                 v.rotor.voltage_max,
+                                 v.rotor.voltage_max,
+                                 v.rotor.voltage_max,
+                                 v.rotor.voltage_max};
   const char* names[] = {"thrust", "tau_x", "tau_y", "tau_z", "w1", "w2", "w3", "w4", "V1", "V2", "V3", "V4"};
   double worst[12] = {};
   long identical = 0, values = 0, status_differs = 0;
@@ -195,12 +203,14 @@ int compare(const std::string& expected_path, const std::string& actual_path, do
   std::printf("target against host, %zu consecutive updates (difference / full scale):\n", expected.size());
   for (int f = 0; f < 12; ++f) {
     // in float ulps of the full scale, for a feel of the size
-    const double ulps = worst[f] * full_scale[f] / (double(std::nextafter(float(full_scale[f]), 1e30f)) - full_scale[f]);
+    const double ulps =
+        worst[f] * full_scale[f] / (double(std::nextafter(float(full_scale[f]), 1e30f)) - full_scale[f]);
     std::printf("  %-6s %.3g (%.0f ulp of full scale %.4g)\n", names[f], worst[f], ulps, full_scale[f]);
     overall = std::max(overall, worst[f]);
   }
-  std::printf("  %ld of %ld values bit-identical; status differs in %ld updates; worst %.3g of full scale (limit %.3g)\n",
-              identical, values, status_differs, overall, limit);
+  std::printf(
+      "  %ld of %ld values bit-identical; status differs in %ld updates; worst %.3g of full scale (limit %.3g)\n",
+      identical, values, status_differs, overall, limit);
   return overall <= limit && status_differs == 0 ? 0 : 1;
 }
 
@@ -208,7 +218,8 @@ int compare(const std::string& expected_path, const std::string& actual_path, do
 // included) and inside the inner ones (the controller's update alone), per tick.
 int count(const std::string& trace_path, const std::uint32_t markers[4], long ticks) {
   // QEMU -d exec,nochain -singlestep: one "Trace ...: 0x... [xxxxxxxx/ADDR/...]" line per instruction
-  const std::uint32_t outer_begin = markers[0], outer_end = markers[1], inner_begin = markers[2], inner_end = markers[3];
+  const std::uint32_t outer_begin = markers[0], outer_end = markers[1], inner_begin = markers[2],
+                      inner_end = markers[3];
   std::ifstream in(trace_path);
   std::string line;
   bool outer = false, inner = false, done = false;
@@ -236,7 +247,8 @@ int count(const std::string& trace_path, const std::uint32_t markers[4], long ti
     std::printf("FAIL: markers not found in the trace (%ld updates seen, %ld expected)\n", updates, ticks);
     return 1;
   }
-  std::printf("INSTRUCTIONS_PER_UPDATE %ld\nINSTRUCTIONS_PER_TICK_WITH_WRAPPER %ld\n", in_update / ticks, executed / ticks);
+  std::printf("INSTRUCTIONS_PER_UPDATE %ld\nINSTRUCTIONS_PER_TICK_WITH_WRAPPER %ld\n", in_update / ticks,
+              executed / ticks);
   return 0;
 }
 
@@ -251,6 +263,8 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 4; ++i) markers[i] = std::uint32_t(std::strtoul(argv[3 + i], nullptr, 16));
     return count(argv[2], markers, std::atol(argv[7]));
   }
-  std::fprintf(stderr, "usage: quadsmc_fw_golden generate DIR [TICKS] | compare EXPECTED ACTUAL LIMIT | count TRACE BEGIN END UPDATE_BEGIN UPDATE_END TICKS\n");
+  std::fprintf(
+      stderr,
+      "usage: quadsmc_fw_golden generate DIR [TICKS] | compare EXPECTED ACTUAL LIMIT | count TRACE BEGIN END UPDATE_BEGIN UPDATE_END TICKS\n");
   return 2;
 }

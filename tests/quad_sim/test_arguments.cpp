@@ -25,7 +25,8 @@ std::string refusal(const std::vector<std::string>& args) {
 }  // namespace
 
 TEST_CASE("An option's value follows it or an '='", "[quad_sim][arguments]") {
-  for (const std::vector<std::string>& args : {std::vector<std::string>{"--out", "a.csv"}, std::vector<std::string>{"--out=a.csv"}}) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--out", "a.csv"}, std::vector<std::string>{"--out=a.csv"}}) {
     const CommandLine line = parse_command_line(args, "quad_sim test", kOptions);
     REQUIRE(line.find("out") != nullptr);
     CHECK(line.find("out")->value == "a.csv");
@@ -51,6 +52,7 @@ TEST_CASE("Unknown, repeated and valueless options are refused by name", "[quad_
   CHECK(refusal({"--out", "a", "--out=b"}) == "--out: given twice (each option at most once)");
   CHECK(refusal({"--resume", "--resume"}) == "--resume: given twice (each option at most once)");
   CHECK(refusal({"--out"}) == "--out: missing value (PATH)");
-  CHECK(refusal({std::string("--") + std::string(100, 'x')}).rfind("--" + std::string(57, 'x') + "...: unknown option", 0) == 0);
+  CHECK(refusal({std::string("--") + std::string(100, 'x')})
+            .rfind("--" + std::string(57, 'x') + "...: unknown option", 0) == 0);
   CHECK(refusal({"--out", "--resume"}).empty());  // the next argument is the value, whatever it looks like
 }

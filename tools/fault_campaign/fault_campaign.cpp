@@ -10,7 +10,6 @@
 
 #include <quadsmc/quadsmc.hpp>
 
-
 namespace quadsmc::sim {
 
 namespace {
@@ -31,8 +30,14 @@ class FaultInjectingController {
   FaultInjectingController(SlidingModeController<Scalar>& controller, Random& draw, CampaignResult& result,
                            const InjectedFaults& state_faults, double fault_rate, int failed_rotor, bool stuck_full,
                            std::int64_t scenario)
-      : controller_(controller), draw_(draw), result_(result), state_faults_(state_faults), fault_rate_(fault_rate),
-        failed_rotor_(failed_rotor), stuck_full_(stuck_full), scenario_(scenario),
+      : controller_(controller),
+        draw_(draw),
+        result_(result),
+        state_faults_(state_faults),
+        fault_rate_(fault_rate),
+        failed_rotor_(failed_rotor),
+        stuck_full_(stuck_full),
+        scenario_(scenario),
         bounds_(OutputBounds<Scalar>::from(controller.vehicle(), controller.config().limits)) {}
 
   void update(ControlOutput<Scalar>& out, const BodyState<Scalar>& state, const Setpoint<Scalar>& setpoint_in,
@@ -46,7 +51,8 @@ class FaultInjectingController {
     controller_.update(out, state, in.setpoint, in.dt, &in.rotor_speed);
     record(check(out, in, nonfinite, out_of_range));
     // the plant flies what the rotors get
-    if (failed_rotor_ >= 0) out.voltage[failed_rotor_] = stuck_full_ ? controller_.vehicle().rotor.voltage_max : Scalar(0);
+    if (failed_rotor_ >= 0)
+      out.voltage[failed_rotor_] = stuck_full_ ? controller_.vehicle().rotor.voltage_max : Scalar(0);
   }
 
  private:
@@ -207,11 +213,29 @@ void fly(Random& d, std::int64_t updates, CampaignResult& r, std::int64_t index)
       const int which = d.index(6), channel = d.index(StateIndex::body_size);
       double& value = faults.measured[channel];
       switch (which) {
-        case 0: value = nan; faults.nonfinite = true; ++r.injected[fault_nan_state]; break;
-        case 1: value = d.chance(0.5) ? inf : -inf; faults.nonfinite = true; ++r.injected[fault_inf_state]; break;
-        case 2: value = (d.chance(0.5) ? 1 : -1) * 1e30; faults.out_of_range = true; ++r.injected[fault_huge_state]; break;
-        case 3: value = 1e-40; ++r.injected[fault_tiny_state]; break;
-        case 4: value += d.uniform(-50, 50); ++r.injected[fault_spike]; break;
+        case 0:
+          value = nan;
+          faults.nonfinite = true;
+          ++r.injected[fault_nan_state];
+          break;
+        case 1:
+          value = d.chance(0.5) ? inf : -inf;
+          faults.nonfinite = true;
+          ++r.injected[fault_inf_state];
+          break;
+        case 2:
+          value = (d.chance(0.5) ? 1 : -1) * 1e30;
+          faults.out_of_range = true;
+          ++r.injected[fault_huge_state];
+          break;
+        case 3:
+          value = 1e-40;
+          ++r.injected[fault_tiny_state];
+          break;
+        case 4:
+          value += d.uniform(-50, 50);
+          ++r.injected[fault_spike];
+          break;
         default: break;
       }
     }
@@ -231,21 +255,38 @@ void fly(Random& d, std::int64_t updates, CampaignResult& r, std::int64_t index)
 }  // namespace
 
 const char* check_name(int c) {
-  static const char* const names[] = {"output finite", "thrust in [0, 4 F_max]", "torques within reach",
-                                      "rotor speeds in [0, w_max]", "voltages in [0, V_max]", "desired tilt <= max_tilt",
-                                      "status names a non-finite state", "status names an out-of-range state",
-                                      "status names a bad setpoint", "status names a bad dt",
+  static const char* const names[] = {"output finite",
+                                      "thrust in [0, 4 F_max]",
+                                      "torques within reach",
+                                      "rotor speeds in [0, w_max]",
+                                      "voltages in [0, V_max]",
+                                      "desired tilt <= max_tilt",
+                                      "status names a non-finite state",
+                                      "status names an out-of-range state",
+                                      "status names a bad setpoint",
+                                      "status names a bad dt",
                                       "status names a bad rotor speed reading"};
   return c >= 0 && c < check_count ? names[c] : "?";
 }
 
 const char* fault_name(int f) {
-  static const char* const names[] = {"NaN in a state channel", "infinity in a state channel", "huge state value",
-                                      "tiny state value", "sensor spike", "NaN setpoint", "invalid dt", "dt jitter",
-                                      "rotor failed off (scenarios)", "rotor stuck at full (scenarios)",
-                                      "mass/inertia mismatch (scenarios)", "gust", "tilt near or past 90 deg (scenarios)",
-                                      "inverted start (scenarios)", "yaw reference of many turns (scenarios)",
-                                      "float controller (scenarios)", "bad rotor speed reading"};
+  static const char* const names[] = {"NaN in a state channel",
+                                      "infinity in a state channel",
+                                      "huge state value",
+                                      "tiny state value",
+                                      "sensor spike",
+                                      "NaN setpoint",
+                                      "invalid dt",
+                                      "dt jitter",
+                                      "rotor failed off (scenarios)",
+                                      "rotor stuck at full (scenarios)",
+                                      "mass/inertia mismatch (scenarios)",
+                                      "gust",
+                                      "tilt near or past 90 deg (scenarios)",
+                                      "inverted start (scenarios)",
+                                      "yaw reference of many turns (scenarios)",
+                                      "float controller (scenarios)",
+                                      "bad rotor speed reading"};
   return f >= 0 && f < fault_count ? names[f] : "?";
 }
 

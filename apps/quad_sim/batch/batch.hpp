@@ -14,13 +14,13 @@
 namespace quadsmc::sim {
 
 struct BatchSpec {
-  SimOptions base;                  // the scenario; base.seed is the batch seed
+  SimOptions base;  // the scenario; base.seed is the batch seed
   std::int64_t flights = 1;
-  unsigned threads = 0;             // 0: every core
-  double mass_error_sigma = 0;      // standard deviation of the relative mass error
-  double inertia_error_sigma = 0;   // ... of the relative inertia error
-  double wind_sigma = 0;            // ... of each horizontal wind force component (N)
-  EngineKernels kernels;             // engine_kernels(base.engine); none: one by one
+  unsigned threads = 0;                       // 0: every core
+  double mass_error_sigma = 0;                // standard deviation of the relative mass error
+  double inertia_error_sigma = 0;             // ... of the relative inertia error
+  double wind_sigma = 0;                      // ... of each horizontal wind force component (N)
+  EngineKernels kernels;                      // engine_kernels(base.engine); none: one by one
   const std::atomic<bool>* cancel = nullptr;  // when set and true: no further packet is flown
 };
 
@@ -30,7 +30,7 @@ BatchSpec batch_spec(const SimOptions& options);
 
 struct FlightOutcome {
   std::int64_t index = 0;
-  std::uint64_t seed = 0;           // the flight's noise seed
+  std::uint64_t seed = 0;  // the flight's noise seed
   double mass_error = 0, inertia_error = 0;
   Vec3 wind = Vec3::Zero();
   RunResult result;

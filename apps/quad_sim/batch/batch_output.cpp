@@ -14,9 +14,9 @@
 namespace quadsmc::sim {
 
 namespace batch_column {
-const char* const names[count] = {"flight", "seed", "mass_error", "inertia_error", "wind_x", "wind_y",
-                                  "rms_position", "max_position", "rms_yaw", "max_yaw", "saturation_time",
-                                  "steps", "diverged", "failure_time"};
+const char* const names[count] = {"flight",          "seed",         "mass_error",   "inertia_error", "wind_x",
+                                  "wind_y",          "rms_position", "max_position", "rms_yaw",       "max_yaw",
+                                  "saturation_time", "steps",        "diverged",     "failure_time"};
 }  // namespace batch_column
 
 std::string batch_columns() {
@@ -75,8 +75,8 @@ bool to_integer(const std::string& text, Int& value) {
 // Checks that `f` is the row flight `index` of this batch could have: its draws are recomputed
 // (they depend on the batch and the index only) and must match to the character, and its outcome
 // fields must be in range and in quad_sim's form. Returns the first column that is not, or -1.
-int check_flight_row(const std::vector<std::string>& f, const BatchSpec& spec, std::int64_t index,
-                     const SimOptions& o, FlightOutcome& out) {
+int check_flight_row(const std::vector<std::string>& f, const BatchSpec& spec, std::int64_t index, const SimOptions& o,
+                     FlightOutcome& out) {
   namespace c = batch_column;
   if (f.size() != c::count) return f.size() < c::count ? int(f.size()) : int(c::count - 1);
   std::int64_t flight = -1;
@@ -84,27 +84,33 @@ int check_flight_row(const std::vector<std::string>& f, const BatchSpec& spec, s
   FlightOutcome draws;
   batch_flight_options(spec, index, draws);
   if (f[c::seed] != std::to_string(draws.seed)) return c::seed;
-  const std::pair<std::size_t, double> drawn[] = {{c::mass_error, draws.mass_error}, {c::inertia_error, draws.inertia_error},
-                                                  {c::wind_x, draws.wind[0]}, {c::wind_y, draws.wind[1]}};
+  const std::pair<std::size_t, double> drawn[] = {{c::mass_error, draws.mass_error},
+                                                  {c::inertia_error, draws.inertia_error},
+                                                  {c::wind_x, draws.wind[0]},
+                                                  {c::wind_y, draws.wind[1]}};
   for (const auto& [column, value] : drawn) {
     if (f[column] != format_number(value)) return int(column);
   }
   out = draws;
   Summary& m = out.result.summary;
-  const std::pair<std::size_t, double*> figures[] = {{c::rms_position, &m.rms_position}, {c::max_position, &m.max_position},
-                                                     {c::rms_yaw, &m.rms_yaw}, {c::max_yaw, &m.max_yaw},
+  const std::pair<std::size_t, double*> figures[] = {{c::rms_position, &m.rms_position},
+                                                     {c::max_position, &m.max_position},
+                                                     {c::rms_yaw, &m.rms_yaw},
+                                                     {c::max_yaw, &m.max_yaw},
                                                      {c::saturation_time, &m.saturation_time}};
   for (const auto& [column, value] : figures) {
     if (!written_number(f[column], 0.0, column == c::saturation_time ? o.duration : 1e300, *value)) return int(column);
   }
   const std::int64_t flight_steps = std::llround(o.duration / o.dt);
-  if (!to_integer(f[c::steps], m.steps) || m.steps < 0 || m.steps > flight_steps || std::to_string(m.steps) != f[c::steps]) {
+  if (!to_integer(f[c::steps], m.steps) || m.steps < 0 || m.steps > flight_steps ||
+      std::to_string(m.steps) != f[c::steps]) {
     return c::steps;
   }
   if (f[c::diverged] != "0" && f[c::diverged] != "1") return c::diverged;
   out.result.diverged = f[c::diverged] == "1";
   double failure_time = 0;
-  if (!written_number(f[c::failure_time], 0.0, out.result.diverged ? o.duration : 0.0, failure_time)) return c::failure_time;
+  if (!written_number(f[c::failure_time], 0.0, out.result.diverged ? o.duration : 0.0, failure_time))
+    return c::failure_time;
   out.result.failure_time = failure_time;
   return -1;
 }
@@ -130,7 +136,8 @@ ResumedBatch resume_batch(std::FILE* file, const std::string& path, const std::v
   const std::size_t columns = content.find(std::string("\n") + batch_columns());
   if (begin == std::string::npos || columns == std::string::npos || columns < begin ||
       content.compare(begin + 1, parameters.size(), parameters) != 0) {
-    throw UsageError("--resume: " + path + " is not a batch of these parameters (its header differs); "
+    throw UsageError("--resume: " + path +
+                     " is not a batch of these parameters (its header differs); "
                      "remove it to start again");
   }
   const std::string expected = content.substr(0, columns + 1 + std::string(batch_columns()).size());
@@ -153,8 +160,8 @@ ResumedBatch resume_batch(std::FILE* file, const std::string& path, const std::v
     FlightOutcome flight;
     const int bad = check_flight_row(split_fields(row), spec, resumed.next_flight, o, flight);
     if (bad >= 0) {
-      throw UsageError("--resume: " + path + ":" + std::to_string(line) + ": field " + batch_column::names[bad] + " of " +
-                       echo(row) + " is not what flight " + std::to_string(resumed.next_flight) +
+      throw UsageError("--resume: " + path + ":" + std::to_string(line) + ": field " + batch_column::names[bad] +
+                       " of " + echo(row) + " is not what flight " + std::to_string(resumed.next_flight) +
                        " of this batch can have; remove the file to start again");
     }
     resumed.summary.add(flight.result.summary.rms_position, flight.result.summary.steps, flight.result.diverged, o);

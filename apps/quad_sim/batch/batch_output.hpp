@@ -14,8 +14,20 @@ namespace quadsmc::sim {
 /// The columns of a batch's CSV, the one schema of its writer and of --resume's reader.
 namespace batch_column {
 enum : std::size_t {
-  flight, seed, mass_error, inertia_error, wind_x, wind_y,  // which flight, and its draws
-  rms_position, max_position, rms_yaw, max_yaw, saturation_time, steps, diverged, failure_time,
+  flight,
+  seed,
+  mass_error,
+  inertia_error,
+  wind_x,
+  wind_y,  // which flight, and its draws
+  rms_position,
+  max_position,
+  rms_yaw,
+  max_yaw,
+  saturation_time,
+  steps,
+  diverged,
+  failure_time,
   count
 };
 /// Each column's name, in order.
@@ -31,7 +43,7 @@ std::string batch_row(const FlightOutcome& f);
 /// The figures of the flights' rows, summed in flight order.
 struct BatchSummary {
   std::int64_t flights = 0, diverged = 0, steps = 0;
-  std::int64_t measured = 0;   // flights that reached --settle-time: they have an error figure
+  std::int64_t measured = 0;          // flights that reached --settle-time: they have an error figure
   double sum_rms = 0, worst_rms = 0;  // over the flights that did not diverge (m)
 
   void add(double rms_position, std::int64_t flight_steps, bool flight_diverged, const SimOptions& o);

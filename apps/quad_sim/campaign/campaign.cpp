@@ -53,9 +53,9 @@ CampaignParameter parameter_of(const std::string& text, const std::string& where
     refuse(where, echo(text) + " is not a number or a vector of numbers");
   }
   if ((o->kind == ValueKind::numbers) != (p.index >= 0)) {
-    refuse(where, o->kind == ValueKind::numbers ? echo(text) + " is a vector: give a component, " + p.section + "." +
-                                                     p.key + "[i]"
-                                               : echo(text) + " is a number: no [index]");
+    refuse(where, o->kind == ValueKind::numbers
+                      ? echo(text) + " is a vector: give a component, " + p.section + "." + p.key + "[i]"
+                      : echo(text) + " is a number: no [index]");
   }
   return p;
 }
@@ -138,14 +138,16 @@ void read_counts(const toml::table& campaign, const std::string& path, Campaign&
   }
   // flights per grid point
   const toml::node* flights = campaign.get("flights");
-  if (flights == nullptr || !flights->is_integer()) refuse(where, "flights: expected a whole number of flights per grid point");
+  if (flights == nullptr || !flights->is_integer())
+    refuse(where, "flights: expected a whole number of flights per grid point");
   c.flights_per_point = flights->as_integer()->get();
   if (c.flights_per_point < 1 || c.flights_per_point > 100000000) {
-    refuse(line_of(path, *flights), "campaign.flights: expected a whole number in [1, 100000000], got " +
-                                        std::to_string(c.flights_per_point));
+    refuse(line_of(path, *flights),
+           "campaign.flights: expected a whole number in [1, 100000000], got " + std::to_string(c.flights_per_point));
   }
   if (const toml::node* seed = campaign.get("seed")) {
-    if (!seed->is_integer() || seed->as_integer()->get() < 0) refuse(line_of(path, *seed), "campaign.seed: expected a whole number >= 0");
+    if (!seed->is_integer() || seed->as_integer()->get() < 0)
+      refuse(line_of(path, *seed), "campaign.seed: expected a whole number >= 0");
     c.seed = std::uint64_t(seed->as_integer()->get());
   }
 }
@@ -172,7 +174,8 @@ UncertainParameter read_uncertain(const toml::node& entry, const std::string& pa
       try {
         set_parameter(probe, p.target, bound);
       } catch (const std::invalid_argument& e) {
-        refuse(at, p.target.name() + ": the bound " + format_number(bound) + " is outside the option's range: " + e.what());
+        refuse(at,
+               p.target.name() + ": the bound " + format_number(bound) + " is outside the option's range: " + e.what());
       }
     }
   } else if (d == "normal") {
@@ -200,13 +203,15 @@ SweptParameter read_sweep(const toml::node& entry, const std::string& path, cons
   if (t == nullptr) refuse(at, "expected a table with keys and values");
   SweptParameter p;
   const toml::array* keys = t->get_as<toml::array>("keys");
-  if (keys == nullptr || keys->empty()) refuse(at, "keys: expected a non-empty array of parameters, e.g. [\"gains.k[0]\"]");
+  if (keys == nullptr || keys->empty())
+    refuse(at, "keys: expected a non-empty array of parameters, e.g. [\"gains.k[0]\"]");
   for (const toml::node& k : *keys) {
     if (!k.is_string()) refuse(at, "keys: expected strings");
     p.targets.push_back(parameter_of(k.as_string()->get(), at));
   }
   const toml::array* values = t->get_as<toml::array>("values");
-  if (values == nullptr || values->empty()) refuse(at, "values: expected a non-empty array of numbers (an empty grid flies nothing)");
+  if (values == nullptr || values->empty())
+    refuse(at, "values: expected a non-empty array of numbers (an empty grid flies nothing)");
   for (const toml::node& v : *values) {
     if (!v.is_number()) refuse(at, "values: expected numbers");
     p.values.push_back(v.is_integer() ? double(v.as_integer()->get()) : v.as_floating_point()->get());
@@ -242,7 +247,8 @@ void for_each_table(const toml::table& campaign, const char* key, const std::str
   const toml::node* node = campaign.get(key);
   if (node == nullptr) return;
   const toml::array* list = node->as_array();
-  if (list == nullptr) refuse(line_of(path, *node), std::string("campaign.") + key + ": expected [[campaign." + key + "]] tables");
+  if (list == nullptr)
+    refuse(line_of(path, *node), std::string("campaign.") + key + ": expected [[campaign." + key + "]] tables");
   for (const toml::node& entry : *list) read(entry);
 }
 
@@ -255,7 +261,8 @@ void check_campaign_size(const Campaign& c, const std::string& where) {
   for (const SweptParameter& s : c.sweep) {
     const std::int64_t n = std::int64_t(s.values.size());
     if (flight_count > kMaxFlights / n) {
-      refuse(where, "the grid (" + std::to_string(c.sweep.size()) + " sweeps) times flights gives more than 1e12 flights");
+      refuse(where,
+             "the grid (" + std::to_string(c.sweep.size()) + " sweeps) times flights gives more than 1e12 flights");
     }
     flight_count *= n;
   }
@@ -263,7 +270,8 @@ void check_campaign_size(const Campaign& c, const std::string& where) {
   std::map<std::string, std::string> set_by;
   const auto claim = [&](const std::string& name, const std::string& by) {
     const auto [it, fresh] = set_by.emplace(name, by);
-    if (!fresh) refuse(where, name + " is " + by + " and also " + it->second + ": each parameter is drawn or swept once");
+    if (!fresh)
+      refuse(where, name + " is " + by + " and also " + it->second + ": each parameter is drawn or swept once");
   };
   for (const UncertainParameter& u : c.uncertain) claim(u.target.name(), "drawn (campaign.uncertain)");
   for (const SweptParameter& s : c.sweep) {
@@ -280,8 +288,8 @@ void check_campaign_size(const Campaign& c, const std::string& where) {
   const double bytes = 16384.0 + double(flight_count) * columns * 25.0;
   if (bytes > double(c.base.max_output)) {
     refuse(where, "the campaign's CSV could reach " + format_number(std::ceil(bytes)) + " bytes (" +
-                      std::to_string(flight_count) + " rows), more than max_output " + std::to_string(c.base.max_output) +
-                      " ([output] max_output raises it)");
+                      std::to_string(flight_count) + " rows), more than max_output " +
+                      std::to_string(c.base.max_output) + " ([output] max_output raises it)");
   }
 }
 
@@ -291,11 +299,15 @@ void read_criteria(const toml::node& criteria, const std::string& path, Criteria
   if (t == nullptr) refuse(at, "expected a table");
   for (const auto& [k, n] : *t) {
     const std::string name(k.str());
-    double* field = name == "max_rms_position" ? &out.max_rms_position
-                    : name == "max_tilt"        ? &out.max_tilt
+    double* field = name == "max_rms_position"      ? &out.max_rms_position
+                    : name == "max_tilt"            ? &out.max_tilt
                     : name == "max_saturation_time" ? &out.max_saturation_time
                                                     : nullptr;
-    if (field == nullptr) refuse(at, name + ": unknown criterion (max_rms_position, max_tilt, max_saturation_time; tracking lost and divergence always fail)");
+    if (field == nullptr)
+      refuse(
+          at,
+          name +
+              ": unknown criterion (max_rms_position, max_tilt, max_saturation_time; tracking lost and divergence always fail)");
     *field = number_at(*t, name.c_str(), at);
     if (!(*field > 0)) refuse(at, name + " must be > 0");
   }
@@ -307,8 +319,9 @@ std::string canonical_text(const Campaign& c) {
   for (const std::string& l : describe_options(c.base)) canon << l << "\n";
   canon << "[campaign]\nflights = " << c.flights_per_point << "\nseed = " << c.seed << "\n";
   for (const UncertainParameter& u : c.uncertain) {
-    canon << "uncertain = " << u.target.name() << " " << (u.distribution == Distribution::uniform ? "uniform " : "normal ")
-          << format_number(u.a) << " " << format_number(u.b) << "\n";
+    canon << "uncertain = " << u.target.name() << " "
+          << (u.distribution == Distribution::uniform ? "uniform " : "normal ") << format_number(u.a) << " "
+          << format_number(u.b) << "\n";
   }
   for (const SweptParameter& s : c.sweep) {
     canon << "sweep = " << s.name() << " =";
@@ -317,8 +330,8 @@ std::string canonical_text(const Campaign& c) {
     for (const double v : s.values) canon << " " << format_number(v);
     canon << "\n";
   }
-  canon << "criteria = " << format_number(c.criteria.max_rms_position) << " " << format_number(c.criteria.max_tilt) << " "
-        << format_number(c.criteria.max_saturation_time) << "\n";
+  canon << "criteria = " << format_number(c.criteria.max_rms_position) << " " << format_number(c.criteria.max_tilt)
+        << " " << format_number(c.criteria.max_saturation_time) << "\n";
   return canon.str();
 }
 
@@ -334,13 +347,16 @@ Campaign parse_campaign(const std::string& text, const std::string& path) {
                      std::string(e.description()));
   }
   const toml::table* campaign = root["campaign"].as_table();
-  if (campaign == nullptr) throw UsageError("campaign: " + path + ": no [campaign] table (what to draw, sweep and judge)");
+  if (campaign == nullptr)
+    throw UsageError("campaign: " + path + ": no [campaign] table (what to draw, sweep and judge)");
   apply_config_text(c.base, text, path, "campaign");
   finish_options(c.base);
   check_scenario(c.base);
   read_counts(*campaign, path, c);
-  for_each_table(*campaign, "uncertain", path, [&](const toml::node& t) { c.uncertain.push_back(read_uncertain(t, path, c.base)); });
-  for_each_table(*campaign, "sweep", path, [&](const toml::node& t) { c.sweep.push_back(read_sweep(t, path, c.base)); });
+  for_each_table(*campaign, "uncertain", path,
+                 [&](const toml::node& t) { c.uncertain.push_back(read_uncertain(t, path, c.base)); });
+  for_each_table(*campaign, "sweep", path,
+                 [&](const toml::node& t) { c.sweep.push_back(read_sweep(t, path, c.base)); });
   check_campaign_size(c, "campaign: " + path + ": [campaign] ");
   if (const toml::node* criteria = campaign->get("criteria")) read_criteria(*criteria, path, c.criteria);
   c.canonical = canonical_text(c);
@@ -354,7 +370,8 @@ Campaign read_campaign(const std::string& path) {
   std::string text(kMaxCampaignBytes + 1, '\0');
   in.read(&text[0], static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxCampaignBytes) throw UsageError("campaign: " + path + " is larger than 1 MiB: not a campaign file");
+  if (text.size() > kMaxCampaignBytes)
+    throw UsageError("campaign: " + path + " is larger than 1 MiB: not a campaign file");
   return parse_campaign(text, path);
 }
 

@@ -43,14 +43,14 @@ struct Criteria {
 };
 
 struct Campaign {
-  SimOptions base;                   // the scenario every flight starts from
+  SimOptions base;  // the scenario every flight starts from
   std::vector<UncertainParameter> uncertain;
   std::vector<SweptParameter> sweep;  // the grid: their Cartesian product, the last varying fastest
   std::int64_t flights_per_point = 1;
   std::uint64_t seed = 1;
   Criteria criteria;
-  std::string canonical;             // the campaign as TOML, written in a fixed form: its identity
-  std::uint64_t id = 0;              // FNV-1a of `canonical`
+  std::string canonical;  // the campaign as TOML, written in a fixed form: its identity
+  std::uint64_t id = 0;   // FNV-1a of `canonical`
 
   std::int64_t points() const;
   std::int64_t flights() const { return points() * flights_per_point; }
@@ -77,8 +77,8 @@ bool is_lost(Outcome o);
 struct CampaignColumns {
   std::size_t swept = 0, drawn = 0;
   static constexpr std::size_t flight = 0, point = 1, first_value = 2;
-  static constexpr const char* measured_names[] = {"rms_position", "max_position", "max_tilt", "saturation_time", "steps",
-                                                   "outcome"};
+  static constexpr const char* measured_names[] = {"rms_position",    "max_position", "max_tilt",
+                                                   "saturation_time", "steps",        "outcome"};
   std::size_t rms_position() const { return first_value + swept + drawn; }
   std::size_t max_position() const { return rms_position() + 1; }
   std::size_t max_tilt() const { return rms_position() + 2; }
@@ -104,8 +104,7 @@ struct CampaignFlight {
 CampaignFlight campaign_flight(const Campaign& c, std::int64_t index);
 /// Flies flights and judges each: together in the kernel's lanes, or one by one when it is
 /// nullptr, with the same results. Returns how many flew in lanes.
-std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>& flights,
-                                 const EngineKernels& kernels);
+std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>& flights, const EngineKernels& kernels);
 
 /// The schema of campaign `c`'s CSV.
 CampaignColumns columns_of(const Campaign& c);
@@ -118,6 +117,5 @@ std::int64_t shard_begin(std::int64_t flights, std::int64_t shard, std::int64_t 
 
 /// Header lines of a shard's file (and, without the shard line, of the merged file).
 std::vector<std::string> campaign_header(const Campaign& c);
-
 
 }  // namespace quadsmc::sim

@@ -39,7 +39,8 @@ double number(const char* begin, const char* end) {
 // The first field of a shard's row that quad_sim campaign could not have written, or "": the
 // flight inside the shard's range, the grid point inside the grid, every number finite and in
 // quad_sim's own form, the outcome one of the criteria's.
-std::string bad_row_field(const std::vector<std::string>& f, const std::vector<std::string>& names, const ShardHeader& s) {
+std::string bad_row_field(const std::vector<std::string>& f, const std::vector<std::string>& names,
+                          const ShardHeader& s) {
   const CampaignColumns col = s.columns_schema();
   if (f.size() != col.count()) {
     return "the number of fields (" + std::to_string(f.size()) + ", expected " + std::to_string(col.count()) + ")";
@@ -114,15 +115,17 @@ void read_header_line(const std::string& line, ShardHeader& s, bool& in_campaign
 void read_columns(const std::string& line, std::int64_t line_number, ShardHeader& s, const std::string& first_path,
                   const std::string& first_columns, std::vector<std::string>& names) {
   s.columns = line;
-  if (line.rfind("flight,point", 0) != 0) throw UsageError("merge: " + s.path + " is not a campaign shard (no flight column)");
+  if (line.rfind("flight,point", 0) != 0)
+    throw UsageError("merge: " + s.path + " is not a campaign shard (no flight column)");
   if (!first_columns.empty() && line != first_columns) {
-    throw UsageError("merge: " + s.path + ":" + std::to_string(line_number) + ": its columns are not those of " + first_path +
-                     ": a shard of another campaign or version (this shard: " + s.version +
+    throw UsageError("merge: " + s.path + ":" + std::to_string(line_number) + ": its columns are not those of " +
+                     first_path + ": a shard of another campaign or version (this shard: " + s.version +
                      "; this merge: quadsmc " QUADSMC_VERSION_STRING ")");
   }
   names = split_fields(line);
   if (names.size() < 8) throw UsageError("merge: " + s.path + " is not a campaign shard (too few columns)");
-  if (s.end <= s.begin || s.points < 1) throw UsageError("merge: " + s.path + " is not a campaign shard (no shard or campaign line)");
+  if (s.end <= s.begin || s.points < 1)
+    throw UsageError("merge: " + s.path + " is not a campaign shard (no shard or campaign line)");
   if (names.size() != s.columns_schema().count()) {
     throw UsageError("merge: " + s.path + ":" + std::to_string(line_number) + ": " + std::to_string(names.size() - 8) +
                      " value columns, but its campaign has " + std::to_string(s.swept) + " sweeps and " +
@@ -195,11 +198,13 @@ ShardHeader read_shard(const std::string& path, int shard_number, const std::vec
     }
   }
   if (!complete) {
-    throw UsageError("merge: " + path + " is incomplete (a shard still running, or killed: 'quad_sim campaign FILE --shard I/K "
+    throw UsageError("merge: " + path +
+                     " is incomplete (a shard still running, or killed: 'quad_sim campaign FILE --shard I/K "
                      "--resume' completes it)");
   }
   if (rows_declared != rows_read) {
-    throw UsageError("merge: " + path + ": " + std::to_string(rows_read) + " rows, its last line says " + std::to_string(rows_declared));
+    throw UsageError("merge: " + path + ": " + std::to_string(rows_read) + " rows, its last line says " +
+                     std::to_string(rows_declared));
   }
   return s;
 }
@@ -211,11 +216,13 @@ void refuse_gaps(const std::vector<std::pair<std::int64_t, std::int64_t>>& gaps,
   for (std::size_t i = 0; i < gaps.size(); ++i) {
     const auto [from, to] = gaps[i];
     missing += to - from;
-    if (i < 5) list += (list.empty() ? "" : ", ") + (to - from == 1 ? std::to_string(from) : std::to_string(from) + " to " + std::to_string(to - 1));
+    if (i < 5)
+      list += (list.empty() ? "" : ", ") +
+              (to - from == 1 ? std::to_string(from) : std::to_string(from) + " to " + std::to_string(to - 1));
   }
   if (missing == 0) return;
-  throw UsageError("merge: " + std::to_string(missing) + " of " + std::to_string(flights) + " flights missing: " + list +
-                   (gaps.size() >= 5 ? ", ..." : "") + " (a shard not given?)");
+  throw UsageError("merge: " + std::to_string(missing) + " of " + std::to_string(flights) +
+                   " flights missing: " + list + (gaps.size() >= 5 ? ", ..." : "") + " (a shard not given?)");
 }
 
 // The campaign's flight count from the first shard's header, and the shards' declared ranges
@@ -241,7 +248,8 @@ std::int64_t declared_flights(const std::vector<std::string>& paths) {
       if (l.rfind("# shard ", 0) == 0) read_shard_line(l, path, b, e);
     }
     if (b < 0 || e <= b || e > flights) {
-      throw UsageError("merge: " + path + " is not a shard of this campaign's " + std::to_string(flights) + " flights (its shard line)");
+      throw UsageError("merge: " + path + " is not a shard of this campaign's " + std::to_string(flights) +
+                       " flights (its shard line)");
     }
     ranges.emplace_back(b, e);
   }
@@ -286,7 +294,8 @@ MergedCampaign read_shards(const std::vector<std::string>& paths) {
   const ShardHeader& first = m.shards.front();
   const std::vector<std::string> names = split_fields(first.columns);
   const CampaignColumns col = first.columns_schema();
-  m.value_names.assign(names.begin() + std::ptrdiff_t(col.first_value), names.begin() + std::ptrdiff_t(col.rms_position()));
+  m.value_names.assign(names.begin() + std::ptrdiff_t(col.first_value),
+                       names.begin() + std::ptrdiff_t(col.rms_position()));
   m.swept = first.swept;
   m.read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return m;
@@ -342,14 +351,15 @@ std::string points_table(const MergedCampaign& m, const std::vector<PointStatist
   std::ostringstream table;
   table << "point";
   for (std::size_t v = 0; v < m.swept; ++v) table << "," << m.value_names[v];
-  table << ",flights,failures,failure_rate,wilson_low,wilson_high,lost,rms_p50,rms_p90,rms_p99,rms_max,tilt_p50,tilt_p90,tilt_p99,tilt_max\n";
+  table
+      << ",flights,failures,failure_rate,wilson_low,wilson_high,lost,rms_p50,rms_p90,rms_p99,rms_max,tilt_p50,tilt_p90,tilt_p99,tilt_max\n";
   for (std::size_t p = 0; p < stats.size(); ++p) {
     const PointStatistics& s = stats[p];
     const auto [low, high] = wilson_interval(s.failures, s.flights);
     table << p;
     for (const double v : s.values) table << "," << num(v);
-    table << "," << s.flights << "," << s.failures << "," << num(double(s.failures) / double(s.flights)) << "," << num(low)
-          << "," << num(high) << "," << s.lost;
+    table << "," << s.flights << "," << s.failures << "," << num(double(s.failures) / double(s.flights)) << ","
+          << num(low) << "," << num(high) << "," << s.lost;
     for (const double q : {50.0, 90.0, 99.0, 100.0}) table << "," << num(percentile(s.rms, q));
     for (const double q : {50.0, 90.0, 99.0, 100.0}) table << "," << num(percentile(s.tilt, q));
     table << "\n";
@@ -362,19 +372,21 @@ std::string points_summary(const MergedCampaign& m, const std::vector<PointStati
   for (const PointStatistics& s : stats) failures += s.failures;
   for (const ShardHeader& s : m.shards) read += s.end - s.begin;
   std::ostringstream summary;
-  summary << "quad_sim merge: " << m.rows.size() << " flights of " << m.shards.front().campaign_line.substr(2) << ", from "
-          << m.shards.size() << " shard" << (m.shards.size() == 1 ? "" : "s") << "; read in " << num(m.read_seconds) << " s ("
-          << num(std::round(double(read) / std::max(m.read_seconds, 1e-9))) << " flights/s)\n";
-  summary << "  failed the criteria: " << failures << " (" << num(std::round(1e4 * double(failures) / double(m.rows.size())) / 100)
-          << " %)\n";
+  summary << "quad_sim merge: " << m.rows.size() << " flights of " << m.shards.front().campaign_line.substr(2)
+          << ", from " << m.shards.size() << " shard" << (m.shards.size() == 1 ? "" : "s") << "; read in "
+          << num(m.read_seconds) << " s (" << num(std::round(double(read) / std::max(m.read_seconds, 1e-9)))
+          << " flights/s)\n";
+  summary << "  failed the criteria: " << failures << " ("
+          << num(std::round(1e4 * double(failures) / double(m.rows.size())) / 100) << " %)\n";
   summary << "  per grid point: failure rate [95 % Wilson interval], RMS position error p50 / p90 / p99 / max (m)\n";
   for (const PointStatistics& s : stats) {
     const auto [low, high] = wilson_interval(s.failures, s.flights);
     summary << "   ";
     for (std::size_t v = 0; v < m.swept; ++v) summary << " " << m.value_names[v] << "=" << num(s.values[v]);
     char line[256];
-    std::snprintf(line, sizeof line, "  %5.1f %% [%5.1f, %5.1f]  %.4g / %.4g / %.4g / %.4g\n", 100.0 * double(s.failures) / double(s.flights),
-                  100 * low, 100 * high, percentile(s.rms, 50), percentile(s.rms, 90), percentile(s.rms, 99), percentile(s.rms, 100));
+    std::snprintf(line, sizeof line, "  %5.1f %% [%5.1f, %5.1f]  %.4g / %.4g / %.4g / %.4g\n",
+                  100.0 * double(s.failures) / double(s.flights), 100 * low, 100 * high, percentile(s.rms, 50),
+                  percentile(s.rms, 90), percentile(s.rms, 99), percentile(s.rms, 100));
     summary << line;
   }
   return summary.str();
@@ -402,11 +414,13 @@ std::pair<std::string, std::string> worst_flights(const MergedCampaign& m) {
   for (std::size_t i = 0; i < shown; ++i) {
     const std::int64_t j = order[i];
     const MergedRow& r = m.rows[std::size_t(j)];
-    const std::string replay = "quad_sim campaign " + file + " --flight " + std::to_string(j) + " --out flight_" + std::to_string(j) + ".csv";
+    const std::string replay =
+        "quad_sim campaign " + file + " --flight " + std::to_string(j) + " --out flight_" + std::to_string(j) + ".csv";
     worst << j << "," << r.point;
     for (const double v : r.values) worst << "," << num(v);
     worst << "," << num(r.rms) << "," << num(r.tilt) << "," << outcome_name(r.outcome) << "," << replay << "\n";
-    summary << "    flight " << j << ": " << outcome_name(r.outcome) << ", RMS " << num(r.rms) << " m: " << replay << "\n";
+    summary << "    flight " << j << ": " << outcome_name(r.outcome) << ", RMS " << num(r.rms) << " m: " << replay
+            << "\n";
   }
   return {worst.str(), summary.str()};
 }
@@ -447,11 +461,13 @@ bool write_cdf(const MergedCampaign& m, const std::string& dir) {
   std::ostringstream cdf;
   cdf << "rms_position,fraction\n";
   const std::size_t step = std::max<std::size_t>(1, sorted.size() / 2000);
-  for (std::size_t i = 0; i < sorted.size(); i += step) cdf << num(sorted[i]) << "," << num(double(i + 1) / double(m.rows.size())) << "\n";
+  for (std::size_t i = 0; i < sorted.size(); i += step)
+    cdf << num(sorted[i]) << "," << num(double(i + 1) / double(m.rows.size())) << "\n";
   if (!sorted.empty()) cdf << num(sorted.back()) << "," << num(double(sorted.size()) / double(m.rows.size())) << "\n";
   write_file(dir + "/cdf.csv", cdf.str());
   if (sorted.empty() || !(sorted.back() > 0)) {
-    std::fprintf(stderr, "  no flight has an RMS error above 0 (do the flights end before settle_time?): no cdf_rms.png\n");
+    std::fprintf(stderr,
+                 "  no flight has an RMS error above 0 (do the flights end before settle_time?): no cdf_rms.png\n");
     return false;
   }
   run_plot_script("campaign_cdf.gp", {{"csv", dir + "/cdf.csv"}, {"png", dir + "/cdf_rms.png"}});
@@ -466,7 +482,8 @@ void write_influence(const MergedCampaign& m, const MergeReport& r, const std::s
     scatter << num(m.rows[j].values[r.influential]) << "," << (m.rows[j].lost() ? "lost" : num(m.rows[j].rms)) << "\n";
   }
   write_file(dir + "/influence.csv", scatter.str());
-  run_plot_script("campaign_influence.gp", {{"csv", dir + "/influence.csv"}, {"png", dir + "/error_vs_parameter.png"},
+  run_plot_script("campaign_influence.gp", {{"csv", dir + "/influence.csv"},
+                                            {"png", dir + "/error_vs_parameter.png"},
                                             {"parameter", m.value_names[r.influential]},
                                             {"rho", num(std::round(r.rho * 1000) / 1000)}});
 }
@@ -485,17 +502,22 @@ void write_failure_map(const MergedCampaign& m, const std::vector<PointStatistic
   };
   distinct(xs);
   distinct(ys);
-  const auto rank = [](const std::vector<double>& v, double x) { return std::lower_bound(v.begin(), v.end(), x) - v.begin(); };
+  const auto rank = [](const std::vector<double>& v, double x) {
+    return std::lower_bound(v.begin(), v.end(), x) - v.begin();
+  };
   std::ostringstream map;
   map << "x_cell,y_cell," << m.value_names[0] << "," << m.value_names[1] << ",failure_rate\n";
   for (const PointStatistics& s : stats) {
-    map << rank(xs, s.values[0]) << "," << rank(ys, s.values[1]) << "," << num(s.values[0]) << "," << num(s.values[1]) << ","
-        << num(double(s.failures) / double(s.flights)) << "\n";
+    map << rank(xs, s.values[0]) << "," << rank(ys, s.values[1]) << "," << num(s.values[0]) << "," << num(s.values[1])
+        << "," << num(double(s.failures) / double(s.flights)) << "\n";
   }
   write_file(dir + "/heatmap.csv", map.str());
-  run_plot_script("campaign_heatmap.gp", {{"csv", dir + "/heatmap.csv"}, {"png", dir + "/failure_map.png"},
-                                          {"xname", m.value_names[0]}, {"yname", m.value_names[1]},
-                                          {"xcells", std::to_string(xs.size())}, {"ycells", std::to_string(ys.size())}});
+  run_plot_script("campaign_heatmap.gp", {{"csv", dir + "/heatmap.csv"},
+                                          {"png", dir + "/failure_map.png"},
+                                          {"xname", m.value_names[0]},
+                                          {"yname", m.value_names[1]},
+                                          {"xcells", std::to_string(xs.size())},
+                                          {"ycells", std::to_string(ys.size())}});
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ struct MergedRow {
   std::vector<double> values;  // swept, then uncertain
   double rms = 0, tilt = 0;
   Outcome outcome = Outcome::ok;
-  std::string text;            // the row as written, newline included
+  std::string text;  // the row as written, newline included
   bool failed() const { return outcome != Outcome::ok; }
   bool lost() const { return is_lost(outcome); }
 };
@@ -29,16 +29,16 @@ struct ShardHeader {
   std::vector<std::string> head;                    // the campaign's header lines
   std::string columns;
   std::int64_t begin = 0, end = 0, flights = 0, points = 0;
-  std::size_t swept = 0, uncertain = 0;             // the campaign's sweeps and uncertain parameters
+  std::size_t swept = 0, uncertain = 0;  // the campaign's sweeps and uncertain parameters
   /// The columns its header declares.
   CampaignColumns columns_schema() const { return {swept, uncertain}; }
 };
 
 struct MergedCampaign {
   std::vector<ShardHeader> shards;
-  std::vector<MergedRow> rows;          // by flight: every flight of the campaign once
-  std::vector<std::string> value_names; // the swept labels, then the uncertain parameters
-  std::size_t swept = 0;                // how many of value_names are swept (from the header)
+  std::vector<MergedRow> rows;           // by flight: every flight of the campaign once
+  std::vector<std::string> value_names;  // the swept labels, then the uncertain parameters
+  std::size_t swept = 0;                 // how many of value_names are swept (from the header)
   double read_seconds = 0;
 };
 
@@ -51,9 +51,9 @@ MergedCampaign read_shards(const std::vector<std::string>& paths);
 void write_merged(const MergedCampaign& m, const std::string& path);
 
 struct MergeReport {
-  std::string summary;     // what quad_sim merge prints
-  std::string points_csv;  // per grid point: failure rate, Wilson interval, percentiles
-  std::string worst_csv;   // the worst flights and the command that replays each
+  std::string summary;          // what quad_sim merge prints
+  std::string points_csv;       // per grid point: failure rate, Wilson interval, percentiles
+  std::string worst_csv;        // the worst flights and the command that replays each
   std::size_t influential = 0;  // index into value_names; value_names.size(): none
   double rho = 0;               // its Spearman correlation with the RMS error
 };

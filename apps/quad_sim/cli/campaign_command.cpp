@@ -60,8 +60,13 @@ struct CampaignArgs {
 };
 
 const OptionSyntax kCampaignOptions[] = {
-    {"shard", false, "I/K"},   {"threads", false, "N"}, {"out", false, "PATH"}, {"flight", false, "J"},
-    {"resume", true, ""},      {"progress", true, ""},  {"engine", false, "auto|scalar|sse2|avx2"},
+    {"shard", false, "I/K"},
+    {"threads", false, "N"},
+    {"out", false, "PATH"},
+    {"flight", false, "J"},
+    {"resume", true, ""},
+    {"progress", true, ""},
+    {"engine", false, "auto|scalar|sse2|avx2"},
     {nullptr, false, ""},
 };
 
@@ -81,7 +86,8 @@ const char kCampaignHelp[] =
 // Options are read by the grammar of io/arguments.hpp; `bare` flags take no value.
 bool bare_flag(const CommandLine& line, const char* name) {
   const Argument* a = line.find(name);
-  if (a != nullptr && a->has_value) throw UsageError(std::string("--") + name + ": takes no value, got " + echo(a->value));
+  if (a != nullptr && a->has_value)
+    throw UsageError(std::string("--") + name + ": takes no value, got " + echo(a->value));
   return a != nullptr;
 }
 
@@ -106,7 +112,8 @@ CampaignArgs parse_campaign_args(const std::vector<std::string>& args) {
     a.out = out->value;
     if (a.out.empty()) throw UsageError("--out: expected a file path or -, got an empty string");
   }
-  if (const Argument* flight = line.find("flight")) a.flight = whole_option("--flight", flight->value, 0, 999999999999LL);
+  if (const Argument* flight = line.find("flight"))
+    a.flight = whole_option("--flight", flight->value, 0, 999999999999LL);
   a.resume = bare_flag(line, "resume");
   a.progress = bare_flag(line, "progress");
   if (const Argument* engine = line.find("engine")) {
@@ -117,9 +124,11 @@ CampaignArgs parse_campaign_args(const std::vector<std::string>& args) {
     }
   }
   if (line.positional.empty()) throw UsageError("expected a campaign file (quad_sim campaign FILE [options])");
-  if (line.positional.size() > 1) throw UsageError("unexpected argument " + echo(line.positional[1]) + " (one campaign file)");
+  if (line.positional.size() > 1)
+    throw UsageError("unexpected argument " + echo(line.positional[1]) + " (one campaign file)");
   a.file = line.positional.front();
-  if (a.flight >= 0 && (a.resume || a.shards != 1)) throw UsageError("--flight: flies one flight alone (no --shard, --resume)");
+  if (a.flight >= 0 && (a.resume || a.shards != 1))
+    throw UsageError("--flight: flies one flight alone (no --shard, --resume)");
   return a;
 }
 
@@ -169,8 +178,8 @@ std::string bad_campaign_field(const Campaign& c, std::int64_t index, const std:
   return outcome_named(f[col.outcome()], outcome) ? "" : "outcome";
 }
 
-std::int64_t resume_shard(std::FILE* f, const std::string& path, const std::string& expected_header,
-                          const Campaign& c, std::int64_t begin, std::int64_t end_flight) {
+std::int64_t resume_shard(std::FILE* f, const std::string& path, const std::string& expected_header, const Campaign& c,
+                          std::int64_t begin, std::int64_t end_flight) {
   std::rewind(f);
   const std::string content = read_all(f);
   // the "# file:" line's path may differ (a relative path from elsewhere): everything before it
@@ -178,7 +187,8 @@ std::int64_t resume_shard(std::FILE* f, const std::string& path, const std::stri
   const std::size_t file_line = expected_header.find("\n# file: ");
   if (content.compare(0, file_line, expected_header, 0, file_line) != 0 ||
       content.compare(file_line, 9, "\n# file: ") != 0) {
-    throw UsageError("--resume: " + path + " is not this shard of this campaign (its header differs); remove it to start again");
+    throw UsageError("--resume: " + path +
+                     " is not this shard of this campaign (its header differs); remove it to start again");
   }
   std::size_t at = content.find('\n', file_line + 1);  // the end of the "# file:" line
   const std::size_t columns_end = at == std::string::npos ? at : content.find('\n', at + 1);
@@ -241,7 +251,8 @@ std::string shard_path(const CampaignArgs& a) {
 
 // Opens the shard's output with its header, or (--resume) the killed run's temporary, checked;
 // returns the first flight still to fly. The temporary is kept on a signal: it resumes.
-std::int64_t open_shard(OutputFile& output, const Campaign& c, const CampaignArgs& a, std::int64_t begin, std::int64_t end) {
+std::int64_t open_shard(OutputFile& output, const Campaign& c, const CampaignArgs& a, std::int64_t begin,
+                        std::int64_t end) {
   std::string header;
   for (const std::string& l : shard_header(c, a, begin, end)) header += l + "\n";
   header += campaign_columns(c);
@@ -274,7 +285,9 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
     rows.progress(done == todo, [&] {
       const double seconds = rows.seconds(), rate = seconds > 0 ? double(done) / seconds : 0;
       char line[200];
-      std::snprintf(line, sizeof line, "campaign shard %" PRId64 "/%" PRId64 ": %" PRId64 " / %" PRId64 " flights, %.0f flights/s, %.0f s left   ",
+      std::snprintf(line, sizeof line,
+                    "campaign shard %" PRId64 "/%" PRId64 ": %" PRId64 " / %" PRId64
+                    " flights, %.0f flights/s, %.0f s left   ",
                     a.shard, a.shards, done, todo, rate, rate > 0 ? double(todo - done) / rate : 0.0);
       return std::string(line);
     });
@@ -294,11 +307,12 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
       });
   rows.finish(end - begin);
   const double seconds = rows.seconds();
-  std::fprintf(stderr, "quad_sim campaign: shard %" PRId64 "/%" PRId64 ", flights %" PRId64 " to %" PRId64
-                       ": %" PRId64 " flown (%" PRId64 " failed the criteria) in %.1f s; wrote %s\n",
+  std::fprintf(stderr,
+               "quad_sim campaign: shard %" PRId64 "/%" PRId64 ", flights %" PRId64 " to %" PRId64 ": %" PRId64
+               " flown (%" PRId64 " failed the criteria) in %.1f s; wrote %s\n",
                a.shard, a.shards, begin, end - 1, done, failed, seconds, output.target().c_str());
-  std::fprintf(stderr, "  engine: %s (%" PRId64 " of %" PRId64 " flights flown in lanes)\n", engine_name(kernels, c.base.precision).c_str(),
-               std::int64_t(in_lanes), done);
+  std::fprintf(stderr, "  engine: %s (%" PRId64 " of %" PRId64 " flights flown in lanes)\n",
+               engine_name(kernels, c.base.precision).c_str(), std::int64_t(in_lanes), done);
   return kExitDone;
 }
 

@@ -96,7 +96,8 @@ int fly_command(const std::vector<std::string>& args) {
       }
     }
     const std::string command_line = recorded_command(args);
-    return options.batch_flights > 0 ? run_batch_mode(options, command_line) : write_flight(options, command_line, "quad_sim");
+    return options.batch_flights > 0 ? run_batch_mode(options, command_line)
+                                     : write_flight(options, command_line, "quad_sim");
   });
 }
 

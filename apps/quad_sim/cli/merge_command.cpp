@@ -45,7 +45,8 @@ MergeArgs parse_merge_args(const std::vector<std::string>& args) {
     }
   }
   a.shards = line.positional;
-  if (!a.help && a.shards.empty()) throw UsageError("expected the shard files (quad_sim merge [--out F] [--report DIR] SHARD...)");
+  if (!a.help && a.shards.empty())
+    throw UsageError("expected the shard files (quad_sim merge [--out F] [--report DIR] SHARD...)");
   return a;
 }
 
@@ -55,8 +56,10 @@ void refuse_output_over_a_shard(const MergeArgs& a) {
   if (a.out.empty() || ::stat(a.out.c_str(), &out_stat) != 0) return;
   for (const std::string& shard : a.shards) {
     struct stat shard_stat {};
-    if (::stat(shard.c_str(), &shard_stat) == 0 && shard_stat.st_dev == out_stat.st_dev && shard_stat.st_ino == out_stat.st_ino) {
-      throw UsageError("--out: " + a.out + " is the shard " + shard + ": the merge writes a new file and never replaces its inputs");
+    if (::stat(shard.c_str(), &shard_stat) == 0 && shard_stat.st_dev == out_stat.st_dev &&
+        shard_stat.st_ino == out_stat.st_ino) {
+      throw UsageError("--out: " + a.out + " is the shard " + shard +
+                       ": the merge writes a new file and never replaces its inputs");
     }
   }
 }
@@ -73,7 +76,8 @@ int merge_command(const std::vector<std::string>& args) {
     const MergeReport report = merge_report(merged);
     std::fputs(report.summary.c_str(), stdout);
     if (!a.report.empty()) {
-      for (const std::string& figure : write_report(merged, report, a.report)) std::fprintf(stderr, "  plotted %s\n", figure.c_str());
+      for (const std::string& figure : write_report(merged, report, a.report))
+        std::fprintf(stderr, "  plotted %s\n", figure.c_str());
       std::fprintf(stderr, "  wrote %s/points.csv, worst.csv, summary.txt\n", a.report.c_str());
     }
     return int(kExitDone);

@@ -14,7 +14,8 @@ EngineKernels engine_kernels(Engine engine) {
     case Engine::sse2: return {lanes::sse2_kernel_double(), lanes::sse2_kernel_float()};
     case Engine::avx2:
       if (lanes::avx2_kernel_double() == nullptr) {
-        throw UsageError("--engine avx2: this quad_sim was built without the AVX2 kernels (valid here: auto, scalar, sse2)");
+        throw UsageError(
+            "--engine avx2: this quad_sim was built without the AVX2 kernels (valid here: auto, scalar, sse2)");
       }
       if (!avx2) throw UsageError("--engine avx2: this processor has no AVX2 (valid here: auto, scalar, sse2)");
       return {lanes::avx2_kernel_double(), lanes::avx2_kernel_float()};

@@ -78,10 +78,10 @@ Summary FlightStatistics<Scalar>::summary(std::int64_t steps_done) const {
 
 const std::vector<std::string>& csv_column_names() {
   static const std::vector<std::string> names = {
-      "t",       "x",     "y",     "z",     "vx",    "vy",      "vz",      "psi",     "theta",     "phi",
-      "psi_dot", "theta_dot", "phi_dot", "x_ref", "y_ref", "z_ref", "psi_ref", "theta_ref", "phi_ref", "u",
-      "tau_x",   "tau_y", "tau_z", "w1",    "w2",    "w3",      "w4",      "V1",      "V2",        "V3",
-      "V4",      "S_x",   "S_y",   "S_z",   "S_psi", "S_theta", "S_phi",   "status"};
+      "t",       "x",         "y",       "z",     "vx",    "vy",      "vz",      "psi",       "theta",   "phi",
+      "psi_dot", "theta_dot", "phi_dot", "x_ref", "y_ref", "z_ref",   "psi_ref", "theta_ref", "phi_ref", "u",
+      "tau_x",   "tau_y",     "tau_z",   "w1",    "w2",    "w3",      "w4",      "V1",        "V2",      "V3",
+      "V4",      "S_x",       "S_y",     "S_z",   "S_psi", "S_theta", "S_phi",   "status"};
   return names;
 }
 
@@ -101,11 +101,29 @@ void CsvRows<Scalar>::operator()(const FlightTick<Scalar>& tick) {
   const Vector4<Scalar> speed = acting_rotor_speed(plant_, x, tick.command);
   const Setpoint<Scalar>& sp = tick.setpoint;
   const ControlOutput<Scalar>& c = tick.control;
-  for (Scalar v : {tick.time, x[StateIndex::x], x[StateIndex::y], x[StateIndex::z], x[StateIndex::x_dot],
-                   x[StateIndex::y_dot], x[StateIndex::z_dot], x[StateIndex::psi], x[StateIndex::theta],
-                   x[StateIndex::phi], x[StateIndex::psi_dot], x[StateIndex::theta_dot], x[StateIndex::phi_dot],
-                   sp.position[0], sp.position[1], sp.position[2], sp.yaw, c.theta_ref, c.phi_ref, wrench.thrust,
-                   wrench.torque[0], wrench.torque[1], wrench.torque[2]}) {
+  for (Scalar v : {tick.time,
+                   x[StateIndex::x],
+                   x[StateIndex::y],
+                   x[StateIndex::z],
+                   x[StateIndex::x_dot],
+                   x[StateIndex::y_dot],
+                   x[StateIndex::z_dot],
+                   x[StateIndex::psi],
+                   x[StateIndex::theta],
+                   x[StateIndex::phi],
+                   x[StateIndex::psi_dot],
+                   x[StateIndex::theta_dot],
+                   x[StateIndex::phi_dot],
+                   sp.position[0],
+                   sp.position[1],
+                   sp.position[2],
+                   sp.yaw,
+                   c.theta_ref,
+                   c.phi_ref,
+                   wrench.thrust,
+                   wrench.torque[0],
+                   wrench.torque[1],
+                   wrench.torque[2]}) {
     add(v);
   }
   for (int i = 0; i < 4; ++i) add(speed[i]);
@@ -130,8 +148,11 @@ bool DivergenceMonitor<Scalar>::operator()(const FlightTick<Scalar>& tick) {
     why = "more than " + format_number(abort_distance) + " m from the reference";
   } else if (tick.control_tick && (tick.control.status & status_tracking_lost)) {
     tracking_lost_ = true;
-    why = std::string(tracking_lost_prefix) + "error " + format_number(std::round((in_double(tick.setpoint.position) - position(x)).norm() * 1e6) / 1e6) +
-          " m, tilt " + format_number(std::round(std::acos(std::cos(x[StateIndex::theta]) * std::cos(x[StateIndex::phi])) * 1e6) / 1e6) +
+    why = std::string(tracking_lost_prefix) + "error " +
+          format_number(std::round((in_double(tick.setpoint.position) - position(x)).norm() * 1e6) / 1e6) +
+          " m, tilt " +
+          format_number(std::round(std::acos(std::cos(x[StateIndex::theta]) * std::cos(x[StateIndex::phi])) * 1e6) /
+                        1e6) +
           " rad (the controller's envelope: --max-tracking-error, --max-tracking-tilt)";
   }
   if (why.empty()) return true;

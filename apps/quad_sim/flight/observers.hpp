@@ -84,8 +84,8 @@ class DivergenceMonitor {
  public:
   /// How failure() begins when the controller reported tracking lost (left its envelope).
   static constexpr const char* tracking_lost_prefix = "tracking lost: ";
-  static constexpr double abort_tilt = 1.4;        // rad, |theta| or |phi|
-  static constexpr double abort_distance = 1000.0; // m from the reference
+  static constexpr double abort_tilt = 1.4;         // rad, |theta| or |phi|
+  static constexpr double abort_distance = 1000.0;  // m from the reference
   bool operator()(const FlightTick<Scalar>& tick);
   bool diverged() const { return !failure_.empty(); }
   /// The flight left the controller's tracking envelope (a kind of divergence).

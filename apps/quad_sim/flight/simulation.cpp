@@ -18,7 +18,8 @@ RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
 
 std::vector<std::string> provenance_header(const SimOptions& o, const std::string& command_line) {
   std::vector<std::string> lines;
-  lines.push_back("# quad_sim " QUADSMC_VERSION_STRING ": sliding-mode control of a quadrotor (Zeghlache), quadsmc library");
+  lines.push_back("# quad_sim " QUADSMC_VERSION_STRING
+                  ": sliding-mode control of a quadrotor (Zeghlache), quadsmc library");
   lines.push_back("# command: " + command_line);
   lines.push_back("# parameters follow as TOML: strip the leading '# ' from the lines between BEGIN and END");
   lines.push_back("# and pass the result to --config to fly this run again");
@@ -36,8 +37,10 @@ std::string summary_text(const SimOptions& o, const RunResult& r) {
   const auto n = [](double v) { return format_number(std::round(v * 1e9) / 1e9); };
   t << "quad_sim: " << trajectory_name(o.trajectory) << ", " << (o.plant == PlantModel::paper ? "paper" : "rigid")
     << " plant, "
-    << (o.rotors == RotorModel::ideal ? "ideal" : o.rotors == RotorModel::dc_motor ? "dc" : "first-order") << " rotors, "
-    << o.vehicle_preset << " vehicle" << (o.design_gains ? ", designed gains" : "")
+    << (o.rotors == RotorModel::ideal      ? "ideal"
+        : o.rotors == RotorModel::dc_motor ? "dc"
+                                           : "first-order")
+    << " rotors, " << o.vehicle_preset << " vehicle" << (o.design_gains ? ", designed gains" : "")
     << (o.precision == Precision::single_precision ? ", in float" : "") << ", " << n(double(s.steps) * o.dt)
     << " s flown at dt " << n(o.dt) << " s, control " << n(o.control_rate) << " Hz\n";
   if (s.error_samples > 0) {
@@ -46,8 +49,7 @@ std::string summary_text(const SimOptions& o, const RunResult& r) {
     t << "  yaw error (t >= " << n(o.settle_time) << " s): RMS " << n(s.rms_yaw) << " rad, max " << n(s.max_yaw)
       << " rad\n";
   } else {  // a 0 here would read as perfect tracking
-    t << "  position and yaw error: none measured, the flight ends before --settle-time " << n(o.settle_time)
-      << " s\n";
+    t << "  position and yaw error: none measured, the flight ends before --settle-time " << n(o.settle_time) << " s\n";
   }
   t << "  control effort: mean thrust " << n(s.mean_thrust) << " N, RMS torque " << n(s.rms_torque) << " N m\n";
   t << "  chattering: total variation of u " << n(s.thrust_variation_rate) << " N/s\n";

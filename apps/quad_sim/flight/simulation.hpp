@@ -11,14 +11,11 @@
 
 namespace quadsmc::sim {
 
-
 /// The scenario's reference (path and yaw) at time t.
 Setpoint<double> reference_at(const SimOptions& o, double t);
 
 /// The CSV column names, in order.
 const std::vector<std::string>& csv_columns();
-
-
 
 /// Flies the scenario. Rows (and nothing else) go to `csv` when it is not null; the caller
 /// writes the header. Throws UsageError for an invalid scenario.

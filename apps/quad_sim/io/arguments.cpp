@@ -51,7 +51,8 @@ CommandLine parse_command_line(const std::vector<std::string>& args, const std::
     if (line.find(a.name) != nullptr) throw UsageError("--" + a.name + ": given twice (each option at most once)");
     if (!syntax->flag && !a.has_value) {
       if (i + 1 >= args.size()) {
-        throw UsageError("--" + a.name + ": missing value" + (*syntax->metavar ? std::string(" (") + syntax->metavar + ")" : ""));
+        throw UsageError("--" + a.name + ": missing value" +
+                         (*syntax->metavar ? std::string(" (") + syntax->metavar + ")" : ""));
       }
       a.value = args[++i];
       a.has_value = true;

@@ -24,7 +24,7 @@ struct Argument {
 };
 
 struct CommandLine {
-  std::vector<Argument> options;       ///< in the order given, each name once
+  std::vector<Argument> options;  ///< in the order given, each name once
   std::vector<std::string> positional;
   bool help = false;
   /// The option named `name`, or nullptr when it was not given.

@@ -185,7 +185,8 @@ void OutputFile::open(const std::string& path, const std::string& option, bool r
         if (fd < 0) ::usleep(10000);
       }
       if (fd < 0 && errno == ENXIO) {
-        throw UsageError(option + ": no process reads the FIFO " + shown(path) + " (waited 10 s): start its reader first");
+        throw UsageError(option + ": no process reads the FIFO " + shown(path) +
+                         " (waited 10 s): start its reader first");
       }
       if (fd >= 0) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
     } else {
@@ -276,8 +277,10 @@ void OutputFile::commit(const std::string& final_path) {
     file_ = nullptr;
     forget_on_signal();
     owned_ = false;  // the rows stay where they are
-    throw OutputError(option_ + ": " + shown(final_path) + " exists and is read-only (or not a regular file): it is "
-                      "left as it is; the rows are kept in " + shown(written_));
+    throw OutputError(option_ + ": " + shown(final_path) +
+                      " exists and is read-only (or not a regular file): it is "
+                      "left as it is; the rows are kept in " +
+                      shown(written_));
   }
   // renamed while this run still holds the lock: no second writer can open the temporary and
   // append to the complete file after it

@@ -20,7 +20,6 @@
 
 namespace quadsmc::sim {
 
-
 /// The temporary beside `path`: a later run finds it and says that a run was killed.
 std::string partial_path(const std::string& path);
 

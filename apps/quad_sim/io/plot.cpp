@@ -21,9 +21,9 @@ namespace {
 
 // The figures of one run: script name (in data/plots) and the PNG it writes.
 const char* const kFigures[][2] = {
-    {"fig3_path.gp", "fig3_path.png"},         {"fig4_tracking.gp", "fig4_tracking.png"},
-    {"fig5_errors.gp", "fig5_errors.png"},     {"fig6_attitude.gp", "fig6_attitude.png"},
-    {"rotors.gp", "rotors.png"},               {"surfaces.gp", "surfaces.png"},
+    {"fig3_path.gp", "fig3_path.png"},     {"fig4_tracking.gp", "fig4_tracking.png"},
+    {"fig5_errors.gp", "fig5_errors.png"}, {"fig6_attitude.gp", "fig6_attitude.png"},
+    {"rotors.gp", "rotors.png"},           {"surfaces.gp", "surfaces.png"},
 };
 
 void make_directories(const std::string& path, const std::string& option = "--plot") {
@@ -54,8 +54,9 @@ int run_gnuplot(const std::string& definitions, const std::string& script) {
   char* argv[] = {prog.data(), e_flag.data(), def.data(), scr.data(), nullptr};
   pid_t pid = 0;
   const int rc = ::posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv, environ);
-  if (rc != 0) throw OutputError(std::string("--plot: cannot run gnuplot: ") + std::strerror(rc) +
-                                        " (install it: apt-get install gnuplot-nox)");
+  if (rc != 0)
+    throw OutputError(std::string("--plot: cannot run gnuplot: ") + std::strerror(rc) +
+                      " (install it: apt-get install gnuplot-nox)");
   end_child_on_signal(long(pid));  // a signal to quad_sim ends gnuplot too
   int status = 0;
   const pid_t waited = ::waitpid(pid, &status, 0);
@@ -111,7 +112,8 @@ void run_plot_script(const std::string& name, const std::vector<std::pair<std::s
   const std::string scripts = plot_script_dir();
   const std::string script = scripts + "/" + name;
   struct stat st {};
-  if (::stat(script.c_str(), &st) != 0) throw OutputError("missing gnuplot script " + script + " (set QUADSMC_PLOT_DIR)");
+  if (::stat(script.c_str(), &st) != 0)
+    throw OutputError("missing gnuplot script " + script + " (set QUADSMC_PLOT_DIR)");
   std::string definitions = "dir=" + gnuplot_string(scripts);
   for (const auto& [key, value] : variables) definitions += "; " + key + "=" + gnuplot_string(value);
   if (run_gnuplot(definitions, script) != 0) throw OutputError("gnuplot failed on " + script);

@@ -14,10 +14,10 @@ std::string plot_script_dir();
 
 /// What the single-run figures say about the run they draw.
 struct RunFigureLabels {
-  std::string title;          ///< e.g. "Crazyflie 2.x, circle, rigid body, 500 Hz": each figure's title names it
-  bool voltages = false;      ///< the rotors are DC motors: draw their voltages, else each rotor's thrust share
-  double rotor_speed_max = 0; ///< rad/s, for the thrust share (w / w_max)^2 of rotors without voltages
-  double thrust_coeff = 0;    ///< kf (N s^2): rotor thrust kf w^2 where no maximum speed is known
+  std::string title;           ///< e.g. "Crazyflie 2.x, circle, rigid body, 500 Hz": each figure's title names it
+  bool voltages = false;       ///< the rotors are DC motors: draw their voltages, else each rotor's thrust share
+  double rotor_speed_max = 0;  ///< rad/s, for the thrust share (w / w_max)^2 of rotors without voltages
+  double thrust_coeff = 0;     ///< kf (N s^2): rotor thrust kf w^2 where no maximum speed is known
 };
 
 /// Runs each single-run script on `csv`, writing PNGs into `out_dir` (created if needed).

@@ -72,15 +72,15 @@ void check_scenario(const SimOptions& o) {
     case LoopConfigError::duration_not_multiple:
       throw UsageError("--duration: " + format_number(o.duration) + " s is not a whole number of --dt steps of " +
                        format_number(o.dt) + " s");
-    default:
-      throw UsageError(std::string("--duration/--dt: ") + describe(e));
+    default: throw UsageError(std::string("--duration/--dt: ") + describe(e));
   }
   check_budgets(o, loop);
   if (o.plot_dir.size() && (o.no_output || default_output_path(o) == "-")) {
     throw UsageError("--plot: needs a CSV file (not --out - nor --no-output)");
   }
   if (o.plot_dir.size() && o.batch_flights > 0) throw UsageError("--plot: not with --batch (plot one flight)");
-  if (o.resume && o.batch_flights == 0) throw UsageError("--resume: only a --batch can be resumed (a flight is flown again)");
+  if (o.resume && o.batch_flights == 0)
+    throw UsageError("--resume: only a --batch can be resumed (a flight is flown again)");
   if (o.resume && (o.no_output || default_output_path(o) == "-")) {
     throw UsageError("--resume: needs the batch's CSV file (not --out - nor --no-output)");
   }

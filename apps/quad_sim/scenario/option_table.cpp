@@ -12,7 +12,8 @@
 namespace quadsmc::sim {
 
 std::string range_text(const Range& r) {
-  return std::string(r.lo_open ? "(" : "[") + format_number(r.lo) + ", " + format_number(r.hi) + (r.hi_open ? ")" : "]");
+  return std::string(r.lo_open ? "(" : "[") + format_number(r.lo) + ", " + format_number(r.hi) +
+         (r.hi_open ? ")" : "]");
 }
 
 namespace {
@@ -21,9 +22,7 @@ namespace {
 
 [[noreturn]] void bad_value(const std::string& expected) { throw std::invalid_argument(expected); }
 
-std::string with_unit(const std::string& text, const char* unit) {
-  return *unit ? text + " " + unit : text;
-}
+std::string with_unit(const std::string& text, const char* unit) { return *unit ? text + " " + unit : text; }
 
 double checked_number(const std::string& text, const Range& r, const char* unit) {
   const std::string expected = with_unit("expected a number in " + range_text(r), unit);
@@ -73,7 +72,9 @@ Eigen::Matrix<double, N, 1> checked_vector(const std::string& text, const Range&
 
 // A number as TOML reads it back to the same double: "3" is TOML's integer 3, which is fine,
 // but "-0" would be the integer 0, so negative zero is written "-0.0".
-std::string toml_number(double v) { return std::fpclassify(v) == FP_ZERO && std::signbit(v) ? "-0.0" : format_number(v); }
+std::string toml_number(double v) {
+  return std::fpclassify(v) == FP_ZERO && std::signbit(v) ? "-0.0" : format_number(v);
+}
 
 template <int N>
 std::string vector_text(const Eigen::Matrix<double, N, 1>& v) {
@@ -88,7 +89,8 @@ Int checked_integer(const std::string& text, Int lo, Int hi) {
   const std::string expected = "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   Int n = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) bad_value(expected + ", got " + echo(text));
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size())
+    bad_value(expected + ", got " + echo(text));
   if (n < lo || n > hi) bad_value(expected + ", got " + text);
   return n;
 }
@@ -118,9 +120,10 @@ Enum checked_choice(const std::string& text, const Choice<Enum> (&choices)[N]) {
 }
 
 constexpr Choice<TrajectoryKind> kTrajectories[] = {
-    {"hover", TrajectoryKind::hover},   {"step", TrajectoryKind::step},       {"circle", TrajectoryKind::circle},
-    {"helix", TrajectoryKind::helix},   {"figure8", TrajectoryKind::figure8}, {"waypoints", TrajectoryKind::waypoints}};
-constexpr Choice<YawKind> kYaw[] = {{"constant", YawKind::constant}, {"ramp", YawKind::ramp}, {"sinusoid", YawKind::sinusoid}};
+    {"hover", TrajectoryKind::hover}, {"step", TrajectoryKind::step},       {"circle", TrajectoryKind::circle},
+    {"helix", TrajectoryKind::helix}, {"figure8", TrajectoryKind::figure8}, {"waypoints", TrajectoryKind::waypoints}};
+constexpr Choice<YawKind> kYaw[] = {
+    {"constant", YawKind::constant}, {"ramp", YawKind::ramp}, {"sinusoid", YawKind::sinusoid}};
 constexpr Choice<PlantModel> kPlants[] = {{"paper", PlantModel::paper}, {"rigid", PlantModel::rigid_body}};
 constexpr Choice<RotorModel> kRotors[] = {
     {"ideal", RotorModel::ideal}, {"dc", RotorModel::dc_motor}, {"first-order", RotorModel::first_order}};
@@ -144,14 +147,16 @@ template <auto... Path>
 struct Field {
   template <class Options>
   static auto& of(Options& s) {
-    return (s .* ... .* Path);
+    return (s.*....*Path);
   }
 };
 
 template <class F>
 struct Number {
   static constexpr ValueKind kind = ValueKind::number;
-  static void set(SimOptions& s, const std::string& v, const Option& o) { F::of(s) = checked_number(v, *o.range, o.unit); }
+  static void set(SimOptions& s, const std::string& v, const Option& o) {
+    F::of(s) = checked_number(v, *o.range, o.unit);
+  }
   static std::string get(const SimOptions& s, const Option&) { return toml_number(F::of(s)); }
   static void set_value(SimOptions& s, int index, double v, const Option& o) {
     if (index >= 0) bad_value("a number has no component " + std::to_string(index));
@@ -161,10 +166,13 @@ struct Number {
 template <class F, int N>
 struct Vector {
   static constexpr ValueKind kind = ValueKind::numbers;
-  static void set(SimOptions& s, const std::string& v, const Option& o) { F::of(s) = checked_vector<N>(v, *o.range, o.unit); }
+  static void set(SimOptions& s, const std::string& v, const Option& o) {
+    F::of(s) = checked_vector<N>(v, *o.range, o.unit);
+  }
   static std::string get(const SimOptions& s, const Option&) { return vector_text<N>(F::of(s)); }
   static void set_value(SimOptions& s, int index, double v, const Option& o) {
-    if (index < 0 || index >= N) bad_value("expected a component in [0, " + std::to_string(N - 1) + "], got " + std::to_string(index));
+    if (index < 0 || index >= N)
+      bad_value("expected a component in [0, " + std::to_string(N - 1) + "], got " + std::to_string(index));
     F::of(s)[index] = checked_value(v, *o.range, o.unit);
   }
 };
@@ -276,15 +284,15 @@ struct ValueSetter<Codec, std::void_t<decltype(&Codec::set_value)>> {
 template <class Codec>
 constexpr Option row(const char* name, const char* section, const char* key, const char* metavar, const char* unit,
                      const Range* range, const char* help, bool flag = false) {
-  return {name, section, key, metavar, unit, help, range, &Codec::set, &Codec::get, ValueSetter<Codec>::set, flag, true,
-          Codec::kind};
+  return {name, section, key,        metavar, unit, help, range, &Codec::set, &Codec::get, ValueSetter<Codec>::set,
+          flag, true,    Codec::kind};
 }
 // An option that says how to run, not what to fly: left out of the provenance's parameters.
 template <class Codec>
 constexpr Option how_to_run(const char* name, const char* section, const char* key, const char* metavar,
                             const Range* range, const char* help, bool flag = false) {
-  return {name, section, key, metavar, "", help, range, &Codec::set, &Codec::get, ValueSetter<Codec>::set, flag, false,
-          Codec::kind};
+  return {name, section, key,        metavar, "", help, range, &Codec::set, &Codec::get, ValueSetter<Codec>::set,
+          flag, false,   Codec::kind};
 }
 
 using S = SimOptions;
@@ -320,17 +328,21 @@ constexpr const char* kChannels = "X,Y,Z,PSI,THETA,PHI";
 
 const Option kOptions[] = {
     // scenario
-    row<OneOf<Field<&S::trajectory>, kTrajectories>>("traj", "scenario", "traj", "hover|step|circle|helix|figure8|waypoints", "", nullptr, "reference path"),
-    row<Number<Field<&S::duration>>>("duration", "scenario", "duration", "NUM", "s", &kDuration, "flight time, a whole number of --dt steps"),
+    row<OneOf<Field<&S::trajectory>, kTrajectories>>(
+        "traj", "scenario", "traj", "hover|step|circle|helix|figure8|waypoints", "", nullptr, "reference path"),
+    row<Number<Field<&S::duration>>>("duration", "scenario", "duration", "NUM", "s", &kDuration,
+                                     "flight time, a whole number of --dt steps"),
     row<Number<Field<&S::dt>>>("dt", "scenario", "dt", "NUM", "s", &kDt, "physics step"),
     row<OneOf<Field<&S::precision>, kPrecisions>>(
         "precision", "scenario", "precision", "double|float", "", nullptr,
         "the scalar of the plant, the controller and RK4: double, or float as in flight firmware (the figures are "
         "summed in double)"),
-    row<Number<Field<&S::control_rate>>>("control-rate", "scenario", "control_rate", "NUM", "Hz", &kControlRate,
-                                         "controller rate, 0 for the physics rate 1/dt; 1/dt must be a whole multiple of it"),
-    row<Vector<Field<&S::path, &PathParams<double>::center>, 3>>("center", "scenario", "center", "X,Y,Z", "m", &kAnywhere,
-                                                                 "centre of circle/helix/figure8, hover point, step start"),
+    row<Number<Field<&S::control_rate>>>(
+        "control-rate", "scenario", "control_rate", "NUM", "Hz", &kControlRate,
+        "controller rate, 0 for the physics rate 1/dt; 1/dt must be a whole multiple of it"),
+    row<Vector<Field<&S::path, &PathParams<double>::center>, 3>>(
+        "center", "scenario", "center", "X,Y,Z", "m", &kAnywhere,
+        "centre of circle/helix/figure8, hover point, step start"),
     row<Number<Field<&S::path, &PathParams<double>::radius>>>("radius", "scenario", "radius", "NUM", "m", &kRadius,
                                                               "circle/helix radius, figure8 half-width"),
     row<Number<Field<&S::path, &PathParams<double>::rate>>>("rate", "scenario", "rate", "NUM", "rad/s", &kPathRate,
@@ -339,24 +351,28 @@ const Option kOptions[] = {
                                                                   &kClimbRate, "helix vertical speed"),
     row<Vector<Field<&S::path, &PathParams<double>::step_offset>, 3>>("step-offset", "scenario", "step_offset", "X,Y,Z",
                                                                       "m", &kStepOffset, "size of the step"),
-    row<Number<Field<&S::path, &PathParams<double>::step_time>>>("step-time", "scenario", "step_time", "NUM", "s", &kTime,
-                                                                 "instant of the step"),
+    row<Number<Field<&S::path, &PathParams<double>::step_time>>>("step-time", "scenario", "step_time", "NUM", "s",
+                                                                 &kTime, "instant of the step"),
     row<Waypoints>("waypoints", "scenario", "waypoints", "X,Y,Z;X,Y,Z;...", "m", &kWaypoint,
                    "points of the waypoints path (at least 2)"),
     row<Number<Field<&S::segment_time>>>("segment-time", "scenario", "segment_time", "NUM", "s", &kSegmentTime,
                                          "duration of each waypoint segment"),
-    row<OneOf<Field<&S::yaw, &YawParams<double>::kind>, kYaw>>("yaw", "scenario", "yaw", "constant|ramp|sinusoid", "", nullptr, "yaw reference"),
-    row<Number<Field<&S::yaw, &YawParams<double>::yaw0>>>("yaw0", "scenario", "yaw0", "NUM", "rad", &kYaw0, "initial yaw reference"),
-    row<Number<Field<&S::yaw, &YawParams<double>::rate>>>("yaw-rate", "scenario", "yaw_rate", "NUM", "rad/s", &kYawRate, "yaw ramp rate"),
-    row<Number<Field<&S::yaw, &YawParams<double>::amplitude>>>("yaw-amplitude", "scenario", "yaw_amplitude", "NUM", "rad",
-                                                               &kYawAmplitude, "yaw sinusoid amplitude"),
-    row<Number<Field<&S::yaw, &YawParams<double>::frequency>>>("yaw-frequency", "scenario", "yaw_frequency", "NUM", "rad/s",
-                                                               &kYawFrequency, "yaw sinusoid angular frequency"),
-    row<Vector<Field<&S::initial_position>, 3>>("initial-position", "scenario", "initial_position", "X,Y,Z", "m", &kAnywhere, "start position"),
+    row<OneOf<Field<&S::yaw, &YawParams<double>::kind>, kYaw>>("yaw", "scenario", "yaw", "constant|ramp|sinusoid", "",
+                                                               nullptr, "yaw reference"),
+    row<Number<Field<&S::yaw, &YawParams<double>::yaw0>>>("yaw0", "scenario", "yaw0", "NUM", "rad", &kYaw0,
+                                                          "initial yaw reference"),
+    row<Number<Field<&S::yaw, &YawParams<double>::rate>>>("yaw-rate", "scenario", "yaw_rate", "NUM", "rad/s", &kYawRate,
+                                                          "yaw ramp rate"),
+    row<Number<Field<&S::yaw, &YawParams<double>::amplitude>>>("yaw-amplitude", "scenario", "yaw_amplitude", "NUM",
+                                                               "rad", &kYawAmplitude, "yaw sinusoid amplitude"),
+    row<Number<Field<&S::yaw, &YawParams<double>::frequency>>>(
+        "yaw-frequency", "scenario", "yaw_frequency", "NUM", "rad/s", &kYawFrequency, "yaw sinusoid angular frequency"),
+    row<Vector<Field<&S::initial_position>, 3>>("initial-position", "scenario", "initial_position", "X,Y,Z", "m",
+                                                &kAnywhere, "start position"),
     row<Vector<Field<&S::initial_velocity>, 3>>("initial-velocity", "scenario", "initial_velocity", "VX,VY,VZ", "m/s",
                                                 &kInitialVelocity, "start velocity"),
-    row<Vector<Field<&S::initial_attitude>, 3>>("initial-attitude", "scenario", "initial_attitude", "PSI,THETA,PHI", "rad",
-                                                &kInitialAttitude, "start yaw, pitch, roll"),
+    row<Vector<Field<&S::initial_attitude>, 3>>("initial-attitude", "scenario", "initial_attitude", "PSI,THETA,PHI",
+                                                "rad", &kInitialAttitude, "start yaw, pitch, roll"),
     // plant
     row<Remembered<OneOf<Field<&S::plant>, kPlants>, &S::plant_set>>(
         "plant", "plant", "model", "paper|rigid", "", nullptr,
@@ -368,18 +384,22 @@ const Option kOptions[] = {
                                         "rigid plant: the rotors' H-forces (vehicle rotor_drag_coeff)"),
     row<Boolean<Field<&S::inflow>>>("inflow", "plant", "inflow", "true|false", "", nullptr,
                                     "rigid plant: thrust lost in climb (vehicle inflow_coeff)"),
-    row<Vector<Field<&S::wind_velocity>, 3>>("wind-speed", "plant", "wind_velocity", "VX,VY,VZ", "m/s", &kWindSpeed,
-                                             "steady wind, inertial frame: drag acts on the air-relative velocity (rigid plant)"),
+    row<Vector<Field<&S::wind_velocity>, 3>>(
+        "wind-speed", "plant", "wind_velocity", "VX,VY,VZ", "m/s", &kWindSpeed,
+        "steady wind, inertial frame: drag acts on the air-relative velocity (rigid plant)"),
     row<Boolean<Field<&S::rotor_feedback>>>("rotor-feedback", "plant", "rotor_feedback", "true|false", "", nullptr,
                                             "close the rotor speed loop on measured speeds (dc rotors)"),
     row<Boolean<Field<&S::aerodynamic_friction>>>("aero", "plant", "aerodynamic_friction", "true|false", "", nullptr,
                                                   "rigid plant: friction Kfa and drag Kft"),
-    row<Boolean<Field<&S::gyroscopic>>>("gyro", "plant", "gyroscopic", "true|false", "", nullptr, "rigid plant: rotor gyroscopic torque"),
+    row<Boolean<Field<&S::gyroscopic>>>("gyro", "plant", "gyroscopic", "true|false", "", nullptr,
+                                        "rigid plant: rotor gyroscopic torque"),
     row<Vector<Field<&S::wind_force>, 3>>("wind", "plant", "wind_force", "FX,FY,FZ", "N", &kWind,
                                           "constant external force, inertial frame (rigid plant)"),
-    row<Vector<Field<&S::disturbance_torque>, 3>>("disturbance-torque", "plant", "disturbance_torque", "TX,TY,TZ", "N m",
-                                                  &kTorque, "constant external torque, body frame (rigid plant)"),
-    row<Number<Field<&S::mass_error>>>("mass-error", "plant", "mass_error", "NUM", "", &kMismatch, "plant mass = vehicle mass x (1 + this)"),
+    row<Vector<Field<&S::disturbance_torque>, 3>>("disturbance-torque", "plant", "disturbance_torque", "TX,TY,TZ",
+                                                  "N m", &kTorque,
+                                                  "constant external torque, body frame (rigid plant)"),
+    row<Number<Field<&S::mass_error>>>("mass-error", "plant", "mass_error", "NUM", "", &kMismatch,
+                                       "plant mass = vehicle mass x (1 + this)"),
     row<Number<Field<&S::rotor_drag_error>>>("rotor-drag-error", "plant", "rotor_drag_error", "NUM", "", &kMismatch,
                                              "plant rotor drag coefficient = vehicle's x (1 + this)"),
     row<Number<Field<&S::inertia_error>>>("inertia-error", "plant", "inertia_error", "NUM", "", &kMismatch,
@@ -395,63 +415,82 @@ const Option kOptions[] = {
     row<Number<RotorField<&Rotor::speed_max>>>("speed-max", "vehicle", "speed_max", "NUM", "rad/s", &ranges::speed_max,
                                                "first-order and ideal motors: highest rotor speed"),
     row<Number<VehicleField<&Vehicle::mass>>>("mass", "vehicle", "mass", "NUM", "kg", &ranges::mass, "mass m"),
-    row<Number<VehicleField<&Vehicle::arm_length>>>("arm", "vehicle", "arm_length", "NUM", "m", &ranges::arm_length, "arm length l"),
-    row<Number<VehicleField<&Vehicle::gravity>>>("gravity", "vehicle", "gravity", "NUM", "m/s^2", &ranges::gravity, "gravity g"),
-    row<Vector<VehicleField<&Vehicle::inertia>, 3>>("inertia", "vehicle", "inertia", "IXX,IYY,IZZ", "kg m^2", &ranges::inertia,
-                                                    "principal inertia"),
+    row<Number<VehicleField<&Vehicle::arm_length>>>("arm", "vehicle", "arm_length", "NUM", "m", &ranges::arm_length,
+                                                    "arm length l"),
+    row<Number<VehicleField<&Vehicle::gravity>>>("gravity", "vehicle", "gravity", "NUM", "m/s^2", &ranges::gravity,
+                                                 "gravity g"),
+    row<Vector<VehicleField<&Vehicle::inertia>, 3>>("inertia", "vehicle", "inertia", "IXX,IYY,IZZ", "kg m^2",
+                                                    &ranges::inertia, "principal inertia"),
     row<Vector<VehicleField<&Vehicle::rotational_friction>, 3>>("rotational-friction", "vehicle", "rotational_friction",
-                                                                "KX,KY,KZ", "N m s^2", &ranges::rotational_friction, "Kfa"),
+                                                                "KX,KY,KZ", "N m s^2", &ranges::rotational_friction,
+                                                                "Kfa"),
     row<Vector<VehicleField<&Vehicle::translational_drag>, 3>>("translational-drag", "vehicle", "translational_drag",
                                                                "KX,KY,KZ", "N s/m", &ranges::translational_drag, "Kft"),
-    row<Number<RotorField<&Rotor::thrust_coeff>>>("kf", "vehicle", "thrust_coeff", "NUM", "N s^2", &ranges::thrust_coeff, "thrust coefficient"),
-    row<Number<RotorField<&Rotor::drag_coeff>>>("kd", "vehicle", "drag_coeff", "NUM", "N m s^2", &ranges::drag_coeff, "rotor drag coefficient"),
-    row<Number<RotorField<&Rotor::rotor_drag_coeff>>>("rotor-drag-coeff", "vehicle", "rotor_drag_coeff", "NUM", "N s^2/m",
-                                                     &ranges::rotor_drag_coeff, "rotor H-force coefficient c_h"),
+    row<Number<RotorField<&Rotor::thrust_coeff>>>("kf", "vehicle", "thrust_coeff", "NUM", "N s^2",
+                                                  &ranges::thrust_coeff, "thrust coefficient"),
+    row<Number<RotorField<&Rotor::drag_coeff>>>("kd", "vehicle", "drag_coeff", "NUM", "N m s^2", &ranges::drag_coeff,
+                                                "rotor drag coefficient"),
+    row<Number<RotorField<&Rotor::rotor_drag_coeff>>>("rotor-drag-coeff", "vehicle", "rotor_drag_coeff", "NUM",
+                                                      "N s^2/m", &ranges::rotor_drag_coeff,
+                                                      "rotor H-force coefficient c_h"),
     row<Number<RotorField<&Rotor::inflow_coeff>>>("inflow-coeff", "vehicle", "inflow_coeff", "NUM", "N s^2/m",
-                                                 &ranges::inflow_coeff, "rotor inflow coefficient c_z"),
-    row<Number<RotorField<&Rotor::rotor_inertia>>>("jr", "vehicle", "rotor_inertia", "NUM", "kg m^2", &ranges::rotor_inertia, "rotor inertia"),
-    row<Number<RotorField<&Rotor::motor_gain>>>("motor-gain", "vehicle", "motor_gain", "NUM", "rad/s^2/V", &ranges::motor_gain, "b of eq. (14)"),
-    row<Number<RotorField<&Rotor::friction_const>>>("beta0", "vehicle", "friction_const", "NUM", "rad/s^2", &ranges::friction_const,
-                                                    "beta0 of eq. (14)"),
-    row<Number<RotorField<&Rotor::friction_lin>>>("beta1", "vehicle", "friction_lin", "NUM", "1/s", &ranges::friction_lin, "beta1 of eq. (14)"),
-    row<Number<RotorField<&Rotor::friction_quad>>>("beta2", "vehicle", "friction_quad", "NUM", "1/rad", &ranges::friction_quad,
-                                                   "beta2 of eq. (14)"),
-    row<Number<RotorField<&Rotor::voltage_max>>>("vmax", "vehicle", "voltage_max", "NUM", "V", &ranges::voltage_max, "supply voltage"),
+                                                  &ranges::inflow_coeff, "rotor inflow coefficient c_z"),
+    row<Number<RotorField<&Rotor::rotor_inertia>>>("jr", "vehicle", "rotor_inertia", "NUM", "kg m^2",
+                                                   &ranges::rotor_inertia, "rotor inertia"),
+    row<Number<RotorField<&Rotor::motor_gain>>>("motor-gain", "vehicle", "motor_gain", "NUM", "rad/s^2/V",
+                                                &ranges::motor_gain, "b of eq. (14)"),
+    row<Number<RotorField<&Rotor::friction_const>>>("beta0", "vehicle", "friction_const", "NUM", "rad/s^2",
+                                                    &ranges::friction_const, "beta0 of eq. (14)"),
+    row<Number<RotorField<&Rotor::friction_lin>>>("beta1", "vehicle", "friction_lin", "NUM", "1/s",
+                                                  &ranges::friction_lin, "beta1 of eq. (14)"),
+    row<Number<RotorField<&Rotor::friction_quad>>>("beta2", "vehicle", "friction_quad", "NUM", "1/rad",
+                                                   &ranges::friction_quad, "beta2 of eq. (14)"),
+    row<Number<RotorField<&Rotor::voltage_max>>>("vmax", "vehicle", "voltage_max", "NUM", "V", &ranges::voltage_max,
+                                                 "supply voltage"),
     // controller gains
-    row<Vector<Gain<&Gains::lambda>, 6>>("lambda", "gains", "lambda", kChannels, "1/s", &ranges::lambda, "surface slopes lambda_1..6"),
-    row<Vector<Gain<&Gains::k>, 6>>("k", "gains", "k", kChannels, "m/s^2 | rad/s^2", &ranges::switching_gain, "switching gains k_1..6"),
+    row<Vector<Gain<&Gains::lambda>, 6>>("lambda", "gains", "lambda", kChannels, "1/s", &ranges::lambda,
+                                         "surface slopes lambda_1..6"),
+    row<Vector<Gain<&Gains::k>, 6>>("k", "gains", "k", kChannels, "m/s^2 | rad/s^2", &ranges::switching_gain,
+                                    "switching gains k_1..6"),
     row<Vector<Gain<&Gains::boundary_layer>, 6>>("boundary-layer", "gains", "boundary_layer", kChannels, "m/s | rad/s",
                                                  &ranges::boundary_layer, "boundary layer half-widths Phi_1..6"),
-    row<Vector<Gain<&Gains::integral_gain>, 6>>("integral", "gains", "integral", kChannels, "1/s^2", &ranges::integral_gain,
+    row<Vector<Gain<&Gains::integral_gain>, 6>>("integral", "gains", "integral", kChannels, "1/s^2",
+                                                &ranges::integral_gain,
                                                 "integral surface gains lambda_I (0: the paper's law)"),
     row<OneOf<Gain<&Gains::switching>, kSwitching>>("switching", "gains", "switching", "sign|sat|tanh", "", nullptr,
                                                     "sign(S), sat(S/Phi) or tanh(S/Phi)"),
     // controller choices, tuning and limits
     row<Boolean<Field<&S::design_gains>>>("design-gains", "controller", "design_gains", "", "", nullptr,
                                           "replace gains, filter and integrals by the ones designed from the vehicle, "
-                                          "--control-rate and the budget (docs/gain-design.md)", true),
-    row<Number<Field<&S::budget, &UncertaintyBudget<double>::mass>>>("budget-mass", "controller", "budget_mass", "NUM", "",
-                                                                     &kBudget, "design budget: relative mass error"),
-    row<Number<Field<&S::budget, &UncertaintyBudget<double>::inertia>>>("budget-inertia", "controller", "budget_inertia",
-                                                                        "NUM", "", &kBudget, "design budget: relative inertia error"),
-    row<Number<Field<&S::budget, &UncertaintyBudget<double>::wind_speed>>>("budget-wind", "controller", "budget_wind", "NUM",
-                                                                           "m/s", &kBudgetWind, "design budget: steady wind"),
-    row<Number<Limit<&Limits::max_tracking_error>>>("max-tracking-error", "controller", "max_tracking_error", "NUM", "m",
-                                                    &ranges::max_tracking_error, "tracking envelope: position error"),
+                                          "--control-rate and the budget (docs/gain-design.md)",
+                                          true),
+    row<Number<Field<&S::budget, &UncertaintyBudget<double>::mass>>>(
+        "budget-mass", "controller", "budget_mass", "NUM", "", &kBudget, "design budget: relative mass error"),
+    row<Number<Field<&S::budget, &UncertaintyBudget<double>::inertia>>>(
+        "budget-inertia", "controller", "budget_inertia", "NUM", "", &kBudget, "design budget: relative inertia error"),
+    row<Number<Field<&S::budget, &UncertaintyBudget<double>::wind_speed>>>(
+        "budget-wind", "controller", "budget_wind", "NUM", "m/s", &kBudgetWind, "design budget: steady wind"),
+    row<Number<Limit<&Limits::max_tracking_error>>>("max-tracking-error", "controller", "max_tracking_error", "NUM",
+                                                    "m", &ranges::max_tracking_error,
+                                                    "tracking envelope: position error"),
     row<Number<Limit<&Limits::max_tracking_tilt>>>("max-tracking-tilt", "controller", "max_tracking_tilt", "NUM", "rad",
                                                    &ranges::max_tracking_tilt, "tracking envelope: tilt"),
-    row<Remembered<OneOf<Field<&S::controller, &SmcConfig<double>::extraction>, kExtraction>, &S::extraction_set>>("extraction", "controller", "extraction", "paper|rigid", "", nullptr,
-                    "desired roll/pitch formula (default: the plant's)"),
+    row<Remembered<OneOf<Field<&S::controller, &SmcConfig<double>::extraction>, kExtraction>, &S::extraction_set>>(
+        "extraction", "controller", "extraction", "paper|rigid", "", nullptr,
+        "desired roll/pitch formula (default: the plant's)"),
     row<OneOf<Field<&S::controller, &SmcConfig<double>::angle_derivatives>, kDerivatives>>(
         "angle-derivatives", "controller", "angle_derivatives", "zero|filter", "", nullptr,
         "desired roll/pitch derivatives: zero or command filter"),
-    row<Number<Gain<&Gains::command_filter_frequency>>>("filter-frequency", "controller", "filter_frequency", "NUM", "rad/s",
-                                                        &ranges::command_filter_frequency, "command filter natural frequency"),
-    row<Number<Limit<&Limits::max_tilt>>>("max-tilt", "controller", "max_tilt", "NUM", "rad", &ranges::max_tilt, "limit on desired roll/pitch"),
-    row<Number<Limit<&Limits::min_vertical_accel>>>("min-vertical-accel", "controller", "min_vertical_accel", "NUM", "m/s^2",
-                                                    &ranges::min_vertical_accel, "floor of U_z"),
+    row<Number<Gain<&Gains::command_filter_frequency>>>("filter-frequency", "controller", "filter_frequency", "NUM",
+                                                        "rad/s", &ranges::command_filter_frequency,
+                                                        "command filter natural frequency"),
+    row<Number<Limit<&Limits::max_tilt>>>("max-tilt", "controller", "max_tilt", "NUM", "rad", &ranges::max_tilt,
+                                          "limit on desired roll/pitch"),
+    row<Number<Limit<&Limits::min_vertical_accel>>>("min-vertical-accel", "controller", "min_vertical_accel", "NUM",
+                                                    "m/s^2", &ranges::min_vertical_accel, "floor of U_z"),
     row<Number<Limit<&Limits::min_thrust_cosine>>>("min-thrust-cosine", "controller", "min_thrust_cosine", "NUM", "",
-                                                   &ranges::min_thrust_cosine, "below this cos(theta)cos(phi) the thrust ramps to 0"),
+                                                   &ranges::min_thrust_cosine,
+                                                   "below this cos(theta)cos(phi) the thrust ramps to 0"),
     row<Number<Gain<&Gains::rotor_speed_gain>>>("rotor-speed-gain", "controller", "rotor_speed_gain", "NUM", "1/s",
                                                 &ranges::rotor_speed_gain, "rotor speed loop bandwidth"),
     row<Number<Limit<&Limits::max_integral_accel>>>("max-integral-accel", "controller", "max_integral_accel", "NUM",
@@ -478,21 +517,32 @@ const Option kOptions[] = {
     // measurement noise
     row<Number<Field<&S::noise_attitude>>>("noise-attitude", "noise", "attitude", "NUM", "rad", &kNoiseAngle,
                                            "std dev on measured psi, theta, phi (paper Fig. 7)"),
-    row<Number<Field<&S::noise_rates>>>("noise-rates", "noise", "rates", "NUM", "rad/s", &kNoise, "std dev on measured Euler rates"),
-    row<Number<Field<&S::noise_position>>>("noise-position", "noise", "position", "NUM", "m", &kNoise, "std dev on measured x, y, z"),
-    row<Number<Field<&S::noise_velocity>>>("noise-velocity", "noise", "velocity", "NUM", "m/s", &kNoise, "std dev on measured velocities"),
+    row<Number<Field<&S::noise_rates>>>("noise-rates", "noise", "rates", "NUM", "rad/s", &kNoise,
+                                        "std dev on measured Euler rates"),
+    row<Number<Field<&S::noise_position>>>("noise-position", "noise", "position", "NUM", "m", &kNoise,
+                                           "std dev on measured x, y, z"),
+    row<Number<Field<&S::noise_velocity>>>("noise-velocity", "noise", "velocity", "NUM", "m/s", &kNoise,
+                                           "std dev on measured velocities"),
     row<Seed>("seed", "noise", "seed", "N", "", nullptr, "seed of the noise generator, an integer in [0, 2^64)"),
     // output
-    row<Output>("out", "output", "out", "PATH", "", nullptr, "CSV file, - for standard output (default quad_sim_<traj>.csv)"),
-    row<Whole<Field<&S::log_every>>>("log-every", "output", "log_every", "N", "", &kLogEvery, "write one row every N physics steps"),
-    row<Number<Field<&S::settle_time>>>("settle-time", "output", "settle_time", "NUM", "s", &kTime, "error statistics start at this time"),
-    row<Text<Field<&S::plot_dir>>>("plot", "output", "plot", "DIR", "", nullptr, "render the PNG figures of the run into DIR (gnuplot)"),
-    row<Boolean<Field<&S::no_output>>>("no-output", "output", "no_output", "", "", nullptr, "run and print the summary only, write no CSV", true),
-    row<Whole<Field<&S::max_steps>>>("max-steps", "output", "max_steps", "N", "", &kMaxSteps, "refuse a run of more physics steps (a batch: all flights)"),
-    row<Whole<Field<&S::max_output>>>("max-output", "output", "max_output", "BYTES", "", &kMaxOutput, "refuse a run whose CSV could grow larger"),
+    row<Output>("out", "output", "out", "PATH", "", nullptr,
+                "CSV file, - for standard output (default quad_sim_<traj>.csv)"),
+    row<Whole<Field<&S::log_every>>>("log-every", "output", "log_every", "N", "", &kLogEvery,
+                                     "write one row every N physics steps"),
+    row<Number<Field<&S::settle_time>>>("settle-time", "output", "settle_time", "NUM", "s", &kTime,
+                                        "error statistics start at this time"),
+    row<Text<Field<&S::plot_dir>>>("plot", "output", "plot", "DIR", "", nullptr,
+                                   "render the PNG figures of the run into DIR (gnuplot)"),
+    row<Boolean<Field<&S::no_output>>>("no-output", "output", "no_output", "", "", nullptr,
+                                       "run and print the summary only, write no CSV", true),
+    row<Whole<Field<&S::max_steps>>>("max-steps", "output", "max_steps", "N", "", &kMaxSteps,
+                                     "refuse a run of more physics steps (a batch: all flights)"),
+    row<Whole<Field<&S::max_output>>>("max-output", "output", "max_output", "BYTES", "", &kMaxOutput,
+                                      "refuse a run whose CSV could grow larger"),
     // batch
-    row<Whole<Field<&S::batch_flights>>>("batch", "batch", "flights", "N", "", &kFlights,
-                                         "Monte-Carlo: fly N independent flights, write one summary row each (0: one flight)"),
+    row<Whole<Field<&S::batch_flights>>>(
+        "batch", "batch", "flights", "N", "", &kFlights,
+        "Monte-Carlo: fly N independent flights, write one summary row each (0: one flight)"),
     how_to_run<Whole<Field<&S::threads>>>("threads", "batch", "threads", "N", &kThreads,
                                           "batch worker threads, 0 for every core (the results do not depend on it)"),
     row<Number<Field<&S::mc_mass_error>>>("mc-mass-error", "batch", "mass_error_sigma", "NUM", "", &kSigma,

@@ -20,7 +20,7 @@ struct Option {
   const char* metavar;  ///< what the value looks like
   const char* unit;
   const char* help;
-  const Range* range;   ///< numbers and vectors: each value's range; nullptr for the others
+  const Range* range;  ///< numbers and vectors: each value's range; nullptr for the others
   /// Reads `text` into the options; throws std::invalid_argument naming the range.
   void (*set)(SimOptions& options, const std::string& text, const Option& self);
   /// The current value in TOML syntax; empty for an unset value.
@@ -29,9 +29,9 @@ struct Option {
   /// `value`, within the row's range; throws std::invalid_argument naming the range. nullptr for
   /// the other kinds. What a campaign draws and sweeps goes through it.
   void (*set_value)(SimOptions& options, int index, double value, const Option& self);
-  bool flag;            ///< takes no value on the command line
-  bool recorded;        ///< in the provenance's parameters (false: how to run, not what to fly)
-  ValueKind kind;       ///< the TOML type the parameter file must give
+  bool flag;       ///< takes no value on the command line
+  bool recorded;   ///< in the provenance's parameters (false: how to run, not what to fly)
+  ValueKind kind;  ///< the TOML type the parameter file must give
 };
 
 /// Every option, in the order of --help.
@@ -40,7 +40,6 @@ const Option* option_table_end();
 
 /// "(0, 0.1]": a range as --help and the messages print it.
 std::string range_text(const Range& r);
-
 
 /// The engine --engine names (auto, scalar, sse2, avx2); throws std::invalid_argument naming the
 /// choices.

@@ -65,10 +65,22 @@ void check_type(const Option& o, const toml::node& node, const std::string& wher
   bool ok = false;
   std::string expected;
   switch (o.kind) {
-    case ValueKind::number: ok = node.is_number(); expected = "a number"; break;
-    case ValueKind::integer: ok = node.is_integer(); expected = "a whole number (an integer)"; break;
-    case ValueKind::boolean: ok = node.is_boolean(); expected = "true or false (a boolean)"; break;
-    case ValueKind::text: ok = node.is_string(); expected = std::string("a string (") + o.metavar + ")"; break;
+    case ValueKind::number:
+      ok = node.is_number();
+      expected = "a number";
+      break;
+    case ValueKind::integer:
+      ok = node.is_integer();
+      expected = "a whole number (an integer)";
+      break;
+    case ValueKind::boolean:
+      ok = node.is_boolean();
+      expected = "true or false (a boolean)";
+      break;
+    case ValueKind::text:
+      ok = node.is_string();
+      expected = std::string("a string (") + o.metavar + ")";
+      break;
     case ValueKind::numbers:
       ok = node.is_array() && numbers_only(*node.as_array());
       expected = std::string("an array of numbers [") + o.metavar + "]";
@@ -128,7 +140,8 @@ void read_config_file(SimOptions& s, const std::string& path) {
 const OptionSyntax* command_line_syntax() {
   static const std::vector<OptionSyntax> syntax = [] {
     std::vector<OptionSyntax> all;
-    for (const Option* o = option_table_begin(); o != option_table_end(); ++o) all.push_back({o->name, o->flag, o->metavar});
+    for (const Option* o = option_table_begin(); o != option_table_end(); ++o)
+      all.push_back({o->name, o->flag, o->metavar});
     all.push_back({"config", false, "FILE"});
     all.push_back({"version", true, ""});
     all.push_back({nullptr, false, ""});
@@ -143,7 +156,8 @@ void apply_config_text(SimOptions& s, const std::string& text, const std::string
   apply_config_text(s, text, path, "");
 }
 
-void apply_config_text(SimOptions& s, const std::string& text, const std::string& path, const std::string& skip_section) {
+void apply_config_text(SimOptions& s, const std::string& text, const std::string& path,
+                       const std::string& skip_section) {
   toml::table root;
   try {
     root = toml::parse(text, path);
@@ -158,7 +172,8 @@ void apply_config_text(SimOptions& s, const std::string& text, const std::string
   // the vehicle preset first, so that the vehicle's fields override it wherever they stand
   if (const toml::node* preset = root.at_path("vehicle.preset").node()) {
     const Option* option = find_key("vehicle", "preset");
-    const std::string where = "--config: " + path + ":" + std::to_string(preset->source().begin.line) + ": vehicle.preset: ";
+    const std::string where =
+        "--config: " + path + ":" + std::to_string(preset->source().begin.line) + ": vehicle.preset: ";
     check_type(*option, *preset, where);
     apply(s, *option, toml_text(*preset, where), where);
   }
@@ -192,7 +207,8 @@ std::string default_output_path(const SimOptions& o) {
 SimOptions parse_options(const std::vector<std::string>& args) {
   const CommandLine line = parse_command_line(args, "quad_sim", command_line_syntax());
   if (!line.positional.empty()) {
-    throw UsageError("unexpected argument " + echo(line.positional.front()) + " (options start with --; see quad_sim --help)");
+    throw UsageError("unexpected argument " + echo(line.positional.front()) +
+                     " (options start with --; see quad_sim --help)");
   }
   SimOptions s;
   s.help = line.help;
@@ -277,7 +293,10 @@ std::string help_text() {
       h << "\n [" << section << "]\n";
     }
     std::string left = std::string("  --") + o->name + (o->flag ? "" : std::string(" ") + o->metavar);
-    if (left.size() < 25) left.resize(25, ' '); else left += "\n" + std::string(25, ' ');
+    if (left.size() < 25)
+      left.resize(25, ' ');
+    else
+      left += "\n" + std::string(25, ' ');
     h << left << o->help;
     if (o->range != nullptr) {
       const bool vector = std::strchr(o->metavar, ',') != nullptr;
@@ -285,8 +304,9 @@ std::string help_text() {
     }
     if (*o->unit) h << " (" << o->unit << ")";
     const std::string value = o->get(defaults, *o);
-    h << "\n" << std::string(25, ' ') << "default " << (value.empty() ? "none" : value) << "; file key " << o->section
-      << "." << o->key << "\n";
+    h << "\n"
+      << std::string(25, ' ') << "default " << (value.empty() ? "none" : value) << "; file key " << o->section << "."
+      << o->key << "\n";
   }
   h << "\nEach option at most once; options on the command line override the --config file.\n"
        "Output: a regular file is written as OUT.partial and renamed when complete; a device, FIFO or\n"

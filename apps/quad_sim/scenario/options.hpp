@@ -16,7 +16,6 @@ namespace quadsmc::sim {
 
 using Vec3 = Vector3<double>;
 
-
 enum class TrajectoryKind { hover, step, circle, helix, figure8, waypoints };
 
 /// The scalar a flight's plant, controller and RK4 compute in.
@@ -36,14 +35,14 @@ enum class Engine : std::uint8_t {
 struct SimOptions {
   // scenario
   TrajectoryKind trajectory = TrajectoryKind::circle;
-  PathParams<double> path;            // sizes and periods of the analytic paths
+  PathParams<double> path;  // sizes and periods of the analytic paths
   std::vector<Vec3> waypoints = {Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(1, 1, 1.5), Vec3(0, 1, 1), Vec3(0, 0, 1)};
-  double segment_time = 4.0;          // s per waypoint segment
+  double segment_time = 4.0;  // s per waypoint segment
   YawParams<double> yaw;
-  double duration = 20.0;             // s
-  double dt = 0.001;                  // physics step (s)
+  double duration = 20.0;  // s
+  double dt = 0.001;       // physics step (s)
   Precision precision = Precision::double_precision;
-  double control_rate = 0.0;          // Hz; 0: the physics rate 1/dt
+  double control_rate = 0.0;  // Hz; 0: the physics rate 1/dt
   PlantModel plant = PlantModel::paper;
   RotorModel rotors = RotorModel::dc_motor;
   bool rotor_feedback = true;
@@ -54,11 +53,11 @@ struct SimOptions {
   // vehicle and controller (the controller's model of the vehicle; the plant may differ)
   VehicleParams<double> vehicle = presets::paper<double>();
   SmcConfig<double> controller = presets::paper_config<double>();
-  bool extraction_set = false;        // else chosen from the plant
-  std::string vehicle_preset = "paper";  // paper, crazyflie or hummingbird: applied before the vehicle's fields
+  bool extraction_set = false;                 // else chosen from the plant
+  std::string vehicle_preset = "paper";        // paper, crazyflie or hummingbird: applied before the vehicle's fields
   bool plant_set = false, rotors_set = false;  // else the preset's (paper: paper plant, DC rotors)
-  bool design_gains = false;          // replace the gains by design_config() of the vehicle
-  UncertaintyBudget<double> budget;   // for --design-gains and the design check
+  bool design_gains = false;                   // replace the gains by design_config() of the vehicle
+  UncertaintyBudget<double> budget;            // for --design-gains and the design check
   // initial state
   Vec3 initial_position = Vec3::Zero();
   Vec3 initial_velocity = Vec3::Zero();
@@ -72,18 +71,18 @@ struct SimOptions {
   double mass_error = 0, inertia_error = 0;
   double rotor_drag_error = 0;  // plant rotor_drag_coeff = vehicle's x (1 + this)
   // output
-  std::string out;                    // empty: quad_sim_<traj>.csv
+  std::string out;  // empty: quad_sim_<traj>.csv
   std::int64_t log_every = 1;
   std::string plot_dir;
   bool no_output = false;
-  double settle_time = 5.0;           // s, start of the error statistics
+  double settle_time = 5.0;  // s, start of the error statistics
   std::string config_file;
   // resource budgets: a run beyond them is refused unless they are raised
-  std::int64_t max_steps = 1000000000;      // physics steps of the run (all flights of a batch)
-  std::int64_t max_output = 2000000000;     // bytes of CSV, predicted from the rows and their widest form
+  std::int64_t max_steps = 1000000000;   // physics steps of the run (all flights of a batch)
+  std::int64_t max_output = 2000000000;  // bytes of CSV, predicted from the rows and their widest form
   // batch (Monte-Carlo) mode: batch_flights > 0
   std::int64_t batch_flights = 0;
-  std::int64_t threads = 0;           // 0: every core
+  std::int64_t threads = 0;                                     // 0: every core
   double mc_mass_error = 0, mc_inertia_error = 0, mc_wind = 0;  // standard deviations
   bool progress = false;
   bool resume = false;                // complete a killed batch from its temporary
@@ -100,7 +99,8 @@ SimOptions parse_options(const std::vector<std::string>& args);
 /// Throws UsageError with the line number.
 void apply_config_text(SimOptions& s, const std::string& text, const std::string& path);
 /// The same, leaving out the table `skip_section` (a campaign file's [campaign]).
-void apply_config_text(SimOptions& s, const std::string& text, const std::string& path, const std::string& skip_section);
+void apply_config_text(SimOptions& s, const std::string& text, const std::string& path,
+                       const std::string& skip_section);
 
 /// What parse_options does after reading every option: the defaults that depend on others
 /// (control rate, the preset's plant and rotors, designed gains, the desired-tilt formula).

@@ -24,8 +24,8 @@ struct DesiredTilt {
 /// U_z > 0 (the controller floors it), so every quotient is finite.
 template <class Scalar>
 inline QUADSMC_ALWAYS_INLINE DesiredTilt<Scalar> desired_tilt(AttitudeExtraction extraction,
-                                                                const Vector3<Scalar>& accel, Scalar yaw,
-                                                                Scalar cos_roll, Scalar max_tilt) {
+                                                              const Vector3<Scalar>& accel, Scalar yaw, Scalar cos_roll,
+                                                              Scalar max_tilt) {
   Scalar pitch, roll;
   if (extraction == AttitudeExtraction::paper_model) {
     // eq. (33): phi_d = atan(u_y / U_z); eq. (34) corrected: theta_d = atan(-u_x cos(phi) / U_z)

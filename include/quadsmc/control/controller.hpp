@@ -75,8 +75,9 @@ class SlidingModeController {
     for (int c = 0; c < Channel::count; ++c) {
       const Scalar gain = config_.gains.integral_gain[c];
       held_surface[c] = gain * integral_[c];
-      const Scalar accel =
-          was_valid && gain > Scalar(0) ? laws_[c].k * laws_[c].switch_term(config_.gains.switching, held_surface[c]) : Scalar(0);
+      const Scalar accel = was_valid && gain > Scalar(0)
+                               ? laws_[c].k * laws_[c].switch_term(config_.gains.switching, held_surface[c])
+                               : Scalar(0);
       held_force[c] = model_mass_of(vehicle_, c) * (c == Channel::z ? vehicle_.gravity + accel : accel);
       unchanged[c] = same_value(gain, config.gains.integral_gain[c]) && same_value(laws_[c].k, config.gains.k[c]) &&
                      same_value(laws_[c].boundary_layer, config.gains.boundary_layer[c]) &&
@@ -339,7 +340,8 @@ class SlidingModeController {
   // Attitude laws, eq. (25) with their own gains (docs/model.md): yaw on the setpoint (error
   // wrapped), pitch and roll on the desired tilt through the command filter.
   Vector3<Scalar> attitude_laws(ControlOutput<Scalar>& out, const Setpoint<Scalar>& sp, const BodyState<Scalar>& state,
-                                const AttitudeTrig<Scalar>& trig, const Vector3<Scalar>& accel, const LawContext& context) {
+                                const AttitudeTrig<Scalar>& trig, const Vector3<Scalar>& accel,
+                                const LawContext& context) {
     const DesiredTilt<Scalar> tilt =
         desired_tilt(config_.extraction, accel, state[StateIndex::psi], trig.c_phi, config_.limits.max_tilt);
     AngleReference<Scalar> ref[2] = {{tilt.pitch, Scalar(0), Scalar(0)}, {tilt.roll, Scalar(0), Scalar(0)}};
@@ -390,8 +392,9 @@ class SlidingModeController {
 
   // Inverse dynamics (docs/model.md): wdot = T tau~ + Tdot etadot, tau_b = I wdot + w x I w. Equal to
   // T^-T (J tau~ + C etadot), but needs no inverse of T, so it stays finite at gimbal lock.
-  QUADSMC_ALWAYS_INLINE Vector3<Scalar> inverse_dynamics(const AttitudeTrig<Scalar>& trig, const Vector3<Scalar>& eta_dot,
-                                   const Vector3<Scalar>& angular) const {
+  QUADSMC_ALWAYS_INLINE Vector3<Scalar> inverse_dynamics(const AttitudeTrig<Scalar>& trig,
+                                                         const Vector3<Scalar>& eta_dot,
+                                                         const Vector3<Scalar>& angular) const {
     const Vector3<Scalar> w = body_rates(trig, eta_dot);
     const Vector3<Scalar> w_dot = body_rates(trig, angular) + euler_rate_matrix_dot_times(trig, eta_dot);
     const Vector3<Scalar> gyro = gyroscopic_term(w, vehicle_.inertia);
@@ -477,8 +480,8 @@ class SlidingModeController {
   const char* config_error_ = nullptr;
   // worked out once (precompute)
   SlidingLaw<Scalar> laws_[Channel::count] = {};
-  bool has_integral_ = false;  // any lambda_I > 0
-  bool has_reference_model_ = false;  // reference_model.bandwidth > 0
+  bool has_integral_ = false;                // any lambda_I > 0
+  bool has_reference_model_ = false;         // reference_model.bandwidth > 0
   bool thrust_scale_from_integral_ = false;  // integral_thrust_scaling with lambda_I,z > 0 and sat
   Scalar tan_max_tilt_ = Scalar(0);
   typename Check::Bound position_bound_{}, speed_bound_{}, angle_bound_{}, rate_bound_{}, max_dt_bound_{};
@@ -497,8 +500,8 @@ class SlidingModeController {
   bool reference_joining_[Channel::count] = {false, false, false, false, false, false};
   bool have_setpoint_ = false;
   Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
-  Scalar drag_estimate_ = Scalar(0);  // theta, the learnt drag rate (1/s)
-  Scalar surface_mean_[2] = {Scalar(0), Scalar(0)};  // S_x, S_y averaged over about 2 s (m/s)
+  Scalar drag_estimate_ = Scalar(0);                    // theta, the learnt drag rate (1/s)
+  Scalar surface_mean_[2] = {Scalar(0), Scalar(0)};     // S_x, S_y averaged over about 2 s (m/s)
   bool integrate_ = true;
 };
 

@@ -26,9 +26,9 @@ namespace quadsmc {
 /// What the gains must tolerate: relative errors of the controller's model, and wind.
 template <class Scalar>
 struct UncertaintyBudget {
-  Scalar mass = Scalar(0.5);        ///< |true mass / model mass - 1| up to this (-), in [0, 0.8]
-  Scalar inertia = Scalar(0.3);     ///< the same for each principal inertia (-), in [0, 0.8]
-  Scalar wind_speed = Scalar(2);    ///< steady wind up to this (m/s)
+  Scalar mass = Scalar(0.5);      ///< |true mass / model mass - 1| up to this (-), in [0, 0.8]
+  Scalar inertia = Scalar(0.3);   ///< the same for each principal inertia (-), in [0, 0.8]
+  Scalar wind_speed = Scalar(2);  ///< steady wind up to this (m/s)
 };
 
 template <class Scalar>
@@ -73,7 +73,8 @@ Scalar motor_bandwidth(const VehicleParams<Scalar>& v, Scalar rotor_speed_gain) 
 
 /// The bandwidths a configuration places on this vehicle at this control rate.
 template <class Scalar>
-LoopBandwidths<Scalar> loop_bandwidths(const VehicleParams<Scalar>& v, const SmcConfig<Scalar>& c, Scalar control_rate) {
+LoopBandwidths<Scalar> loop_bandwidths(const VehicleParams<Scalar>& v, const SmcConfig<Scalar>& c,
+                                       Scalar control_rate) {
   const SmcGains<Scalar>& g = c.gains;
   // a loop's bandwidth: its slower pole, min(lambda, k/Phi); the largest over its channels
   const auto slower = [&](int channel) {
@@ -85,19 +86,19 @@ LoopBandwidths<Scalar> loop_bandwidths(const VehicleParams<Scalar>& v, const Smc
     for (int i = first + 1; i <= last; ++i) w = slower(i) > w ? slower(i) : w;
     return w;
   };
-  return {motor_bandwidth(v, g.rotor_speed_gain), largest(Channel::theta, Channel::phi), largest(Channel::x, Channel::z),
-          slower(Channel::psi), Scalar(3.14159265358979323846) * control_rate};
+  return {motor_bandwidth(v, g.rotor_speed_gain), largest(Channel::theta, Channel::phi),
+          largest(Channel::x, Channel::z), slower(Channel::psi), Scalar(3.14159265358979323846) * control_rate};
 }
 
 namespace design {
-constexpr double motor_fraction = 0.5;         ///< w_a <= w_m / 2
-constexpr double nyquist_fraction = 0.1;       ///< w_a <= pi f_c / 10
-constexpr double cascade_ratio = 2.33;         ///< w_p <= w_a / 2.33
-constexpr double position_gain_limit = 5.7;    ///< b_max w_p <= 5.7 rad/s
-constexpr double yaw_authority_fraction = 0.3; ///< k_psi <= 0.3 of the yaw authority
-constexpr double filter_ratio = 2.0;           ///< command filter at most 2 w_a ...
-constexpr double filter_position_ratio = 5.0;  ///< ... and at most 5 w_p, at least 2 w_p
-constexpr double switching_margin = 1.5;       ///< k >= 1.5 x the matched uncertainty
+constexpr double motor_fraction = 0.5;            ///< w_a <= w_m / 2
+constexpr double nyquist_fraction = 0.1;          ///< w_a <= pi f_c / 10
+constexpr double cascade_ratio = 2.33;            ///< w_p <= w_a / 2.33
+constexpr double position_gain_limit = 5.7;       ///< b_max w_p <= 5.7 rad/s
+constexpr double yaw_authority_fraction = 0.3;    ///< k_psi <= 0.3 of the yaw authority
+constexpr double filter_ratio = 2.0;              ///< command filter at most 2 w_a ...
+constexpr double filter_position_ratio = 5.0;     ///< ... and at most 5 w_p, at least 2 w_p
+constexpr double switching_margin = 1.5;          ///< k >= 1.5 x the matched uncertainty
 constexpr double hover_authority_fraction = 0.5;  ///< k_theta, k_phi <= half the hover authority
 constexpr double reference_position_ratio = 2.0;  ///< reference model w_r = 2 w_p
 constexpr double reference_tilt_share = 0.45;     ///< A = 0.45 g tan(max_tilt)
@@ -111,7 +112,8 @@ constexpr double wind_tilt_share = 0.5;           ///< the wind's drag <= g tan(
 template <class Scalar>
 Scalar wind_drag_acceleration(const VehicleParams<Scalar>& v, const UncertaintyBudget<Scalar>& b) {
   const Scalar hover = hover_rotor_speed(v);
-  const Scalar body_drag = v.translational_drag[0] > v.translational_drag[1] ? v.translational_drag[0] : v.translational_drag[1];
+  const Scalar body_drag =
+      v.translational_drag[0] > v.translational_drag[1] ? v.translational_drag[0] : v.translational_drag[1];
   const Scalar drag = Scalar(4) * v.rotor.rotor_drag_coeff * hover + body_drag;  // N per m/s of wind
   return drag * b.wind_speed / (v.mass * (Scalar(1) - b.mass));
 }
@@ -162,7 +164,8 @@ const char* check_design(const VehicleParams<Scalar>& v, const SmcConfig<Scalar>
   }
   const Scalar f = c.gains.command_filter_frequency;
   if (c.angle_derivatives == DesiredAngleDerivatives::command_filter &&
-      (f < Scalar(2) * w.position / slack || f > Scalar(design::filter_ratio) * w.attitude * slack || f > w.motor * slack)) {
+      (f < Scalar(2) * w.position / slack || f > Scalar(design::filter_ratio) * w.attitude * slack ||
+       f > w.motor * slack)) {
     return "command filter frequency outside [2 w_p, min(2 w_a, w_m)]";
   }
   const MixerConstants<Scalar> mixer = MixerConstants<Scalar>::from(v);
@@ -226,7 +229,8 @@ SmcConfig<Scalar> design_config(const VehicleParams<Scalar>& v, const DesignSpec
   const Scalar position_k = Scalar(design::switching_margin) * matched;
   // rad/s^2: w_a^2, but at most half the roll/pitch acceleration the rotors give around the
   // lightest vehicle's hover (each rotor swinging between 0 and twice its hover force)
-  const Scalar attitude_k_max = Scalar(design::hover_authority_fraction) * hover_attitude_authority(v, spec.budget, mixer);
+  const Scalar attitude_k_max =
+      Scalar(design::hover_authority_fraction) * hover_attitude_authority(v, spec.budget, mixer);
   const Scalar attitude_k = attitude * attitude < attitude_k_max ? attitude * attitude : attitude_k_max;
   const Scalar yaw_k = yaw_gain < yaw * yaw ? yaw_gain : yaw * yaw;
   for (int i = Channel::x; i <= Channel::z; ++i) {
@@ -253,13 +257,14 @@ SmcConfig<Scalar> design_config(const VehicleParams<Scalar>& v, const DesignSpec
   const Scalar position_limited = Scalar(design::filter_position_ratio) * position;
   g.command_filter_frequency = position_limited < filter ? position_limited : filter;
   c.rotor_drag_feedforward = true;
-  c.limits.max_integral_accel = Scalar(1.3) * (spec.budget.mass / (Scalar(1) - spec.budget.mass) * v.gravity) + Scalar(0.5);
+  c.limits.max_integral_accel =
+      Scalar(1.3) * (spec.budget.mass / (Scalar(1) - spec.budget.mass) * v.gravity) + Scalar(0.5);
   // the approach to a new setpoint: twice the position loop's speed, with under half the
   // horizontal acceleration of the tilt limit, the rest left to the laws and the setpoint's own
   ReferenceModelParams<Scalar>& r = c.reference_model;
   r.bandwidth = Scalar(design::reference_position_ratio) * position;
   r.max_accel = Scalar(design::reference_tilt_share) * v.gravity * std::tan(c.limits.max_tilt);
-  r.max_speed = Scalar(2) * r.max_accel / r.bandwidth;  // (w_r/2) V = A: its braking stays within A
+  r.max_speed = Scalar(2) * r.max_accel / r.bandwidth;   // (w_r/2) V = A: its braking stays within A
   r.lead_time = Scalar(2) / g.command_filter_frequency;  // the filter's low-frequency lag
   // the drag the model lacks, learnt along the path (controller.hpp, adapt_drag)
   const Scalar modelled_drag_rate = Scalar(4) * v.rotor.rotor_drag_coeff * hover_rotor_speed(v) / v.mass;

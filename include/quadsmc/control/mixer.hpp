@@ -16,9 +16,9 @@ namespace quadsmc {
 /// What the mixer had to give up, as bit flags.
 enum MixerSaturation : std::uint32_t {
   mixer_ok = 0,
-  mixer_thrust_clipped = 1u << 0,      ///< collective thrust changed to fit the rotor range
-  mixer_roll_pitch_scaled = 1u << 1,   ///< roll/pitch torques reduced (their ratio kept)
-  mixer_yaw_scaled = 1u << 2,          ///< yaw torque reduced
+  mixer_thrust_clipped = 1u << 0,     ///< collective thrust changed to fit the rotor range
+  mixer_roll_pitch_scaled = 1u << 1,  ///< roll/pitch torques reduced (their ratio kept)
+  mixer_yaw_scaled = 1u << 2,         ///< yaw torque reduced
 };
 
 template <class Scalar>
@@ -42,18 +42,18 @@ struct MixerConstants {
   Scalar roll_pitch_max;    ///< l F_max: the largest roll or pitch torque (N m)
   Scalar yaw_max;           ///< 2 kd / kf F_max: the largest yaw torque (N m)
   // any airframe: F = B^-1 (u, tau) column by column, B = allocation_matrix()
-  bool paper_plus;                    ///< use the closed form above
-  Vector4<Scalar> thrust_share;       ///< B^-1 column 0: each rotor's share of u (-)
-  Vector4<Scalar> inv_thrust_share;   ///< 1 / thrust_share (-)
-  Vector4<Scalar> roll_share;         ///< B^-1 column 1 (1/m)
-  Vector4<Scalar> pitch_share;        ///< B^-1 column 2 (1/m)
-  Vector4<Scalar> yaw_share;          ///< B^-1 column 3 (1/m)
-  Vector4<Scalar> rotor_force_min;    ///< kf_i w_min^2 (N)
-  Vector4<Scalar> rotor_force_max;    ///< kf_i w_max^2 (N)
+  bool paper_plus;                         ///< use the closed form above
+  Vector4<Scalar> thrust_share;            ///< B^-1 column 0: each rotor's share of u (-)
+  Vector4<Scalar> inv_thrust_share;        ///< 1 / thrust_share (-)
+  Vector4<Scalar> roll_share;              ///< B^-1 column 1 (1/m)
+  Vector4<Scalar> pitch_share;             ///< B^-1 column 2 (1/m)
+  Vector4<Scalar> yaw_share;               ///< B^-1 column 3 (1/m)
+  Vector4<Scalar> rotor_force_min;         ///< kf_i w_min^2 (N)
+  Vector4<Scalar> rotor_force_max;         ///< kf_i w_max^2 (N)
   Vector4<Scalar> inv_rotor_thrust_coeff;  ///< 1 / kf_i
   Eigen::Matrix<Scalar, 4, 4> allocation;  ///< B: (u, tau) = B F
-  Vector3<Scalar> torque_max;         ///< the largest |tau_x|, |tau_y|, |tau_z| each alone (N m)
-  Scalar share_min, share_max;        ///< min_i F_max,i / a_i - max_i F_min,i / a_i > 0: the u range at zero torque
+  Vector3<Scalar> torque_max;              ///< the largest |tau_x|, |tau_y|, |tau_z| each alone (N m)
+  Scalar share_min, share_max;  ///< min_i F_max,i / a_i - max_i F_min,i / a_i > 0: the u range at zero torque
 
   static MixerConstants from(const VehicleParams<Scalar>& p) {
     const Scalar force_max = max_rotor_force(p.rotor);

@@ -13,19 +13,22 @@ namespace quadsmc {
 /// V = speed_gain (w_cmd - w) + friction_const + (friction_lin + friction_quad w) w, in [0, V_max].
 template <class Scalar>
 struct MotorVoltageMap {
-  Scalar speed_gain;      ///< k_w / b (V s/rad); 0 without a speed loop
-  Scalar friction_const;  ///< beta0 / b (V)
-  Scalar friction_lin;    ///< beta1 / b (V s/rad)
-  Scalar friction_quad;   ///< beta2 / b (V s^2/rad^2)
-  Scalar voltage_max;     ///< V_max (V)
+  Scalar speed_gain;                                 ///< k_w / b (V s/rad); 0 without a speed loop
+  Scalar friction_const;                             ///< beta0 / b (V)
+  Scalar friction_lin;                               ///< beta1 / b (V s/rad)
+  Scalar friction_quad;                              ///< beta2 / b (V s^2/rad^2)
+  Scalar voltage_max;                                ///< V_max (V)
   typename RangeCheck<Scalar>::Bound reading_bound;  ///< a speed reading beyond 2 w_max is refused
 
   /// `speed_loop_gain` k_w (1/s) is the bandwidth of the rotor speed loop.
   static MotorVoltageMap from(const RotorParams<Scalar>& r, Scalar speed_loop_gain) {
     const Scalar inv_motor_gain = Scalar(1) / r.motor_gain;
-    return {speed_loop_gain * inv_motor_gain,  r.friction_const * inv_motor_gain,
-            r.friction_lin * inv_motor_gain,   r.friction_quad * inv_motor_gain,
-            r.voltage_max,                     RangeCheck<Scalar>::bound(Scalar(2) * max_rotor_speed(r))};
+    return {speed_loop_gain * inv_motor_gain,
+            r.friction_const * inv_motor_gain,
+            r.friction_lin * inv_motor_gain,
+            r.friction_quad * inv_motor_gain,
+            r.voltage_max,
+            RangeCheck<Scalar>::bound(Scalar(2) * max_rotor_speed(r))};
   }
 
   /// Voltages for the commanded speeds. With `measured` speeds (finite, within 2 w_max; negative
@@ -94,7 +97,8 @@ struct MotorCommandMap {
     QUADSMC_UNROLL
     for (int i = 0; i < 4; ++i) {
       const Scalar f = clamp(rotor_force[i] * inv_force_max[i], Scalar(0), Scalar(1));
-      const Scalar u = inv_two_a > Scalar(0) ? (sqrt_nonnegative(linear * linear + four_a * f) - linear) * inv_two_a : f;
+      const Scalar u =
+          inv_two_a > Scalar(0) ? (sqrt_nonnegative(linear * linear + four_a * f) - linear) * inv_two_a : f;
       command[i] = clamp(u, Scalar(0), Scalar(1));
     }
   }

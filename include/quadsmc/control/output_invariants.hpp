@@ -32,11 +32,11 @@ enum OutputInvariant : std::uint32_t {
 /// (two rotors at l cos 45 degrees on each side), 2 kd/kf F_max for yaw with identical rotors.
 template <class Scalar>
 struct OutputBounds {
-  Scalar thrust_max;          ///< sum of F_max,i (N)
-  Vector3<Scalar> torque_max; ///< roll, pitch, yaw (N m)
-  Scalar rotor_speed_max;     ///< w_max (rad/s)
-  Scalar voltage_max;         ///< V_max (V)
-  Scalar tilt_max;            ///< max_tilt (rad)
+  Scalar thrust_max;           ///< sum of F_max,i (N)
+  Vector3<Scalar> torque_max;  ///< roll, pitch, yaw (N m)
+  Scalar rotor_speed_max;      ///< w_max (rad/s)
+  Scalar voltage_max;          ///< V_max (V)
+  Scalar tilt_max;             ///< max_tilt (rad)
 
   static OutputBounds from(const VehicleParams<Scalar>& v, const SmcLimits<Scalar>& limits) {
     const RotorGeometry<Scalar> g = rotor_geometry(v);
@@ -49,11 +49,13 @@ struct OutputBounds {
       // the torque rows of the allocation (airframe_layout.hpp) at full force
       const Scalar row[3] = {g.y[i] * force_max, -g.x[i] * force_max, -g.spin[i] * g.drag_coeff[i] * speed_squared};
       thrust += force_max;
-      for (int axis = 0; axis < 3; ++axis) (row[axis] > Scalar(0) ? positive[axis] : negative[axis]) += std::fabs(row[axis]);
+      for (int axis = 0; axis < 3; ++axis)
+        (row[axis] > Scalar(0) ? positive[axis] : negative[axis]) += std::fabs(row[axis]);
     }
     OutputBounds b;
     b.thrust_max = thrust;
-    for (int axis = 0; axis < 3; ++axis) b.torque_max[axis] = positive[axis] > negative[axis] ? positive[axis] : negative[axis];
+    for (int axis = 0; axis < 3; ++axis)
+      b.torque_max[axis] = positive[axis] > negative[axis] ? positive[axis] : negative[axis];
     b.rotor_speed_max = speed_max;
     b.voltage_max = v.rotor.voltage_max;
     b.tilt_max = limits.max_tilt;
@@ -77,10 +79,12 @@ struct OutputBounds {
       broken |= invariant_torque;
     }
     for (int i = 0; i < 4; ++i) {
-      if (!(o.rotor_speed[i] >= Scalar(0) && o.rotor_speed[i] <= rotor_speed_max * slack)) broken |= invariant_rotor_speed;
+      if (!(o.rotor_speed[i] >= Scalar(0) && o.rotor_speed[i] <= rotor_speed_max * slack))
+        broken |= invariant_rotor_speed;
       if (!(o.voltage[i] >= Scalar(0) && o.voltage[i] <= voltage_max)) broken |= invariant_voltage;
     }
-    if (!(fabs(o.theta_ref) <= tilt_max * slack && fabs(o.phi_ref) <= tilt_max * slack)) broken |= invariant_desired_tilt;
+    if (!(fabs(o.theta_ref) <= tilt_max * slack && fabs(o.phi_ref) <= tilt_max * slack))
+      broken |= invariant_desired_tilt;
     return broken;
   }
 };

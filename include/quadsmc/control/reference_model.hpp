@@ -66,8 +66,9 @@ class PositionReferenceModel {
       // over the step: the added acceleration held, the setpoint's taken linear between its two
       // ticks, so that on a joined setpoint the model integrates a_d to second order in dt
       const Scalar half_dt_squared = Scalar(0.5) * dt * dt;
-      position_ += velocity_ * dt +
-                   (added_accel_ + (target_accel_ * Scalar(2) + target_accel) * (Scalar(1) / Scalar(3))) * half_dt_squared;
+      position_ +=
+          velocity_ * dt +
+          (added_accel_ + (target_accel_ * Scalar(2) + target_accel) * (Scalar(1) / Scalar(3))) * half_dt_squared;
       velocity_ += (added_accel_ + (target_accel_ + target_accel) * Scalar(0.5)) * dt;
       lead_ = limit_norm((target_accel - target_accel_) * (p.lead_time / dt), p.max_accel);
       target_accel_ = target_accel;

@@ -19,8 +19,12 @@ struct Setpoint {
 
   template <class Other>
   Setpoint<Other> cast() const {
-    return {position.template cast<Other>(), velocity.template cast<Other>(), acceleration.template cast<Other>(),
-            Other(yaw), Other(yaw_rate), Other(yaw_accel)};
+    return {position.template cast<Other>(),
+            velocity.template cast<Other>(),
+            acceleration.template cast<Other>(),
+            Other(yaw),
+            Other(yaw_rate),
+            Other(yaw_accel)};
   }
 };
 

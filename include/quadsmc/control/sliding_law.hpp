@@ -23,10 +23,8 @@ Scalar switching(SwitchingFunction kind, Scalar surface, Scalar boundary_layer) 
   switch (kind) {
     case SwitchingFunction::sign:
       return surface > Scalar(0) ? Scalar(1) : (surface < Scalar(0) ? Scalar(-1) : Scalar(0));
-    case SwitchingFunction::saturation:
-      return clamp_abs(surface / boundary_layer, Scalar(1));
-    case SwitchingFunction::tanh:
-      return tanh(surface / boundary_layer);
+    case SwitchingFunction::saturation: return clamp_abs(surface / boundary_layer, Scalar(1));
+    case SwitchingFunction::tanh: return tanh(surface / boundary_layer);
   }
   return Scalar(0);
 }
@@ -79,19 +77,18 @@ Scalar integral_sliding_law(const SlidingLaw<Scalar>& law, SwitchingFunction kin
 /// carried through a change of gains. Saturation and tanh are inverted within their range
 /// (clamped to it); sign has no inverse, and `surface_now` is kept.
 template <class Scalar>
-Scalar surface_for_switch_accel(const SlidingLaw<Scalar>& law, SwitchingFunction kind, Scalar accel, Scalar surface_now) {
+Scalar surface_for_switch_accel(const SlidingLaw<Scalar>& law, SwitchingFunction kind, Scalar accel,
+                                Scalar surface_now) {
   using std::log;
   if (!(law.k > Scalar(0))) return surface_now;
   const Scalar ratio = accel / law.k;
   switch (kind) {
-    case SwitchingFunction::saturation:
-      return law.boundary_layer * clamp_abs(ratio, Scalar(1));
+    case SwitchingFunction::saturation: return law.boundary_layer * clamp_abs(ratio, Scalar(1));
     case SwitchingFunction::tanh: {
       const Scalar r = clamp_abs(ratio, Scalar(0.999));
       return law.boundary_layer * Scalar(0.5) * log((Scalar(1) + r) / (Scalar(1) - r));  // atanh(r)
     }
-    case SwitchingFunction::sign:
-      break;
+    case SwitchingFunction::sign: break;
   }
   return surface_now;
 }
@@ -100,8 +97,8 @@ Scalar surface_for_switch_accel(const SlidingLaw<Scalar>& law, SwitchingFunction
 /// surface (|S| < Phi, not while reaching it) and while `enabled`; then |lambda_I I| is bounded
 /// by max_integral_accel.
 template <class Scalar>
-Scalar integrate_error(const SlidingLaw<Scalar>& law, ChannelError<Scalar> e, Scalar integral, Scalar dt,
-                       bool enabled, Scalar max_integral_accel) {
+Scalar integrate_error(const SlidingLaw<Scalar>& law, ChannelError<Scalar> e, Scalar integral, Scalar dt, bool enabled,
+                       Scalar max_integral_accel) {
   const Scalar reaching = e.error_rate + law.lambda * e.error + law.integral_gain * integral;
   const bool near = reaching < law.boundary_layer && reaching > -law.boundary_layer;
   if (enabled && near) integral += e.error * dt;

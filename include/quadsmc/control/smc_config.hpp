@@ -36,9 +36,12 @@ struct SmcGains {
 
   template <class Other>
   SmcGains<Other> cast() const {
-    return {lambda.template cast<Other>(),        k.template cast<Other>(),
-            boundary_layer.template cast<Other>(), integral_gain.template cast<Other>(),
-            switching,                             Other(command_filter_frequency),
+    return {lambda.template cast<Other>(),
+            k.template cast<Other>(),
+            boundary_layer.template cast<Other>(),
+            integral_gain.template cast<Other>(),
+            switching,
+            Other(command_filter_frequency),
             Other(rotor_speed_gain)};
   }
 };
@@ -46,14 +49,14 @@ struct SmcGains {
 /// Safety limits and the plausibility bounds of the inputs.
 template <class Scalar>
 struct SmcLimits {
-  Scalar max_tilt = Scalar(0.6);             ///< bound on desired roll/pitch tilt (rad)
-  Scalar min_vertical_accel = Scalar(2.0);   ///< lower bound on U_z, against commanded free fall (m/s^2)
-  Scalar min_thrust_cosine = Scalar(0.5);    ///< below this cos(theta)cos(phi), thrust ramps to 0 (-)
-  Scalar max_dt = Scalar(0.1);               ///< a longer controller period is refused (s)
-  Scalar max_integral_accel = Scalar(3);     ///< anti-windup: |lambda_I int(e)| bound, m/s^2 or rad/s^2
+  Scalar max_tilt = Scalar(0.6);            ///< bound on desired roll/pitch tilt (rad)
+  Scalar min_vertical_accel = Scalar(2.0);  ///< lower bound on U_z, against commanded free fall (m/s^2)
+  Scalar min_thrust_cosine = Scalar(0.5);   ///< below this cos(theta)cos(phi), thrust ramps to 0 (-)
+  Scalar max_dt = Scalar(0.1);              ///< a longer controller period is refused (s)
+  Scalar max_integral_accel = Scalar(3);    ///< anti-windup: |lambda_I int(e)| bound, m/s^2 or rad/s^2
   // The tracking envelope: beyond it status_tracking_lost is set (the output is unchanged).
-  Scalar max_tracking_error = Scalar(2);     ///< |setpoint position - position| (m)
-  Scalar max_tracking_tilt = Scalar(1.2);    ///< tilt of the body from the vertical, acos(cos(theta) cos(phi)) (rad)
+  Scalar max_tracking_error = Scalar(2);   ///< |setpoint position - position| (m)
+  Scalar max_tracking_tilt = Scalar(1.2);  ///< tilt of the body from the vertical, acos(cos(theta) cos(phi)) (rad)
   // Beyond these a state is refused as a sensor fault and a setpoint is replaced by the last
   // valid one. They also keep every law far from overflow.
   Scalar max_position = Scalar(1e5);  ///< |x|, |y|, |z| and setpoint positions (m)
@@ -63,10 +66,9 @@ struct SmcLimits {
 
   template <class Other>
   SmcLimits<Other> cast() const {
-    return {Other(max_tilt),           Other(min_vertical_accel), Other(min_thrust_cosine),
-            Other(max_dt),             Other(max_integral_accel), Other(max_tracking_error),
-            Other(max_tracking_tilt),  Other(max_position),       Other(max_speed),
-            Other(max_angle),          Other(max_rate)};
+    return {Other(max_tilt),           Other(min_vertical_accel), Other(min_thrust_cosine), Other(max_dt),
+            Other(max_integral_accel), Other(max_tracking_error), Other(max_tracking_tilt), Other(max_position),
+            Other(max_speed),          Other(max_angle),          Other(max_rate)};
   }
 };
 
@@ -104,9 +106,16 @@ struct SmcConfig {
 
   template <class Other>
   SmcConfig<Other> cast() const {
-    return {gains.template cast<Other>(), limits.template cast<Other>(), extraction, angle_derivatives,
-            rotor_drag_feedforward, command_filter_lead, integral_thrust_scaling,
-            reference_model.template cast<Other>(), Other(drag_adaptation_gain), Other(max_drag_adaptation)};
+    return {gains.template cast<Other>(),
+            limits.template cast<Other>(),
+            extraction,
+            angle_derivatives,
+            rotor_drag_feedforward,
+            command_filter_lead,
+            integral_thrust_scaling,
+            reference_model.template cast<Other>(),
+            Other(drag_adaptation_gain),
+            Other(max_drag_adaptation)};
   }
 };
 
@@ -171,8 +180,10 @@ const char* validate(const SmcLimits<Scalar>& l) {
   if (!ranges::max_integral_accel.contains(l.max_integral_accel)) {
     return "limits.max_integral_accel must be in [0, 1e4]";
   }
-  if (!ranges::max_tracking_error.contains(l.max_tracking_error)) return "limits.max_tracking_error must be in (0, 1e6] m";
-  if (!ranges::max_tracking_tilt.contains(l.max_tracking_tilt)) return "limits.max_tracking_tilt must be in (0, 3.1416] rad";
+  if (!ranges::max_tracking_error.contains(l.max_tracking_error))
+    return "limits.max_tracking_error must be in (0, 1e6] m";
+  if (!ranges::max_tracking_tilt.contains(l.max_tracking_tilt))
+    return "limits.max_tracking_tilt must be in (0, 3.1416] rad";
   return validate_input_bounds(l);
 }
 
@@ -191,8 +202,10 @@ template <class Scalar>
 const char* validate(const SmcConfig<Scalar>& c) {
   if (const char* error = validate(c.gains)) return error;
   if (const char* error = validate(c.reference_model)) return error;
-  if (!ranges::drag_adaptation_gain.contains(c.drag_adaptation_gain)) return "drag_adaptation_gain must be in [0, 1e3] 1/m^2";
-  if (!ranges::max_drag_adaptation.contains(c.max_drag_adaptation)) return "max_drag_adaptation must be in [0, 1e3] 1/s";
+  if (!ranges::drag_adaptation_gain.contains(c.drag_adaptation_gain))
+    return "drag_adaptation_gain must be in [0, 1e3] 1/m^2";
+  if (!ranges::max_drag_adaptation.contains(c.max_drag_adaptation))
+    return "max_drag_adaptation must be in [0, 1e3] 1/s";
   return validate(c.limits);
 }
 

@@ -5,7 +5,8 @@
 // lets the compiler assume they never happen and delete them, and reorders sums so the
 // same run no longer gives the same bits. Refuse to build rather than fly without them.
 #if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
-#error "quadsmc must not be compiled with fast-math or finite-math-only: they delete the NaN/infinity guards of the controller and break bit-reproducibility."
+#error \
+    "quadsmc must not be compiled with fast-math or finite-math-only: they delete the NaN/infinity guards of the controller and break bit-reproducibility."
 #endif
 
 // Used only on the controller's hot path, where the firmware instruction count shows the

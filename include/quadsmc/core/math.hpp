@@ -107,7 +107,8 @@ bool all_finite_scalars(Scalar first, Rest... rest) {
   if constexpr (detail::has_magnitude_bits<Scalar>) {
     using Bits = typename detail::MagnitudeBits<Scalar>::Bits;
     constexpr Bits exponent_unit = Bits(1) << detail::MagnitudeBits<Scalar>::mantissa_bits;
-    const Bits any = ((detail::magnitude_bits(first) + exponent_unit) | ... | (detail::magnitude_bits(rest) + exponent_unit));
+    const Bits any =
+        ((detail::magnitude_bits(first) + exponent_unit) | ... | (detail::magnitude_bits(rest) + exponent_unit));
     return (any >> (sizeof(Bits) * 8 - 1)) == 0;
   } else {
     using std::isfinite;

@@ -19,8 +19,8 @@ namespace quadsmc {
 /// Total thrust and body torque of the four rotors, eqs. (9)-(12).
 template <class Scalar>
 struct RotorWrench {
-  Scalar thrust;                  ///< u = sum F_i along z_b (N)
-  Vector3<Scalar> torque;         ///< tau_b = (tau_x, tau_y, tau_z), body frame (N m)
+  Scalar thrust;           ///< u = sum F_i along z_b (N)
+  Vector3<Scalar> torque;  ///< tau_b = (tau_x, tau_y, tau_z), body frame (N m)
 };
 
 /// The vehicle's rotor geometry (airframe_layout.hpp).

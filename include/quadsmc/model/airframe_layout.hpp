@@ -20,10 +20,10 @@ namespace quadsmc {
 /// same spins by corner: front right and back left counter-clockwise, the other two clockwise.
 /// They differ in the numbering only.
 enum class AirframeLayout : std::uint8_t {
-  plus,    ///< rotor 1 on +x_b, 2 on +y_b, 3 on -x_b, 4 on -y_b, at arm_length; spins -1, +1, -1, +1
-  x,       ///< the Crazyflie's (power_distribution_quadrotor.c): 1 front right, 2 back right,
-           ///< 3 back left, 4 front left; spins +1, -1, +1, -1
-  custom,  ///< rotor_x, rotor_y and spin below
+  plus,               ///< rotor 1 on +x_b, 2 on +y_b, 3 on -x_b, 4 on -y_b, at arm_length; spins -1, +1, -1, +1
+  x,                  ///< the Crazyflie's (power_distribution_quadrotor.c): 1 front right, 2 back right,
+                      ///< 3 back left, 4 front left; spins +1, -1, +1, -1
+  custom,             ///< rotor_x, rotor_y and spin below
   px4_quad_x,         ///< PX4's "Quadrotor x": 1 front right, 2 back left, 3 front left, 4 back right;
                       ///< spins +1, +1, -1, -1
   betaflight_quad_x,  ///< Betaflight's QUAD X, props in: 1 back right, 2 front right, 3 back left,
@@ -103,12 +103,12 @@ void x_layout_corners(AirframeLayout layout, Scalar d, RotorGeometry<Scalar>& g)
 /// Each rotor's hub, spin and coefficients, resolved from the vehicle once.
 template <class Scalar>
 struct RotorGeometry {
-  Vector4<Scalar> x, y;           ///< hub positions in the body frame (m)
-  Vector4<Scalar> spin;           ///< +1 counter-clockwise from above, -1 clockwise
-  Vector4<Scalar> thrust_coeff;   ///< kf_i (N s^2)
-  Vector4<Scalar> drag_coeff;     ///< kd_i (N m s^2)
-  Scalar height;                  ///< hubs above the centre of mass (m)
-  bool paper_plus;                ///< plus layout with identical rotors: eqs. (9)-(12) as printed
+  Vector4<Scalar> x, y;          ///< hub positions in the body frame (m)
+  Vector4<Scalar> spin;          ///< +1 counter-clockwise from above, -1 clockwise
+  Vector4<Scalar> thrust_coeff;  ///< kf_i (N s^2)
+  Vector4<Scalar> drag_coeff;    ///< kd_i (N m s^2)
+  Scalar height;                 ///< hubs above the centre of mass (m)
+  bool paper_plus;               ///< plus layout with identical rotors: eqs. (9)-(12) as printed
 
   static RotorGeometry from(const Airframe<Scalar>& a, Scalar arm_length, const RotorParams<Scalar>& rotor) {
     RotorGeometry g;
@@ -153,13 +153,15 @@ Eigen::Matrix<Scalar, 4, 4> allocation_matrix(const RotorGeometry<Scalar>& g) {
 template <class Scalar>
 const char* validate(const Airframe<Scalar>& a, Scalar arm_length, const RotorParams<Scalar>& rotor) {
   for (int i = 0; i < 4; ++i) {
-    if (!ranges::rotor_scale.contains(a.thrust_scale[i])) return "airframe.thrust_scale components must be in [0.1, 10]";
+    if (!ranges::rotor_scale.contains(a.thrust_scale[i]))
+      return "airframe.thrust_scale components must be in [0.1, 10]";
     if (!ranges::rotor_scale.contains(a.drag_scale[i])) return "airframe.drag_scale components must be in [0.1, 10]";
     if (a.layout == AirframeLayout::custom) {
       if (!ranges::rotor_position.contains(a.rotor_x[i]) || !ranges::rotor_position.contains(a.rotor_y[i])) {
         return "airframe.rotor_x and rotor_y components must be in [-1e3, 1e3] m";
       }
-      if (!(exactly(a.spin[i], Scalar(1)) || exactly(a.spin[i], Scalar(-1)))) return "airframe.spin components must be +1 or -1";
+      if (!(exactly(a.spin[i], Scalar(1)) || exactly(a.spin[i], Scalar(-1))))
+        return "airframe.spin components must be +1 or -1";
     }
   }
   if (!ranges::rotor_height.contains(a.rotor_height)) return "airframe.rotor_height must be in [-1e3, 1e3] m";
@@ -195,7 +197,8 @@ const char* validate(const Airframe<Scalar>& a, Scalar arm_length, const RotorPa
   }
   const Eigen::Matrix<Scalar, 4, 4> inverse = b.inverse();  // closed form for 4 x 4: no allocation
   for (int i = 0; i < 4; ++i) {
-    if (!(inverse(i, 0) > Scalar(0))) return "airframe: a pure thrust needs a negative force on a rotor (centre of mass outside the rotors)";
+    if (!(inverse(i, 0) > Scalar(0)))
+      return "airframe: a pure thrust needs a negative force on a rotor (centre of mass outside the rotors)";
   }
   return nullptr;
 }

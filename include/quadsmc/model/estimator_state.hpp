@@ -39,8 +39,10 @@ struct EstimatorState {
 /// What a conversion met, as bit flags.
 enum StateConversionStatus : std::uint32_t {
   conversion_ok = 0,
-  conversion_quaternion_invalid = 1u << 0,  ///< zero, non-finite or |q| beyond 1 +- 0.1: attitude set to NaN, so the controller refuses it
-  conversion_attitude_singular = 1u << 1,   ///< pitch within 1e-3 rad of +-90 deg: yaw and roll rates split by convention (yaw rate 0)
+  conversion_quaternion_invalid =
+      1u << 0,  ///< zero, non-finite or |q| beyond 1 +- 0.1: attitude set to NaN, so the controller refuses it
+  conversion_attitude_singular =
+      1u << 1,  ///< pitch within 1e-3 rad of +-90 deg: yaw and roll rates split by convention (yaw rate 0)
 };
 
 template <class Scalar>
@@ -52,18 +54,20 @@ struct ConvertedState {
 namespace detail {
 // ENU = (y, x, -z) of NED; FLU = (x, -y, -z) of FRD. Each is its own inverse.
 template <class Scalar>
-Vector3<Scalar> swap_world(const Vector3<Scalar>& v) { return {v[1], v[0], -v[2]}; }
+Vector3<Scalar> swap_world(const Vector3<Scalar>& v) {
+  return {v[1], v[0], -v[2]};
+}
 template <class Scalar>
-Vector3<Scalar> swap_body(const Vector3<Scalar>& v) { return {v[0], -v[1], -v[2]}; }
+Vector3<Scalar> swap_body(const Vector3<Scalar>& v) {
+  return {v[0], -v[1], -v[2]};
+}
 
 // R_ENU_FLU = T_w R_NED_FRD T_b with T_w = [[0,1,0],[1,0,0],[0,0,-1]], T_b = diag(1,-1,-1), and
 // back the same way: rows 0 and 1 swapped, row 2 negated, then columns 1 and 2 negated.
 template <class Scalar>
 Matrix3<Scalar> swap_frames(const Matrix3<Scalar>& r) {
   Matrix3<Scalar> out;
-  out << r(1, 0), -r(1, 1), -r(1, 2),
-         r(0, 0), -r(0, 1), -r(0, 2),
-         -r(2, 0), r(2, 1), r(2, 2);
+  out << r(1, 0), -r(1, 1), -r(1, 2), r(0, 0), -r(0, 1), -r(0, 2), -r(2, 0), r(2, 1), r(2, 2);
   return out;
 }
 
@@ -72,9 +76,9 @@ template <class Scalar>
 Matrix3<Scalar> rotation_of(const AttitudeQuaternion<Scalar>& q) {
   const Scalar w = q.w, x = q.x, y = q.y, z = q.z, two = Scalar(2);
   Matrix3<Scalar> r;
-  r << Scalar(1) - two * (y * y + z * z), two * (x * y - w * z), two * (x * z + w * y),
-       two * (x * y + w * z), Scalar(1) - two * (x * x + z * z), two * (y * z - w * x),
-       two * (x * z - w * y), two * (y * z + w * x), Scalar(1) - two * (x * x + y * y);
+  r << Scalar(1) - two * (y * y + z * z), two * (x * y - w * z), two * (x * z + w * y), two * (x * y + w * z),
+      Scalar(1) - two * (x * x + z * z), two * (y * z - w * x), two * (x * z - w * y), two * (y * z + w * x),
+      Scalar(1) - two * (x * x + y * y);
   return r;
 }
 }  // namespace detail

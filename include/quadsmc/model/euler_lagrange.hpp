@@ -14,17 +14,15 @@ namespace quadsmc {
 template <class Scalar>
 Matrix3<Scalar> euler_rate_matrix_dtheta(const AttitudeTrig<Scalar>& a) {
   Matrix3<Scalar> d;
-  d << -a.c_theta, Scalar(0), Scalar(0),
-       -a.s_theta * a.s_phi, Scalar(0), Scalar(0),
-       -a.s_theta * a.c_phi, Scalar(0), Scalar(0);
+  d << -a.c_theta, Scalar(0), Scalar(0), -a.s_theta * a.s_phi, Scalar(0), Scalar(0), -a.s_theta * a.c_phi, Scalar(0),
+      Scalar(0);
   return d;
 }
 template <class Scalar>
 Matrix3<Scalar> euler_rate_matrix_dphi(const AttitudeTrig<Scalar>& a) {
   Matrix3<Scalar> d;
-  d << Scalar(0), Scalar(0), Scalar(0),
-       a.c_theta * a.c_phi, -a.s_phi, Scalar(0),
-       -a.c_theta * a.s_phi, -a.c_phi, Scalar(0);
+  d << Scalar(0), Scalar(0), Scalar(0), a.c_theta * a.c_phi, -a.s_phi, Scalar(0), -a.c_theta * a.s_phi, -a.c_phi,
+      Scalar(0);
   return d;
 }
 

@@ -24,9 +24,8 @@ struct AttitudeTrig {
 template <class Scalar>
 Matrix3<Scalar> euler_rate_matrix(const AttitudeTrig<Scalar>& a) {
   Matrix3<Scalar> t;
-  t << -a.s_theta, Scalar(0), Scalar(1),
-       a.c_theta * a.s_phi, a.c_phi, Scalar(0),
-       a.c_theta * a.c_phi, -a.s_phi, Scalar(0);
+  t << -a.s_theta, Scalar(0), Scalar(1), a.c_theta * a.s_phi, a.c_phi, Scalar(0), a.c_theta * a.c_phi, -a.s_phi,
+      Scalar(0);
   return t;
 }
 
@@ -34,8 +33,7 @@ Matrix3<Scalar> euler_rate_matrix(const AttitudeTrig<Scalar>& a) {
 template <class Scalar>
 Vector3<Scalar> body_rates(const AttitudeTrig<Scalar>& a, const Vector3<Scalar>& eta_dot) {
   const Scalar psi_dot = eta_dot[0], theta_dot = eta_dot[1], phi_dot = eta_dot[2];
-  return {phi_dot - a.s_theta * psi_dot,
-          a.c_phi * theta_dot + a.c_theta * a.s_phi * psi_dot,
+  return {phi_dot - a.s_theta * psi_dot, a.c_phi * theta_dot + a.c_theta * a.s_phi * psi_dot,
           -a.s_phi * theta_dot + a.c_theta * a.c_phi * psi_dot};
 }
 
@@ -70,8 +68,8 @@ Matrix3<Scalar> rotation_matrix(Scalar psi, const AttitudeTrig<Scalar>& a) {
   const Scalar s_psi = yaw.sin, c_psi = yaw.cos;
   Matrix3<Scalar> r;
   r << c_psi * a.c_theta, c_psi * a.s_theta * a.s_phi - s_psi * a.c_phi, c_psi * a.s_theta * a.c_phi + s_psi * a.s_phi,
-       s_psi * a.c_theta, s_psi * a.s_theta * a.s_phi + c_psi * a.c_phi, s_psi * a.s_theta * a.c_phi - c_psi * a.s_phi,
-       -a.s_theta, a.c_theta * a.s_phi, a.c_theta * a.c_phi;
+      s_psi * a.c_theta, s_psi * a.s_theta * a.s_phi + c_psi * a.c_phi, s_psi * a.s_theta * a.c_phi - c_psi * a.s_phi,
+      -a.s_theta, a.c_theta * a.s_phi, a.c_theta * a.c_phi;
   return r;
 }
 

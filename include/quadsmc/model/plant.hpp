@@ -24,8 +24,8 @@ struct PlantConfig {
   VehicleParams<Scalar> vehicle;
   PlantModel model = PlantModel::paper;
   RotorModel rotors = RotorModel::dc_motor;
-  bool aerodynamic_friction = true;   ///< rigid_body: Kfa and Kft of the vehicle
-  bool gyroscopic = true;             ///< rigid_body: Jr term of the rotors
+  bool aerodynamic_friction = true;     ///< rigid_body: Kfa and Kft of the vehicle
+  bool gyroscopic = true;               ///< rigid_body: Jr term of the rotors
   RotorAerodynamics aerodynamics = {};  ///< rigid_body: rotor drag and inflow, with the rotor's coefficients
   Vector3<Scalar> wind_velocity = Vector3<Scalar>::Zero();       ///< air velocity, inertial (m/s), rigid_body
   Vector3<Scalar> wind_force = Vector3<Scalar>::Zero();          ///< constant external force, inertial (N)
@@ -52,8 +52,8 @@ namespace detail {
 template <class Scalar>
 bool rotor_aerodynamics_active(const PlantConfig<Scalar>& c) {
   const RotorParams<Scalar>& r = c.vehicle.rotor;
-  return c.model == PlantModel::rigid_body &&
-         ((c.aerodynamics.rotor_drag && r.rotor_drag_coeff > Scalar(0)) || (c.aerodynamics.inflow && r.inflow_coeff > Scalar(0)));
+  return c.model == PlantModel::rigid_body && ((c.aerodynamics.rotor_drag && r.rotor_drag_coeff > Scalar(0)) ||
+                                               (c.aerodynamics.inflow && r.inflow_coeff > Scalar(0)));
 }
 
 template <class Scalar>
@@ -86,9 +86,9 @@ inline QUADSMC_ALWAYS_INLINE PlantState<Scalar> plant_derivative(const PlantConf
     if (aerodynamics_active) {
       const AttitudeTrig<Scalar> a = AttitudeTrig<Scalar>::from(x[StateIndex::theta], x[StateIndex::phi]);
       const Matrix3<Scalar> rotation = rotation_matrix(x[StateIndex::psi], a);
-      const RotorLoads<Scalar> loads =
-          rotor_loads(k.rotors, c.vehicle.rotor, c.aerodynamics, rotation, body_rates(a, Vector3<Scalar>(euler_rates(x))),
-                      Vector3<Scalar>(velocity(x) - c.wind_velocity), speed);
+      const RotorLoads<Scalar> loads = rotor_loads(k.rotors, c.vehicle.rotor, c.aerodynamics, rotation,
+                                                   body_rates(a, Vector3<Scalar>(euler_rates(x))),
+                                                   Vector3<Scalar>(velocity(x) - c.wind_velocity), speed);
       extra.force += rotate(rotation, loads.plane_force);  // the H-forces, to the inertial frame
       rigid_body_derivative(body, c.vehicle, k, x, loads.thrust, loads.torque, extra);
     } else {

@@ -16,7 +16,8 @@ struct BodyDisturbance {
   Vector3<Scalar> torque = Vector3<Scalar>::Zero();  ///< external torque, body frame (N m)
   Scalar rotor_momentum_speed = Scalar(0);           ///< Omega_r = sum s_i w_i (rad/s), gyroscopic term
   bool aerodynamic_friction = true;                  ///< apply Kfa and Kft of VehicleParams
-  Vector3<Scalar> wind_velocity = Vector3<Scalar>::Zero();  ///< air velocity, inertial frame (m/s): Kft acts on v - v_wind
+  Vector3<Scalar> wind_velocity =
+      Vector3<Scalar>::Zero();  ///< air velocity, inertial frame (m/s): Kft acts on v - v_wind
 };
 
 namespace detail {

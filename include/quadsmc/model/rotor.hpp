@@ -22,18 +22,18 @@ enum class RotorModel : std::uint8_t {
 /// first-order lag's (time_constant, speed_min, speed_max).
 template <class Scalar>
 struct RotorParams {
-  Scalar thrust_coeff;    ///< kf: thrust F = kf w^2 (N s^2)
-  Scalar drag_coeff;      ///< kd: reaction torque kd w^2 (N m s^2)
-  Scalar rotor_inertia;   ///< Jr: rotor and propeller inertia about its axis (kg m^2)
-  Scalar motor_gain;      ///< b in eq. (14): wdot = b V - beta0 - beta1 w - beta2 w^2 (rad/s^2/V)
-  Scalar friction_const;  ///< beta0 (rad/s^2)
-  Scalar friction_lin;    ///< beta1 (1/s)
-  Scalar friction_quad;   ///< beta2 (1/rad)
-  Scalar voltage_max;     ///< V_max: supply voltage, 0 <= V <= V_max (V)
+  Scalar thrust_coeff;                      ///< kf: thrust F = kf w^2 (N s^2)
+  Scalar drag_coeff;                        ///< kd: reaction torque kd w^2 (N m s^2)
+  Scalar rotor_inertia;                     ///< Jr: rotor and propeller inertia about its axis (kg m^2)
+  Scalar motor_gain;                        ///< b in eq. (14): wdot = b V - beta0 - beta1 w - beta2 w^2 (rad/s^2/V)
+  Scalar friction_const;                    ///< beta0 (rad/s^2)
+  Scalar friction_lin;                      ///< beta1 (1/s)
+  Scalar friction_quad;                     ///< beta2 (1/rad)
+  Scalar voltage_max;                       ///< V_max: supply voltage, 0 <= V <= V_max (V)
   RotorModel model = RotorModel::dc_motor;  ///< the motor this rotor has (ideal: none modelled)
-  Scalar time_constant = Scalar(0);  ///< first_order: tau (s)
-  Scalar speed_min = Scalar(0);      ///< first_order, ideal: lowest speed, e.g. an ESC's idle (rad/s)
-  Scalar speed_max = Scalar(0);      ///< first_order, ideal: highest speed (rad/s)
+  Scalar time_constant = Scalar(0);         ///< first_order: tau (s)
+  Scalar speed_min = Scalar(0);             ///< first_order, ideal: lowest speed, e.g. an ESC's idle (rad/s)
+  Scalar speed_max = Scalar(0);             ///< first_order, ideal: highest speed (rad/s)
   /// Normalised command u in [0, 1] of a throttle-driven ESC: F / F_max = (1 - a) u + a u^2
   /// (PX4's THR_MDL_FAC). a = 1: speed proportional to u; a = 0: thrust proportional to u.
   Scalar thrust_curve = Scalar(1);
@@ -46,17 +46,18 @@ struct RotorParams {
 
   template <class Other>
   RotorParams<Other> cast() const {
-    return {Other(thrust_coeff),   Other(drag_coeff),     Other(rotor_inertia), Other(motor_gain),
-            Other(friction_const), Other(friction_lin),   Other(friction_quad), Other(voltage_max),
-            model,                 Other(time_constant),  Other(speed_min),     Other(speed_max),
-            Other(thrust_curve),   Other(rotor_drag_coeff), Other(inflow_coeff)};
+    return {Other(thrust_coeff),  Other(drag_coeff),       Other(rotor_inertia),
+            Other(motor_gain),    Other(friction_const),   Other(friction_lin),
+            Other(friction_quad), Other(voltage_max),      model,
+            Other(time_constant), Other(speed_min),        Other(speed_max),
+            Other(thrust_curve),  Other(rotor_drag_coeff), Other(inflow_coeff)};
   }
 };
 
 namespace ranges {
 constexpr Range thrust_coeff = positive(1e9), drag_coeff = positive(1e9);
-constexpr Range rotor_inertia = non_negative(1e9), friction_const = non_negative(1e9),
-                friction_lin = non_negative(1e9), friction_quad = non_negative(1e9);
+constexpr Range rotor_inertia = non_negative(1e9), friction_const = non_negative(1e9), friction_lin = non_negative(1e9),
+                friction_quad = non_negative(1e9);
 // 0 where the model has none (a DC motor's time constant and speed range, the drive of a
 // first-order motor); validate() asks for > 0 where it has
 constexpr Range motor_gain = non_negative(1e9), voltage_max = non_negative(1e9);
@@ -79,16 +80,15 @@ RotorParams<Scalar> literature_rotor() {
 template <class Scalar>
 Scalar rotor_acceleration(const RotorParams<Scalar>& r, Scalar rotor_speed, Scalar voltage) {
   const Scalar v = clamp(voltage, Scalar(0), r.voltage_max);
-  const Scalar accel = r.motor_gain * v - r.friction_const - r.friction_lin * rotor_speed -
-                       r.friction_quad * rotor_speed * rotor_speed;
+  const Scalar accel =
+      r.motor_gain * v - r.friction_const - r.friction_lin * rotor_speed - r.friction_quad * rotor_speed * rotor_speed;
   return select(rotor_speed <= Scalar(0) && accel < Scalar(0), Scalar(0), accel);
 }
 
 /// Voltage that holds a rotor at a constant speed: eq. (14) with wdot = 0.
 template <class Scalar>
 Scalar steady_state_voltage(const RotorParams<Scalar>& r, Scalar rotor_speed) {
-  return (r.friction_const + r.friction_lin * rotor_speed + r.friction_quad * rotor_speed * rotor_speed) /
-         r.motor_gain;
+  return (r.friction_const + r.friction_lin * rotor_speed + r.friction_quad * rotor_speed * rotor_speed) / r.motor_gain;
 }
 
 /// Steady-state rotor speed of eq. (14) at a constant voltage: the non-negative root of
@@ -157,7 +157,8 @@ const char* validate_speed_range(const RotorParams<Scalar>& r, bool with_time_co
   if (with_time_constant && !(ranges::time_constant.contains(r.time_constant) && r.time_constant > Scalar(0))) {
     return "rotor.time_constant must be in (0, 10] s";
   }
-  if (!(ranges::speed_max.contains(r.speed_max) && r.speed_max > Scalar(0))) return "rotor.speed_max must be in (0, 1e6] rad/s";
+  if (!(ranges::speed_max.contains(r.speed_max) && r.speed_max > Scalar(0)))
+    return "rotor.speed_max must be in (0, 1e6] rad/s";
   if (!ranges::speed_min.contains(r.speed_min)) return "rotor.speed_min must be in [0, 1e6] rad/s";
   if (!(r.speed_min < r.speed_max)) return "rotor.speed_min must be below rotor.speed_max";
   return nullptr;
@@ -172,7 +173,8 @@ const char* validate(const RotorParams<Scalar>& r) {
   if (!ranges::drag_coeff.contains(r.drag_coeff)) return "rotor.drag_coeff must be in (0, 1e9] N m s^2";
   if (!ranges::rotor_inertia.contains(r.rotor_inertia)) return "rotor.rotor_inertia must be in [0, 1e9] kg m^2";
   if (!ranges::thrust_curve.contains(r.thrust_curve)) return "rotor.thrust_curve must be in [0, 1]";
-  if (!ranges::rotor_drag_coeff.contains(r.rotor_drag_coeff)) return "rotor.rotor_drag_coeff must be in [0, 1e3] N s^2/m";
+  if (!ranges::rotor_drag_coeff.contains(r.rotor_drag_coeff))
+    return "rotor.rotor_drag_coeff must be in [0, 1e3] N s^2/m";
   if (!ranges::inflow_coeff.contains(r.inflow_coeff)) return "rotor.inflow_coeff must be in [0, 1e3] N s^2/m";
   switch (r.model) {
     case RotorModel::dc_motor: return validate_dc_motor(r);

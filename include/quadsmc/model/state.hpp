@@ -10,8 +10,18 @@ namespace quadsmc {
 /// Positions in m and m/s (inertial frame, z up); angles in rad, ZYX (yaw, pitch, roll).
 struct StateIndex {
   enum : int {
-    x = 0, x_dot, y, y_dot, z, z_dot,
-    psi, psi_dot, theta, theta_dot, phi, phi_dot,
+    x = 0,
+    x_dot,
+    y,
+    y_dot,
+    z,
+    z_dot,
+    psi,
+    psi_dot,
+    theta,
+    theta_dot,
+    phi,
+    phi_dot,
     body_size,
     /// Plant state = body state + the four rotor speeds (rad/s).
     rotor_speed_0 = body_size,
@@ -33,16 +43,29 @@ Vector3<typename Derived::Scalar> every_other(const Eigen::MatrixBase<Derived>& 
 }  // namespace detail
 
 /// (x, y, z), (xdot, ydot, zdot), eta = (psi, theta, phi) and etadot of a body or plant state.
-template <class D> using Vector3Of = Vector3<typename D::Scalar>;
-template <class D> Vector3Of<D> position(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::x); }
-template <class D> Vector3Of<D> velocity(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::x_dot); }
-template <class D> Vector3Of<D> euler_angles(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::psi); }
-template <class D> Vector3Of<D> euler_rates(const Eigen::MatrixBase<D>& s) { return detail::every_other(s, StateIndex::psi_dot); }
+template <class D>
+using Vector3Of = Vector3<typename D::Scalar>;
+template <class D>
+Vector3Of<D> position(const Eigen::MatrixBase<D>& s) {
+  return detail::every_other(s, StateIndex::x);
+}
+template <class D>
+Vector3Of<D> velocity(const Eigen::MatrixBase<D>& s) {
+  return detail::every_other(s, StateIndex::x_dot);
+}
+template <class D>
+Vector3Of<D> euler_angles(const Eigen::MatrixBase<D>& s) {
+  return detail::every_other(s, StateIndex::psi);
+}
+template <class D>
+Vector3Of<D> euler_rates(const Eigen::MatrixBase<D>& s) {
+  return detail::every_other(s, StateIndex::psi_dot);
+}
 
 /// Builds a body state from position, velocity, eta = (psi, theta, phi) and etadot.
 template <class Scalar>
-BodyState<Scalar> make_body_state(const Vector3<Scalar>& p, const Vector3<Scalar>& v,
-                                  const Vector3<Scalar>& eta, const Vector3<Scalar>& eta_dot) {
+BodyState<Scalar> make_body_state(const Vector3<Scalar>& p, const Vector3<Scalar>& v, const Vector3<Scalar>& eta,
+                                  const Vector3<Scalar>& eta_dot) {
   BodyState<Scalar> s;
   s << p[0], v[0], p[1], v[1], p[2], v[2], eta[0], eta_dot[0], eta[1], eta_dot[1], eta[2], eta_dot[2];
   return s;

@@ -13,14 +13,14 @@ namespace quadsmc {
 /// The rigid vehicle: body, rotors and their layout (docs/model.md, "Rotors and forces").
 template <class Scalar>
 struct VehicleParams {
-  Scalar mass;                         ///< m (kg)
-  Scalar arm_length;                   ///< l: centre of mass to rotor axis (m)
-  Scalar gravity;                      ///< g (m/s^2)
-  Vector3<Scalar> inertia;             ///< (Ixx, Iyy, Izz) principal inertia (kg m^2)
-  Vector3<Scalar> rotational_friction; ///< Kfa: body torque -Kfa w|w| (N m s^2), rigid-body model
-  Vector3<Scalar> translational_drag;  ///< Kft: force -Kft v (N s/m), rigid-body model
-  RotorParams<Scalar> rotor;           ///< every rotor's motor and propeller (airframe scales kf, kd per rotor)
-  Airframe<Scalar> airframe = {};      ///< rotor layout: plus (the paper's), X or given rotor by rotor
+  Scalar mass;                          ///< m (kg)
+  Scalar arm_length;                    ///< l: centre of mass to rotor axis (m)
+  Scalar gravity;                       ///< g (m/s^2)
+  Vector3<Scalar> inertia;              ///< (Ixx, Iyy, Izz) principal inertia (kg m^2)
+  Vector3<Scalar> rotational_friction;  ///< Kfa: body torque -Kfa w|w| (N m s^2), rigid-body model
+  Vector3<Scalar> translational_drag;   ///< Kft: force -Kft v (N s/m), rigid-body model
+  RotorParams<Scalar> rotor;            ///< every rotor's motor and propeller (airframe scales kf, kd per rotor)
+  Airframe<Scalar> airframe = {};       ///< rotor layout: plus (the paper's), X or given rotor by rotor
 
   template <class Other>
   VehicleParams<Other> cast() const {
@@ -101,8 +101,8 @@ VehicleParams<Scalar> crazyflie() {
   p.inertia = Vector3<Scalar>(Scalar(1.4e-5), Scalar(1.4e-5), Scalar(2.17e-5));
   p.rotational_friction.setZero();
   p.translational_drag.setZero();
-  p.rotor = RotorParams<Scalar>{Scalar(2.8816e-8), Scalar(7.2404e-10), Scalar(0), Scalar(0), Scalar(0),
-                                Scalar(0),         Scalar(0),          Scalar(0)};
+  p.rotor = RotorParams<Scalar>{Scalar(2.8816e-8), Scalar(7.2404e-10), Scalar(0), Scalar(0),
+                                Scalar(0),         Scalar(0),          Scalar(0), Scalar(0)};
   p.rotor.model = RotorModel::first_order;
   p.rotor.time_constant = Scalar(0.072);
   p.rotor.speed_min = Scalar(0);
@@ -129,8 +129,9 @@ VehicleParams<Scalar> hummingbird() {
   p.inertia = Vector3<Scalar>(Scalar(0.007), Scalar(0.007), Scalar(0.012));
   p.rotational_friction.setZero();
   p.translational_drag.setZero();
-  p.rotor = RotorParams<Scalar>{Scalar(8.54858e-6), Scalar(0.016 * 8.54858e-6), Scalar(7.67e-6), Scalar(0), Scalar(0),
-                                Scalar(0),          Scalar(0),                  Scalar(0)};
+  p.rotor = RotorParams<Scalar>{
+      Scalar(8.54858e-6), Scalar(0.016 * 8.54858e-6), Scalar(7.67e-6), Scalar(0), Scalar(0), Scalar(0), Scalar(0),
+      Scalar(0)};
   p.rotor.model = RotorModel::first_order;
   p.rotor.time_constant = Scalar(0.025);
   p.rotor.speed_min = Scalar(0);
@@ -164,8 +165,10 @@ const char* validate(const VehicleParams<Scalar>& p) {
     return "inertia violates the triangle inequality (Ixx + Iyy >= Izz, ...) by more than 5 %";
   }
   for (int i = 0; i < 3; ++i) {
-    if (!ranges::rotational_friction.contains(p.rotational_friction[i])) return "rotational_friction components must be in [0, 1e9] N m s^2";
-    if (!ranges::translational_drag.contains(p.translational_drag[i])) return "translational_drag components must be in [0, 1e9] N s/m";
+    if (!ranges::rotational_friction.contains(p.rotational_friction[i]))
+      return "rotational_friction components must be in [0, 1e9] N m s^2";
+    if (!ranges::translational_drag.contains(p.translational_drag[i]))
+      return "translational_drag components must be in [0, 1e9] N s/m";
   }
   if (const char* rotor_error = validate(p.rotor)) return rotor_error;
   if (const char* airframe_error = validate(p.airframe, p.arm_length, p.rotor)) return airframe_error;

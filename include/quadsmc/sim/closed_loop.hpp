@@ -107,13 +107,15 @@ class ClosedLoopSteps {
   bool observe(std::int64_t k, Scalar t, const PlantState<Scalar>& x, const Hold& h) {
     const bool control_tick = k % control_every_ == 0;
     const Setpoint<Scalar> between = control_tick ? Setpoint<Scalar>{} : reference_(t);
-    const Tick<Scalar, ControlScalar> tick{k, t, control_tick, x, control_tick ? h.setpoint : between, h.control,
-                                           h.command};
-    return std::apply([&](auto&... observer) {
-      bool go_on = true;
-      ((go_on = detail::observe(observer, tick) && go_on), ...);
-      return go_on;
-    }, observers_);
+    const Tick<Scalar, ControlScalar> tick{k,         t,        control_tick, x, control_tick ? h.setpoint : between,
+                                           h.control, h.command};
+    return std::apply(
+        [&](auto&... observer) {
+          bool go_on = true;
+          ((go_on = detail::observe(observer, tick) && go_on), ...);
+          return go_on;
+        },
+        observers_);
   }
 
  private:

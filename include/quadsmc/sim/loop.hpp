@@ -13,20 +13,20 @@ namespace quadsmc {
 
 template <class Scalar>
 struct LoopConfig {
-  Scalar t0 = Scalar(0);            ///< start time (s)
-  Scalar dt = Scalar(0.001);        ///< physics step (s)
-  std::int64_t steps = 0;           ///< number of physics steps; the run covers [t0, t0 + steps dt]
-  std::int64_t control_every = 1;   ///< controller period in physics steps (>= 1)
+  Scalar t0 = Scalar(0);           ///< start time (s)
+  Scalar dt = Scalar(0.001);       ///< physics step (s)
+  std::int64_t steps = 0;          ///< number of physics steps; the run covers [t0, t0 + steps dt]
+  std::int64_t control_every = 1;  ///< controller period in physics steps (>= 1)
 };
 
 enum class LoopConfigError : std::uint8_t {
   none = 0,
-  step_not_positive,             ///< dt must be finite and > 0
-  control_period_too_short,      ///< controller period must be >= dt
-  control_period_not_multiple,   ///< controller period must be a whole multiple of dt
-  duration_negative,             ///< duration must be finite and >= 0
-  duration_not_multiple,         ///< duration must be a whole number of physics steps
-  too_many_steps,                ///< duration / dt exceeds the step counter
+  step_not_positive,            ///< dt must be finite and > 0
+  control_period_too_short,     ///< controller period must be >= dt
+  control_period_not_multiple,  ///< controller period must be a whole multiple of dt
+  duration_negative,            ///< duration must be finite and >= 0
+  duration_not_multiple,        ///< duration must be a whole number of physics steps
+  too_many_steps,               ///< duration / dt exceeds the step counter
 };
 
 inline const char* describe(LoopConfigError e) {
@@ -34,7 +34,8 @@ inline const char* describe(LoopConfigError e) {
     case LoopConfigError::none: return "ok";
     case LoopConfigError::step_not_positive: return "physics step must be finite and > 0";
     case LoopConfigError::control_period_too_short: return "controller period must be at least one physics step";
-    case LoopConfigError::control_period_not_multiple: return "controller period must be a whole multiple of the physics step";
+    case LoopConfigError::control_period_not_multiple:
+      return "controller period must be a whole multiple of the physics step";
     case LoopConfigError::duration_negative: return "duration must be finite and >= 0";
     case LoopConfigError::duration_not_multiple: return "duration must be a whole number of physics steps";
     case LoopConfigError::too_many_steps: return "duration / physics step is too large";
@@ -63,7 +64,8 @@ LoopConfigError make_loop_config(Scalar t0, Scalar dt, Scalar control_period, Sc
                                  LoopConfig<Scalar>& out) {
   using std::isfinite;
   if (!(isfinite(dt) && dt > Scalar(0))) return LoopConfigError::step_not_positive;
-  if (!(isfinite(control_period) && control_period >= dt * Scalar(1 - 1e-9))) return LoopConfigError::control_period_too_short;
+  if (!(isfinite(control_period) && control_period >= dt * Scalar(1 - 1e-9)))
+    return LoopConfigError::control_period_too_short;
   if (!(isfinite(duration) && duration >= Scalar(0))) return LoopConfigError::duration_negative;
   const std::int64_t every = detail::whole_multiple(control_period, dt);
   if (every < 1) return LoopConfigError::control_period_not_multiple;

@@ -25,11 +25,11 @@ template <class Scalar>
 struct PathParams {
   PathKind kind = PathKind::circle;
   Vector3<Scalar> center = Vector3<Scalar>(Scalar(0), Scalar(0), Scalar(1));  ///< (m)
-  Scalar radius = Scalar(1);          ///< circle/helix radius, figure8 half-width (m)
-  Scalar rate = Scalar(0.5);          ///< angular rate along the path (rad/s)
-  Scalar climb_rate = Scalar(0.1);    ///< helix vertical speed (m/s)
+  Scalar radius = Scalar(1);        ///< circle/helix radius, figure8 half-width (m)
+  Scalar rate = Scalar(0.5);        ///< angular rate along the path (rad/s)
+  Scalar climb_rate = Scalar(0.1);  ///< helix vertical speed (m/s)
   Vector3<Scalar> step_offset = Vector3<Scalar>(Scalar(1), Scalar(1), Scalar(0));  ///< step size (m)
-  Scalar step_time = Scalar(1);       ///< step instant (s)
+  Scalar step_time = Scalar(1);                                                    ///< step instant (s)
 };
 
 enum class YawKind : std::uint8_t {
@@ -41,10 +41,10 @@ enum class YawKind : std::uint8_t {
 template <class Scalar>
 struct YawParams {
   YawKind kind = YawKind::constant;
-  Scalar yaw0 = Scalar(0);        ///< (rad)
-  Scalar rate = Scalar(0.1);      ///< ramp rate (rad/s)
-  Scalar amplitude = Scalar(0.5); ///< sinusoid amplitude (rad)
-  Scalar frequency = Scalar(0.5); ///< sinusoid angular frequency (rad/s)
+  Scalar yaw0 = Scalar(0);         ///< (rad)
+  Scalar rate = Scalar(0.1);       ///< ramp rate (rad/s)
+  Scalar amplitude = Scalar(0.5);  ///< sinusoid amplitude (rad)
+  Scalar frequency = Scalar(0.5);  ///< sinusoid angular frequency (rad/s)
 };
 
 template <class Scalar>
@@ -52,8 +52,7 @@ Setpoint<Scalar> evaluate_path(const PathParams<Scalar>& p, Scalar t) {
   Setpoint<Scalar> s;
   s.position = p.center;
   switch (p.kind) {
-    case PathKind::hover:
-      break;
+    case PathKind::hover: break;
     case PathKind::step:
       if (t >= p.step_time) s.position += p.step_offset;
       break;
@@ -95,8 +94,7 @@ void evaluate_yaw(const YawParams<Scalar>& y, Scalar t, Setpoint<Scalar>& s) {
   s.yaw_rate = Scalar(0);
   s.yaw_accel = Scalar(0);
   switch (y.kind) {
-    case YawKind::constant:
-      break;
+    case YawKind::constant: break;
     case YawKind::ramp:
       s.yaw += y.rate * t;
       s.yaw_rate = y.rate;

@@ -22,8 +22,8 @@ struct Kernel {
   /// One RK4 step of dt for every lane, then the projection (rotor speeds >= 0), in place:
   /// state[i] points to lane i's 16 plant-state values, rotor_speed[i] and voltage[i] to its held
   /// command's 4 rotor speeds and 4 voltages.
-  void (*step)(const void* plant, Scalar* const* state, const Scalar* const* rotor_speed,
-               const Scalar* const* voltage, Scalar dt);
+  void (*step)(const void* plant, Scalar* const* state, const Scalar* const* rotor_speed, const Scalar* const* voltage,
+               Scalar dt);
 };
 
 /// The kernels built into this program, widest last; nullptr where not built.

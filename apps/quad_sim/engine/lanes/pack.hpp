@@ -52,10 +52,22 @@ struct Pack {
   friend Pack operator/(const Pack& a, const Pack& b) { return a.v / b.v; }
   friend Pack operator-(const Pack& a) { return -a.v; }
   friend Pack operator+(const Pack& a) { return a; }
-  Pack& operator+=(const Pack& b) { v += b.v; return *this; }
-  Pack& operator-=(const Pack& b) { v -= b.v; return *this; }
-  Pack& operator*=(const Pack& b) { v *= b.v; return *this; }
-  Pack& operator/=(const Pack& b) { v /= b.v; return *this; }
+  Pack& operator+=(const Pack& b) {
+    v += b.v;
+    return *this;
+  }
+  Pack& operator-=(const Pack& b) {
+    v -= b.v;
+    return *this;
+  }
+  Pack& operator*=(const Pack& b) {
+    v *= b.v;
+    return *this;
+  }
+  Pack& operator/=(const Pack& b) {
+    v /= b.v;
+    return *this;
+  }
   friend Mask operator<(const Pack& a, const Pack& b) { return a.v < b.v; }
   friend Mask operator<=(const Pack& a, const Pack& b) { return a.v <= b.v; }
   friend Mask operator>(const Pack& a, const Pack& b) { return a.v > b.v; }
@@ -147,7 +159,15 @@ struct NumTraits<quadsmc::lanes::Pack<T, W, Isa>> : NumTraits<T> {
   using NonInteger = Self;
   using Nested = Self;
   using Literal = Self;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 0, ReadCost = 1, AddCost = 1, MulCost = 1 };
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 0,
+    ReadCost = 1,
+    AddCost = 1,
+    MulCost = 1
+  };
   static Self epsilon() { return Self(std::numeric_limits<T>::epsilon()); }
   static Self dummy_precision() { return Self(NumTraits<T>::dummy_precision()); }
   static Self highest() { return Self(std::numeric_limits<T>::max()); }

@@ -34,7 +34,8 @@ struct PacketPlantOf {
 #if defined(__GNUC__) && !defined(QUADSMC_INSTRUMENTED)
   __attribute__((flatten))
 #endif
-  void step(T* const* state, const T* const* rotor_speed, const T* const* voltage, T dt) const {
+  void
+  step(T* const* state, const T* const* rotor_speed, const T* const* voltage, T dt) const {
     PlantState<P> x;
     ActuatorCommand<P> command;
     for (int i = 0; i < StateIndex::plant_size; ++i) {

@@ -16,13 +16,12 @@ struct PlantStructure {
   RotorModel rotor_model = RotorModel::dc_motor;  // the vehicle rotor's constants
   AirframeLayout layout = AirframeLayout::plus;
   bool aerodynamic_friction = true, gyroscopic = true, rotor_drag = false, inflow = false;
-  bool paper_plus = false;            // RotorGeometry: the closed form of eqs. (9)-(12)
-  bool aerodynamics_active = false;   // rotor drag or inflow acts (plant.hpp)
+  bool paper_plus = false;           // RotorGeometry: the closed form of eqs. (9)-(12)
+  bool aerodynamics_active = false;  // rotor drag or inflow acts (plant.hpp)
   bool operator==(const PlantStructure& o) const {
     return model == o.model && rotors == o.rotors && rotor_model == o.rotor_model && layout == o.layout &&
-           aerodynamic_friction == o.aerodynamic_friction && gyroscopic == o.gyroscopic &&
-           rotor_drag == o.rotor_drag && inflow == o.inflow && paper_plus == o.paper_plus &&
-           aerodynamics_active == o.aerodynamics_active;
+           aerodynamic_friction == o.aerodynamic_friction && gyroscopic == o.gyroscopic && rotor_drag == o.rotor_drag &&
+           inflow == o.inflow && paper_plus == o.paper_plus && aerodynamics_active == o.aerodynamics_active;
   }
   bool operator!=(const PlantStructure& o) const { return !(*this == o); }
 };
@@ -75,9 +74,9 @@ void for_each_value(PlantConfig<Scalar>& c, quadsmc::detail::BodyConstants<Scala
   internal::visit(v.rotational_friction, f);
   internal::visit(v.translational_drag, f);
   RotorParams<Scalar>& r = v.rotor;
-  for (Scalar* x : {&r.thrust_coeff, &r.drag_coeff, &r.rotor_inertia, &r.motor_gain, &r.friction_const,
-                    &r.friction_lin, &r.friction_quad, &r.voltage_max, &r.time_constant, &r.speed_min,
-                    &r.speed_max, &r.thrust_curve, &r.rotor_drag_coeff, &r.inflow_coeff}) {
+  for (Scalar* x : {&r.thrust_coeff, &r.drag_coeff, &r.rotor_inertia, &r.motor_gain, &r.friction_const, &r.friction_lin,
+                    &r.friction_quad, &r.voltage_max, &r.time_constant, &r.speed_min, &r.speed_max, &r.thrust_curve,
+                    &r.rotor_drag_coeff, &r.inflow_coeff}) {
     f(*x);
   }
   Airframe<Scalar>& a = v.airframe;

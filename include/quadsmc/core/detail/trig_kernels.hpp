@@ -66,7 +66,7 @@ template <class Scalar>
 struct TrigReduction;
 template <>
 struct TrigReduction<double> {
-  static constexpr double fast_range = 1e5;                   // |n| < 2^17: n * pio2_1 exact (33 bits)
+  static constexpr double fast_range = 1e5;  // |n| < 2^17: n * pio2_1 exact (33 bits)
   static constexpr double two_over_pi = 6.36619772367581382433e-01;
   static constexpr double round_shift = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
   static constexpr double pio2_1 = 1.57079632673412561417e+00;
@@ -75,7 +75,7 @@ struct TrigReduction<double> {
 };
 template <>
 struct TrigReduction<float> {
-  static constexpr float fast_range = 1e4f;       // |n| < 2^13: n * pio2_2 exact (11 bits)
+  static constexpr float fast_range = 1e4f;  // |n| < 2^13: n * pio2_2 exact (11 bits)
   static constexpr float two_over_pi = 0.636619772367581f;
   static constexpr float round_shift = 12582912.0f;  // 1.5 * 2^23
   static constexpr float pio2_1 = 1.5703125f;
@@ -88,7 +88,8 @@ template <class Scalar>
 #if defined(__GNUC__)
 __attribute__((noinline, cold))
 #endif
-SinCos<Scalar> sin_cos_outside_fast_range(Scalar x) {
+SinCos<Scalar>
+sin_cos_outside_fast_range(Scalar x) {
   using std::cos;
   using std::sin;
   if (!std::isfinite(x)) return {std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::quiet_NaN()};
@@ -130,10 +131,11 @@ inline QUADSMC_ALWAYS_INLINE double arctan_kernel(double x) {
                                w * (9.09088713343650656196e-02 +
                                     w * (6.66107313738753120669e-02 +
                                          w * (4.97687799461593236017e-02 + w * 1.62858201153657823623e-02)))));
-  const double even = w * (-1.99999999998764832476e-01 +
-                           w * (-1.11111104054623557880e-01 +
-                                w * (-7.69187620504482999495e-02 +
-                                     w * (-5.83357013379057348645e-02 + w * -3.65315727442169155270e-02))));
+  const double even =
+      w *
+      (-1.99999999998764832476e-01 +
+       w * (-1.11111104054623557880e-01 +
+            w * (-7.69187620504482999495e-02 + w * (-5.83357013379057348645e-02 + w * -3.65315727442169155270e-02))));
   double result;
   if (id < 0) {
     result = a - a * (odd + even);
@@ -157,9 +159,8 @@ inline QUADSMC_ALWAYS_INLINE float arctan_kernel(float x) {
   }
   const float z = a * a;
   const float result =
-      offset + ((((8.05374449538e-2f * z - 1.38776856032e-1f) * z + 1.99777106478e-1f) * z - 3.33329491539e-1f) *
-                    z * a +
-                a);
+      offset +
+      ((((8.05374449538e-2f * z - 1.38776856032e-1f) * z + 1.99777106478e-1f) * z - 3.33329491539e-1f) * z * a + a);
   return negative ? -result : result;
 }
 

@@ -23,9 +23,11 @@ struct BodyConstants {
 
 /// Newton-Euler rotation (docs/model.md): I wdot = tau_b - w x I w, etadd = T^-1 (wdot - Tdot etadot).
 template <class Scalar>
-inline QUADSMC_ALWAYS_INLINE Vector3<Scalar> newton_euler_angular_acceleration(
-    const VehicleParams<Scalar>& p, const BodyConstants<Scalar>& k, const AttitudeTrig<Scalar>& a,
-    const Vector3<Scalar>& eta_dot, const Vector3<Scalar>& torque) {
+inline QUADSMC_ALWAYS_INLINE Vector3<Scalar> newton_euler_angular_acceleration(const VehicleParams<Scalar>& p,
+                                                                               const BodyConstants<Scalar>& k,
+                                                                               const AttitudeTrig<Scalar>& a,
+                                                                               const Vector3<Scalar>& eta_dot,
+                                                                               const Vector3<Scalar>& torque) {
   const Vector3<Scalar> w = body_rates(a, eta_dot);
   const Vector3<Scalar> gyro = gyroscopic_term(w, p.inertia);
   const Vector3<Scalar> tdot = euler_rate_matrix_dot_times(a, eta_dot);
