@@ -15,11 +15,16 @@ target_link_libraries(quadsmc_tests PRIVATE quadsmc::quadsmc quadsmc_warnings qu
 target_include_directories(quadsmc_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # the benchmark's yardsticks
 catch_discover_tests(quadsmc_tests PROPERTIES ${QUADSMC_CATCH_PROPERTIES})
 
+# The C API compiled once for the tests that link it (quadsmc::c compiles it in each consumer,
+# with the consumer's flags; the package test checks that way of using it).
+add_library(quadsmc_c_tested STATIC ${PROJECT_SOURCE_DIR}/src/c_api/quadsmc_c.cpp)
+target_link_libraries(quadsmc_c_tested PUBLIC quadsmc::quadsmc PRIVATE quadsmc_warnings)
+
 # The C API from C: a C99 program (strict, warnings as errors) flies the closed loop through it
 # and compares every output with the C++ API's (reference.cpp).
 enable_language(C)
 add_executable(quadsmc_c_api_test c_api/c_api_test.c c_api/reference.cpp)
-target_link_libraries(quadsmc_c_api_test PRIVATE quadsmc::c m)
+target_link_libraries(quadsmc_c_api_test PRIVATE quadsmc_c_tested m)
 set_source_files_properties(c_api/c_api_test.c PROPERTIES COMPILE_OPTIONS "-std=c99;-Wall;-Wextra;-pedantic;-Werror")
 set_source_files_properties(c_api/reference.cpp PROPERTIES COMPILE_OPTIONS "${QUADSMC_STRICT_WARNINGS};-Werror")
 target_compile_options(quadsmc_c_api_test PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${QUADSMC_STRICT_WARNINGS};-Werror>)
@@ -29,7 +34,7 @@ add_test(NAME c_api_from_c99_bit_identical_to_cpp COMMAND quadsmc_c_api_test)
 # sources needed).
 add_executable(quadsmc_crazyflie_tests test_crazyflie_conversion.cpp test_crazyflie_app.cpp
                ${PROJECT_SOURCE_DIR}/examples/crazyflie/src/quadsmc_app.c)
-target_link_libraries(quadsmc_crazyflie_tests PRIVATE quadsmc::c quadsmc_warnings quadsmc_test_main)
+target_link_libraries(quadsmc_crazyflie_tests PRIVATE quadsmc_c_tested quadsmc_warnings quadsmc_test_main)
 target_include_directories(quadsmc_crazyflie_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/crazyflie/src)
 catch_discover_tests(quadsmc_crazyflie_tests PROPERTIES ${QUADSMC_CATCH_PROPERTIES})
 set_tests_properties(c_api_from_c99_bit_identical_to_cpp PROPERTIES PASS_REGULAR_EXPRESSION "passed: 0 failures")
@@ -284,7 +289,7 @@ endif()
 
 # Firmware drop-in: cross-build, QEMU, host agreement, size, stack, instructions.
 add_executable(quadsmc_fw_golden firmware/golden_tool.cpp)
-target_link_libraries(quadsmc_fw_golden PRIVATE quadsmc::c quadsmc_warnings)
+target_link_libraries(quadsmc_fw_golden PRIVATE quadsmc_c_tested quadsmc_warnings)
 target_compile_options(quadsmc_fw_golden PRIVATE -ffp-contract=off)  # as the firmware build
 # The budgets of a flight build: 512 B of stack (measured 512 B through the C API), 1150
 # instructions per controller update (measured 1143, SlidingModeController::update with everything
@@ -320,7 +325,7 @@ add_test(NAME docs_links_paths_and_versions
 if(TARGET quad_sim)
 set(QUADSMC_PYTHON_VENV "${PROJECT_SOURCE_DIR}/.venv" CACHE PATH "Virtual environment the Python tests install into")
 add_executable(quadsmc_c_api_replay python/c_api_replay.c)
-target_link_libraries(quadsmc_c_api_replay PRIVATE quadsmc::c m)
+target_link_libraries(quadsmc_c_api_replay PRIVATE quadsmc_c_tested m)
 set_source_files_properties(python/c_api_replay.c PROPERTIES COMPILE_OPTIONS "-std=c99;-Wall;-Wextra;-Werror")
 set(python_run ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh)
 add_test(NAME python_package_install
