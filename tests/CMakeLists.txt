@@ -10,7 +10,7 @@ target_link_libraries(quadsmc_test_main PUBLIC Catch2::Catch2)
 add_executable(quadsmc_tests
   test_trig.cpp test_dynamics.cpp test_rotors.cpp test_config.cpp test_smc.cpp test_command_filter.cpp
   test_estimator_state.cpp test_rk4.cpp test_loop.cpp test_trajectory.cpp test_closed_loop.cpp test_any_quadrotor.cpp test_reference_model.cpp test_independent_plant.cpp
-  test_bench_reference.cpp test_airframe_layout.cpp)
+  test_bench_reference.cpp test_airframe_layout.cpp test_tracking_error.cpp)
 target_link_libraries(quadsmc_tests PRIVATE quadsmc::quadsmc quadsmc_warnings quadsmc_test_main)
 target_include_directories(quadsmc_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # the benchmark's yardsticks
 catch_discover_tests(quadsmc_tests PROPERTIES ${QUADSMC_CATCH_PROPERTIES})

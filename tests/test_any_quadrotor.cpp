@@ -29,7 +29,7 @@ VehicleParams<double> plus_as_custom(const VehicleParams<double>& plus) {
 }
 
 struct CircleFlight {
-  double rms = 0, max_tilt = 0, saturated_time = 0;  // over t > 5 s
+  double rms = 0, max_tilt = 0, saturated_time = 0;  // over t >= 5 s
   std::uint32_t status = 0;
   bool finite = true;
 };
@@ -53,22 +53,20 @@ CircleFlight fly_circle(const VehicleParams<double>& v, double control_rate, dou
   REQUIRE(make_loop_config(0.0, 1e-3, 1.0 / control_rate, 25.0, spec_loop.loop) == LoopConfigError::none);
   spec_loop.initial_state = hover_state(pc.vehicle, ref(0.0).position);
   CircleFlight f;
-  double sum = 0;
-  long samples = 0;
+  TrackingError<double> tracking(5.0);  // as quad_sim measures it
   const auto observe = [&](const Tick<double>& t) {
     f.finite = f.finite && all_finite(t.state);
-    if (t.time > 5 && t.control_tick) {
-      sum += (t.setpoint.position - position(t.state)).squaredNorm();
-      ++samples;
-      f.max_tilt =
-          std::max(f.max_tilt, std::acos(std::cos(t.state[StateIndex::theta]) * std::cos(t.state[StateIndex::phi])));
+    tracking(t);
+    if (t.time >= 5 && t.control_tick) {
       if (t.control.status & status_mixer_saturated_mask) f.saturated_time += 1.0 / control_rate;
       f.status |= t.control.status;
     }
     return f.finite;
   };
   simulate_closed_loop(spec_loop, plant, controller, ref, PerfectMeasurement<double>{}, observe);
-  f.rms = std::sqrt(sum / double(samples));
+  REQUIRE(tracking.samples() == 20001);  // every physics step of t = 5 s to 25 s
+  f.rms = tracking.rms_position();
+  f.max_tilt = tracking.max_tilt();
   return f;
 }
 

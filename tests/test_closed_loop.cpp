@@ -12,9 +12,9 @@ using namespace quadsmc;
 namespace {
 
 struct Flight {
-  double rms_position = 0;   // m, over t > 5 s
-  double max_position = 0;   // m, over t > 5 s
-  double rms_yaw = 0;        // rad, over t > 5 s
+  double rms_position = 0;   // m, over t >= 5 s
+  double max_position = 0;   // m, over t >= 5 s
+  double rms_yaw = 0;        // rad, over t >= 5 s
   std::uint32_t status = 0;  // union of the controller's status over the flight
   PlantState<double> final_state;
   bool finite = true;
@@ -37,25 +37,14 @@ Reference<double> paper_circle(YawKind yaw) {
   return ref;
 }
 
-// Accumulates the error figures of a run over t > 5 s.
-struct ErrorStats {
-  double sum_position = 0, sum_yaw = 0, max_position = 0;
-  long count = 0;
-  void add(double t, const Setpoint<double>& sp, const PlantState<double>& x) {
-    if (t <= 5.0) return;
-    const double e = (sp.position - position(x)).norm();
-    const double ey = wrap_pi(sp.yaw - x[StateIndex::psi]);
-    sum_position += e * e;
-    sum_yaw += ey * ey;
-    max_position = std::max(max_position, e);
-    ++count;
-  }
-  void write(Flight& f) const {
-    f.rms_position = std::sqrt(sum_position / double(count));
-    f.rms_yaw = std::sqrt(sum_yaw / double(count));
-    f.max_position = max_position;
-  }
-};
+// The error figures of a run from t = 5 s on, as quad_sim computes them (quadsmc::TrackingError).
+template <class Tracked>
+void write_errors(const Tracked& stats, Flight& f) {
+  REQUIRE(stats.samples() == 15001);  // every physics step of t = 5 s to 20 s
+  f.rms_position = stats.rms_position();
+  f.rms_yaw = stats.rms_yaw();
+  f.max_position = stats.max_position();
+}
 
 Flight fly(const FlightSetup& setup) {
   PlantConfig<double> config;
@@ -69,16 +58,16 @@ Flight fly(const FlightSetup& setup) {
   REQUIRE(make_loop_config(0.0, 1e-3, setup.control_period, 20.0, spec.loop) == LoopConfigError::none);
   spec.initial_state = hover_state(config.vehicle, Vector3<double>::Zero());
   Flight f;
-  ErrorStats stats;
+  TrackingError<double> stats(5.0);
   const auto result =
       simulate_closed_loop(spec, plant, ctl, ref, PerfectMeasurement<double>{}, [&](const Tick<double>& tick) {
         f.status |= tick.control.status;
-        stats.add(tick.time, tick.setpoint, tick.state);
+        stats(tick);
         f.finite = f.finite && all_finite(tick.state);
         return f.finite;
       });
   REQUIRE(result.steps_done == 20000);
-  stats.write(f);
+  write_errors(stats, f);
   f.final_state = result.final_state;
   return f;
 }
@@ -142,13 +131,12 @@ TEST_CASE("A float controller flies the double plant as firmware would", "[close
   ClosedLoopSpec<double> spec;
   REQUIRE(make_loop_config(0.0, 1e-3, 1e-3, 20.0, spec.loop) == LoopConfigError::none);
   spec.initial_state = hover_state(config.vehicle, Vector3<double>::Zero());
-  ErrorStats stats;
-  const auto result =
-      simulate_closed_loop(spec, plant, ctl, ref, PerfectMeasurement<double>{},
-                           [&](const Tick<double, float>& tick) { stats.add(tick.time, tick.setpoint, tick.state); });
+  TrackingError<double, float> stats(5.0);
+  const auto result = simulate_closed_loop(spec, plant, ctl, ref, PerfectMeasurement<double>{},
+                                           [&](const Tick<double, float>& tick) { stats(tick); });
   REQUIRE(result.steps_done == 20000);
   Flight f;
-  stats.write(f);
+  write_errors(stats, f);
   INFO("float controller: RMS " << f.rms_position * 1e3 << " mm");
   CHECK(f.rms_position <= 0.6e-3);  // measured 0.31 mm, as the double controller
 }

@@ -9,5 +9,6 @@
 #include "quadsmc/sim/loop.hpp"
 #include "quadsmc/sim/random.hpp"
 #include "quadsmc/sim/rk4.hpp"
+#include "quadsmc/sim/tracking_error.hpp"
 #include "quadsmc/sim/trajectory.hpp"
 #include "quadsmc/sim/waypoints.hpp"

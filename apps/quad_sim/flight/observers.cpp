@@ -9,18 +9,7 @@
 
 namespace quadsmc::sim {
 
-namespace {
-// The state and the reference in double: a float flight's converted, a double flight's as they
-// are (no copy at every step).
-template <class Scalar, int Rows>
-decltype(auto) in_double(const Eigen::Matrix<Scalar, Rows, 1>& v) {
-  if constexpr (std::is_same_v<Scalar, double>) {
-    return v;  // decltype(auto) of the parameter: a reference
-  } else {
-    return Eigen::Matrix<double, Rows, 1>(v.template cast<double>());
-  }
-}
-}  // namespace
+using detail::in_double;  // quadsmc/sim/tracking_error.hpp: a double flight's vectors are not copied
 
 template <class Scalar>
 RotorWrench<Scalar> acting_wrench(const PlantConfig<Scalar>& plant, const FlightTick<Scalar>& tick) {
@@ -32,20 +21,7 @@ void FlightStatistics<Scalar>::operator()(const FlightTick<Scalar>& tick) {
   const PlantState<double>& x = in_double(tick.state);
   if (tick.control_tick && tick.control.is_fallback()) ++sum_.fallback_updates;
   if (!all_finite(x)) return;
-  if (double(tick.time) >= settle_time_) {
-    const double distance = (in_double(tick.setpoint.position) - position(x)).norm();
-    const double yaw_error = std::abs(wrap_pi(double(tick.setpoint.yaw) - x[StateIndex::psi]));
-    sum_position_ += distance * distance;
-    sum_yaw_ += yaw_error * yaw_error;
-    sum_.max_position = std::max(sum_.max_position, distance);
-    sum_.max_yaw = std::max(sum_.max_yaw, yaw_error);
-    ++sum_.error_samples;
-    // the tilt is at most |theta| + |phi|: worked out only when that passes the largest so far
-    const double theta = x[StateIndex::theta], phi = x[StateIndex::phi];
-    if (std::abs(theta) + std::abs(phi) > sum_.max_tilt) {
-      sum_.max_tilt = std::max(sum_.max_tilt, std::acos(clamp(std::cos(theta) * std::cos(phi), -1.0, 1.0)));
-    }
-  }
+  tracking_(tick);
   const RotorWrench<Scalar> acting = acting_wrench(plant_, tick);
   const double thrust = double(acting.thrust);
   sum_thrust_ += thrust;
@@ -65,9 +41,12 @@ Summary FlightStatistics<Scalar>::summary(std::int64_t steps_done) const {
   s.steps = steps_done;
   s.saturation_time = double(saturated_steps_) * dt;
   s.tilt_limit_time = double(limited_steps_) * dt;
-  const double count = double(s.error_samples);
-  s.rms_position = s.error_samples ? std::sqrt(sum_position_ / count) : 0.0;
-  s.rms_yaw = s.error_samples ? std::sqrt(sum_yaw_ / count) : 0.0;
+  s.error_samples = tracking_.samples();
+  s.rms_position = tracking_.rms_position();
+  s.max_position = tracking_.max_position();
+  s.rms_yaw = tracking_.rms_yaw();
+  s.max_yaw = tracking_.max_yaw();
+  s.max_tilt = tracking_.max_tilt();
   const double samples = double(steps_done + 1);
   s.mean_thrust = sum_thrust_ / samples;
   s.rms_torque = std::sqrt(sum_torque_ / samples);

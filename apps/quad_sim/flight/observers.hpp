@@ -34,22 +34,23 @@ struct Summary {
 template <class Scalar>
 RotorWrench<Scalar> acting_wrench(const PlantConfig<Scalar>& plant, const FlightTick<Scalar>& tick);
 
-/// Tracking error from settle_time on, control effort, chattering and saturation.
+/// Tracking error from settle_time on (the library's TrackingError), control effort, chattering and
+/// saturation.
 template <class Scalar>
 class FlightStatistics {
  public:
   FlightStatistics(const PlantConfig<Scalar>& plant, double settle_time, const LoopConfig<Scalar>& loop)
-      : plant_(plant), settle_time_(settle_time), loop_(loop) {}
+      : plant_(plant), tracking_(settle_time), loop_(loop) {}
   void operator()(const FlightTick<Scalar>& tick);
   /// The figures after `steps_done` physics steps.
   Summary summary(std::int64_t steps_done) const;
 
  private:
   const PlantConfig<Scalar>& plant_;
-  double settle_time_;
+  TrackingError<Scalar> tracking_;  // the error figures from settle_time on (quadsmc/sim/tracking_error.hpp)
   LoopConfig<Scalar> loop_;
   Summary sum_;
-  double sum_position_ = 0, sum_yaw_ = 0, sum_thrust_ = 0, sum_torque_ = 0, variation_ = 0, previous_thrust_ = 0;
+  double sum_thrust_ = 0, sum_torque_ = 0, variation_ = 0, previous_thrust_ = 0;
   std::int64_t saturated_steps_ = 0, limited_steps_ = 0;
 };
 
