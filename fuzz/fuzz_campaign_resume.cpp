@@ -21,7 +21,7 @@
 
 namespace {
 
-// The corpus's campaign: tests/sim/small_campaign.toml (30 flights of 1 s), shard 1 of 2.
+// The corpus's campaign: tests/quad_sim/small_campaign.toml (30 flights of 1 s), shard 1 of 2.
 const char* const kCampaign = R"([scenario]
 traj = "circle"
 duration = 1.0

@@ -6,11 +6,17 @@ add_library(quadsmc_test_main OBJECT main.cpp)
 # and pass having run nothing: that is a failure.
 set(QUADSMC_CATCH_PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran|No test cases matched")
 target_link_libraries(quadsmc_test_main PUBLIC Catch2::Catch2)
+target_include_directories(quadsmc_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})  # support.hpp, from any folder
 
+# The library's tests, one folder per layer of include/quadsmc and a file per header or topic.
 add_executable(quadsmc_tests
-  test_trig.cpp test_dynamics.cpp test_rotors.cpp test_config.cpp test_smc.cpp test_command_filter.cpp
-  test_estimator_state.cpp test_rk4.cpp test_loop.cpp test_trajectory.cpp test_closed_loop.cpp test_any_quadrotor.cpp test_reference_model.cpp test_independent_plant.cpp
-  test_bench_reference.cpp test_airframe_layout.cpp test_tracking_error.cpp)
+  core/test_trig.cpp
+  model/test_dynamics.cpp model/test_rotors.cpp model/test_estimator_state.cpp model/test_airframe_layout.cpp
+  model/test_independent_plant.cpp
+  control/test_config.cpp control/test_smc.cpp control/test_command_filter.cpp control/test_reference_model.cpp
+  control/test_any_quadrotor.cpp
+  sim/test_rk4.cpp sim/test_loop.cpp sim/test_trajectory.cpp sim/test_closed_loop.cpp sim/test_tracking_error.cpp
+  bench/test_bench_reference.cpp)
 target_link_libraries(quadsmc_tests PRIVATE quadsmc::quadsmc quadsmc_warnings quadsmc_test_main)
 target_include_directories(quadsmc_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # the benchmark's yardsticks
 catch_discover_tests(quadsmc_tests PROPERTIES ${QUADSMC_CATCH_PROPERTIES})
@@ -32,7 +38,7 @@ add_test(NAME c_api_from_c99_bit_identical_to_cpp COMMAND quadsmc_c_api_test)
 
 # The Crazyflie app's conversion header and its logic flown in the loop, on the host (no firmware
 # sources needed).
-add_executable(quadsmc_crazyflie_tests test_crazyflie_conversion.cpp test_crazyflie_app.cpp
+add_executable(quadsmc_crazyflie_tests crazyflie/test_crazyflie_conversion.cpp crazyflie/test_crazyflie_app.cpp
                ${PROJECT_SOURCE_DIR}/examples/crazyflie/src/quadsmc_app.c)
 target_link_libraries(quadsmc_crazyflie_tests PRIVATE quadsmc_c_tested quadsmc_warnings quadsmc_test_main)
 target_include_directories(quadsmc_crazyflie_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/crazyflie/src)
@@ -40,7 +46,7 @@ catch_discover_tests(quadsmc_crazyflie_tests PROPERTIES ${QUADSMC_CATCH_PROPERTI
 set_tests_properties(c_api_from_c99_bit_identical_to_cpp PROPERTIES PASS_REGULAR_EXPRESSION "passed: 0 failures")
 
 # Its own executable: it replaces the global operator new.
-add_executable(quadsmc_no_alloc_tests test_no_alloc.cpp)
+add_executable(quadsmc_no_alloc_tests control/test_no_alloc.cpp)
 target_link_libraries(quadsmc_no_alloc_tests PRIVATE quadsmc::quadsmc quadsmc_warnings quadsmc_test_main)
 # Under ASan, memory from before main comes from the runtime's own operator new and reaches our
 # delete (free): a pairing ASan cannot see through, not a bug. Our new and delete agree.
@@ -86,7 +92,7 @@ add_test(NAME package_find_package_and_add_subdirectory
 set_tests_properties(package_find_package_and_add_subdirectory PROPERTIES TIMEOUT 600)
 
 if(TARGET quad_sim)
-  add_executable(quadsmc_sim_tests test_sim.cpp test_lanes.cpp quad_sim/test_statistics.cpp quad_sim/test_arguments.cpp)
+  add_executable(quadsmc_sim_tests quad_sim/test_sim.cpp quad_sim/test_lanes.cpp quad_sim/test_statistics.cpp quad_sim/test_arguments.cpp)
   target_link_libraries(quadsmc_sim_tests PRIVATE quadsmc_sim quadsmc_warnings quadsmc_test_main)
   target_compile_definitions(quadsmc_sim_tests PRIVATE QUAD_SIM_EXE="$<TARGET_FILE:quad_sim>")
   add_dependencies(quadsmc_sim_tests quad_sim)
@@ -102,7 +108,7 @@ if(TARGET quad_sim)
         list(APPEND defs "-D${key}=${C_${key}}")
       endif()
     endforeach()
-    add_test(NAME quad_sim_${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/cli_case.cmake)
+    add_test(NAME quad_sim_${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/cli_case.cmake)
   endfunction()
 
   # every preset's figures, drawn without a gnuplot warning (the rotor panel fits the rotor model)
@@ -113,7 +119,7 @@ if(TARGET quad_sim)
     string(REPLACE ";" "|" plot_args "${plot_args}")
     add_test(NAME quad_sim_plot_${plot_name}
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/plot_${plot_name}
-              "-DARGS=${plot_args}|--duration|3" -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/plot_case.cmake)
+              "-DARGS=${plot_args}|--duration|3" -P ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/plot_case.cmake)
     set_tests_properties(quad_sim_plot_${plot_name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
   endforeach()
 
@@ -208,7 +214,7 @@ if(TARGET quad_sim)
   set_tests_properties(comma_locale PROPERTIES FIXTURES_SETUP comma_locale)
   add_test(NAME sim_numbers_in_a_comma_locale COMMAND quadsmc_sim_tests "Numbers parse and print the same whatever the locale")
   add_test(NAME quad_sim_locale_ignored
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/locale_case.sh $<TARGET_FILE:quad_sim> ${cli_work}/locale_ignored)
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/locale_case.sh $<TARGET_FILE:quad_sim> ${cli_work}/locale_ignored)
   set_tests_properties(sim_numbers_in_a_comma_locale quad_sim_locale_ignored PROPERTIES FIXTURES_REQUIRED comma_locale
                        ENVIRONMENT "LOCPATH=${CMAKE_CURRENT_BINARY_DIR}/locale" FAIL_REGULAR_EXPRESSION "No tests ran")
   quad_sim_case(diverged 3 "--plant|rigid|--disturbance-torque|2,0,0|--max-tracking-tilt|3|--out|run.csv"
@@ -243,7 +249,7 @@ if(TARGET quad_sim)
                orphan batch_resume batch_signal failed_readonly two_writers full_disk fifo_no_reader plot_child bad_resume_rows
                flight_two_writers)
     add_test(NAME quad_sim_output_${case}
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/output_safety.sh $<TARGET_FILE:quad_sim> ${cli_work}/output_${case} ${case}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/output_safety.sh $<TARGET_FILE:quad_sim> ${cli_work}/output_${case} ${case}
             $<OR:$<BOOL:${QUADSMC_SANITIZE}>,$<BOOL:${QUADSMC_TSAN}>>)
     set_tests_properties(quad_sim_output_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
@@ -257,7 +263,7 @@ if(TARGET quad_sim)
   foreach(case shards_identical report resume bad_files bad_merges full_disk bad_resume_rows two_writers grammar
                flight_diverges degenerate_uncertain short_flights)
     add_test(NAME quad_sim_campaign_${case}
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/campaign_test.sh $<TARGET_FILE:quad_sim> ${cli_work}/campaign_${case} ${case}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/campaign_test.sh $<TARGET_FILE:quad_sim> ${cli_work}/campaign_${case} ${case}
               $<OR:$<BOOL:${QUADSMC_SANITIZE}>,$<BOOL:${QUADSMC_TSAN}>>)
     set_tests_properties(quad_sim_campaign_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
@@ -273,18 +279,18 @@ if(TARGET quad_sim)
   if(TARGET quadsmc_lanes_avx2)
     add_test(NAME lanes_avx2_kernel_isolated
       COMMAND ${CMAKE_COMMAND} "-DOBJECTS=$<TARGET_OBJECTS:quadsmc_lanes_avx2>" -DNM=${CMAKE_NM}
-              -DOBJDUMP=${CMAKE_OBJDUMP} -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/lanes_isolation.cmake)
+              -DOBJDUMP=${CMAKE_OBJDUMP} -P ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/lanes_isolation.cmake)
   endif()
   add_test(NAME quad_sim_batch_same_whatever_the_threads
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/batch
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/batch_threads.cmake)
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/batch_threads.cmake)
   quad_sim_case(bad_batch 2 "--batch|-3" STDERR "--batch: expected a whole number in \\[0, 100000000\\], got -3")
   # A small fault campaign; the long one (100,000 scenarios) is a documented command.
   add_test(NAME fault_campaign_small COMMAND quadsmc_fault_campaign --scenarios 200 --updates 2000 --seed 1)
   set_tests_properties(fault_campaign_small PROPERTIES PASS_REGULAR_EXPRESSION " passed, 0 failed" TIMEOUT 600)
   add_test(NAME quad_sim_determinism
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/determinism
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/determinism.cmake)
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/determinism.cmake)
 endif()
 
 # Firmware drop-in: cross-build, QEMU, host agreement, size, stack, instructions.

@@ -75,7 +75,7 @@ for _ in $(seq 100); do
 done
 sinfo -h -o %T 2>/dev/null | grep -qE "^idle" || fail "the node did not come up: $(sinfo 2>&1)"
 
-cp "$source/tests/sim/small_campaign.toml" campaign.toml  # 30 flights of 1 s
+cp "$source/tests/quad_sim/small_campaign.toml" campaign.toml  # 30 flights of 1 s
 "$exe" campaign campaign.toml --threads 2 --out single.csv 2>log/single.txt || fail "single run: $(cat log/single.txt)"
 "$exe" merge --out single_merged.csv single.csv >/dev/null 2>>log/single.txt || fail "single merge"
 

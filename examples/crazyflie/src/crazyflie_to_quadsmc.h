@@ -1,6 +1,6 @@
 /* crazyflie_to_quadsmc.h: the Crazyflie firmware's units and conventions to quadsmc's C API, as
  * plain C99 on plain values (no firmware header), so that host tests check it without the
- * firmware's sources (tests/test_crazyflie_conversion.cpp).
+ * firmware's sources (tests/crazyflie/test_crazyflie_conversion.cpp).
  *
  * The firmware's frames are ENU/FLU (world z up, body x forward, y left, z up):
  *   state_t.position (m), velocity (m/s), attitudeQuaternion (fields x, y, z, w: body to world);

@@ -1,6 +1,6 @@
 /* quadsmc_app.h: what the Crazyflie app does at each tick and at each parameter apply, as plain
  * C99 on plain values (no firmware header), so that the host flies it in the loop
- * (tests/test_crazyflie_app.cpp) exactly as the firmware does. quadsmc_controller.c is the glue
+ * (tests/crazyflie/test_crazyflie_app.cpp) exactly as the firmware does. quadsmc_controller.c is the glue
  * between this and the firmware's controller, parameter and log interfaces. */
 #ifndef QUADSMC_APP_H
 #define QUADSMC_APP_H
