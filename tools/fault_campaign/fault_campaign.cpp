@@ -186,10 +186,50 @@ PlantState<double> draw_initial_state(Random& d, CampaignResult& r, const Vehicl
   return x;
 }
 
-template <class Scalar>
-void fly(Random& d, std::int64_t updates, CampaignResult& r, std::int64_t index) {
+// The measured state: the true one, with a rate `fault_rate` of steps corrupting one channel (NaN,
+// infinity, a huge or tiny value, a spike); `faults` records what was injected.
+const BodyState<double>& corrupt_measurement(Random& d, CampaignResult& r, double fault_rate,
+                                             const PlantState<double>& state, InjectedFaults& faults) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
+  faults.measured = state.head<StateIndex::body_size>();
+  faults.nonfinite = !all_finite(faults.measured);
+  faults.out_of_range = false;
+  if (d.chance(fault_rate)) {
+    const int which = d.index(6), channel = d.index(StateIndex::body_size);
+    double& value = faults.measured[channel];
+    switch (which) {
+      case 0:
+        value = nan;
+        faults.nonfinite = true;
+        ++r.injected[fault_nan_state];
+        break;
+      case 1:
+        value = d.chance(0.5) ? inf : -inf;
+        faults.nonfinite = true;
+        ++r.injected[fault_inf_state];
+        break;
+      case 2:
+        value = (d.chance(0.5) ? 1 : -1) * 1e30;
+        faults.out_of_range = true;
+        ++r.injected[fault_huge_state];
+        break;
+      case 3:
+        value = 1e-40;
+        ++r.injected[fault_tiny_state];
+        break;
+      case 4:
+        value += d.uniform(-50, 50);
+        ++r.injected[fault_spike];
+        break;
+      default: break;
+    }
+  }
+  return faults.measured;
+}
+
+template <class Scalar>
+void fly(Random& d, std::int64_t updates, CampaignResult& r, std::int64_t index) {
   const VehicleParams<double> nominal = presets::paper<double>();
   const PlantConfig<double> config = draw_plant(d, r);
   SmcConfig<Scalar> smc = presets::paper_config<Scalar>(extraction_for(config.model));
@@ -206,40 +246,7 @@ void fly(Random& d, std::int64_t updates, CampaignResult& r, std::int64_t index)
 
   InjectedFaults faults;
   const auto measure = [&](std::int64_t, double, const PlantState<double>& state) {
-    faults.measured = state.head<StateIndex::body_size>();
-    faults.nonfinite = !all_finite(faults.measured);
-    faults.out_of_range = false;
-    if (d.chance(fault_rate)) {
-      const int which = d.index(6), channel = d.index(StateIndex::body_size);
-      double& value = faults.measured[channel];
-      switch (which) {
-        case 0:
-          value = nan;
-          faults.nonfinite = true;
-          ++r.injected[fault_nan_state];
-          break;
-        case 1:
-          value = d.chance(0.5) ? inf : -inf;
-          faults.nonfinite = true;
-          ++r.injected[fault_inf_state];
-          break;
-        case 2:
-          value = (d.chance(0.5) ? 1 : -1) * 1e30;
-          faults.out_of_range = true;
-          ++r.injected[fault_huge_state];
-          break;
-        case 3:
-          value = 1e-40;
-          ++r.injected[fault_tiny_state];
-          break;
-        case 4:
-          value += d.uniform(-50, 50);
-          ++r.injected[fault_spike];
-          break;
-        default: break;
-      }
-    }
-    return faults.measured;
+    return corrupt_measurement(d, r, fault_rate, state, faults);
   };
   FaultInjectingController<Scalar> attacked(ctl, d, r, faults, fault_rate, failed_rotor, stuck_full, index);
   Plant<double> plant(config);

@@ -167,6 +167,31 @@ OutputFile::~OutputFile() {
   }
 }
 
+namespace {
+// A device, a FIFO, a socket or /dev/stdout (through its links): opened to be written as it is,
+// never replaced. A FIFO is opened without blocking: one nobody reads is waited for 10 s, not
+// forever. Returns the descriptor; throws UsageError.
+int open_in_place(const std::string& path, const std::string& option, bool fifo) {
+  int fd = -1;
+  if (fifo) {
+    for (int tries = 0; tries < 1000 && fd < 0; ++tries) {
+      fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+      if (fd < 0 && errno != ENXIO) break;
+      if (fd < 0) ::usleep(10000);
+    }
+    if (fd < 0 && errno == ENXIO) {
+      throw UsageError(option + ": no process reads the FIFO " + shown(path) +
+                       " (waited 10 s): start its reader first");
+    }
+    if (fd >= 0) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  } else {
+    fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  }
+  if (fd < 0) throw UsageError(option + ": cannot write " + shown(path) + ": " + reason());
+  return fd;
+}
+}  // namespace
+
 void OutputFile::open(const std::string& path, const std::string& option, bool resume) {
   option_ = option;
   if (path == "-") {
@@ -176,23 +201,7 @@ void OutputFile::open(const std::string& path, const std::string& option, bool r
   }
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    // a device, a FIFO, a socket or /dev/stdout (through its links): written as it is, never replaced
-    int fd = -1;
-    if (S_ISFIFO(st.st_mode)) {  // opened without blocking: a FIFO nobody reads is waited for 10 s, not forever
-      for (int tries = 0; tries < 1000 && fd < 0; ++tries) {
-        fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
-        if (fd < 0 && errno != ENXIO) break;
-        if (fd < 0) ::usleep(10000);
-      }
-      if (fd < 0 && errno == ENXIO) {
-        throw UsageError(option + ": no process reads the FIFO " + shown(path) +
-                         " (waited 10 s): start its reader first");
-      }
-      if (fd >= 0) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
-    } else {
-      fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-    }
-    if (fd < 0) throw UsageError(option + ": cannot write " + shown(path) + ": " + reason());
+    const int fd = open_in_place(path, option, S_ISFIFO(st.st_mode));
     file_ = ::fdopen(fd, "w");
     target_ = written_ = path;
     return;
