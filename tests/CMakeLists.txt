@@ -92,7 +92,8 @@ add_test(NAME package_find_package_and_add_subdirectory
 set_tests_properties(package_find_package_and_add_subdirectory PROPERTIES TIMEOUT 600)
 
 if(TARGET quad_sim)
-  add_executable(quadsmc_sim_tests quad_sim/test_sim.cpp quad_sim/test_lanes.cpp quad_sim/test_statistics.cpp quad_sim/test_arguments.cpp)
+  add_executable(quadsmc_sim_tests quad_sim/test_sim.cpp quad_sim/test_lanes.cpp quad_sim/test_statistics.cpp quad_sim/test_arguments.cpp
+                                   quad_sim/test_text.cpp)
   target_link_libraries(quadsmc_sim_tests PRIVATE quadsmc_sim quadsmc_warnings quadsmc_test_main)
   target_compile_definitions(quadsmc_sim_tests PRIVATE QUAD_SIM_EXE="$<TARGET_FILE:quad_sim>")
   add_dependencies(quadsmc_sim_tests quad_sim)

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cinttypes>
 #include <cmath>
 #include <stdexcept>
@@ -66,12 +65,6 @@ std::string BatchSummary::text(const SimOptions& o) const {
 
 namespace {
 
-template <class Int>
-bool to_integer(const std::string& text, Int& value) {
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return ec == std::errc() && ptr == text.data() + text.size();
-}
-
 // Checks that `f` is the row flight `index` of this batch could have: its draws are recomputed
 // (they depend on the batch and the index only) and must match to the character, and its outcome
 // fields must be in range and in quad_sim's form. Returns the first column that is not, or -1.
@@ -80,7 +73,7 @@ int check_flight_row(const std::vector<std::string>& f, const BatchSpec& spec, s
   namespace c = batch_column;
   if (f.size() != c::count) return f.size() < c::count ? int(f.size()) : int(c::count - 1);
   std::int64_t flight = -1;
-  if (!to_integer(f[c::flight], flight) || flight != index || std::to_string(flight) != f[c::flight]) return c::flight;
+  if (!written_whole(f[c::flight], index, index, flight)) return c::flight;
   FlightOutcome draws;
   batch_flight_options(spec, index, draws);
   if (f[c::seed] != std::to_string(draws.seed)) return c::seed;
@@ -102,10 +95,7 @@ int check_flight_row(const std::vector<std::string>& f, const BatchSpec& spec, s
     if (!written_number(f[column], 0.0, column == c::saturation_time ? o.duration : 1e300, *value)) return int(column);
   }
   const std::int64_t flight_steps = std::llround(o.duration / o.dt);
-  if (!to_integer(f[c::steps], m.steps) || m.steps < 0 || m.steps > flight_steps ||
-      std::to_string(m.steps) != f[c::steps]) {
-    return c::steps;
-  }
+  if (!written_whole(f[c::steps], 0, flight_steps, m.steps)) return c::steps;
   if (f[c::diverged] != "0" && f[c::diverged] != "1") return c::diverged;
   out.result.diverged = f[c::diverged] == "1";
   double failure_time = 0;

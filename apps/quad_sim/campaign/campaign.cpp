@@ -473,6 +473,17 @@ CampaignColumns columns_of(const Campaign& c) {
   return columns;
 }
 
+const char* bad_measured_field(const std::vector<std::string>& f, const CampaignColumns& col, std::int64_t max_steps) {
+  double value = 0;
+  for (const std::size_t i : {col.rms_position(), col.max_position(), col.max_tilt(), col.saturation_time()}) {
+    if (!written_number(f[i], 0.0, 1e300, value)) return CampaignColumns::measured_names[i - col.rms_position()];
+  }
+  std::int64_t steps = 0;
+  if (!written_whole(f[col.steps()], 0, max_steps, steps)) return "steps";
+  Outcome outcome = Outcome::ok;
+  return outcome_named(f[col.outcome()], outcome) ? nullptr : "outcome";
+}
+
 std::string campaign_columns(const Campaign& c) {
   std::string line = "flight,point";
   for (const SweptParameter& s : c.sweep) line += "," + s.name();

@@ -108,6 +108,11 @@ std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>&
 
 /// The schema of campaign `c`'s CSV.
 CampaignColumns columns_of(const Campaign& c);
+/// The first of a row's measured fields (rms_position to outcome) that quad_sim campaign could not
+/// have written for flights of at most `max_steps` steps (numbers finite, >= 0 and in quad_sim's
+/// form, a known outcome), or nullptr. The shard readers (--resume, merge) share it.
+const char* bad_measured_field(const std::vector<std::string>& fields, const CampaignColumns& col,
+                               std::int64_t max_steps);
 /// The CSV of a campaign's flights: the column line and one row per flight.
 std::string campaign_columns(const Campaign& c);
 std::string campaign_row(const CampaignFlight& f);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,19 +22,6 @@ namespace quadsmc::sim {
 
 namespace {
 
-double number(const char* begin, const char* end) {
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(begin, end, v);
-  if (ec != std::errc() || ptr != end) {
-    const std::string t(begin, end);
-    if (t == "inf") return std::numeric_limits<double>::infinity();
-    if (t == "-inf") return -std::numeric_limits<double>::infinity();
-    if (t == "nan") return std::numeric_limits<double>::quiet_NaN();
-    throw std::invalid_argument(t);
-  }
-  return v;
-}
-
 // The first field of a shard's row that quad_sim campaign could not have written, or "": the
 // flight inside the shard's range, the grid point inside the grid, every number finite and in
 // quad_sim's own form, the outcome one of the criteria's.
@@ -45,23 +31,15 @@ std::string bad_row_field(const std::vector<std::string>& f, const std::vector<s
   if (f.size() != col.count()) {
     return "the number of fields (" + std::to_string(f.size()) + ", expected " + std::to_string(col.count()) + ")";
   }
-  const auto whole = [](const std::string& t, std::int64_t low, std::int64_t high) {
-    std::int64_t v = 0;
-    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    return ec == std::errc() && ptr == t.data() + t.size() && std::to_string(v) == t && v >= low && v <= high;
-  };
-  if (!whole(f[col.flight], s.begin, s.end - 1)) return names[col.flight];
-  if (!whole(f[col.point], 0, s.points - 1)) return names[col.point];
+  std::int64_t whole = 0;
+  if (!written_whole(f[col.flight], s.begin, s.end - 1, whole)) return names[col.flight];
+  if (!written_whole(f[col.point], 0, s.points - 1, whole)) return names[col.point];
   double value = 0;
   for (std::size_t i = col.first_value; i < col.rms_position(); ++i) {
     if (!written_number(f[i], -1e300, 1e300, value)) return names[i];
   }
-  for (const std::size_t i : {col.rms_position(), col.max_position(), col.max_tilt(), col.saturation_time()}) {
-    if (!written_number(f[i], 0.0, 1e300, value)) return names[i];
-  }
-  if (!whole(f[col.steps()], 0, std::numeric_limits<std::int64_t>::max())) return names[col.steps()];
-  Outcome outcome = Outcome::ok;
-  return outcome_named(f[col.outcome()], outcome) ? "" : names[col.outcome()];
+  const char* bad = bad_measured_field(f, col, std::numeric_limits<std::int64_t>::max());
+  return bad != nullptr ? bad : "";
 }
 
 // "quadsmc X.Y.Z" from the first header line; untrusted: kept only when made of a version's characters.
@@ -133,10 +111,11 @@ void read_columns(const std::string& line, std::int64_t line_number, ShardHeader
   }
 }
 
-// A row bad_row_field() accepted, read by the schema. Sets `flight`.
+// A row bad_row_field() accepted (every number finite, in quad_sim's form), read by the schema.
+// Sets `flight`.
 MergedRow parse_row(const std::string& line, const std::vector<std::string>& f, const CampaignColumns& col,
                     std::int64_t& flight) {
-  const auto value = [&](std::size_t i) { return number(f[i].data(), f[i].data() + f[i].size()); };
+  const auto value = [&](std::size_t i) { return parse_number(f[i]); };
   MergedRow r;
   flight = std::strtoll(f[col.flight].c_str(), nullptr, 10);
   r.point = std::strtoll(f[col.point].c_str(), nullptr, 10);

@@ -164,18 +164,9 @@ std::string bad_campaign_field(const Campaign& c, std::int64_t index, const std:
   for (std::size_t i = 0; i < col.drawn; ++i) {
     if (f[col.first_value + col.swept + i] != format_number(expected.drawn[i])) return c.uncertain[i].target.name();
   }
-  double value = 0;
-  for (const std::size_t i : {col.rms_position(), col.max_position(), col.max_tilt(), col.saturation_time()}) {
-    if (!written_number(f[i], 0.0, 1e300, value)) return CampaignColumns::measured_names[i - col.rms_position()];
-  }
-  std::int64_t steps = -1;
-  const std::string& steps_text = f[col.steps()];
-  if (!whole(steps_text, steps) || steps < 0 || std::to_string(steps) != steps_text ||
-      double(steps) > std::round(expected.options.duration / expected.options.dt)) {
-    return "steps";
-  }
-  Outcome outcome = Outcome::ok;
-  return outcome_named(f[col.outcome()], outcome) ? "" : "outcome";
+  const auto flight_steps = std::int64_t(std::round(expected.options.duration / expected.options.dt));
+  const char* bad = bad_measured_field(f, col, flight_steps);
+  return bad != nullptr ? bad : "";
 }
 
 std::int64_t resume_shard(std::FILE* f, const std::string& path, const std::string& expected_header, const Campaign& c,

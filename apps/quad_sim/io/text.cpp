@@ -32,6 +32,12 @@ bool written_number(const std::string& text, double low, double high, double& va
   return value >= low && value <= high && format_number(value) == text;
 }
 
+bool written_whole(const std::string& text, std::int64_t low, std::int64_t high, std::int64_t& value) {
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && ptr == text.data() + text.size() && std::to_string(value) == text && value >= low &&
+         value <= high;
+}
+
 std::vector<std::string> split_fields(const std::string& row) {
   std::vector<std::string> fields;
   for (std::size_t at = 0;;) {

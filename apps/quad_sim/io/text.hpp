@@ -1,6 +1,7 @@
 // Numbers and fields as quad_sim writes and reads them: locale-independent, shortest round-trip
 // form, comma-separated rows without quoting (its fields hold no commas).
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,9 @@ double parse_number(const std::string& text);
 std::string format_number(double value);
 /// Whether `text` is a number as quad_sim writes it (format_number's form) in [low, high]; sets value.
 bool written_number(const std::string& text, double low, double high, double& value);
+/// Whether `text` is a whole number as quad_sim writes it (no sign '+', no leading zero) in
+/// [low, high]; sets value.
+bool written_whole(const std::string& text, std::int64_t low, std::int64_t high, std::int64_t& value);
 /// The comma-separated fields of a CSV row quad_sim wrote.
 std::vector<std::string> split_fields(const std::string& row);
 /// A value as messages quote it: 'text', cut to about 80 characters.
