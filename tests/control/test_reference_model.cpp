@@ -81,41 +81,33 @@ Recovery fly_recovery(const VehicleParams<double>& v, double control_rate, bool 
   PlantState<double> initial = hover_state(v, Vector3<double>(0.1, 0.1, 1.1));
   initial[StateIndex::phi] = 0.2;
   Recovery r;
-  double sum = 0;
-  long samples = 0;
+  TrackingError<double> error(5.0);  // as quad_sim measures it
   fly(v, control_rate, reference_model, ref, initial, 10.0, [&](const Tick<double>& t) {
     r.finite = r.finite && all_finite(t.state);
-    if (t.time > 5 && t.control_tick) {
-      sum += (t.setpoint.position - position(t.state)).squaredNorm();
-      ++samples;
-    }
+    error(t);
     return r.finite;
   });
-  r.rms_after_5s = std::sqrt(sum / double(samples));
+  r.rms_after_5s = error.rms_position();
   return r;
 }
 
-// The 1 m circle at 0.2 Hz from hover at its start, 25 s: RMS error over t > 5 s.
+// The 1 m circle at 0.2 Hz from hover at its start, 25 s: RMS error over t >= 5 s.
 double circle_rms(const VehicleParams<double>& v, double control_rate, double plant_drag_scale) {
   Reference<double> ref;
   ref.path.kind = PathKind::circle;
   ref.path.rate = 2 * pi<double>() * 0.2;
   ref.path.radius = 1;
-  double sum = 0;
-  long samples = 0;
+  TrackingError<double> error(5.0);  // as quad_sim measures it
   bool finite = true;
   fly(
       v, control_rate, true, ref, hover_state(v, ref(0.0).position), 25.0,
       [&](const Tick<double>& t) {
         finite = finite && all_finite(t.state);
-        if (t.time > 5 && t.control_tick) {
-          sum += (t.setpoint.position - position(t.state)).squaredNorm();
-          ++samples;
-        }
+        error(t);
         return finite;
       },
       plant_drag_scale);
-  return finite ? std::sqrt(sum / double(samples)) : 1e9;
+  return finite ? error.rms_position() : 1e9;
 }
 
 }  // namespace
