@@ -133,12 +133,13 @@ void BM_Batch(benchmark::State& state) {
   namespace sim = quadsmc::sim;
   sim::BatchSpec spec;
   spec.base = sim::parse_options({"--traj", "circle", "--plant", "rigid", "--duration", "1", "--settle-time", "0.5",
-                                  "--precision", state.range(3) ? "float" : "double"});
-  spec.flights = state.range(0);
+                                  "--precision", state.range(3) ? "float" : "double"})
+                  .scenario;
+  spec.draws.flights = state.range(0);
   spec.threads = static_cast<unsigned>(state.range(1));
   spec.kernels = sim::engine_kernels(state.range(2) ? sim::Engine::automatic : sim::Engine::scalar);
-  spec.mass_error_sigma = 0.05;
-  spec.wind_sigma = 0.05;
+  spec.draws.mass_error_sigma = 0.05;
+  spec.draws.wind_sigma = 0.05;
   std::int64_t steps = 0;
   for (auto _ : state) {
     sim::run_batch(spec, 0, [&](const sim::FlightOutcome& f) { steps += f.result.summary.steps; });

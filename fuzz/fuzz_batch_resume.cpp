@@ -19,13 +19,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                                 "0.1",     "--seed", "4",          "--out", "b.csv"};
   static const SimOptions options = parse_options(args);
   static const std::vector<std::string> header = provenance_header(options, recorded_command(args));
+  static const BatchSpec spec = batch_spec(options);
   std::FILE* file = std::tmpfile();
   if (file == nullptr) return 0;
   if (size > 0) std::fwrite(data, 1, size, file);
   std::fflush(file);
   try {
-    const ResumedBatch resumed = resume_batch(file, "fuzz.partial", header, options);
-    if (resumed.next_flight < 0 || resumed.next_flight > options.batch_flights) std::abort();
+    const ResumedBatch resumed = resume_batch(file, "fuzz.partial", header, spec);
+    if (resumed.next_flight < 0 || resumed.next_flight > options.batch.flights) std::abort();
     if (resumed.summary.flights != resumed.next_flight) std::abort();
   } catch (const UsageError&) {
   }

@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     quadsmc::sim::SimOptions o = quadsmc::sim::parse_options(args);
-    quadsmc::sim::check_scenario(o);
+    quadsmc::sim::check_run(o);
     (void)quadsmc::sim::describe_options(o);
   } catch (const quadsmc::sim::UsageError&) {
   }

@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (quadsmc::sim::describe_options(again) != recorded) std::abort();
   try {
-    quadsmc::sim::check_scenario(o);
+    quadsmc::sim::check_run(o);
   } catch (const quadsmc::sim::UsageError&) {
   }
   return 0;

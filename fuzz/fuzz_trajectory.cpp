@@ -33,8 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   for (int k = 0; k <= 64; ++k) {
-    const double t = o.duration * k / 64.0;
-    const quadsmc::Setpoint<double> s = quadsmc::sim::reference_at(o, t);
+    const double t = o.scenario.duration * k / 64.0;
+    const quadsmc::Setpoint<double> s = quadsmc::sim::reference_at(o.scenario, t);
     const bool finite = quadsmc::all_finite(s.position) && quadsmc::all_finite(s.velocity) &&
                         quadsmc::all_finite(s.acceleration) && std::isfinite(s.yaw) && std::isfinite(s.yaw_rate) &&
                         std::isfinite(s.yaw_accel);

@@ -14,7 +14,6 @@ find_package(nanobind CONFIG REQUIRED)
 nanobind_add_module(_core NB_STATIC NOMINSIZE
   src/module.cpp src/convert.cpp src/vehicle.cpp src/config.cpp src/controller.cpp src/plant.cpp src/sim.cpp)
 target_link_libraries(_core PRIVATE quadsmc_sim quadsmc::quadsmc)
-target_include_directories(_core PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 nanobind_add_stub(_core_stub MODULE _core OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/_core.pyi
                   PYTHON_PATH $<TARGET_FILE_DIR:_core> DEPENDS _core)

@@ -46,7 +46,7 @@ SimOptions parse(const std::vector<std::string>& args, const char* function) {
   refuse_program_options(args, function);
   try {
     SimOptions o = parse_options(args);
-    check_scenario(o);
+    check_run(o);
     return o;
   } catch (const UsageError& e) {
     throw nb::value_error(e.what());
@@ -55,15 +55,9 @@ SimOptions parse(const std::vector<std::string>& args, const char* function) {
 
 // The warnings quad_sim prints before it flies, as Python warnings.
 void warn_like_quad_sim(const SimOptions& o) {
-  if (const char* w = warning(o.vehicle)) warn(std::string("vehicle: ") + w);
-  if (o.vehicle_preset != "paper" || o.design_gains) {
-    DesignSpec<double> spec;
-    spec.control_rate = o.control_rate;
-    spec.budget = o.budget;
-    if (const char* w = check_design(o.vehicle, o.controller, spec)) {
-      warn(std::string("gains: ") + w + " (design_gains designs them from the vehicle)");
-    }
-  }
+  const ScenarioWarnings w = scenario_warnings(o.scenario);
+  if (w.vehicle) warn(std::string("vehicle: ") + w.vehicle);
+  if (w.gains) warn(std::string("gains: ") + w.gains + " (design_gains designs them from the vehicle)");
 }
 
 std::string header_text(const std::vector<std::string>& lines) {
@@ -92,7 +86,7 @@ nb::dict summary_dict(const Summary& s) {
 
 nb::dict fly(const std::vector<std::string>& args) {
   const SimOptions o = parse(args, "fly");
-  if (o.batch_flights > 0) throw nb::value_error("fly: batch is set: call batch() for a batch of flights");
+  if (o.batch.flights > 0) throw nb::value_error("fly: batch is set: call batch() for a batch of flights");
   warn_like_quad_sim(o);
   char* buffer = nullptr;
   size_t size = 0;
@@ -118,7 +112,7 @@ nb::dict fly(const std::vector<std::string>& args) {
   d["diverged"] = result.diverged;
   d["failure_time"] = result.failure_time;
   d["failure"] = result.failure;
-  d["settle_time"] = o.settle_time;
+  d["settle_time"] = o.scenario.settle_time;
   return d;
 }
 
@@ -176,7 +170,7 @@ void run_interruptible(Work&& work, Done&& done, std::int64_t total, nb::handle 
 
 nb::dict batch(const std::vector<std::string>& args, nb::handle progress) {
   const SimOptions o = parse(args, "batch");
-  if (o.batch_flights <= 0) throw nb::value_error("batch: batch must be > 0 flights");
+  if (o.batch.flights <= 0) throw nb::value_error("batch: batch must be > 0 flights");
   warn_like_quad_sim(o);
   BatchSpec spec;
   try {
@@ -198,16 +192,16 @@ nb::dict batch(const std::vector<std::string>& args, nb::handle progress) {
           ++done;
         });
       },
-      [&] { return done.load(); }, spec.flights, progress, cancel);
+      [&] { return done.load(); }, spec.draws.flights, progress, cancel);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  text += "# complete: " + std::to_string(spec.flights) + " rows\n";
+  text += "# complete: " + std::to_string(spec.draws.flights) + " rows\n";
   nb::dict d;
   d["csv"] = nb::bytes(text.data(), text.size());
-  d["flights"] = spec.flights;
+  d["flights"] = spec.draws.flights;
   d["flight_steps"] = steps;
   d["seconds"] = seconds;
   d["in_lanes"] = in_lanes;
-  d["engine"] = engine_name(spec.kernels, o.precision);
+  d["engine"] = engine_name(spec.kernels, spec.base.precision);
   return d;
 }
 
@@ -217,7 +211,7 @@ nb::dict campaign(const std::string& file, std::int64_t shard, std::int64_t shar
   EngineKernels kernels;
   try {
     c = read_campaign(file);
-    kernels = engine_kernels(parse_options({"--engine", engine}).engine);
+    kernels = engine_kernels(parse_options({"--engine", engine}).run.engine);
   } catch (const UsageError& e) {
     throw nb::value_error(e.what());
   }
@@ -238,7 +232,7 @@ nb::dict campaign(const std::string& file, std::int64_t shard, std::int64_t shar
   run_interruptible(
       [&] {
         ordered_parallel_for_blocks(
-            begin, end, kernels.width(c.base.precision), unsigned(threads),
+            begin, end, kernels.width(c.base.scenario.precision), unsigned(threads),
             [&](std::int64_t first, std::int64_t last) {
               std::vector<CampaignFlight> packet;
               if (cancel) return packet;

@@ -53,6 +53,12 @@ report)
     [ -s report/$f ] || fail "report/$f missing"
   done
   [ "$(wc -l <report/points.csv)" = 7 ] || fail "points.csv: $(wc -l <report/points.csv) lines, expected 6 points and a header"
+  # the report is a function of the shards: a second merge writes the same bytes (no timing in it)
+  "$exe" merge --report report2 whole.csv >summary2.txt 2>err.txt || fail "second merge: $(cat err.txt)"
+  for f in points.csv worst.csv summary.txt cdf.csv heatmap.csv influence.csv; do
+    cmp report/$f report2/$f || fail "report/$f differs between two merges of the same shard"
+  done
+  cmp summary.txt summary2.txt || fail "the merge's standard output differs between two merges"
   # the worst flight's command replays it alone: the same flight, so the same RMS as its row
   replay=$(sed -n 2p report/worst.csv | awk -F, '{print $NF}')
   flight=$(sed -n 2p report/worst.csv | cut -d, -f1)
@@ -107,6 +113,9 @@ bad_files)
   refused "gains.k[2] is swept (campaign.sweep gains.k[2]) and also swept" campaign bad8.toml --out result.csv
   printf '[[campaign.sweep]]\nkeys = ["plant.mass_error"]\nvalues = [0.1]\n' >>bad9.toml && cat small.toml bad9.toml >bad10.toml
   refused "plant.mass_error is swept (campaign.sweep plant.mass_error) and also drawn" campaign bad10.toml --out result.csv
+  # a batch's spread and how to run are not what a flight flies: not drawn nor swept
+  sed 's/key = "plant.mass_error"/key = "batch.mass_error_sigma"/' small.toml >bad12.toml
+  refused "'batch.mass_error_sigma' is not a parameter of a flight" campaign bad12.toml --out result.csv
   # a 1e9-point grid of 1 s flights: 1e12 physics steps, beyond the default budget of a --batch
   sed 's/flights = 5/flights = 100000000/' small.toml >bad11.toml
   refused "more than max_steps 1000000000 ([output] max_steps raises it)" campaign bad11.toml --out result.csv ;;

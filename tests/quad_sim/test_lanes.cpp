@@ -155,7 +155,7 @@ void check_kernel(const lanes::Kernel<Scalar>& kernel) {
   CHECK(beyond_fast_range == 57);  // the lanes beyond the fast range were taken
 }
 
-SimOptions options_of(const std::vector<std::string>& args) { return parse_options(args); }
+Scenario scenario_of(const std::vector<std::string>& args) { return parse_options(args).scenario; }
 
 void check_same_result(const RunResult& a, const RunResult& b) {
   const Summary &s = a.summary, &t = b.summary;
@@ -237,7 +237,7 @@ TEST_CASE("Sine and cosine on packs have the bits of the scalar functions", "[la
 
 TEST_CASE("A packet of flights ends exactly as the flights flown one by one", "[lanes][sim]") {
   for (const char* precision : {"double", "float"}) {
-    std::vector<SimOptions> flights;
+    std::vector<Scenario> flights;
     const std::vector<std::string> base = {"--traj",  "circle", "--duration",  "3",
                                            "--plant", "rigid",  "--precision", precision};
     for (int i = 0; i < 9; ++i) {
@@ -248,11 +248,11 @@ TEST_CASE("A packet of flights ends exactly as the flights flown one by one", "[
                                "--noise-attitude", "0.002", "--wind", std::to_string(wind) + ",0,0"});
       if (i == 5) args.insert(args.end(), {"--control-rate", "300"});  // not a divisor of 1/dt: refused
       if (i == 7) args.insert(args.end(), {"--dt", "0.0005"});         // another step: flies alone
-      flights.push_back(options_of(args));
+      flights.push_back(scenario_of(args));
     }
     std::vector<RunResult> one_by_one;
     std::vector<bool> refused;
-    for (const SimOptions& o : flights) {
+    for (const Scenario& o : flights) {
       try {
         one_by_one.push_back(run_simulation(o, nullptr));
         refused.push_back(false);
@@ -273,7 +273,7 @@ TEST_CASE("A packet of flights ends exactly as the flights flown one by one", "[
       std::int64_t in_lanes = 0, expected_in_lanes = 0;
       for (std::size_t first = 0; first < flights.size(); first += width) {
         const std::size_t last = std::min(flights.size(), first + width);
-        const std::vector<SimOptions> packet(flights.begin() + long(first), flights.begin() + long(last));
+        const std::vector<Scenario> packet(flights.begin() + long(first), flights.begin() + long(last));
         const std::vector<PacketFlight> out = fly_packet(engine, packet, in_lanes);
         std::size_t fit = 0;
         for (std::size_t i = first; i < last; ++i) fit += (!refused[i] && i != 7) ? 1u : 0u;
@@ -294,7 +294,7 @@ TEST_CASE("A flight in float tracks as the same flight in double, to float's rou
   const std::vector<std::string> args = {"--traj", "circle", "--duration", "20", "--plant", "rigid"};
   std::vector<std::string> in_float = args;
   in_float.insert(in_float.end(), {"--precision", "float"});
-  const RunResult d = run_simulation(options_of(args), nullptr), f = run_simulation(options_of(in_float), nullptr);
+  const RunResult d = run_simulation(scenario_of(args), nullptr), f = run_simulation(scenario_of(in_float), nullptr);
   CHECK_FALSE(f.diverged);
   CHECK(f.summary.steps == d.summary.steps);
   // measured: RMS 2.194683 mm in float against 2.194760 mm, max 2.196406 against 2.195555 mm

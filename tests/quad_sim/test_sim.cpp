@@ -22,7 +22,7 @@ using namespace quadsmc::sim;
 
 namespace {
 
-RunResult fly(const std::vector<std::string>& args) { return run_simulation(parse_options(args), nullptr); }
+RunResult fly(const std::vector<std::string>& args) { return run_simulation(parse_options(args).scenario, nullptr); }
 
 struct Csv {
   std::vector<std::string> comments;

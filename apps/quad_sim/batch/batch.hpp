@@ -14,13 +14,10 @@
 namespace quadsmc::sim {
 
 struct BatchSpec {
-  SimOptions base;  // the scenario; base.seed is the batch seed
-  std::int64_t flights = 1;
+  Scenario base;                              // base.seed is the batch seed
+  BatchDraws draws;                           // how many flights, and the spread of their draws around the base
   unsigned threads = 0;                       // 0: every core
-  double mass_error_sigma = 0;                // standard deviation of the relative mass error
-  double inertia_error_sigma = 0;             // ... of the relative inertia error
-  double wind_sigma = 0;                      // ... of each horizontal wind force component (N)
-  EngineKernels kernels;                      // engine_kernels(base.engine); none: one by one
+  EngineKernels kernels;                      // engine_kernels(--engine); none: one by one
   const std::atomic<bool>* cancel = nullptr;  // when set and true: no further packet is flown
 };
 
@@ -36,10 +33,10 @@ struct FlightOutcome {
   RunResult result;
 };
 
-/// The options of flight `index` of the batch: pure function of (spec, index).
-SimOptions batch_flight_options(const BatchSpec& spec, std::int64_t index, FlightOutcome& draws);
+/// The scenario of flight `index` of the batch: pure function of (spec, index).
+Scenario batch_flight_scenario(const BatchSpec& spec, std::int64_t index, FlightOutcome& draws);
 
-/// Flies flights first..spec.flights-1, in packets of the kernel's width, and hands each outcome
+/// Flies flights first..spec.draws.flights-1, in packets of the kernel's width, and hands each outcome
 /// to `finished` in flight order, as soon as it and every flight before it are done (one call at
 /// a time, from the workers). Returns how many flew in lanes. Once *spec.cancel is true the
 /// packets not yet started are skipped: the flights handed on are still 0, 1, ... in order.

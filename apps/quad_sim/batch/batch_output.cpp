@@ -36,7 +36,7 @@ std::string batch_row(const FlightOutcome& f) {
   return row;
 }
 
-void BatchSummary::add(double rms_position, std::int64_t flight_steps, bool flight_diverged, const SimOptions& o) {
+void BatchSummary::add(double rms_position, std::int64_t flight_steps, bool flight_diverged, const Scenario& o) {
   ++flights;
   steps += flight_steps;
   // the error figures start at --settle-time: t = k dt for k = 0..steps
@@ -49,7 +49,7 @@ void BatchSummary::add(double rms_position, std::int64_t flight_steps, bool flig
   }
 }
 
-std::string BatchSummary::text(const SimOptions& o) const {
+std::string BatchSummary::text(const Scenario& o) const {
   std::ostringstream t;
   t << "quad_sim: batch of " << flights << " flights: " << diverged << " diverged; ";
   const std::int64_t kept = flights - diverged;
@@ -68,14 +68,14 @@ namespace {
 // Checks that `f` is the row flight `index` of this batch could have: its draws are recomputed
 // (they depend on the batch and the index only) and must match to the character, and its outcome
 // fields must be in range and in quad_sim's form. Returns the first column that is not, or -1.
-int check_flight_row(const std::vector<std::string>& f, const BatchSpec& spec, std::int64_t index, const SimOptions& o,
-                     FlightOutcome& out) {
+int check_flight_row(const std::vector<std::string>& f, const BatchSpec& spec, std::int64_t index, FlightOutcome& out) {
+  const Scenario& o = spec.base;
   namespace c = batch_column;
   if (f.size() != c::count) return f.size() < c::count ? int(f.size()) : int(c::count - 1);
   std::int64_t flight = -1;
   if (!written_whole(f[c::flight], index, index, flight)) return c::flight;
   FlightOutcome draws;
-  batch_flight_options(spec, index, draws);
+  batch_flight_scenario(spec, index, draws);
   if (f[c::seed] != std::to_string(draws.seed)) return c::seed;
   const std::pair<std::size_t, double> drawn[] = {{c::mass_error, draws.mass_error},
                                                   {c::inertia_error, draws.inertia_error},
@@ -108,7 +108,7 @@ int check_flight_row(const std::vector<std::string>& f, const BatchSpec& spec, s
 }  // namespace
 
 ResumedBatch resume_batch(std::FILE* file, const std::string& path, const std::vector<std::string>& header,
-                          const SimOptions& o) {
+                          const BatchSpec& spec) {
   std::rewind(file);
   std::string content;
   char buffer[65536];
@@ -132,29 +132,25 @@ ResumedBatch resume_batch(std::FILE* file, const std::string& path, const std::v
   }
   const std::string expected = content.substr(0, columns + 1 + std::string(batch_columns()).size());
   // every row kept must be one this batch could have written: the file is untrusted input
-  BatchSpec spec;
-  spec.base = o;
-  spec.flights = o.batch_flights;
-  spec.mass_error_sigma = o.mc_mass_error;
-  spec.inertia_error_sigma = o.mc_inertia_error;
-  spec.wind_sigma = o.mc_wind;
+  const std::int64_t flights = spec.draws.flights;
   ResumedBatch resumed;
   std::size_t at = expected.size(), kept = at;
   std::int64_t line = std::count(content.begin(), content.begin() + std::ptrdiff_t(at), '\n') + 1;
   for (std::size_t end; (end = content.find('\n', at)) != std::string::npos; at = end + 1, ++line) {
     const std::string row = content.substr(at, end - at);
-    if (resumed.next_flight >= o.batch_flights) {
+    if (resumed.next_flight >= flights) {
       throw UsageError("--resume: " + path + ":" + std::to_string(line) + ": a row beyond the batch's " +
-                       std::to_string(o.batch_flights) + " flights; remove the file to start again");
+                       std::to_string(flights) + " flights; remove the file to start again");
     }
     FlightOutcome flight;
-    const int bad = check_flight_row(split_fields(row), spec, resumed.next_flight, o, flight);
+    const int bad = check_flight_row(split_fields(row), spec, resumed.next_flight, flight);
     if (bad >= 0) {
       throw UsageError("--resume: " + path + ":" + std::to_string(line) + ": field " + batch_column::names[bad] +
                        " of " + echo(row) + " is not what flight " + std::to_string(resumed.next_flight) +
                        " of this batch can have; remove the file to start again");
     }
-    resumed.summary.add(flight.result.summary.rms_position, flight.result.summary.steps, flight.result.diverged, o);
+    resumed.summary.add(flight.result.summary.rms_position, flight.result.summary.steps, flight.result.diverged,
+                        spec.base);
     ++resumed.next_flight;
     kept = end + 1;
   }

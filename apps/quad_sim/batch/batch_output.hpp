@@ -46,8 +46,8 @@ struct BatchSummary {
   std::int64_t measured = 0;          // flights that reached --settle-time: they have an error figure
   double sum_rms = 0, worst_rms = 0;  // over the flights that did not diverge (m)
 
-  void add(double rms_position, std::int64_t flight_steps, bool flight_diverged, const SimOptions& o);
-  std::string text(const SimOptions& o) const;
+  void add(double rms_position, std::int64_t flight_steps, bool flight_diverged, const Scenario& o);
+  std::string text(const Scenario& o) const;
 };
 
 /// What a killed batch left: the flights it finished, and their summary.
@@ -56,11 +56,11 @@ struct ResumedBatch {
   BatchSummary summary;
 };
 
-/// Reads the temporary `file` of a killed batch, checks that its parameters are those of
-/// `header` (the command line may differ, e.g. in --threads), keeps its header and complete rows (flights 0, 1, ... in order), cuts a row the
-/// kill left half-written, and leaves the file positioned for appending. Throws UsageError
-/// naming --resume.
+/// Reads the temporary `file` of a killed batch `spec`, checks that its parameters are those of
+/// `header` (the command line may differ, e.g. in --threads), keeps its header and complete rows
+/// (flights 0, 1, ... in order, each one the batch could have written), cuts a row the kill left
+/// half-written, and leaves the file positioned for appending. Throws UsageError naming --resume.
 ResumedBatch resume_batch(std::FILE* file, const std::string& path, const std::vector<std::string>& header,
-                          const SimOptions& o);
+                          const BatchSpec& spec);
 
 }  // namespace quadsmc::sim

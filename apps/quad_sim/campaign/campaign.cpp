@@ -49,8 +49,11 @@ CampaignParameter parameter_of(const std::string& text, const std::string& where
   p.key = name.substr(dot + 1);
   const Option* o = option_of(p.section, p.key);
   if (o == nullptr) refuse(where, echo(text) + " is not a quad_sim parameter (see quad_sim --help for the keys)");
-  if ((o->kind != ValueKind::number && o->kind != ValueKind::numbers) || o->set_value == nullptr) {
+  if (o->kind != ValueKind::number && o->kind != ValueKind::numbers) {
     refuse(where, echo(text) + " is not a number or a vector of numbers");
+  }
+  if (o->set_value == nullptr) {  // a batch's spreads, or how to run
+    refuse(where, echo(text) + " is not a parameter of a flight: a campaign draws and sweeps what one flight flies");
   }
   if ((o->kind == ValueKind::numbers) != (p.index >= 0)) {
     refuse(where, o->kind == ValueKind::numbers
@@ -62,7 +65,7 @@ CampaignParameter parameter_of(const std::string& text, const std::string& where
 
 // Sets one parameter to `value` through the option table (so the option's own range applies).
 // Throws std::invalid_argument with the range.
-void set_parameter(SimOptions& s, const CampaignParameter& p, double value) {
+void set_parameter(Scenario& s, const CampaignParameter& p, double value) {
   const Option* o = option_of(p.section, p.key);
   o->set_value(s, p.index, value, *o);
 }
@@ -154,7 +157,7 @@ void read_counts(const toml::table& campaign, const std::string& path, Campaign&
 
 // One [[campaign.uncertain]] table: every draw of a uniform one must be a valid value of its
 // option (checked at the bounds on `base`).
-UncertainParameter read_uncertain(const toml::node& entry, const std::string& path, const SimOptions& base) {
+UncertainParameter read_uncertain(const toml::node& entry, const std::string& path, const Scenario& base) {
   const toml::table* t = entry.as_table();
   const std::string at = line_of(path, entry) + "campaign.uncertain: ";
   if (t == nullptr) refuse(at, "expected a table with key, distribution and its parameters");
@@ -170,7 +173,7 @@ UncertainParameter read_uncertain(const toml::node& entry, const std::string& pa
     p.b = number_at(*t, "high", at);
     if (!(p.a <= p.b)) refuse(at, "uniform: low must not exceed high");
     for (const double bound : {p.a, p.b}) {  // every draw must be a valid value of the option
-      SimOptions probe = base;
+      Scenario probe = base;
       try {
         set_parameter(probe, p.target, bound);
       } catch (const std::invalid_argument& e) {
@@ -197,7 +200,7 @@ UncertainParameter read_uncertain(const toml::node& entry, const std::string& pa
 }
 
 // One [[campaign.sweep]] table: every value must be valid for each of its keys.
-SweptParameter read_sweep(const toml::node& entry, const std::string& path, const SimOptions& base) {
+SweptParameter read_sweep(const toml::node& entry, const std::string& path, const Scenario& base) {
   const toml::table* t = entry.as_table();
   const std::string at = line_of(path, entry) + "campaign.sweep: ";
   if (t == nullptr) refuse(at, "expected a table with keys and values");
@@ -217,7 +220,7 @@ SweptParameter read_sweep(const toml::node& entry, const std::string& path, cons
     p.values.push_back(v.is_integer() ? double(v.as_integer()->get()) : v.as_floating_point()->get());
   }
   for (const double v : p.values) {
-    SimOptions probe = base;
+    Scenario probe = base;
     for (const CampaignParameter& target : p.targets) {
       try {
         set_parameter(probe, target, v);
@@ -277,19 +280,20 @@ void check_campaign_size(const Campaign& c, const std::string& where) {
   for (const SweptParameter& s : c.sweep) {
     for (const CampaignParameter& t : s.targets) claim(t.name(), "swept (campaign.sweep " + s.name() + ")");
   }
-  const double steps = double(flight_count) * std::round(c.base.duration / c.base.dt);
-  if (steps > double(c.base.max_steps)) {
+  const Scenario& s = c.base.scenario;
+  const double steps = double(flight_count) * std::round(s.duration / s.dt);
+  if (steps > double(c.base.run.max_steps)) {
     refuse(where, "the campaign needs " + format_number(steps) + " physics steps (" + std::to_string(flight_count) +
-                      " flights of " + format_number(c.base.duration) + " s at dt " + format_number(c.base.dt) +
-                      " s), more than max_steps " + std::to_string(c.base.max_steps) +
+                      " flights of " + format_number(s.duration) + " s at dt " + format_number(s.dt) +
+                      " s), more than max_steps " + std::to_string(c.base.run.max_steps) +
                       " ([output] max_steps raises it)");
   }
   const double columns = 10.0 + double(c.sweep.size() + c.uncertain.size());
   const double bytes = 16384.0 + double(flight_count) * columns * 25.0;
-  if (bytes > double(c.base.max_output)) {
+  if (bytes > double(c.base.run.max_output)) {
     refuse(where, "the campaign's CSV could reach " + format_number(std::ceil(bytes)) + " bytes (" +
                       std::to_string(flight_count) + " rows), more than max_output " +
-                      std::to_string(c.base.max_output) + " ([output] max_output raises it)");
+                      std::to_string(c.base.run.max_output) + " ([output] max_output raises it)");
   }
 }
 
@@ -350,13 +354,13 @@ Campaign parse_campaign(const std::string& text, const std::string& path) {
   if (campaign == nullptr)
     throw UsageError("campaign: " + path + ": no [campaign] table (what to draw, sweep and judge)");
   apply_config_text(c.base, text, path, "campaign");
-  finish_options(c.base);
-  check_scenario(c.base);
+  finish_scenario(c.base.scenario);
+  check_run(c.base);
   read_counts(*campaign, path, c);
   for_each_table(*campaign, "uncertain", path,
-                 [&](const toml::node& t) { c.uncertain.push_back(read_uncertain(t, path, c.base)); });
+                 [&](const toml::node& t) { c.uncertain.push_back(read_uncertain(t, path, c.base.scenario)); });
   for_each_table(*campaign, "sweep", path,
-                 [&](const toml::node& t) { c.sweep.push_back(read_sweep(t, path, c.base)); });
+                 [&](const toml::node& t) { c.sweep.push_back(read_sweep(t, path, c.base.scenario)); });
   check_campaign_size(c, "campaign: " + path + ": [campaign] ");
   if (const toml::node* criteria = campaign->get("criteria")) read_criteria(*criteria, path, c.criteria);
   c.canonical = canonical_text(c);
@@ -379,14 +383,10 @@ CampaignFlight campaign_flight(const Campaign& c, std::int64_t index) {
   CampaignFlight f;
   f.index = index;
   f.point = index / c.flights_per_point;
-  f.options = c.base;
-  f.options.out.clear();
-  f.options.no_output = true;
-  f.options.plot_dir.clear();
-  f.options.batch_flights = 0;
+  f.scenario = c.base.scenario;
   f.swept = c.point_values(f.point);
   for (std::size_t i = 0; i < c.sweep.size(); ++i) {
-    for (const CampaignParameter& t : c.sweep[i].targets) set_parameter(f.options, t, f.swept[i]);  // checked at load
+    for (const CampaignParameter& t : c.sweep[i].targets) set_parameter(f.scenario, t, f.swept[i]);  // checked at load
   }
   Random draw(splitmix64(c.seed, std::uint64_t(index)));
   bool refused = false;
@@ -395,12 +395,12 @@ CampaignFlight campaign_flight(const Campaign& c, std::int64_t index) {
                                                              : u.a + u.b * draw.normal();
     f.drawn.push_back(v);
     try {
-      set_parameter(f.options, u.target, v);
+      set_parameter(f.scenario, u.target, v);
     } catch (const std::invalid_argument&) {
       refused = true;  // a normal draw beyond the option's range: not a flight
     }
   }
-  f.options.seed = splitmix64(c.seed ^ 0x9e3779b97f4a7c15ULL, std::uint64_t(index));  // the flight's noise
+  f.scenario.seed = splitmix64(c.seed ^ 0x9e3779b97f4a7c15ULL, std::uint64_t(index));  // the flight's noise
   if (refused) f.outcome = Outcome::refused;
   return f;
 }
@@ -429,15 +429,15 @@ void judge(const Campaign& c, CampaignFlight& f, const RunResult& r) {
 
 std::int64_t fly_campaign_packet(const Campaign& c, std::vector<CampaignFlight>& flights,
                                  const EngineKernels& kernels) {
-  std::vector<SimOptions> options;
+  std::vector<Scenario> scenarios;
   std::vector<CampaignFlight*> flying;
   for (CampaignFlight& f : flights) {
     if (f.outcome == Outcome::refused) continue;
-    options.push_back(f.options);
+    scenarios.push_back(f.scenario);
     flying.push_back(&f);
   }
   std::int64_t in_lanes = 0;
-  const std::vector<PacketFlight> flown = fly_packet(kernels, options, in_lanes);
+  const std::vector<PacketFlight> flown = fly_packet(kernels, scenarios, in_lanes);
   for (std::size_t i = 0; i < flying.size(); ++i) {
     if (flown[i].refused) {
       flying[i]->outcome = Outcome::refused;  // a draw that made the scenario invalid (a plant that cannot fly)

@@ -43,7 +43,7 @@ struct Criteria {
 };
 
 struct Campaign {
-  SimOptions base;  // the scenario every flight starts from
+  SimOptions base;  // the campaign file as quad_sim options: the scenario every flight starts from, the budgets
   std::vector<UncertainParameter> uncertain;
   std::vector<SweptParameter> sweep;  // the grid: their Cartesian product, the last varying fastest
   std::int64_t flights_per_point = 1;
@@ -92,7 +92,7 @@ struct CampaignColumns {
 struct CampaignFlight {
   std::int64_t index = 0, point = 0;
   std::vector<double> swept, drawn;  // grid values, uncertain draws
-  SimOptions options;
+  Scenario scenario;
   // outcome
   double rms_position = 0, max_position = 0, max_tilt = 0, saturation_time = 0;
   std::int64_t steps = 0;

@@ -347,14 +347,11 @@ std::string points_table(const MergedCampaign& m, const std::vector<PointStatist
 }
 
 std::string points_summary(const MergedCampaign& m, const std::vector<PointStatistics>& stats) {
-  std::int64_t failures = 0, read = 0;
+  std::int64_t failures = 0;
   for (const PointStatistics& s : stats) failures += s.failures;
-  for (const ShardHeader& s : m.shards) read += s.end - s.begin;
-  std::ostringstream summary;
+  std::ostringstream summary;  // what the shards say only: the same shards give the same bytes
   summary << "quad_sim merge: " << m.rows.size() << " flights of " << m.shards.front().campaign_line.substr(2)
-          << ", from " << m.shards.size() << " shard" << (m.shards.size() == 1 ? "" : "s") << "; read in "
-          << num(m.read_seconds) << " s (" << num(std::round(double(read) / std::max(m.read_seconds, 1e-9)))
-          << " flights/s)\n";
+          << ", from " << m.shards.size() << " shard" << (m.shards.size() == 1 ? "" : "s") << "\n";
   summary << "  failed the criteria: " << failures << " ("
           << num(std::round(1e4 * double(failures) / double(m.rows.size())) / 100) << " %)\n";
   summary << "  per grid point: failure rate [95 % Wilson interval], RMS position error p50 / p90 / p99 / max (m)\n";

@@ -164,7 +164,7 @@ std::string bad_campaign_field(const Campaign& c, std::int64_t index, const std:
   for (std::size_t i = 0; i < col.drawn; ++i) {
     if (f[col.first_value + col.swept + i] != format_number(expected.drawn[i])) return c.uncertain[i].target.name();
   }
-  const auto flight_steps = std::int64_t(std::round(expected.options.duration / expected.options.dt));
+  const auto flight_steps = std::int64_t(std::round(expected.scenario.duration / expected.scenario.dt));
   const char* bad = bad_measured_field(f, col, flight_steps);
   return bad != nullptr ? bad : "";
 }
@@ -227,9 +227,12 @@ int fly_one(const Campaign& c, const CampaignArgs& a) {
   if (f.outcome == Outcome::refused) {
     throw UsageError("--flight " + std::to_string(a.flight) + ": its draws leave an option's range: not a flight");
   }
-  SimOptions o = f.options;
-  o.no_output = false;
-  o.out = a.out.empty() ? "flight_" + std::to_string(a.flight) + ".csv" : a.out;
+  SimOptions o = c.base;  // the file's settings (rows every log_every steps) with the flight's scenario
+  o.scenario = f.scenario;
+  o.batch.flights = 0;
+  o.run.plot_dir.clear();
+  o.run.no_output = false;
+  o.run.out = a.out.empty() ? "flight_" + std::to_string(a.flight) + ".csv" : a.out;
   return write_flight(o, "quad_sim campaign " + a.file + " --flight " + std::to_string(a.flight), "quad_sim campaign");
 }
 
@@ -285,7 +288,7 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
   };
   std::atomic<bool>& stop = *rows.cancel();
   ordered_parallel_for_blocks(
-      next, end, kernels.width(c.base.precision), unsigned(a.threads),
+      next, end, kernels.width(c.base.scenario.precision), unsigned(a.threads),
       [&](std::int64_t first, std::int64_t last) {
         std::vector<CampaignFlight> packet;
         if (stop) return packet;
@@ -303,7 +306,7 @@ int run_shard(const Campaign& c, const CampaignArgs& a) {
                " flown (%" PRId64 " failed the criteria) in %.1f s; wrote %s\n",
                a.shard, a.shards, begin, end - 1, done, failed, seconds, output.target().c_str());
   std::fprintf(stderr, "  engine: %s (%" PRId64 " of %" PRId64 " flights flown in lanes)\n",
-               engine_name(kernels, c.base.precision).c_str(), std::int64_t(in_lanes), done);
+               engine_name(kernels, c.base.scenario.precision).c_str(), std::int64_t(in_lanes), done);
   return kExitDone;
 }
 

@@ -17,7 +17,7 @@ namespace {
 
 // The single-run figures' titles name the vehicle, the path, the plant and the control rate;
 // the rotor panel shows voltages only where the rotors are DC motors.
-RunFigureLabels figure_labels(const SimOptions& o) {
+RunFigureLabels figure_labels(const Scenario& o) {
   const std::string& preset = o.vehicle_preset;
   const std::string vehicle = preset == "crazyflie"     ? "Crazyflie 2.x"
                               : preset == "hummingbird" ? "0.68 kg X (Hummingbird)"
@@ -46,15 +46,15 @@ std::string failed_name(const std::string& path) {
 
 int write_flight(const SimOptions& options, const std::string& command_line, const std::string& program) {
   OutputFile output;
-  if (!options.no_output) output.open(default_output_path(options), "--out");
+  if (!options.run.no_output) output.open(default_output_path(options), "--out");
   std::FILE* const csv = output.file();
   RunResult result;
   if (csv != nullptr) {
     result = write_flight_csv(options, command_line, csv);
   } else {
-    result = run_simulation(options, nullptr);
+    result = run_simulation(options.scenario, nullptr);
   }
-  std::fputs(summary_text(options, result).c_str(), stderr);
+  std::fputs(summary_text(options.scenario, result).c_str(), stderr);
   if (csv != nullptr) {
     const bool replaced = output.is_replaced_atomically();
     const std::string final_path = result.diverged && replaced ? failed_name(output.target()) : output.target();
@@ -71,8 +71,9 @@ int write_flight(const SimOptions& options, const std::string& command_line, con
                  result.failure.c_str() + (lost ? std::strlen(DivergenceMonitor<double>::tracking_lost_prefix) : 0));
     return kExitDiverged;
   }
-  if (!options.plot_dir.empty()) {
-    for (const std::string& png : render_plots(output.target(), options.plot_dir, figure_labels(options))) {
+  if (!options.run.plot_dir.empty()) {
+    for (const std::string& png :
+         render_plots(output.target(), options.run.plot_dir, figure_labels(options.scenario))) {
       std::fprintf(stderr, "  plotted %s\n", png.c_str());
     }
   }

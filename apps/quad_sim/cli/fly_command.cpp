@@ -35,11 +35,11 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
   const std::vector<std::string> header = provenance_header(options, command_line);
   OutputFile output;
   ResumedBatch resumed;
-  if (!options.no_output) {
-    output.open(default_output_path(options), "--out", options.resume);
+  if (!options.run.no_output) {
+    output.open(default_output_path(options), "--out", options.run.resume);
     output.keep_when_failed();  // its finished flights resume
-    if (options.resume) {
-      resumed = resume_batch(output.file(), output.written_path(), header, options);
+    if (options.run.resume) {
+      resumed = resume_batch(output.file(), output.written_path(), header, spec);
     } else {
       write_lines(output.file(), header);
       std::fputs(batch_columns().c_str(), output.file());
@@ -48,29 +48,30 @@ int run_batch_mode(const SimOptions& options, const std::string& command_line) {
     if (output.is_replaced_atomically()) remove_on_signal(output.written_path(), true);
   }
   const bool writes_csv = output.file() != nullptr;
-  RowStream rows(output, options.progress || ::isatty(2));
+  RowStream rows(output, options.run.progress || ::isatty(2));
   BatchSummary summary = resumed.summary;
   std::int64_t flown_steps = 0;
   spec.cancel = rows.cancel();
   const std::int64_t in_lanes = run_batch(spec, resumed.next_flight, [&](const FlightOutcome& f) {
     if (!rows.write(batch_row(f))) return;
-    summary.add(f.result.summary.rms_position, f.result.summary.steps, f.result.diverged, options);
+    summary.add(f.result.summary.rms_position, f.result.summary.steps, f.result.diverged, spec.base);
     flown_steps += f.result.summary.steps;
-    rows.progress(summary.flights == spec.flights, [&] {
-      return "batch: " + std::to_string(summary.flights) + " / " + std::to_string(spec.flights) + " flights";
+    rows.progress(summary.flights == spec.draws.flights, [&] {
+      return "batch: " + std::to_string(summary.flights) + " / " + std::to_string(spec.draws.flights) + " flights";
     });
   });
   const double seconds = rows.seconds();
-  rows.finish(spec.flights);
-  std::fputs(summary.text(options).c_str(), stderr);
+  rows.finish(spec.draws.flights);
+  std::fputs(summary.text(spec.base).c_str(), stderr);
   if (resumed.next_flight > 0) {
     std::fprintf(stderr, "  resumed: %" PRId64 " flights were kept, %" PRId64 " flown now\n", resumed.next_flight,
-                 spec.flights - resumed.next_flight);
+                 spec.draws.flights - resumed.next_flight);
   }
   std::fprintf(stderr, "  %" PRId64 " flight-steps in %.3f s: %.4g flight-steps/s\n", flown_steps, seconds,
                seconds > 0 ? double(flown_steps) / seconds : 0.0);
   std::fprintf(stderr, "  engine: %s (%" PRId64 " of %" PRId64 " flights flown in lanes)\n",
-               engine_name(spec.kernels, options.precision).c_str(), in_lanes, spec.flights - resumed.next_flight);
+               engine_name(spec.kernels, spec.base.precision).c_str(), in_lanes,
+               spec.draws.flights - resumed.next_flight);
   if (writes_csv) std::fprintf(stderr, "  wrote %s\n", output.target().c_str());
   return kExitDone;
 }
@@ -81,22 +82,17 @@ int fly_command(const std::vector<std::string>& args) {
   remove_on_signal("", false);  // a signal before any output exists: 128 + its number, nothing to remove
   return run_command("quad_sim", [&] {
     const SimOptions options = parse_options(args);
-    if (options.help || options.version) {
+    if (options.run.help || options.run.version) {
       const std::string version = "quad_sim " QUADSMC_VERSION_STRING " (quadsmc " QUADSMC_VERSION_STRING ")\n";
-      return write_to_stdout("quad_sim", (options.help ? help_text() : "") + (options.version ? version : ""));
+      return write_to_stdout("quad_sim", (options.run.help ? help_text() : "") + (options.run.version ? version : ""));
     }
-    check_scenario(options);
-    if (const char* w = quadsmc::warning(options.vehicle)) std::fprintf(stderr, "quad_sim: warning: vehicle: %s\n", w);
-    if (options.vehicle_preset != "paper" || options.design_gains) {  // the paper's gains are the paper's
-      quadsmc::DesignSpec<double> spec;
-      spec.control_rate = options.control_rate;
-      spec.budget = options.budget;
-      if (const char* w = quadsmc::check_design(options.vehicle, options.controller, spec)) {
-        std::fprintf(stderr, "quad_sim: warning: gains: %s (--design-gains designs them from the vehicle)\n", w);
-      }
-    }
+    check_run(options);
+    const ScenarioWarnings w = scenario_warnings(options.scenario);
+    if (w.vehicle) std::fprintf(stderr, "quad_sim: warning: vehicle: %s\n", w.vehicle);
+    if (w.gains)
+      std::fprintf(stderr, "quad_sim: warning: gains: %s (--design-gains designs them from the vehicle)\n", w.gains);
     const std::string command_line = recorded_command(args);
-    return options.batch_flights > 0 ? run_batch_mode(options, command_line)
+    return options.batch.flights > 0 ? run_batch_mode(options, command_line)
                                      : write_flight(options, command_line, "quad_sim");
   });
 }

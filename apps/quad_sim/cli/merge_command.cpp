@@ -1,6 +1,8 @@
 // quad_sim merge [--out MERGED.csv] [--report DIR] SHARD...: the steps of campaign/merge.hpp.
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -75,6 +77,9 @@ int merge_command(const std::vector<std::string>& args) {
     if (!a.out.empty()) write_merged(merged, a.out);
     const MergeReport report = merge_report(merged);
     std::fputs(report.summary.c_str(), stdout);
+    std::fprintf(stderr, "  read %zu flights in %s s (%s flights/s)\n", merged.rows.size(),
+                 format_number(merged.read_seconds).c_str(),
+                 format_number(std::round(double(merged.rows.size()) / std::max(merged.read_seconds, 1e-9))).c_str());
     if (!a.report.empty()) {
       for (const std::string& figure : write_report(merged, report, a.report))
         std::fprintf(stderr, "  plotted %s\n", figure.c_str());

@@ -50,7 +50,7 @@ bool same_loop(const LoopConfig<Scalar>& a, const LoopConfig<Scalar>& b) {
 
 // Sets a lane's flight up, with its plant's structure and numbers.
 template <class Scalar>
-void set_up(Lane<Scalar>& lane, const SimOptions& o) {
+void set_up(Lane<Scalar>& lane, const Scenario& o) {
   lane.flight = std::make_unique<Flight<Scalar>>(o, nullptr);
   PlantConfig<Scalar> config = lane.flight->plant().config();
   detail::BodyConstants<Scalar> constants = detail::BodyConstants<Scalar>::from(config.vehicle);
@@ -119,7 +119,7 @@ void fly_lanes(const lanes::Kernel<Scalar>& kernel, const std::vector<Lane<Scala
 
 // The flights of `flights` in `Scalar` (the others are left to the other precision).
 template <class Scalar>
-void fly_in(const lanes::Kernel<Scalar>* kernel, const std::vector<SimOptions>& flights, Precision precision,
+void fly_in(const lanes::Kernel<Scalar>* kernel, const std::vector<Scenario>& flights, Precision precision,
             std::vector<PacketFlight>& out, std::int64_t& lanes_flown) {
   std::vector<Lane<Scalar>> lanes(flights.size());
   for (std::size_t i = 0; i < flights.size(); ++i) {
@@ -162,7 +162,7 @@ void fly_in(const lanes::Kernel<Scalar>* kernel, const std::vector<SimOptions>& 
 
 }  // namespace
 
-std::vector<PacketFlight> fly_packet(const EngineKernels& kernels, const std::vector<SimOptions>& flights,
+std::vector<PacketFlight> fly_packet(const EngineKernels& kernels, const std::vector<Scenario>& flights,
                                      std::int64_t& lanes_flown) {
   std::vector<PacketFlight> out(flights.size());
   fly_in(kernels.in_double, flights, Precision::double_precision, out, lanes_flown);

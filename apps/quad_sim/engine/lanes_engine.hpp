@@ -42,7 +42,7 @@ struct PacketFlight {
 /// precision, step, duration, control rate or plant structure than the first) and all of them
 /// when the engine has no kernel fly one by one. `lanes_flown` counts the flights that flew in
 /// lanes.
-std::vector<PacketFlight> fly_packet(const EngineKernels& kernels, const std::vector<SimOptions>& flights,
+std::vector<PacketFlight> fly_packet(const EngineKernels& kernels, const std::vector<Scenario>& flights,
                                      std::int64_t& lanes_flown);
 
 }  // namespace quadsmc::sim

@@ -9,7 +9,7 @@ Setpoint<double> ScenarioReference::operator()(double t) const {
   return s;
 }
 
-ScenarioReference make_reference(const SimOptions& o) {
+ScenarioReference make_reference(const Scenario& o) {
   ScenarioReference r{o.trajectory, {}, WaypointPath(o.waypoints, o.segment_time)};
   r.analytic.path = o.path;
   r.analytic.yaw = o.yaw;
@@ -25,7 +25,7 @@ ScenarioReference make_reference(const SimOptions& o) {
 }
 
 template <class Scalar>
-NoisyMeasurement<Scalar>::NoisyMeasurement(const SimOptions& o)
+NoisyMeasurement<Scalar>::NoisyMeasurement(const Scenario& o)
     : noise_(o.seed),
       noisy_(o.noise_attitude > 0 || o.noise_rates > 0 || o.noise_position > 0 || o.noise_velocity > 0) {
   for (int i = 0; i < StateIndex::body_size; ++i) {
@@ -45,7 +45,7 @@ BodyState<Scalar> NoisyMeasurement<Scalar>::operator()(std::int64_t, Scalar, con
 
 namespace {
 template <class Scalar>
-PlantConfig<Scalar> plant_config(const SimOptions& o) {
+PlantConfig<Scalar> plant_config(const Scenario& o) {
   PlantConfig<Scalar> config;
   config.vehicle = plant_vehicle(o).cast<Scalar>();
   config.model = o.plant;
@@ -61,7 +61,7 @@ PlantConfig<Scalar> plant_config(const SimOptions& o) {
 }
 
 template <class Scalar>
-ClosedLoopSpec<Scalar> closed_loop_spec(const SimOptions& o) {
+ClosedLoopSpec<Scalar> closed_loop_spec(const Scenario& o) {
   check_scenario(o);
   ClosedLoopSpec<Scalar> spec;
   make_loop_config(Scalar(0), Scalar(o.dt), Scalar(1.0 / o.control_rate), Scalar(o.duration), spec.loop);
@@ -78,7 +78,7 @@ ClosedLoopSpec<Scalar> closed_loop_spec(const SimOptions& o) {
 }  // namespace
 
 template <class Scalar>
-Flight<Scalar>::Flight(const SimOptions& o, std::FILE* csv)
+Flight<Scalar>::Flight(const Scenario& o, std::FILE* csv, std::int64_t log_every)
     : spec_(closed_loop_spec<Scalar>(o)),
       plant_(plant_config<Scalar>(o)),
       controller_(o.vehicle.cast<Scalar>(), o.controller.cast<Scalar>()),
@@ -86,7 +86,7 @@ Flight<Scalar>::Flight(const SimOptions& o, std::FILE* csv)
       reference_in_{&reference_},
       measure_(o),
       statistics_(plant_.config(), o.settle_time, spec_.loop),
-      rows_(csv, plant_.config(), o.log_every),
+      rows_(csv, plant_.config(), log_every),
       steps_(spec_, plant_.config(), controller_, reference_in_, measure_, statistics_, rows_, monitor_) {}
 
 template <class Scalar>

@@ -1,4 +1,4 @@
-// One quad_sim flight set up from its options: plant, controller, reference, measurement noise
+// One quad_sim flight set up from its Scenario: plant, controller, reference, measurement noise
 // and observers, in double or (--precision float) in float. The scalar loop flies it whole
 // (fly()); the batch engine runs its control and observer halves (steps()) while it integrates
 // many flights' plants in lanes.
@@ -22,7 +22,7 @@ struct ScenarioReference {
   Setpoint<double> operator()(double t) const;
 };
 
-ScenarioReference make_reference(const SimOptions& o);
+ScenarioReference make_reference(const Scenario& o);
 
 /// The reference in the flight's scalar: worked out in double, then rounded.
 template <class Scalar>
@@ -37,12 +37,12 @@ struct ReferenceIn {
   }
 };
 
-/// The body state with the options' Gaussian noise (drawn in double); all twelve channels drawn
+/// The body state with the scenario's Gaussian noise (drawn in double); all twelve channels drawn
 /// at every call, in state order, so each channel's noise depends on the seed only.
 template <class Scalar>
 class NoisyMeasurement {
  public:
-  explicit NoisyMeasurement(const SimOptions& o);
+  explicit NoisyMeasurement(const Scenario& o);
   BodyState<Scalar> operator()(std::int64_t, Scalar, const PlantState<Scalar>& x);
 
  private:
@@ -56,8 +56,9 @@ class Flight {
  public:
   using Steps = ClosedLoopSteps<Scalar, SlidingModeController<Scalar>, ReferenceIn<Scalar>, NoisyMeasurement<Scalar>,
                                 FlightStatistics<Scalar>, CsvRows<Scalar>, DivergenceMonitor<Scalar>>;
-  /// Checks the scenario (UsageError) and sets the flight up; rows go to `csv` when not null.
-  Flight(const SimOptions& o, std::FILE* csv);
+  /// Checks the scenario (UsageError) and sets the flight up; one row every `log_every` physics
+  /// steps goes to `csv` when it is not null.
+  Flight(const Scenario& o, std::FILE* csv, std::int64_t log_every = 1);
   Flight(const Flight&) = delete;
   Flight& operator=(const Flight&) = delete;
 

@@ -7,13 +7,13 @@
 
 namespace quadsmc::sim {
 
-Setpoint<double> reference_at(const SimOptions& o, double t) { return make_reference(o)(t); }
+Setpoint<double> reference_at(const Scenario& o, double t) { return make_reference(o)(t); }
 
 const std::vector<std::string>& csv_columns() { return csv_column_names(); }
 
-RunResult run_simulation(const SimOptions& o, std::FILE* csv) {
-  if (o.precision == Precision::single_precision) return Flight<float>(o, csv).fly();
-  return Flight<double>(o, csv).fly();
+RunResult run_simulation(const Scenario& o, std::FILE* csv, std::int64_t log_every) {
+  if (o.precision == Precision::single_precision) return Flight<float>(o, csv, log_every).fly();
+  return Flight<double>(o, csv, log_every).fly();
 }
 
 std::vector<std::string> provenance_header(const SimOptions& o, const std::string& command_line) {
@@ -31,7 +31,7 @@ std::vector<std::string> provenance_header(const SimOptions& o, const std::strin
   return lines;
 }
 
-std::string summary_text(const SimOptions& o, const RunResult& r) {
+std::string summary_text(const Scenario& o, const RunResult& r) {
   const Summary& s = r.summary;
   std::ostringstream t;
   const auto n = [](double v) { return format_number(std::round(v * 1e9) / 1e9); };
@@ -80,12 +80,12 @@ std::string recorded_command(const std::vector<std::string>& args) {
 }
 
 RunResult write_flight_csv(const SimOptions& o, const std::string& command_line, std::FILE* csv) {
-  check_scenario(o);
+  check_run(o);
   for (const std::string& line : provenance_header(o, command_line)) std::fprintf(csv, "%s\n", line.c_str());
   const auto& columns = csv_columns();
   for (std::size_t i = 0; i < columns.size(); ++i) std::fprintf(csv, "%s%s", i ? "," : "", columns[i].c_str());
   std::fputc('\n', csv);
-  const RunResult result = run_simulation(o, csv);
+  const RunResult result = run_simulation(o.scenario, csv, o.run.log_every);
   if (result.diverged) {
     std::fprintf(csv, "# FAILED at t = %s s: %s\n", format_number(result.failure_time).c_str(), result.failure.c_str());
   } else {

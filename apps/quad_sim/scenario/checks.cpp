@@ -5,7 +5,7 @@
 
 namespace quadsmc::sim {
 
-VehicleParams<double> plant_vehicle(const SimOptions& o) {
+VehicleParams<double> plant_vehicle(const Scenario& o) {
   VehicleParams<double> v = o.vehicle;
   v.mass *= 1 + o.mass_error;
   v.inertia *= 1 + o.inertia_error;
@@ -20,26 +20,27 @@ constexpr double kBatchRowBytes = 12 * 25 + 2 * 21;
 constexpr double kHeaderBytes = 16384;
 
 void check_budgets(const SimOptions& o, const LoopConfig<double>& loop) {
-  const double flights = o.batch_flights > 0 ? double(o.batch_flights) : 1.0;
+  const std::int64_t batch = o.batch.flights;
+  const double flights = batch > 0 ? double(batch) : 1.0;
   const double steps = double(loop.steps) * flights;
-  if (steps > double(o.max_steps)) {
+  if (steps > double(o.run.max_steps)) {
     throw UsageError("--max-steps: the run needs " + format_number(steps) + " physics steps (--duration " +
-                     format_number(o.duration) + " s at --dt " + format_number(o.dt) + " s" +
-                     (o.batch_flights > 0 ? ", times --batch " + std::to_string(o.batch_flights) : std::string()) +
-                     "), more than --max-steps " + std::to_string(o.max_steps) + "; raise --max-steps to fly it");
+                     format_number(o.scenario.duration) + " s at --dt " + format_number(o.scenario.dt) + " s" +
+                     (batch > 0 ? ", times --batch " + std::to_string(batch) : std::string()) +
+                     "), more than --max-steps " + std::to_string(o.run.max_steps) + "; raise --max-steps to fly it");
   }
-  if (o.no_output) return;
-  const double rows = o.batch_flights > 0 ? flights : double(loop.steps / o.log_every + 2);
-  const double bytes = kHeaderBytes + rows * (o.batch_flights > 0 ? kBatchRowBytes : kFlightRowBytes);
-  if (bytes > double(o.max_output)) {
+  if (o.run.no_output) return;
+  const double rows = batch > 0 ? flights : double(loop.steps / o.run.log_every + 2);
+  const double bytes = kHeaderBytes + rows * (batch > 0 ? kBatchRowBytes : kFlightRowBytes);
+  if (bytes > double(o.run.max_output)) {
     throw UsageError("--max-output: the CSV could reach " + format_number(std::ceil(bytes)) + " bytes (" +
-                     format_number(rows) + " rows), more than --max-output " + std::to_string(o.max_output) +
+                     format_number(rows) + " rows), more than --max-output " + std::to_string(o.run.max_output) +
                      "; raise --max-output, write fewer rows with --log-every, or use --no-output");
   }
 }
 }  // namespace
 
-void check_scenario(const SimOptions& o) {
+LoopConfig<double> check_scenario(const Scenario& o) {
   if (const char* e = validate(o.vehicle)) throw UsageError(std::string("vehicle parameters: ") + e);
   if (const char* e = validate(plant_vehicle(o))) {
     throw UsageError(std::string("--mass-error/--inertia-error: the plant's vehicle is not physical: ") + e);
@@ -74,16 +75,30 @@ void check_scenario(const SimOptions& o) {
                        format_number(o.dt) + " s");
     default: throw UsageError(std::string("--duration/--dt: ") + describe(e));
   }
-  check_budgets(o, loop);
-  if (o.plot_dir.size() && (o.no_output || default_output_path(o) == "-")) {
-    throw UsageError("--plot: needs a CSV file (not --out - nor --no-output)");
+  return loop;
+}
+
+ScenarioWarnings scenario_warnings(const Scenario& o) {
+  ScenarioWarnings w;
+  w.vehicle = warning(o.vehicle);
+  if (o.vehicle_preset != "paper" || o.design_gains) {
+    DesignSpec<double> spec;
+    spec.control_rate = o.control_rate;
+    spec.budget = o.budget;
+    w.gains = check_design(o.vehicle, o.controller, spec);
   }
-  if (o.plot_dir.size() && o.batch_flights > 0) throw UsageError("--plot: not with --batch (plot one flight)");
-  if (o.resume && o.batch_flights == 0)
+  return w;
+}
+
+void check_run(const SimOptions& o) {
+  check_budgets(o, check_scenario(o.scenario));
+  const RunSettings& run = o.run;
+  const bool to_file = !run.no_output && default_output_path(o) != "-";
+  if (run.plot_dir.size() && !to_file) throw UsageError("--plot: needs a CSV file (not --out - nor --no-output)");
+  if (run.plot_dir.size() && o.batch.flights > 0) throw UsageError("--plot: not with --batch (plot one flight)");
+  if (run.resume && o.batch.flights == 0)
     throw UsageError("--resume: only a --batch can be resumed (a flight is flown again)");
-  if (o.resume && (o.no_output || default_output_path(o) == "-")) {
-    throw UsageError("--resume: needs the batch's CSV file (not --out - nor --no-output)");
-  }
+  if (run.resume && !to_file) throw UsageError("--resume: needs the batch's CSV file (not --out - nor --no-output)");
 }
 
 }  // namespace quadsmc::sim

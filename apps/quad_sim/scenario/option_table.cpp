@@ -142,12 +142,19 @@ constexpr Choice<DesiredAngleDerivatives> kDerivatives[] = {{"zero", DesiredAngl
 constexpr Choice<AttitudeExtraction> kExtraction[] = {{"paper", AttitudeExtraction::paper_model},
                                                       {"rigid", AttitudeExtraction::rigid_body}};
 
-// A field of SimOptions reached through a chain of members: (options .* ... .* Path).
-template <auto... Path>
+// A field of the options reached through a chain of members from one of their parts
+// (SimOptions::scenario, ::batch or ::run): (options .* Part .* ... .* Path).
+template <auto Part, auto... Path>
 struct Field {
+  /// Only a scenario's fields can be set on a Scenario alone (what a campaign draws and sweeps).
+  static constexpr bool in_scenario = std::is_same_v<decltype(Part), Scenario SimOptions::*>;
   template <class Options>
   static auto& of(Options& s) {
-    return (s.*....*Path);
+    return in(s.*Part);
+  }
+  template <class PartT>
+  static auto& in(PartT& p) {
+    return (p.*....*Path);
   }
 };
 
@@ -158,9 +165,10 @@ struct Number {
     F::of(s) = checked_number(v, *o.range, o.unit);
   }
   static std::string get(const SimOptions& s, const Option&) { return toml_number(F::of(s)); }
-  static void set_value(SimOptions& s, int index, double v, const Option& o) {
+  static constexpr bool scenario_value = F::in_scenario;
+  static void set_value(Scenario& s, int index, double v, const Option& o) {
     if (index >= 0) bad_value("a number has no component " + std::to_string(index));
-    F::of(s) = checked_value(v, *o.range, o.unit);
+    F::in(s) = checked_value(v, *o.range, o.unit);
   }
 };
 template <class F, int N>
@@ -170,10 +178,11 @@ struct Vector {
     F::of(s) = checked_vector<N>(v, *o.range, o.unit);
   }
   static std::string get(const SimOptions& s, const Option&) { return vector_text<N>(F::of(s)); }
-  static void set_value(SimOptions& s, int index, double v, const Option& o) {
+  static constexpr bool scenario_value = F::in_scenario;
+  static void set_value(Scenario& s, int index, double v, const Option& o) {
     if (index < 0 || index >= N)
       bad_value("expected a component in [0, " + std::to_string(N - 1) + "], got " + std::to_string(index));
-    F::of(s)[index] = checked_value(v, *o.range, o.unit);
+    F::in(s)[index] = checked_value(v, *o.range, o.unit);
   }
 };
 template <class F>
@@ -218,11 +227,11 @@ struct Waypoints {
     std::vector<Vec3> points;
     for (const std::string& p : split(v, ';')) points.push_back(checked_vector<3>(p, *o.range, o.unit));
     if (points.size() < 2) bad_value("expected at least 2 points X,Y,Z;X,Y,Z, got " + echo(v));
-    s.waypoints = points;
+    s.scenario.waypoints = points;
   }
   static std::string get(const SimOptions& s, const Option&) {  // [[x, y, z], ...]
     std::string text;
-    for (const Vec3& p : s.waypoints) text += (text.empty() ? "" : ", ") + vector_text<3>(p);
+    for (const Vec3& p : s.scenario.waypoints) text += (text.empty() ? "" : ", ") + vector_text<3>(p);
     return "[" + text + "]";
   }
 };
@@ -230,15 +239,15 @@ struct Waypoints {
 struct Seed {
   static constexpr ValueKind kind = ValueKind::integer;
   static void set(SimOptions& s, const std::string& v, const Option&) {
-    s.seed = checked_integer<std::uint64_t>(v, 0, ~std::uint64_t(0));
+    s.scenario.seed = checked_integer<std::uint64_t>(v, 0, ~std::uint64_t(0));
   }
-  static std::string get(const SimOptions& s, const Option&) { return std::to_string(s.seed); }
+  static std::string get(const SimOptions& s, const Option&) { return std::to_string(s.scenario.seed); }
 };
 struct Output {  // the CSV path; its default depends on the trajectory
   static constexpr ValueKind kind = ValueKind::text;
   static void set(SimOptions& s, const std::string& v, const Option&) {
     if (v.empty()) bad_value("expected a file path or -, got an empty string");
-    s.out = v;
+    s.run.out = v;
   }
   static std::string get(const SimOptions& s, const Option&) { return quoted(default_output_path(s)); }
 };
@@ -249,36 +258,36 @@ struct VehiclePreset {
   static constexpr ValueKind kind = ValueKind::text;
   static void set(SimOptions& s, const std::string& v, const Option&) {
     if (v == "paper") {
-      s.vehicle = presets::paper<double>();
+      s.scenario.vehicle = presets::paper<double>();
     } else if (v == "crazyflie") {
-      s.vehicle = presets::crazyflie<double>();
+      s.scenario.vehicle = presets::crazyflie<double>();
     } else if (v == "hummingbird") {
-      s.vehicle = presets::hummingbird<double>();
+      s.scenario.vehicle = presets::hummingbird<double>();
     } else {
       bad_value("expected one of paper, crazyflie, hummingbird, got " + echo(v));
     }
-    s.vehicle_preset = v;
+    s.scenario.vehicle_preset = v;
   }
-  static std::string get(const SimOptions& s, const Option&) { return quoted(s.vehicle_preset); }
+  static std::string get(const SimOptions& s, const Option&) { return quoted(s.scenario.vehicle_preset); }
 };
-template <class Base, bool SimOptions::*Set>
+template <class Base, bool Scenario::*Set>
 struct Remembered {  // a choice that records that it was made, else a default of another option's applies
   static constexpr ValueKind kind = Base::kind;
   static void set(SimOptions& s, const std::string& v, const Option& o) {
     Base::set(s, v, o);
-    s.*Set = true;
+    s.scenario.*Set = true;
   }
   static std::string get(const SimOptions& s, const Option& o) { return Base::get(s, o); }
 };
 
-// Codec::set_value where the codec has one (numbers and vectors), else nullptr.
+// Codec::set_value where the codec has one (a scenario's numbers and vectors), else nullptr.
 template <class Codec, class = void>
 struct ValueSetter {
-  static constexpr void (*set)(SimOptions&, int, double, const Option&) = nullptr;
+  static constexpr void (*set)(Scenario&, int, double, const Option&) = nullptr;
 };
 template <class Codec>
-struct ValueSetter<Codec, std::void_t<decltype(&Codec::set_value)>> {
-  static constexpr void (*set)(SimOptions&, int, double, const Option&) = &Codec::set_value;
+struct ValueSetter<Codec, std::enable_if_t<Codec::scenario_value>> {
+  static constexpr void (*set)(Scenario&, int, double, const Option&) = &Codec::set_value;
 };
 
 template <class Codec>
@@ -301,13 +310,19 @@ using Limits = SmcLimits<double>;
 using Vehicle = VehicleParams<double>;
 using Rotor = RotorParams<double>;
 template <auto... Path>
-using Gain = Field<&S::controller, &SmcConfig<double>::gains, Path...>;
+using ScenarioField = Field<&S::scenario, Path...>;
 template <auto... Path>
-using Limit = Field<&S::controller, &SmcConfig<double>::limits, Path...>;
+using BatchField = Field<&S::batch, Path...>;
 template <auto... Path>
-using VehicleField = Field<&S::vehicle, Path...>;
+using RunField = Field<&S::run, Path...>;
 template <auto... Path>
-using RotorField = Field<&S::vehicle, &Vehicle::rotor, Path...>;
+using Gain = ScenarioField<&Scenario::controller, &SmcConfig<double>::gains, Path...>;
+template <auto... Path>
+using Limit = ScenarioField<&Scenario::controller, &SmcConfig<double>::limits, Path...>;
+template <auto... Path>
+using VehicleField = ScenarioField<&Scenario::vehicle, Path...>;
+template <auto... Path>
+using RotorField = ScenarioField<&Scenario::vehicle, &Vehicle::rotor, Path...>;
 
 // Ranges of the simulator's own options (the vehicle's and controller's are the library's).
 constexpr Range kDuration{0, 1e6, true, false}, kDt{1e-9, 0.1, false, false}, kControlRate{0, 1e6, false, false};
@@ -328,82 +343,85 @@ constexpr const char* kChannels = "X,Y,Z,PSI,THETA,PHI";
 
 const Option kOptions[] = {
     // scenario
-    row<OneOf<Field<&S::trajectory>, kTrajectories>>(
+    row<OneOf<ScenarioField<&Scenario::trajectory>, kTrajectories>>(
         "traj", "scenario", "traj", "hover|step|circle|helix|figure8|waypoints", "", nullptr, "reference path"),
-    row<Number<Field<&S::duration>>>("duration", "scenario", "duration", "NUM", "s", &kDuration,
-                                     "flight time, a whole number of --dt steps"),
-    row<Number<Field<&S::dt>>>("dt", "scenario", "dt", "NUM", "s", &kDt, "physics step"),
-    row<OneOf<Field<&S::precision>, kPrecisions>>(
+    row<Number<ScenarioField<&Scenario::duration>>>("duration", "scenario", "duration", "NUM", "s", &kDuration,
+                                                    "flight time, a whole number of --dt steps"),
+    row<Number<ScenarioField<&Scenario::dt>>>("dt", "scenario", "dt", "NUM", "s", &kDt, "physics step"),
+    row<OneOf<ScenarioField<&Scenario::precision>, kPrecisions>>(
         "precision", "scenario", "precision", "double|float", "", nullptr,
         "the scalar of the plant, the controller and RK4: double, or float as in flight firmware (the figures are "
         "summed in double)"),
-    row<Number<Field<&S::control_rate>>>(
+    row<Number<ScenarioField<&Scenario::control_rate>>>(
         "control-rate", "scenario", "control_rate", "NUM", "Hz", &kControlRate,
         "controller rate, 0 for the physics rate 1/dt; 1/dt must be a whole multiple of it"),
-    row<Vector<Field<&S::path, &PathParams<double>::center>, 3>>(
+    row<Vector<ScenarioField<&Scenario::path, &PathParams<double>::center>, 3>>(
         "center", "scenario", "center", "X,Y,Z", "m", &kAnywhere,
         "centre of circle/helix/figure8, hover point, step start"),
-    row<Number<Field<&S::path, &PathParams<double>::radius>>>("radius", "scenario", "radius", "NUM", "m", &kRadius,
-                                                              "circle/helix radius, figure8 half-width"),
-    row<Number<Field<&S::path, &PathParams<double>::rate>>>("rate", "scenario", "rate", "NUM", "rad/s", &kPathRate,
-                                                            "angular rate along circle/helix/figure8"),
-    row<Number<Field<&S::path, &PathParams<double>::climb_rate>>>("climb-rate", "scenario", "climb_rate", "NUM", "m/s",
-                                                                  &kClimbRate, "helix vertical speed"),
-    row<Vector<Field<&S::path, &PathParams<double>::step_offset>, 3>>("step-offset", "scenario", "step_offset", "X,Y,Z",
-                                                                      "m", &kStepOffset, "size of the step"),
-    row<Number<Field<&S::path, &PathParams<double>::step_time>>>("step-time", "scenario", "step_time", "NUM", "s",
-                                                                 &kTime, "instant of the step"),
+    row<Number<ScenarioField<&Scenario::path, &PathParams<double>::radius>>>(
+        "radius", "scenario", "radius", "NUM", "m", &kRadius, "circle/helix radius, figure8 half-width"),
+    row<Number<ScenarioField<&Scenario::path, &PathParams<double>::rate>>>(
+        "rate", "scenario", "rate", "NUM", "rad/s", &kPathRate, "angular rate along circle/helix/figure8"),
+    row<Number<ScenarioField<&Scenario::path, &PathParams<double>::climb_rate>>>(
+        "climb-rate", "scenario", "climb_rate", "NUM", "m/s", &kClimbRate, "helix vertical speed"),
+    row<Vector<ScenarioField<&Scenario::path, &PathParams<double>::step_offset>, 3>>(
+        "step-offset", "scenario", "step_offset", "X,Y,Z", "m", &kStepOffset, "size of the step"),
+    row<Number<ScenarioField<&Scenario::path, &PathParams<double>::step_time>>>(
+        "step-time", "scenario", "step_time", "NUM", "s", &kTime, "instant of the step"),
     row<Waypoints>("waypoints", "scenario", "waypoints", "X,Y,Z;X,Y,Z;...", "m", &kWaypoint,
                    "points of the waypoints path (at least 2)"),
-    row<Number<Field<&S::segment_time>>>("segment-time", "scenario", "segment_time", "NUM", "s", &kSegmentTime,
-                                         "duration of each waypoint segment"),
-    row<OneOf<Field<&S::yaw, &YawParams<double>::kind>, kYaw>>("yaw", "scenario", "yaw", "constant|ramp|sinusoid", "",
-                                                               nullptr, "yaw reference"),
-    row<Number<Field<&S::yaw, &YawParams<double>::yaw0>>>("yaw0", "scenario", "yaw0", "NUM", "rad", &kYaw0,
-                                                          "initial yaw reference"),
-    row<Number<Field<&S::yaw, &YawParams<double>::rate>>>("yaw-rate", "scenario", "yaw_rate", "NUM", "rad/s", &kYawRate,
-                                                          "yaw ramp rate"),
-    row<Number<Field<&S::yaw, &YawParams<double>::amplitude>>>("yaw-amplitude", "scenario", "yaw_amplitude", "NUM",
-                                                               "rad", &kYawAmplitude, "yaw sinusoid amplitude"),
-    row<Number<Field<&S::yaw, &YawParams<double>::frequency>>>(
+    row<Number<ScenarioField<&Scenario::segment_time>>>("segment-time", "scenario", "segment_time", "NUM", "s",
+                                                        &kSegmentTime, "duration of each waypoint segment"),
+    row<OneOf<ScenarioField<&Scenario::yaw, &YawParams<double>::kind>, kYaw>>(
+        "yaw", "scenario", "yaw", "constant|ramp|sinusoid", "", nullptr, "yaw reference"),
+    row<Number<ScenarioField<&Scenario::yaw, &YawParams<double>::yaw0>>>("yaw0", "scenario", "yaw0", "NUM", "rad",
+                                                                         &kYaw0, "initial yaw reference"),
+    row<Number<ScenarioField<&Scenario::yaw, &YawParams<double>::rate>>>("yaw-rate", "scenario", "yaw_rate", "NUM",
+                                                                         "rad/s", &kYawRate, "yaw ramp rate"),
+    row<Number<ScenarioField<&Scenario::yaw, &YawParams<double>::amplitude>>>(
+        "yaw-amplitude", "scenario", "yaw_amplitude", "NUM", "rad", &kYawAmplitude, "yaw sinusoid amplitude"),
+    row<Number<ScenarioField<&Scenario::yaw, &YawParams<double>::frequency>>>(
         "yaw-frequency", "scenario", "yaw_frequency", "NUM", "rad/s", &kYawFrequency, "yaw sinusoid angular frequency"),
-    row<Vector<Field<&S::initial_position>, 3>>("initial-position", "scenario", "initial_position", "X,Y,Z", "m",
-                                                &kAnywhere, "start position"),
-    row<Vector<Field<&S::initial_velocity>, 3>>("initial-velocity", "scenario", "initial_velocity", "VX,VY,VZ", "m/s",
-                                                &kInitialVelocity, "start velocity"),
-    row<Vector<Field<&S::initial_attitude>, 3>>("initial-attitude", "scenario", "initial_attitude", "PSI,THETA,PHI",
-                                                "rad", &kInitialAttitude, "start yaw, pitch, roll"),
+    row<Vector<ScenarioField<&Scenario::initial_position>, 3>>("initial-position", "scenario", "initial_position",
+                                                               "X,Y,Z", "m", &kAnywhere, "start position"),
+    row<Vector<ScenarioField<&Scenario::initial_velocity>, 3>>("initial-velocity", "scenario", "initial_velocity",
+                                                               "VX,VY,VZ", "m/s", &kInitialVelocity, "start velocity"),
+    row<Vector<ScenarioField<&Scenario::initial_attitude>, 3>>("initial-attitude", "scenario", "initial_attitude",
+                                                               "PSI,THETA,PHI", "rad", &kInitialAttitude,
+                                                               "start yaw, pitch, roll"),
     // plant
-    row<Remembered<OneOf<Field<&S::plant>, kPlants>, &S::plant_set>>(
+    row<Remembered<OneOf<ScenarioField<&Scenario::plant>, kPlants>, &Scenario::plant_set>>(
         "plant", "plant", "model", "paper|rigid", "", nullptr,
         "paper: eq. (1) and Euler-Lagrange; rigid: u R e3 with yaw, Newton-Euler, drag (default: paper for the paper vehicle, else rigid)"),
-    row<Remembered<OneOf<Field<&S::rotors>, kRotors>, &S::rotors_set>>(
+    row<Remembered<OneOf<ScenarioField<&Scenario::rotors>, kRotors>, &Scenario::rotors_set>>(
         "rotors", "plant", "rotors", "ideal|dc|first-order", "", nullptr,
         "ideal: speeds follow the command; dc: eq. (14) driven by voltages; first-order: speed lag (default: the vehicle's)"),
-    row<Boolean<Field<&S::rotor_drag>>>("rotor-drag", "plant", "rotor_drag", "true|false", "", nullptr,
-                                        "rigid plant: the rotors' H-forces (vehicle rotor_drag_coeff)"),
-    row<Boolean<Field<&S::inflow>>>("inflow", "plant", "inflow", "true|false", "", nullptr,
-                                    "rigid plant: thrust lost in climb (vehicle inflow_coeff)"),
-    row<Vector<Field<&S::wind_velocity>, 3>>(
-        "wind-speed", "plant", "wind_velocity", "VX,VY,VZ", "m/s", &kWindSpeed,
-        "steady wind, inertial frame: drag acts on the air-relative velocity (rigid plant)"),
-    row<Boolean<Field<&S::rotor_feedback>>>("rotor-feedback", "plant", "rotor_feedback", "true|false", "", nullptr,
-                                            "close the rotor speed loop on measured speeds (dc rotors)"),
-    row<Boolean<Field<&S::aerodynamic_friction>>>("aero", "plant", "aerodynamic_friction", "true|false", "", nullptr,
-                                                  "rigid plant: friction Kfa and drag Kft"),
-    row<Boolean<Field<&S::gyroscopic>>>("gyro", "plant", "gyroscopic", "true|false", "", nullptr,
-                                        "rigid plant: rotor gyroscopic torque"),
-    row<Vector<Field<&S::wind_force>, 3>>("wind", "plant", "wind_force", "FX,FY,FZ", "N", &kWind,
-                                          "constant external force, inertial frame (rigid plant)"),
-    row<Vector<Field<&S::disturbance_torque>, 3>>("disturbance-torque", "plant", "disturbance_torque", "TX,TY,TZ",
-                                                  "N m", &kTorque,
-                                                  "constant external torque, body frame (rigid plant)"),
-    row<Number<Field<&S::mass_error>>>("mass-error", "plant", "mass_error", "NUM", "", &kMismatch,
-                                       "plant mass = vehicle mass x (1 + this)"),
-    row<Number<Field<&S::rotor_drag_error>>>("rotor-drag-error", "plant", "rotor_drag_error", "NUM", "", &kMismatch,
-                                             "plant rotor drag coefficient = vehicle's x (1 + this)"),
-    row<Number<Field<&S::inertia_error>>>("inertia-error", "plant", "inertia_error", "NUM", "", &kMismatch,
-                                          "plant inertia = vehicle inertia x (1 + this)"),
+    row<Boolean<ScenarioField<&Scenario::rotor_drag>>>("rotor-drag", "plant", "rotor_drag", "true|false", "", nullptr,
+                                                       "rigid plant: the rotors' H-forces (vehicle rotor_drag_coeff)"),
+    row<Boolean<ScenarioField<&Scenario::inflow>>>("inflow", "plant", "inflow", "true|false", "", nullptr,
+                                                   "rigid plant: thrust lost in climb (vehicle inflow_coeff)"),
+    row<Vector<ScenarioField<&Scenario::wind_velocity>, 3>>(
+        "wind-speed", "plant", "wind_velocity", "VX,VY,VZ",
+        "m/s", &kWindSpeed, "steady wind, inertial frame: drag acts on the air-relative velocity (rigid plant)"),
+    row<Boolean<ScenarioField<&Scenario::rotor_feedback>>>("rotor-feedback", "plant", "rotor_feedback", "true|false",
+                                                           "", nullptr,
+                                                           "close the rotor speed loop on measured speeds (dc rotors)"),
+    row<Boolean<ScenarioField<&Scenario::aerodynamic_friction>>>("aero", "plant", "aerodynamic_friction", "true|false",
+                                                                 "", nullptr, "rigid plant: friction Kfa and drag Kft"),
+    row<Boolean<ScenarioField<&Scenario::gyroscopic>>>("gyro", "plant", "gyroscopic", "true|false", "", nullptr,
+                                                       "rigid plant: rotor gyroscopic torque"),
+    row<Vector<ScenarioField<&Scenario::wind_force>, 3>>("wind", "plant", "wind_force", "FX,FY,FZ", "N", &kWind,
+                                                         "constant external force, inertial frame (rigid plant)"),
+    row<Vector<ScenarioField<&Scenario::disturbance_torque>, 3>>("disturbance-torque", "plant", "disturbance_torque",
+                                                                 "TX,TY,TZ", "N m", &kTorque,
+                                                                 "constant external torque, body frame (rigid plant)"),
+    row<Number<ScenarioField<&Scenario::mass_error>>>("mass-error", "plant", "mass_error", "NUM", "", &kMismatch,
+                                                      "plant mass = vehicle mass x (1 + this)"),
+    row<Number<ScenarioField<&Scenario::rotor_drag_error>>>("rotor-drag-error", "plant", "rotor_drag_error", "NUM", "",
+                                                            &kMismatch,
+                                                            "plant rotor drag coefficient = vehicle's x (1 + this)"),
+    row<Number<ScenarioField<&Scenario::inertia_error>>>("inertia-error", "plant", "inertia_error", "NUM", "",
+                                                         &kMismatch, "plant inertia = vehicle inertia x (1 + this)"),
     // vehicle (the controller's model; the plant's before mismatch)
     row<VehiclePreset>("vehicle", "vehicle", "preset", "paper|crazyflie|hummingbird", "", nullptr,
                        "vehicle preset (sources: docs/model.md, Parameters); the vehicle options below override it"),
@@ -460,25 +478,26 @@ const Option kOptions[] = {
     row<OneOf<Gain<&Gains::switching>, kSwitching>>("switching", "gains", "switching", "sign|sat|tanh", "", nullptr,
                                                     "sign(S), sat(S/Phi) or tanh(S/Phi)"),
     // controller choices, tuning and limits
-    row<Boolean<Field<&S::design_gains>>>("design-gains", "controller", "design_gains", "", "", nullptr,
-                                          "replace gains, filter and integrals by the ones designed from the vehicle, "
-                                          "--control-rate and the budget (docs/gain-design.md)",
-                                          true),
-    row<Number<Field<&S::budget, &UncertaintyBudget<double>::mass>>>(
+    row<Boolean<ScenarioField<&Scenario::design_gains>>>(
+        "design-gains", "controller", "design_gains", "", "", nullptr,
+        "replace gains, filter and integrals by the ones designed from the vehicle, "
+        "--control-rate and the budget (docs/gain-design.md)",
+        true),
+    row<Number<ScenarioField<&Scenario::budget, &UncertaintyBudget<double>::mass>>>(
         "budget-mass", "controller", "budget_mass", "NUM", "", &kBudget, "design budget: relative mass error"),
-    row<Number<Field<&S::budget, &UncertaintyBudget<double>::inertia>>>(
+    row<Number<ScenarioField<&Scenario::budget, &UncertaintyBudget<double>::inertia>>>(
         "budget-inertia", "controller", "budget_inertia", "NUM", "", &kBudget, "design budget: relative inertia error"),
-    row<Number<Field<&S::budget, &UncertaintyBudget<double>::wind_speed>>>(
+    row<Number<ScenarioField<&Scenario::budget, &UncertaintyBudget<double>::wind_speed>>>(
         "budget-wind", "controller", "budget_wind", "NUM", "m/s", &kBudgetWind, "design budget: steady wind"),
     row<Number<Limit<&Limits::max_tracking_error>>>("max-tracking-error", "controller", "max_tracking_error", "NUM",
                                                     "m", &ranges::max_tracking_error,
                                                     "tracking envelope: position error"),
     row<Number<Limit<&Limits::max_tracking_tilt>>>("max-tracking-tilt", "controller", "max_tracking_tilt", "NUM", "rad",
                                                    &ranges::max_tracking_tilt, "tracking envelope: tilt"),
-    row<Remembered<OneOf<Field<&S::controller, &SmcConfig<double>::extraction>, kExtraction>, &S::extraction_set>>(
-        "extraction", "controller", "extraction", "paper|rigid", "", nullptr,
-        "desired roll/pitch formula (default: the plant's)"),
-    row<OneOf<Field<&S::controller, &SmcConfig<double>::angle_derivatives>, kDerivatives>>(
+    row<Remembered<OneOf<ScenarioField<&Scenario::controller, &SmcConfig<double>::extraction>, kExtraction>,
+                   &Scenario::extraction_set>>("extraction", "controller", "extraction", "paper|rigid", "", nullptr,
+                                               "desired roll/pitch formula (default: the plant's)"),
+    row<OneOf<ScenarioField<&Scenario::controller, &SmcConfig<double>::angle_derivatives>, kDerivatives>>(
         "angle-derivatives", "controller", "angle_derivatives", "zero|filter", "", nullptr,
         "desired roll/pitch derivatives: zero or command filter"),
     row<Number<Gain<&Gains::command_filter_frequency>>>("filter-frequency", "controller", "filter_frequency", "NUM",
@@ -496,68 +515,75 @@ const Option kOptions[] = {
     row<Number<Limit<&Limits::max_integral_accel>>>("max-integral-accel", "controller", "max_integral_accel", "NUM",
                                                     "m/s^2 | rad/s^2", &ranges::max_integral_accel,
                                                     "anti-windup bound on lambda_I int(e)"),
-    row<Number<Field<&S::controller, &SmcConfig<double>::reference_model, &ReferenceModelParams<double>::bandwidth>>>(
+    row<Number<ScenarioField<&Scenario::controller, &SmcConfig<double>::reference_model,
+                             &ReferenceModelParams<double>::bandwidth>>>(
         "reference-bandwidth", "controller", "reference_bandwidth", "NUM", "rad/s", &ranges::reference_bandwidth,
         "position reference model: bandwidth w_r of its approach to the setpoint (0: off)"),
-    row<Number<Field<&S::controller, &SmcConfig<double>::reference_model, &ReferenceModelParams<double>::max_accel>>>(
+    row<Number<ScenarioField<&Scenario::controller, &SmcConfig<double>::reference_model,
+                             &ReferenceModelParams<double>::max_accel>>>(
         "reference-max-accel", "controller", "reference_max_accel", "NUM", "m/s^2", &ranges::reference_max_accel,
         "position reference model: bound on the acceleration it adds"),
-    row<Number<Field<&S::controller, &SmcConfig<double>::reference_model, &ReferenceModelParams<double>::max_speed>>>(
+    row<Number<ScenarioField<&Scenario::controller, &SmcConfig<double>::reference_model,
+                             &ReferenceModelParams<double>::max_speed>>>(
         "reference-max-speed", "controller", "reference_max_speed", "NUM", "m/s", &ranges::reference_max_speed,
         "position reference model: bound on the velocity it adds"),
-    row<Number<Field<&S::controller, &SmcConfig<double>::reference_model, &ReferenceModelParams<double>::lead_time>>>(
+    row<Number<ScenarioField<&Scenario::controller, &SmcConfig<double>::reference_model,
+                             &ReferenceModelParams<double>::lead_time>>>(
         "reference-lead", "controller", "reference_lead_time", "NUM", "s", &ranges::reference_lead_time,
         "position reference model: the setpoint's acceleration given this far ahead"),
-    row<Number<Field<&S::controller, &SmcConfig<double>::drag_adaptation_gain>>>(
+    row<Number<ScenarioField<&Scenario::controller, &SmcConfig<double>::drag_adaptation_gain>>>(
         "drag-adaptation-gain", "controller", "drag_adaptation_gain", "NUM", "1/m^2", &ranges::drag_adaptation_gain,
         "gamma of the horizontal drag adaptation (0: off)"),
-    row<Number<Field<&S::controller, &SmcConfig<double>::max_drag_adaptation>>>(
+    row<Number<ScenarioField<&Scenario::controller, &SmcConfig<double>::max_drag_adaptation>>>(
         "max-drag-adaptation", "controller", "max_drag_adaptation", "NUM", "1/s", &ranges::max_drag_adaptation,
         "bound on the learnt drag rate"),
     // measurement noise
-    row<Number<Field<&S::noise_attitude>>>("noise-attitude", "noise", "attitude", "NUM", "rad", &kNoiseAngle,
-                                           "std dev on measured psi, theta, phi (paper Fig. 7)"),
-    row<Number<Field<&S::noise_rates>>>("noise-rates", "noise", "rates", "NUM", "rad/s", &kNoise,
-                                        "std dev on measured Euler rates"),
-    row<Number<Field<&S::noise_position>>>("noise-position", "noise", "position", "NUM", "m", &kNoise,
-                                           "std dev on measured x, y, z"),
-    row<Number<Field<&S::noise_velocity>>>("noise-velocity", "noise", "velocity", "NUM", "m/s", &kNoise,
-                                           "std dev on measured velocities"),
+    row<Number<ScenarioField<&Scenario::noise_attitude>>>("noise-attitude", "noise", "attitude", "NUM", "rad",
+                                                          &kNoiseAngle,
+                                                          "std dev on measured psi, theta, phi (paper Fig. 7)"),
+    row<Number<ScenarioField<&Scenario::noise_rates>>>("noise-rates", "noise", "rates", "NUM", "rad/s", &kNoise,
+                                                       "std dev on measured Euler rates"),
+    row<Number<ScenarioField<&Scenario::noise_position>>>("noise-position", "noise", "position", "NUM", "m", &kNoise,
+                                                          "std dev on measured x, y, z"),
+    row<Number<ScenarioField<&Scenario::noise_velocity>>>("noise-velocity", "noise", "velocity", "NUM", "m/s", &kNoise,
+                                                          "std dev on measured velocities"),
     row<Seed>("seed", "noise", "seed", "N", "", nullptr, "seed of the noise generator, an integer in [0, 2^64)"),
     // output
     row<Output>("out", "output", "out", "PATH", "", nullptr,
                 "CSV file, - for standard output (default quad_sim_<traj>.csv)"),
-    row<Whole<Field<&S::log_every>>>("log-every", "output", "log_every", "N", "", &kLogEvery,
-                                     "write one row every N physics steps"),
-    row<Number<Field<&S::settle_time>>>("settle-time", "output", "settle_time", "NUM", "s", &kTime,
-                                        "error statistics start at this time"),
-    row<Text<Field<&S::plot_dir>>>("plot", "output", "plot", "DIR", "", nullptr,
-                                   "render the PNG figures of the run into DIR (gnuplot)"),
-    row<Boolean<Field<&S::no_output>>>("no-output", "output", "no_output", "", "", nullptr,
-                                       "run and print the summary only, write no CSV", true),
-    row<Whole<Field<&S::max_steps>>>("max-steps", "output", "max_steps", "N", "", &kMaxSteps,
-                                     "refuse a run of more physics steps (a batch: all flights)"),
-    row<Whole<Field<&S::max_output>>>("max-output", "output", "max_output", "BYTES", "", &kMaxOutput,
-                                      "refuse a run whose CSV could grow larger"),
+    row<Whole<RunField<&RunSettings::log_every>>>("log-every", "output", "log_every", "N", "", &kLogEvery,
+                                                  "write one row every N physics steps"),
+    row<Number<ScenarioField<&Scenario::settle_time>>>("settle-time", "output", "settle_time", "NUM", "s", &kTime,
+                                                       "error statistics start at this time"),
+    row<Text<RunField<&RunSettings::plot_dir>>>("plot", "output", "plot", "DIR", "", nullptr,
+                                                "render the PNG figures of the run into DIR (gnuplot)"),
+    row<Boolean<RunField<&RunSettings::no_output>>>("no-output", "output", "no_output", "", "", nullptr,
+                                                    "run and print the summary only, write no CSV", true),
+    row<Whole<RunField<&RunSettings::max_steps>>>("max-steps", "output", "max_steps", "N", "", &kMaxSteps,
+                                                  "refuse a run of more physics steps (a batch: all flights)"),
+    row<Whole<RunField<&RunSettings::max_output>>>("max-output", "output", "max_output", "BYTES", "", &kMaxOutput,
+                                                   "refuse a run whose CSV could grow larger"),
     // batch
-    row<Whole<Field<&S::batch_flights>>>(
+    row<Whole<BatchField<&BatchDraws::flights>>>(
         "batch", "batch", "flights", "N", "", &kFlights,
         "Monte-Carlo: fly N independent flights, write one summary row each (0: one flight)"),
-    how_to_run<Whole<Field<&S::threads>>>("threads", "batch", "threads", "N", &kThreads,
-                                          "batch worker threads, 0 for every core (the results do not depend on it)"),
-    row<Number<Field<&S::mc_mass_error>>>("mc-mass-error", "batch", "mass_error_sigma", "NUM", "", &kSigma,
-                                          "std dev of each flight's relative mass error"),
-    row<Number<Field<&S::mc_inertia_error>>>("mc-inertia-error", "batch", "inertia_error_sigma", "NUM", "", &kSigma,
-                                             "std dev of each flight's relative inertia error"),
-    row<Number<Field<&S::mc_wind>>>("mc-wind", "batch", "wind_sigma", "NUM", "N", &kWindSigma,
-                                    "std dev of each flight's horizontal wind force components"),
-    how_to_run<OneOf<Field<&S::engine>, kEngines>>(
+    how_to_run<Whole<RunField<&RunSettings::threads>>>(
+        "threads", "batch", "threads", "N", &kThreads,
+        "batch worker threads, 0 for every core (the results do not depend on it)"),
+    row<Number<BatchField<&BatchDraws::mass_error_sigma>>>("mc-mass-error", "batch", "mass_error_sigma", "NUM", "",
+                                                           &kSigma, "std dev of each flight's relative mass error"),
+    row<Number<BatchField<&BatchDraws::inertia_error_sigma>>>("mc-inertia-error", "batch", "inertia_error_sigma", "NUM",
+                                                              "", &kSigma,
+                                                              "std dev of each flight's relative inertia error"),
+    row<Number<BatchField<&BatchDraws::wind_sigma>>>("mc-wind", "batch", "wind_sigma", "NUM", "N", &kWindSigma,
+                                                     "std dev of each flight's horizontal wind force components"),
+    how_to_run<OneOf<RunField<&RunSettings::engine>, kEngines>>(
         "engine", "batch", "engine", "auto|scalar|sse2|avx2", nullptr,
         "how the flights' plants are integrated: in SIMD lanes, several flights at once (auto: the widest the "
         "processor has), or one by one (scalar); the results do not depend on it"),
-    how_to_run<Boolean<Field<&S::progress>>>("progress", "batch", "progress", "", nullptr,
-                                             "show batch progress on standard error", true),
-    how_to_run<Boolean<Field<&S::resume>>>(
+    how_to_run<Boolean<RunField<&RunSettings::progress>>>("progress", "batch", "progress", "", nullptr,
+                                                          "show batch progress on standard error", true),
+    how_to_run<Boolean<RunField<&RunSettings::resume>>>(
         "resume", "batch", "resume", "", nullptr,
         "complete the batch a killed run left in OUT.partial, without flying its finished flights again", true),
 };

@@ -25,10 +25,11 @@ struct Option {
   void (*set)(SimOptions& options, const std::string& text, const Option& self);
   /// The current value in TOML syntax; empty for an unset value.
   std::string (*get)(const SimOptions& options, const Option& self);
-  /// Numbers and vectors: sets the number (`index` -1) or the vector's component `index` to
-  /// `value`, within the row's range; throws std::invalid_argument naming the range. nullptr for
-  /// the other kinds. What a campaign draws and sweeps goes through it.
-  void (*set_value)(SimOptions& options, int index, double value, const Option& self);
+  /// A scenario's numbers and vectors: sets the number (`index` -1) or the vector's component
+  /// `index` to `value`, within the row's range; throws std::invalid_argument naming the range.
+  /// nullptr for the other kinds and for how-to-run options. What a campaign draws and sweeps
+  /// goes through it.
+  void (*set_value)(Scenario& scenario, int index, double value, const Option& self);
   bool flag;       ///< takes no value on the command line
   bool recorded;   ///< in the provenance's parameters (false: how to run, not what to fly)
   ValueKind kind;  ///< the TOML type the parameter file must give

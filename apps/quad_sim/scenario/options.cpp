@@ -200,8 +200,8 @@ void apply_config_text(SimOptions& s, const std::string& text, const std::string
 }
 
 std::string default_output_path(const SimOptions& o) {
-  if (!o.out.empty()) return o.out;
-  return "quad_sim_" + trajectory_name(o.trajectory) + (o.batch_flights > 0 ? "_batch.csv" : ".csv");
+  if (!o.run.out.empty()) return o.run.out;
+  return "quad_sim_" + trajectory_name(o.scenario.trajectory) + (o.batch.flights > 0 ? "_batch.csv" : ".csv");
 }
 
 SimOptions parse_options(const std::vector<std::string>& args) {
@@ -211,29 +211,29 @@ SimOptions parse_options(const std::vector<std::string>& args) {
                      " (options start with --; see quad_sim --help)");
   }
   SimOptions s;
-  s.help = line.help;
+  s.run.help = line.help;
   // the parameter file first, then the vehicle preset, so that the vehicle's fields and every
   // other option override them wherever they stand
   if (const Argument* config = line.find("config")) {
     if (config->value.empty()) throw UsageError("--config: expected a file path, got an empty string");
-    s.config_file = config->value;
-    read_config_file(s, s.config_file);
+    s.run.config_file = config->value;
+    read_config_file(s, s.run.config_file);
   }
   if (const Argument* vehicle = line.find("vehicle")) apply(s, *find_option("vehicle"), vehicle->value, "--vehicle: ");
   for (const Argument& a : line.options) {
     if (a.name == "config" || a.name == "vehicle") continue;  // applied above
     if (a.name == "version") {
-      s.version = true;
+      s.run.version = true;
       continue;
     }
     const Option& o = *find_option(a.name);
     apply(s, o, o.flag && !a.has_value ? "true" : a.value, "--" + a.name + ": ");
   }
-  finish_options(s);
+  finish_scenario(s.scenario);
   return s;
 }
 
-void finish_options(SimOptions& s) {
+void finish_scenario(Scenario& s) {
   if (!(s.control_rate > 0)) s.control_rate = 1.0 / s.dt;
   const bool paper_vehicle = s.vehicle_preset == "paper";
   if (!s.plant_set) s.plant = paper_vehicle ? PlantModel::paper : PlantModel::rigid_body;

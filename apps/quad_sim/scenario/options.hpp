@@ -32,8 +32,11 @@ enum class Engine : std::uint8_t {
   avx2,       // packets of 4 flights
 };
 
-struct SimOptions {
-  // scenario
+/// What flies: one flight's path, plant, vehicle and controller, initial state, measurement
+/// noise, disturbances, and the time its error statistics start. All of it is recorded in the
+/// CSV's provenance; a campaign draws and sweeps these fields (set_scenario_value).
+struct Scenario {
+  // path and timing
   TrajectoryKind trajectory = TrajectoryKind::circle;
   PathParams<double> path;  // sizes and periods of the analytic paths
   std::vector<Vec3> waypoints = {Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(1, 1, 1.5), Vec3(0, 1, 1), Vec3(0, 0, 1)};
@@ -43,6 +46,7 @@ struct SimOptions {
   double dt = 0.001;       // physics step (s)
   Precision precision = Precision::double_precision;
   double control_rate = 0.0;  // Hz; 0: the physics rate 1/dt
+  // plant
   PlantModel plant = PlantModel::paper;
   RotorModel rotors = RotorModel::dc_motor;
   bool rotor_feedback = true;
@@ -70,25 +74,39 @@ struct SimOptions {
   Vec3 disturbance_torque = Vec3::Zero();
   double mass_error = 0, inertia_error = 0;
   double rotor_drag_error = 0;  // plant rotor_drag_coeff = vehicle's x (1 + this)
-  // output
+  double settle_time = 5.0;     // s, start of the error statistics
+};
+
+/// A batch's Monte-Carlo draws around its scenario (recorded): flights > 0 flies a batch.
+struct BatchDraws {
+  std::int64_t flights = 0;
+  double mass_error_sigma = 0, inertia_error_sigma = 0;  // relative
+  double wind_sigma = 0;                                 // N, each horizontal wind force component
+};
+
+/// How to run and where to write: nothing here changes a flight's numbers.
+struct RunSettings {
   std::string out;  // empty: quad_sim_<traj>.csv
   std::int64_t log_every = 1;
   std::string plot_dir;
   bool no_output = false;
-  double settle_time = 5.0;  // s, start of the error statistics
   std::string config_file;
   // resource budgets: a run beyond them is refused unless they are raised
   std::int64_t max_steps = 1000000000;   // physics steps of the run (all flights of a batch)
   std::int64_t max_output = 2000000000;  // bytes of CSV, predicted from the rows and their widest form
-  // batch (Monte-Carlo) mode: batch_flights > 0
-  std::int64_t batch_flights = 0;
-  std::int64_t threads = 0;                                     // 0: every core
-  double mc_mass_error = 0, mc_inertia_error = 0, mc_wind = 0;  // standard deviations
+  std::int64_t threads = 0;              // batch worker threads; 0: every core
   bool progress = false;
   bool resume = false;                // complete a killed batch from its temporary
   Engine engine = Engine::automatic;  // how a batch's flights are integrated (the results do not depend on it)
   // actions
   bool help = false, version = false;
+};
+
+/// Everything quad_sim reads from its command line and parameter file.
+struct SimOptions {
+  Scenario scenario;
+  BatchDraws batch;
+  RunSettings run;
 };
 
 /// Reads the TOML file named by --config (if any), then the command line over it.
@@ -102,9 +120,9 @@ void apply_config_text(SimOptions& s, const std::string& text, const std::string
 void apply_config_text(SimOptions& s, const std::string& text, const std::string& path,
                        const std::string& skip_section);
 
-/// What parse_options does after reading every option: the defaults that depend on others
-/// (control rate, the preset's plant and rotors, designed gains, the desired-tilt formula).
-void finish_options(SimOptions& s);
+/// What parse_options does after reading every option: the scenario's defaults that depend on
+/// others (control rate, the preset's plant and rotors, designed gains, the desired-tilt formula).
+void finish_scenario(Scenario& s);
 
 /// Every option and its current value as "key = value" lines (TOML syntax).
 std::vector<std::string> describe_options(const SimOptions& o);
