@@ -37,6 +37,16 @@ Matrix3<double> model_md_coriolis(double theta, double phi, const Vector3<double
   return c;
 }
 
+// The paper's vehicle on DC rotors in the given model.
+template <class Scalar>
+PlantConfig<Scalar> paper_plant_on_dc_rotors(PlantModel model) {
+  PlantConfig<Scalar> c;
+  c.vehicle = presets::paper<Scalar>();
+  c.model = model;
+  c.rotors = RotorModel::dc_motor;
+  return c;
+}
+
 }  // namespace
 
 TEMPLATE_TEST_CASE("Euler-Lagrange rotation equals Newton-Euler at random states", "[model]", float, double) {
@@ -107,10 +117,7 @@ TEMPLATE_TEST_CASE("Hover with the DC rotors at the hover voltage is a fixed poi
                    double) {
   using Scalar = TestType;
   for (const PlantModel model : {PlantModel::paper, PlantModel::rigid_body}) {
-    PlantConfig<Scalar> c;
-    c.vehicle = presets::paper<Scalar>();
-    c.model = model;
-    c.rotors = RotorModel::dc_motor;
+    PlantConfig<Scalar> c = paper_plant_on_dc_rotors<Scalar>(model);
     const PlantState<Scalar> x = hover_state(c.vehicle, Vector3<Scalar>(Scalar(1), Scalar(-2), Scalar(3)), Scalar(0.7));
     ActuatorCommand<Scalar> cmd;
     const Scalar speed = x[StateIndex::rotor_speed_0];
@@ -131,10 +138,7 @@ TEMPLATE_TEST_CASE("Hover with the DC rotors at the hover voltage is a fixed poi
 TEMPLATE_TEST_CASE("Free fall with the rotors off matches the analytic parabola", "[model]", float, double) {
   using Scalar = TestType;
   for (const PlantModel model : {PlantModel::paper, PlantModel::rigid_body}) {
-    PlantConfig<Scalar> c;
-    c.vehicle = presets::paper<Scalar>();
-    c.model = model;
-    c.rotors = RotorModel::dc_motor;
+    PlantConfig<Scalar> c = paper_plant_on_dc_rotors<Scalar>(model);
     c.aerodynamic_friction = false;
     PlantState<Scalar> x0 = PlantState<Scalar>::Zero();
     x0[StateIndex::x] = Scalar(1);

@@ -7,7 +7,7 @@ set -u
 exe=$1 work=$2 case=$3 sanitized=${4:-OFF}
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-fail() { echo "FAILED: $*"; exit 1; }
+. "$here/script_helpers.sh"
 
 cp "$here/small_campaign.toml" small.toml  # 30 flights of 1 s
 
@@ -157,16 +157,7 @@ bad_resume_rows)
   "$exe" campaign small.toml --out whole.csv 2>err.txt || fail "single run: $(cat err.txt)"
   head -n -1 whole.csv >good.partial
   first=$(grep -n '^0,' good.partial | cut -d: -f1)
-  refused_resume() {  # refused_resume MESSAGE AWK_PROGRAM
-    awk -F, -v OFS=, -v first="$first" "$2" good.partial >r.csv.partial
-    cp r.csv.partial before.partial
-    "$exe" campaign small.toml --out r.csv --resume >out.txt 2>err.txt
-    local rc=$?
-    [ $rc = 2 ] || fail "exit $rc for '$2', expected 2: $(cat err.txt)"
-    grep -qF -- "$1" err.txt || fail "message for '$2': $(cat err.txt), expected '$1'"
-    cmp r.csv.partial before.partial || fail "a refused resume changed the temporary"
-    [ ! -e r.csv ] || fail "a refused resume wrote r.csv"
-  }
+  refused_resume() { expect_refused_resume "$1" "$2" good.partial r.csv -- campaign small.toml --out r.csv --resume; }
   refused_resume "r.csv.partial:$((first + 2)): field plant.mass_error" 'NR == first + 2 { $5 = "0.1" } { print }'
   refused_resume "r.csv.partial:$((first + 4)): field rms_position" 'NR == first + 4 { $7 = "x" } { print }'
   refused_resume "field point" 'NR == first + 1 { $2 = "-3" } { print }'

@@ -6,9 +6,9 @@
 # SANITIZED=ON (an ASan build flies about 40 times slower) makes the killed batches smaller.
 set -u
 exe=$1 work=$2 case=$3 sanitized=${4:-OFF}
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-fail() { echo "FAILED: $*"; exit 1; }
-skip() { echo "SKIPPED: $*"; exit 77; }
+. "$here/script_helpers.sh"
 short=(--duration 1)
 long=(--traj circle --duration 600 --log-every 1)   # about 20 s of flying: long enough to be killed
 
@@ -199,16 +199,7 @@ bad_resume_rows)
   mkdir whole && (cd whole && "$exe" "${batch[@]}" 2>err.txt) || fail "the batch failed"
   head -n -1 whole/b.csv >good.partial   # all its rows, no complete line: what a kill at the end leaves
   first=$(grep -n '^0,' good.partial | cut -d: -f1)
-  refused_resume() {  # refused_resume MESSAGE AWK_PROGRAM: the good temporary edited by the program
-    awk -F, -v OFS=, -v first="$first" "$2" good.partial >b.csv.partial
-    cp b.csv.partial before.partial
-    "$exe" "${batch[@]}" --resume 2>err.txt
-    local rc=$?
-    [ $rc = 2 ] || fail "exit $rc for '$2', expected 2: $(cat err.txt)"
-    grep -qF -- "$1" err.txt || fail "message for '$2': $(cat err.txt), expected '$1'"
-    cmp b.csv.partial before.partial || fail "a refused resume changed the temporary"
-    [ ! -e b.csv ] || fail "a refused resume wrote b.csv"
-  }
+  refused_resume() { expect_refused_resume "$1" "$2" good.partial b.csv -- "${batch[@]}" --resume; }
   refused_resume "b.csv.partial:$((first + 3)): field rms_position" 'NR == first + 3 { $7 = "abc" } { print }'
   refused_resume "b.csv.partial:$((first + 1)): field mass_error" 'NR == first + 1 { $3 = "0.5" } { print }'
   refused_resume "field steps" 'NR == first + 2 { $12 = "-4" } { print }'
