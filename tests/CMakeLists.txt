@@ -247,8 +247,8 @@ if(TARGET quad_sim)
 
   # Output files, signals and resumed batches (bash: signals, FIFOs, device nodes).
   foreach(case device_node dev_full_stdout dev_stdout fifo symlink readonly umask signal_INT signal_TERM signal_HUP sigpipe
-               orphan batch_resume batch_signal failed_readonly two_writers full_disk fifo_no_reader plot_child bad_resume_rows
-               flight_two_writers)
+               orphan batch_resume batch_signal failed_readonly two_writers full_disk full_tmpfs fifo_no_reader plot_child
+               bad_resume_rows flight_two_writers)
     add_test(NAME quad_sim_output_${case}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/output_safety.sh $<TARGET_FILE:quad_sim> ${cli_work}/output_${case} ${case}
             $<OR:$<BOOL:${QUADSMC_SANITIZE}>,$<BOOL:${QUADSMC_TSAN}>>)
@@ -261,8 +261,8 @@ if(TARGET quad_sim)
 
   # Campaigns: shards and threads give the single run's bytes; resume after SIGKILL; report;
   # bad files and merges refused.
-  foreach(case shards_identical report resume bad_files bad_merges full_disk bad_resume_rows two_writers grammar
-               flight_diverges degenerate_uncertain short_flights)
+  foreach(case shards_identical report resume bad_files bad_merges full_disk full_tmpfs bad_resume_rows two_writers
+               grammar flight_diverges degenerate_uncertain short_flights)
     add_test(NAME quad_sim_campaign_${case}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/campaign_test.sh $<TARGET_FILE:quad_sim> ${cli_work}/campaign_${case} ${case}
               $<OR:$<BOOL:${QUADSMC_SANITIZE}>,$<BOOL:${QUADSMC_TSAN}>>)

@@ -184,6 +184,25 @@ full_disk)
   [ "$(grep -vc '^#' whole.csv.partial)" -gt 3 ] || fail "the finished flights are gone"
   "$exe" campaign small.toml --out whole.csv --resume 2>err.txt || fail "resume once there is room: $(cat err.txt)"
   cmp whole.csv ../whole.csv || fail "the resumed shard differs from a single run" ;;
+full_tmpfs)
+  # a real full disk (a tmpfs of the test's own), filled at several points of the shard: in its
+  # header, after some rows; once there is room --resume completes it to a single run's bytes
+  tmpfs_available || skip "this machine lets no test mount a tmpfs (neither root nor user namespaces)"
+  sed "s/flights = 5/flights = 40/" small.toml >long.toml && rm small.toml
+  "$exe" campaign long.toml --out whole.csv 2>err.txt || fail "single run: $(cat err.txt)"
+  mkdir single && mv whole.csv single/
+  kept_some=0
+  for free in 0 4 8 16; do
+    run_on_full_tmpfs $free whole.csv campaign long.toml --out whole.csv
+    [ "$(cat full_rc.txt)" = 1 ] || fail "$free KiB free: exit $(cat full_rc.txt), expected 1: $(cat full_err.txt)"
+    grep -q "whole.csv.partial failed: No space left on device; the finished flights are kept in whole.csv.partial" \
+      full_err.txt || fail "$free KiB free: message: $(cat full_err.txt)"
+    [ -e kept/whole.csv.partial ] || fail "$free KiB free: the temporary is gone"
+    [ "$(cat resume_rc.txt)" = 0 ] || fail "$free KiB free: resume exit $(cat resume_rc.txt): $(cat resume_err.txt)"
+    cmp resumed/whole.csv single/whole.csv || fail "$free KiB free: the resumed shard differs from a single run"
+    [ "$(grep -c '^[0-9]' kept/whole.csv.partial)" -gt 0 ] && kept_some=1
+  done
+  [ $kept_some = 1 ] || fail "no size left the disk full after some finished flights" ;;
 two_writers)
   # one writer at a time on a shard: a --resume beside the running shard is refused naming the
   # process and host, and the shard is the bytes of a single run

@@ -249,6 +249,30 @@ full_disk)
   [ "$(grep -c '^[0-9]' b.csv.partial)" -gt 10 ] || fail "the finished flights are gone"
   "$exe" "${batch[@]}" --resume 2>err.txt || fail "resume once there is room: $(cat err.txt)"
   cmp b.csv whole/b.csv || fail "the resumed batch differs from a single run" ;;
+full_tmpfs)
+  # a real full disk (a tmpfs of the test's own), filled at several points of the batch: in its
+  # header, after some rows. No finished flight is lost: the temporary is kept, and once there is
+  # room --resume flies only the rest, to a single run's bytes
+  tmpfs_available || skip "this machine lets no test mount a tmpfs (neither root nor user namespaces)"
+  batch=(--batch 400 --duration 1 --mc-mass-error 0.1 --seed 9 --out b.csv)
+  mkdir whole && (cd whole && "$exe" "${batch[@]}" 2>err.txt) || fail "uninterrupted batch failed"
+  kept_some=0
+  for free in 0 4 8 16 24; do
+    run_on_full_tmpfs $free b.csv "${batch[@]}"
+    [ "$(cat full_rc.txt)" = 1 ] || fail "$free KiB free: exit $(cat full_rc.txt), expected 1: $(cat full_err.txt)"
+    grep -q "writing b.csv.partial failed: No space left on device; the finished flights are kept in b.csv.partial" \
+      full_err.txt || fail "$free KiB free: message: $(cat full_err.txt)"
+    [ -e kept/b.csv.partial ] || fail "$free KiB free: the temporary is gone"
+    [ "$(cat resume_rc.txt)" = 0 ] || fail "$free KiB free: resume exit $(cat resume_rc.txt): $(cat resume_err.txt)"
+    cmp resumed/b.csv whole/b.csv || fail "$free KiB free: the resumed batch differs from a single run"
+    rows=$(grep -c '^[0-9]' kept/b.csv.partial)  # finished flights: a last row without its newline is not one
+    [ "$rows" -gt 0 ] && [ -n "$(tail -c 1 kept/b.csv.partial)" ] && rows=$((rows - 1))
+    if [ "$rows" -gt 0 ]; then
+      kept_some=1
+      grep -q "resumed: $rows flights were kept" resume_err.txt || fail "$free KiB free: $rows rows kept: $(cat resume_err.txt)"
+    fi
+  done
+  [ $kept_some = 1 ] || fail "no size left the disk full after some finished flights" ;;
 *) fail "unknown case $case" ;;
 esac
 echo "passed: $case"

@@ -18,3 +18,34 @@ expect_refused_resume() {
   cmp "$out.partial" before.partial || fail "a refused resume changed the temporary"
   [ ! -e "$out" ] || fail "a refused resume wrote $out"
 }
+
+# Whether this machine lets the test mount a tmpfs of its own (root, or user namespaces).
+tmpfs_available() { unshare -rm sh -c 'd=$(mktemp -d) && mount -t tmpfs -o size=64k tmpfs "$d"' 2>/dev/null; }
+
+# run_on_full_tmpfs FREE_KIB OUT ARGS...: a real full disk. In a mount namespace of its own, a
+# 1 MiB tmpfs at ./disk is filled but FREE_KIB; there `quad_sim ARGS` runs (its exit status in
+# full_rc.txt, stderr in full_err.txt, what it left of OUT.partial in kept/), then the filler is
+# removed and `quad_sim ARGS --resume` runs (resume_rc.txt, resume_err.txt, OUT in resumed/).
+# The *.toml files of this folder are copied in first.
+run_on_full_tmpfs() {
+  local free=$1 out=$2
+  shift 2
+  rm -rf disk kept resumed && mkdir disk kept resumed
+  unshare -rm bash -s "$exe" "$free" "$out" "$PWD" "$@" <<'INNER'
+exe=$1 free=$2 out=$3 dir=$4
+shift 4
+mount -t tmpfs -o size=1m tmpfs "$dir/disk" && cd "$dir/disk" || exit 90
+for f in "$dir"/*.toml; do [ -e "$f" ] && cp "$f" .; done
+avail=$(df -k --output=avail . | tail -n 1)
+head -c $(( (avail - free) * 1024 )) /dev/zero >filler 2>/dev/null
+"$exe" "$@" 2>"$dir/full_err.txt"
+echo $? >"$dir/full_rc.txt"
+[ -e "$out.partial" ] && cp "$out.partial" "$dir/kept/"
+rm filler
+"$exe" "$@" --resume 2>"$dir/resume_err.txt"
+echo $? >"$dir/resume_rc.txt"
+[ -e "$out" ] && cp "$out" "$dir/resumed/"
+exit 0
+INNER
+  [ $? = 0 ] || fail "could not mount the tmpfs"
+}

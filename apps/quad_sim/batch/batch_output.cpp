@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <sstream>
 
+#include "io/output_file.hpp"
 #include "scenario/option_table.hpp"
 
 namespace quadsmc::sim {
@@ -114,6 +115,10 @@ ResumedBatch resume_batch(std::FILE* file, const std::string& path, const std::v
   char buffer[65536];
   for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, file)) > 0;) content.append(buffer, n);
   if (std::ferror(file)) throw UsageError("--resume: cannot read " + path);
+  std::string whole_header;
+  for (const std::string& line : header) whole_header += line + "\n";
+  ResumedBatch resumed;
+  if (rewrite_cut_header(file, path, content, whole_header + batch_columns(), "# command: ")) return resumed;
   // the parameters must be this command's (the command line may differ: --threads, --resume)
   std::string parameters;
   bool inside = false;
@@ -133,7 +138,6 @@ ResumedBatch resume_batch(std::FILE* file, const std::string& path, const std::v
   const std::string expected = content.substr(0, columns + 1 + std::string(batch_columns()).size());
   // every row kept must be one this batch could have written: the file is untrusted input
   const std::int64_t flights = spec.draws.flights;
-  ResumedBatch resumed;
   std::size_t at = expected.size(), kept = at;
   std::int64_t line = std::count(content.begin(), content.begin() + std::ptrdiff_t(at), '\n') + 1;
   for (std::size_t end; (end = content.find('\n', at)) != std::string::npos; at = end + 1, ++line) {

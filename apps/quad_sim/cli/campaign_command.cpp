@@ -173,6 +173,7 @@ std::int64_t resume_shard(std::FILE* f, const std::string& path, const std::stri
                           std::int64_t begin, std::int64_t end_flight) {
   std::rewind(f);
   const std::string content = read_all(f);
+  if (rewrite_cut_header(f, path, content, expected_header, "# file: ")) return begin;
   // the "# file:" line's path may differ (a relative path from elsewhere): everything before it
   // is compared, and the line must be one
   const std::size_t file_line = expected_header.find("\n# file: ");

@@ -223,7 +223,7 @@ void OutputFile::open(const std::string& path, const std::string& option, bool r
                      " was killed; remove it (a killed --batch or campaign shard continues with --resume)");
   }
   if (fd < 0 && resume && errno == ENOENT) {
-    throw UsageError("--resume: no " + shown(written_) + " to resume (the batch is complete, or never started)");
+    throw UsageError("--resume: no " + shown(written_) + " to resume (the run is complete, or never started)");
   }
   if (fd < 0) throw UsageError(option + ": cannot write " + shown(path) + ": " + reason());
   if (!lock_for_writing(fd)) {  // held until the file is renamed and closed (commit) or the run ends
@@ -307,6 +307,17 @@ void OutputFile::commit(const std::string& final_path) {
   const int closed = std::fclose(file_);
   file_ = nullptr;
   if (closed != 0) throw OutputError(option_ + ": writing " + final_path + " failed: " + reason());
+}
+
+bool rewrite_cut_header(std::FILE* file, const std::string& path, const std::string& content,
+                        const std::string& header, const std::string& free_prefix) {
+  if (!is_cut_header(content, header, free_prefix)) return false;
+  std::rewind(file);
+  if (std::fflush(file) != 0 || ::ftruncate(::fileno(file), 0) != 0 ||
+      std::fwrite(header.data(), 1, header.size(), file) != header.size() || std::fflush(file) != 0) {
+    throw UsageError("--resume: cannot write the header of " + path + " again: " + std::strerror(errno));
+  }
+  return true;
 }
 
 }  // namespace quadsmc::sim

@@ -48,6 +48,30 @@ std::vector<std::string> split_fields(const std::string& row) {
   }
 }
 
+namespace {
+bool starts_with(const std::string& text, const std::string& start) { return text.compare(0, start.size(), start) == 0; }
+}  // namespace
+
+bool is_cut_header(const std::string& content, const std::string& header, const std::string& free_prefix) {
+  std::size_t at = 0, header_at = 0;
+  while (at < content.size()) {
+    if (header_at >= header.size()) return false;  // more lines than the header has
+    const std::size_t header_end = header.find('\n', header_at);
+    if (header_end == std::string::npos) return false;  // not a header of whole lines
+    const std::string expected = header.substr(header_at, header_end - header_at);
+    const bool free = !free_prefix.empty() && starts_with(expected, free_prefix);
+    const std::size_t end = content.find('\n', at);
+    const std::string line = content.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    if (end == std::string::npos) {  // the unfinished last line
+      return free ? starts_with(line, free_prefix) || starts_with(free_prefix, line) : starts_with(expected, line);
+    }
+    if (free ? !starts_with(line, free_prefix) : line != expected) return false;
+    at = end + 1;
+    header_at = header_end + 1;
+  }
+  return header_at < header.size();  // whole lines of it, but not all of them
+}
+
 std::string echo(const std::string& text) {
   if (text.size() <= 80) return "'" + text + "'";
   return "'" + text.substr(0, 72) + "...' (" + std::to_string(text.size()) + " characters)";

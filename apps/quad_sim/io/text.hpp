@@ -18,6 +18,12 @@ bool written_number(const std::string& text, double low, double high, double& va
 bool written_whole(const std::string& text, std::int64_t low, std::int64_t high, std::int64_t& value);
 /// The comma-separated fields of a CSV row quad_sim wrote.
 std::vector<std::string> split_fields(const std::string& row);
+/// Whether `content` is the start of `header` (whole lines, each ending in '\n') that a failed
+/// write cut short, such as a full disk while the header was written: every complete line is
+/// header's, but for the one starting with `free_prefix`, which may differ (a resume given from
+/// another command line or path), and an unfinished last line is the start of header's. Such a
+/// file holds no row: a resume writes the header afresh. Empty content is such a start.
+bool is_cut_header(const std::string& content, const std::string& header, const std::string& free_prefix);
 /// A value as messages quote it: 'text', cut to about 80 characters.
 std::string echo(const std::string& text);
 
