@@ -309,8 +309,8 @@ void OutputFile::commit(const std::string& final_path) {
   if (closed != 0) throw OutputError(option_ + ": writing " + final_path + " failed: " + reason());
 }
 
-bool rewrite_cut_header(std::FILE* file, const std::string& path, const std::string& content,
-                        const std::string& header, const std::string& free_prefix) {
+bool rewrite_cut_header(std::FILE* file, const std::string& path, const std::string& content, const std::string& header,
+                        const std::string& free_prefix) {
   if (!is_cut_header(content, header, free_prefix)) return false;
   std::rewind(file);
   if (std::fflush(file) != 0 || ::ftruncate(::fileno(file), 0) != 0 ||

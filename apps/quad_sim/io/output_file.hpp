@@ -27,8 +27,8 @@ std::string partial_path(const std::string& path);
 /// (a full disk while the header was written: no row finished; is_cut_header in io/text.hpp,
 /// `free_prefix` its line that may differ), empties the file and writes `header` afresh.
 /// Returns whether it did. Throws UsageError naming --resume and `path` when it cannot.
-bool rewrite_cut_header(std::FILE* file, const std::string& path, const std::string& content,
-                        const std::string& header, const std::string& free_prefix);
+bool rewrite_cut_header(std::FILE* file, const std::string& path, const std::string& content, const std::string& header,
+                        const std::string& free_prefix);
 
 class OutputFile {
  public:

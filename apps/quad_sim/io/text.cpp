@@ -49,7 +49,9 @@ std::vector<std::string> split_fields(const std::string& row) {
 }
 
 namespace {
-bool starts_with(const std::string& text, const std::string& start) { return text.compare(0, start.size(), start) == 0; }
+bool starts_with(const std::string& text, const std::string& start) {
+  return text.compare(0, start.size(), start) == 0;
+}
 }  // namespace
 
 bool is_cut_header(const std::string& content, const std::string& header, const std::string& free_prefix) {
