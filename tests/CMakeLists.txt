@@ -35,6 +35,16 @@ set_source_files_properties(c_api/c_api_test.c PROPERTIES COMPILE_OPTIONS "-std=
 set_source_files_properties(c_api/reference.cpp PROPERTIES COMPILE_OPTIONS "${QUADSMC_STRICT_WARNINGS};-Werror")
 target_compile_options(quadsmc_c_api_test PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${QUADSMC_STRICT_WARNINGS};-Werror>)
 add_test(NAME c_api_from_c99_bit_identical_to_cpp COMMAND quadsmc_c_api_test)
+# The storage contract: aligned storage works, misaligned storage is refused by every call and
+# never written; the size, alignment and ABI queries match the header. As C99 and as C++.
+add_executable(quadsmc_c_api_storage_c c_api/c_api_storage.c)
+target_link_libraries(quadsmc_c_api_storage_c PRIVATE quadsmc_c_tested)
+set_source_files_properties(c_api/c_api_storage.c PROPERTIES COMPILE_OPTIONS "-std=c99;-Wall;-Wextra;-pedantic;-Werror")
+add_test(NAME c_api_storage_alignment_from_c99 COMMAND quadsmc_c_api_storage_c)
+add_executable(quadsmc_c_api_storage_cpp c_api/c_api_storage.cpp)
+target_link_libraries(quadsmc_c_api_storage_cpp PRIVATE quadsmc_c_tested)
+target_compile_options(quadsmc_c_api_storage_cpp PRIVATE -Wall -Wextra -Werror)
+add_test(NAME c_api_storage_alignment_from_cpp COMMAND quadsmc_c_api_storage_cpp)
 
 # The Crazyflie app's conversion header and its logic flown in the loop, on the host (no firmware
 # sources needed).

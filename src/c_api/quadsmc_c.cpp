@@ -283,18 +283,31 @@ int config_preset(typename CTypes<Scalar>::Config* out, int preset, Scalar contr
   }
 }
 
+// A failed call's code, with `why` in *message when the caller gave one; a successful call
+// leaves *message as it was.
+int failed(int code, const char* why, const char** message) {
+  if (message != nullptr) *message = why;
+  return code;
+}
+
+constexpr const char* kVehicleEnums =
+    "vehicle.rotor.model or vehicle.airframe.layout is not a QUADSMC_ROTOR_* or QUADSMC_AIRFRAME_* value";
+
 template <class Scalar>
 int config_design(typename CTypes<Scalar>::Config* out, const typename CTypes<Scalar>::Vehicle* vehicle,
-                  Scalar control_rate, Scalar budget_mass, Scalar budget_inertia, Scalar budget_wind) {
-  if (out == nullptr || vehicle == nullptr) return QUADSMC_ERROR_NULL;
+                  Scalar control_rate, Scalar budget_mass, Scalar budget_inertia, Scalar budget_wind,
+                  const char** message) {
+  if (out == nullptr || vehicle == nullptr) {
+    return failed(QUADSMC_ERROR_NULL, "quadsmc_config_design: config or vehicle is NULL", message);
+  }
   VehicleParams<Scalar> v;
-  if (!from_c<Scalar>(*vehicle, v)) return QUADSMC_ERROR_ARGUMENT;
-  if (validate(v) != nullptr) return QUADSMC_ERROR_VEHICLE;
+  if (!from_c<Scalar>(*vehicle, v)) return failed(QUADSMC_ERROR_ARGUMENT, kVehicleEnums, message);
+  if (const char* e = validate(v)) return failed(QUADSMC_ERROR_VEHICLE, e, message);
   DesignSpec<Scalar> spec;
   spec.control_rate = control_rate;
   spec.budget = {budget_mass, budget_inertia, budget_wind};
-  if (validate(spec) != nullptr) return QUADSMC_ERROR_ARGUMENT;
-  if (design_problem(v, spec) != nullptr) return QUADSMC_ERROR_CONFIG;
+  if (const char* e = validate(spec)) return failed(QUADSMC_ERROR_ARGUMENT, e, message);
+  if (const char* e = design_problem(v, spec)) return failed(QUADSMC_ERROR_CONFIG, e, message);
   to_c(design_config(v, spec), *out);
   return QUADSMC_OK;
 }
@@ -304,9 +317,7 @@ const char* design_problem_of(const typename CTypes<Scalar>::Vehicle* vehicle, S
                               Scalar budget_inertia, Scalar budget_wind) {
   if (vehicle == nullptr) return "quadsmc_design_problem: vehicle is NULL";
   VehicleParams<Scalar> v;
-  if (!from_c<Scalar>(*vehicle, v)) {
-    return "vehicle.rotor.model or vehicle.airframe.layout is not a QUADSMC_ROTOR_* or QUADSMC_AIRFRAME_* value";
-  }
+  if (!from_c<Scalar>(*vehicle, v)) return kVehicleEnums;
   DesignSpec<Scalar> spec;
   spec.control_rate = control_rate;
   spec.budget = {budget_mass, budget_inertia, budget_wind};
@@ -328,9 +339,17 @@ void write_output(const ControlOutput<Scalar>& out, std::uint32_t conversion_sta
   output.conversion_status = conversion_status;
 }
 
+// Whether the caller's storage is where an instance can live: not NULL, and at its type's
+// alignment (storage placed by hand in a byte buffer may not be; Eigen's aligned loads would fault).
+template <class Scalar>
+bool usable(const typename CTypes<Scalar>::Storage* storage) {
+  using Storage = typename CTypes<Scalar>::Storage;
+  return storage != nullptr && reinterpret_cast<std::uintptr_t>(storage) % alignof(Storage) == 0;
+}
+
 template <class Scalar>
 Instance<Scalar>* instance_of(typename CTypes<Scalar>::Storage* storage) {
-  if (storage == nullptr) return nullptr;
+  if (!usable<Scalar>(storage)) return nullptr;
   std::uint32_t magic;  // read as bytes: the storage may hold no instance yet
   std::memcpy(&magic, storage->storage.bytes, sizeof magic);
   return magic == kMagic ? std::launder(reinterpret_cast<Instance<Scalar>*>(storage->storage.bytes)) : nullptr;
@@ -342,7 +361,7 @@ template <class Scalar>
 int checked_from_c(const typename CTypes<Scalar>::Vehicle& vehicle, const typename CTypes<Scalar>::Config& config,
                    VehicleParams<Scalar>& v, SmcConfig<Scalar>& c, const char*& why) {
   if (!from_c<Scalar>(vehicle, v)) {
-    why = "vehicle.rotor.model or vehicle.airframe.layout is not a QUADSMC_ROTOR_* or QUADSMC_AIRFRAME_* value";
+    why = kVehicleEnums;
     return QUADSMC_ERROR_ARGUMENT;
   }
   if (!from_c<Scalar>(config, c)) {
@@ -363,24 +382,27 @@ int checked_from_c(const typename CTypes<Scalar>::Vehicle& vehicle, const typena
 template <class Scalar>
 int init(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar>::Vehicle* vehicle,
          const typename CTypes<Scalar>::Config* config, int convention, const char** message) {
-  const char* unused = nullptr;
-  const char*& why = message != nullptr ? *message : unused;
-  why = "ok";
   if (storage == nullptr || vehicle == nullptr || config == nullptr) {
-    why = "quadsmc_init: a pointer argument is NULL";
-    return QUADSMC_ERROR_NULL;
+    return failed(QUADSMC_ERROR_NULL, "quadsmc_init: a pointer argument is NULL", message);
+  }
+  if (!usable<Scalar>(storage)) {
+    return failed(QUADSMC_ERROR_ALIGNMENT,
+                  "quadsmc_init: the controller storage is not at quadsmc_controller_alignment_S() (an address "
+                  "placed by hand?): nothing was written",
+                  message);
   }
   // an instance only after everything is checked: a failed init leaves update's safe zeros
   const std::uint32_t no_instance = 0;
   std::memcpy(storage->storage.bytes, &no_instance, sizeof no_instance);
   FrameConvention frames;
   if (!enum_of(convention, 2, frames)) {
-    why = "frame_convention must be QUADSMC_FRAME_ENU_FLU or QUADSMC_FRAME_NED_FRD";
-    return QUADSMC_ERROR_ARGUMENT;
+    return failed(QUADSMC_ERROR_ARGUMENT, "frame_convention must be QUADSMC_FRAME_ENU_FLU or QUADSMC_FRAME_NED_FRD",
+                  message);
   }
   VehicleParams<Scalar> v;
   SmcConfig<Scalar> c;
-  if (const int code = checked_from_c(*vehicle, *config, v, c, why)) return code;
+  const char* why = nullptr;
+  if (const int code = checked_from_c(*vehicle, *config, v, c, why)) return failed(code, why, message);
   Instance<Scalar>* instance = ::new (static_cast<void*>(storage->storage.bytes))
       Instance<Scalar>{0, frames, {v, c}, {}, {}, {}, {}, Vector4<Scalar>::Zero()};
   instance->magic = kMagic;
@@ -391,8 +413,13 @@ template <class Scalar>
 void update(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar>::State* state,
             const typename CTypes<Scalar>::SetpointC* setpoint, Scalar dt, typename CTypes<Scalar>::Output* output) {
   if (output == nullptr) return;
+  if (!usable<Scalar>(storage) || state == nullptr || setpoint == nullptr) {  // nothing to read: motors off
+    std::memset(output, 0, sizeof *output);
+    output->status = QUADSMC_STATUS_ARGUMENT_INVALID;
+    return;
+  }
   Instance<Scalar>* instance = instance_of<Scalar>(storage);
-  if (instance == nullptr || state == nullptr || setpoint == nullptr) {  // nothing to fly: motors off
+  if (instance == nullptr) {  // not initialised, or its init refused: motors off
     std::memset(output, 0, sizeof *output);
     output->status = status_config_invalid;
     return;
@@ -428,20 +455,22 @@ void update(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Sca
 template <class Scalar>
 int retune(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar>::Vehicle* vehicle,
            const typename CTypes<Scalar>::Config* config, const char** message) {
-  const char* unused = nullptr;
-  const char*& why = message != nullptr ? *message : unused;
   if (storage == nullptr || vehicle == nullptr || config == nullptr) {
-    why = "quadsmc_retune: a pointer argument is NULL";
-    return QUADSMC_ERROR_NULL;
+    return failed(QUADSMC_ERROR_NULL, "quadsmc_retune: a pointer argument is NULL", message);
+  }
+  if (!usable<Scalar>(storage)) {
+    return failed(QUADSMC_ERROR_ALIGNMENT,
+                  "quadsmc_retune: the controller storage is not at quadsmc_controller_alignment_S()", message);
   }
   Instance<Scalar>* instance = instance_of<Scalar>(storage);
   if (instance == nullptr) {
-    why = "quadsmc_retune: the controller was not initialised by a successful quadsmc_init";
-    return QUADSMC_ERROR_ARGUMENT;
+    return failed(QUADSMC_ERROR_ARGUMENT,
+                  "quadsmc_retune: the controller was not initialised by a successful quadsmc_init", message);
   }
   VehicleParams<Scalar> v;
   SmcConfig<Scalar> c;
-  if (const int code = checked_from_c(*vehicle, *config, v, c, why)) return code;
+  const char* why = nullptr;
+  if (const int code = checked_from_c(*vehicle, *config, v, c, why)) return failed(code, why, message);
   instance->controller.retune(v, c);  // validated above: taken
   return QUADSMC_OK;
 }
@@ -464,12 +493,12 @@ int quadsmc_config_preset_d(quadsmc_config_d* config, int preset, double rate) {
   return config_preset<double>(config, preset, rate);
 }
 int quadsmc_config_design_f(quadsmc_config_f* config, const quadsmc_vehicle_f* vehicle, float rate, float mass,
-                            float inertia, float wind) {
-  return config_design<float>(config, vehicle, rate, mass, inertia, wind);
+                            float inertia, float wind, const char** message) {
+  return config_design<float>(config, vehicle, rate, mass, inertia, wind, message);
 }
 int quadsmc_config_design_d(quadsmc_config_d* config, const quadsmc_vehicle_d* vehicle, double rate, double mass,
-                            double inertia, double wind) {
-  return config_design<double>(config, vehicle, rate, mass, inertia, wind);
+                            double inertia, double wind, const char** message) {
+  return config_design<double>(config, vehicle, rate, mass, inertia, wind, message);
 }
 const char* quadsmc_design_problem_f(const quadsmc_vehicle_f* vehicle, float rate, float mass, float inertia,
                                      float wind) {
@@ -505,5 +534,10 @@ int quadsmc_retune_d(quadsmc_controller_d* controller, const quadsmc_vehicle_d* 
 }
 void quadsmc_reset_f(quadsmc_controller_f* controller) { reset<float>(controller); }
 void quadsmc_reset_d(quadsmc_controller_d* controller) { reset<double>(controller); }
+uint32_t quadsmc_abi_version(void) { return QUADSMC_ABI_VERSION; }
+size_t quadsmc_controller_size_f(void) { return sizeof(quadsmc_controller_f); }
+size_t quadsmc_controller_size_d(void) { return sizeof(quadsmc_controller_d); }
+size_t quadsmc_controller_alignment_f(void) { return alignof(quadsmc_controller_f); }
+size_t quadsmc_controller_alignment_d(void) { return alignof(quadsmc_controller_d); }
 
 }  // extern "C"

@@ -196,9 +196,17 @@ static void init_errors(void) {
         "rotor model 9");
   CHECK(quadsmc_init_f(NULL, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_NULL, "NULL storage");
   CHECK(quadsmc_vehicle_preset_f(&vehicle, 42) == QUADSMC_ERROR_ARGUMENT, "preset 42");
-  CHECK(quadsmc_config_design_f(&config, &vehicle, 500.0f, 0.9f, 0.3f, 2.0f) != QUADSMC_OK, "budget 0.9");
+  quadsmc_vehicle_preset_f(&vehicle, QUADSMC_PRESET_CRAZYFLIE);
+  message = NULL;
+  CHECK(quadsmc_config_design_f(&config, &vehicle, 500.0f, 0.9f, 0.3f, 2.0f, &message) == QUADSMC_ERROR_ARGUMENT &&
+            message != NULL && strstr(message, "budget") != NULL,
+        "budget 0.9: %s", message ? message : "(no message)");
   quadsmc_update_f(NULL, &state, &setpoint, 0.002f, &out);
-  CHECK(out.status == QUADSMC_STATUS_CONFIG_INVALID, "NULL controller: status %#lx", (unsigned long)out.status);
+  CHECK(out.status == QUADSMC_STATUS_ARGUMENT_INVALID, "NULL controller: status %#lx", (unsigned long)out.status);
+  quadsmc_update_f(&controller, NULL, &setpoint, 0.002f, &out);
+  CHECK(out.status == QUADSMC_STATUS_ARGUMENT_INVALID, "NULL state: status %#lx", (unsigned long)out.status);
+  quadsmc_update_f(&controller, &state, &setpoint, 0.002f, &out); /* its init was refused above */
+  CHECK(out.status == QUADSMC_STATUS_CONFIG_INVALID, "refused init: status %#lx", (unsigned long)out.status);
 }
 
 /* The design's rules reach C: a refused design names its rule, and a refused retune changes
@@ -214,13 +222,19 @@ static void design_and_retune(void) {
   const char* rule;
   int k;
   quadsmc_vehicle_preset_f(&vehicle, QUADSMC_PRESET_CRAZYFLIE);
-  CHECK(quadsmc_config_design_f(&config, &vehicle, 5.0f, 0.5f, 0.3f, 2.0f) == QUADSMC_ERROR_CONFIG, "design at 5 Hz");
+  message = NULL;
+  CHECK(quadsmc_config_design_f(&config, &vehicle, 5.0f, 0.5f, 0.3f, 2.0f, &message) == QUADSMC_ERROR_CONFIG &&
+            message != NULL && strstr(message, "at least 9.55 Hz") != NULL,
+        "design at 5 Hz: %s", message ? message : "(no message)");
   rule = quadsmc_design_problem_f(&vehicle, 5.0f, 0.5f, 0.3f, 2.0f);
   CHECK(rule != NULL && strstr(rule, "at least 9.55 Hz") != NULL, "design at 5 Hz: rule '%s'", rule ? rule : "(none)");
   rule = quadsmc_design_problem_f(&vehicle, 500.0f, 0.5f, 0.3f, 50.0f);
   CHECK(rule != NULL && strstr(rule, "wind budget") != NULL, "50 m/s wind budget: rule '%s'", rule ? rule : "(none)");
   CHECK(quadsmc_design_problem_f(&vehicle, 500.0f, 0.5f, 0.3f, 2.0f) == NULL, "the preset's design refused");
-  CHECK(quadsmc_config_design_f(&config, &vehicle, 500.0f, 0.5f, 0.3f, 2.0f) == QUADSMC_OK, "design at 500 Hz");
+  message = "untouched";
+  CHECK(quadsmc_config_design_f(&config, &vehicle, 500.0f, 0.5f, 0.3f, 2.0f, &message) == QUADSMC_OK &&
+            strcmp(message, "untouched") == 0,
+        "design at 500 Hz, message left as it was");
 
   CHECK(quadsmc_retune_f(&flown, &vehicle, &config, &message) == QUADSMC_ERROR_ARGUMENT, "retune before init");
   CHECK(quadsmc_init_f(&flown, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_OK, "init");

@@ -89,7 +89,7 @@ int main(void) {
   quadsmc_config_f config_f;
   if (scanf("%d %lf %d %c", &preset, &rate, &frame, &precision) != 4) return 2;
   if (quadsmc_vehicle_preset_d(&vehicle_d, preset) != QUADSMC_OK) return 2;
-  if (quadsmc_config_design_d(&config_d, &vehicle_d, rate, 0.5, 0.3, 2.0) != QUADSMC_OK) return 2;
+  if (quadsmc_config_design_d(&config_d, &vehicle_d, rate, 0.5, 0.3, 2.0, NULL) != QUADSMC_OK) return 2;
   narrow_vehicle(&vehicle_f, &vehicle_d);
   narrow_config(&config_f, &config_d);
   if (precision == 'f') {

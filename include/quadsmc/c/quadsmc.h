@@ -20,26 +20,45 @@
  *   int  quadsmc_vehicle_preset_S(quadsmc_vehicle_S* vehicle, int preset);
  *   int  quadsmc_config_preset_S(quadsmc_config_S* config, int preset, T control_rate_hz);
  *   int  quadsmc_config_design_S(quadsmc_config_S* config, const quadsmc_vehicle_S* vehicle, T control_rate_hz,
- *                                T budget_mass, T budget_inertia, T budget_wind_speed);
+ *                                T budget_mass, T budget_inertia, T budget_wind_speed, const char** message);
  *   int  quadsmc_init_S(quadsmc_controller_S* controller, const quadsmc_vehicle_S* vehicle,
  *                       const quadsmc_config_S* config, int frame_convention, const char** message);
  *   void quadsmc_update_S(quadsmc_controller_S* controller, const quadsmc_state_S* state,
  *                         const quadsmc_setpoint_S* setpoint, T dt, quadsmc_output_S* output);
  *   void quadsmc_reset_S(quadsmc_controller_S* controller);
  *
- * The int functions return QUADSMC_OK or a QUADSMC_ERROR_* code; quadsmc_init_S also sets
- * *message (if message is not NULL) to a static string naming the bad value and its range, or
- * to "ok". update never fails: an uninitialised or invalid controller outputs zeros with
- * QUADSMC_STATUS_CONFIG_INVALID, bad numbers give a finite, saturated output and status bits.
- * Units are SI and radians. */
+ *   uint32_t quadsmc_abi_version(void);          QUADSMC_ABI_VERSION of the library linked in
+ *   size_t   quadsmc_controller_size_S(void);    sizeof(quadsmc_controller_S) in the library
+ *   size_t   quadsmc_controller_alignment_S(void); the alignment it needs
+ *
+ * The int functions return QUADSMC_OK or a QUADSMC_ERROR_* code. Those with a `message`
+ * argument set *message (when message is not NULL) on every failure to a static string naming
+ * the bad value and its range, and leave it untouched on success. update never fails: an
+ * uninitialised or invalid controller outputs zeros with QUADSMC_STATUS_CONFIG_INVALID, a NULL
+ * or misaligned argument zeros with QUADSMC_STATUS_ARGUMENT_INVALID, bad numbers give a finite,
+ * saturated output and status bits. Units are SI and radians.
+ *
+ * The controller's storage: quadsmc_controller_S is QUADSMC_CONTROLLER_S_SIZE bytes, aligned
+ * as long double (the strictest alignment C99 offers: 16 bytes on x86-64 and AArch64, 8 on
+ * 32-bit ARM). A variable of that type is aligned by the compiler; storage placed by hand (a
+ * byte buffer, memory from another language) must start at a multiple of
+ * quadsmc_controller_alignment_S(), else every call refuses it (QUADSMC_ERROR_ALIGNMENT, or
+ * QUADSMC_STATUS_ARGUMENT_INVALID from update) and touches nothing. */
 #ifndef QUADSMC_C_QUADSMC_H
 #define QUADSMC_C_QUADSMC_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* The interface's version: raised whenever a struct's layout, a function's signature or a
+   documented behaviour changes. A host built against this header checks at start-up that
+   quadsmc_abi_version() == QUADSMC_ABI_VERSION and quadsmc_controller_size_S() ==
+   sizeof(quadsmc_controller_S). */
+#define QUADSMC_ABI_VERSION 2u
 
 /* Return codes. */
 #define QUADSMC_OK 0
@@ -47,6 +66,7 @@ extern "C" {
 #define QUADSMC_ERROR_ARGUMENT 2 /* an enumeration value (preset, convention, model, ...) is unknown */
 #define QUADSMC_ERROR_VEHICLE 3  /* the vehicle fails validation: *message names the value */
 #define QUADSMC_ERROR_CONFIG 4   /* the configuration fails validation: *message names the value */
+#define QUADSMC_ERROR_ALIGNMENT 5 /* the controller storage is not at quadsmc_controller_alignment_S() */
 
 /* Presets. */
 #define QUADSMC_PRESET_PAPER 0       /* the paper's vehicle (plus, DC motors) and gains */
@@ -96,6 +116,9 @@ extern "C" {
 #define QUADSMC_STATUS_STATE_OUT_OF_RANGE (1u << 13)
 #define QUADSMC_STATUS_SETPOINT_OUT_OF_RANGE (1u << 14)
 #define QUADSMC_STATUS_TRACKING_LOST (1u << 15)
+/* the C API's own: update got a NULL state, setpoint or controller, or a misaligned controller;
+   the output is zeros */
+#define QUADSMC_STATUS_ARGUMENT_INVALID (1u << 16)
 /* the output is the safe fallback, not the laws' result */
 #define QUADSMC_STATUS_FALLBACK_MASK                                                        \
   (QUADSMC_STATUS_CONFIG_INVALID | QUADSMC_STATUS_STATE_NONFINITE | QUADSMC_STATUS_INTERNAL_NONFINITE | \
@@ -206,7 +229,8 @@ extern "C" {
   int quadsmc_vehicle_preset_##S(quadsmc_vehicle_##S* vehicle, int preset);                            \
   int quadsmc_config_preset_##S(quadsmc_config_##S* config, int preset, T control_rate_hz);            \
   int quadsmc_config_design_##S(quadsmc_config_##S* config, const quadsmc_vehicle_##S* vehicle,        \
-                                T control_rate_hz, T budget_mass, T budget_inertia, T budget_wind_speed); \
+                                T control_rate_hz, T budget_mass, T budget_inertia, T budget_wind_speed, \
+                                const char** message);                                                 \
   /* Why quadsmc_config_design_S refuses (QUADSMC_ERROR_CONFIG) or would refuse these arguments:   \
      the design rule or the vehicle's value, as a static string; NULL when it designs. */           \
   const char* quadsmc_design_problem_##S(const quadsmc_vehicle_##S* vehicle, T control_rate_hz,       \
@@ -220,10 +244,14 @@ extern "C" {
      *message names the value (set only on failure). */                                            \
   int quadsmc_retune_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,        \
                          const quadsmc_config_##S* config, const char** message);                      \
-  void quadsmc_reset_##S(quadsmc_controller_##S* controller);
+  void quadsmc_reset_##S(quadsmc_controller_##S* controller);                                          \
+  size_t quadsmc_controller_size_##S(void);                                                            \
+  size_t quadsmc_controller_alignment_##S(void);
 
 QUADSMC_C_TYPES(f, float, QUADSMC_CONTROLLER_F_SIZE)
 QUADSMC_C_TYPES(d, double, QUADSMC_CONTROLLER_D_SIZE)
+
+uint32_t quadsmc_abi_version(void);
 
 #ifdef __cplusplus
 }
