@@ -35,6 +35,12 @@ set_source_files_properties(c_api/c_api_test.c PROPERTIES COMPILE_OPTIONS "-std=
 set_source_files_properties(c_api/reference.cpp PROPERTIES COMPILE_OPTIONS "${QUADSMC_STRICT_WARNINGS};-Werror")
 target_compile_options(quadsmc_c_api_test PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${QUADSMC_STRICT_WARNINGS};-Werror>)
 add_test(NAME c_api_from_c99_bit_identical_to_cpp COMMAND quadsmc_c_api_test)
+# The header alone is C99 and C11, with every warning an error.
+foreach(standard c99 c11)
+  add_test(NAME c_api_header_alone_${standard}
+    COMMAND ${CMAKE_C_COMPILER} -std=${standard} -Wall -Wextra -pedantic -Werror -fsyntax-only -x c
+            ${PROJECT_SOURCE_DIR}/include/quadsmc/c/quadsmc.h)
+endforeach()
 # The storage contract: aligned storage works, misaligned storage is refused by every call and
 # never written; the size, alignment and ABI queries match the header. As C99 and as C++.
 add_executable(quadsmc_c_api_storage_c c_api/c_api_storage.c)

@@ -113,7 +113,7 @@ bool enum_of(int value, int count, Enum& out) {
 bool rotor_model_of(int v, RotorModel& out) {  // the C numbering is the C++ enum's
   return enum_of(v, 3, out);
 }
-int c_rotor_model(RotorModel m) { return static_cast<int>(m); }
+quadsmc_rotor_model c_rotor_model(RotorModel m) { return static_cast<quadsmc_rotor_model>(m); }
 static_assert(static_cast<int>(RotorModel::ideal) == QUADSMC_ROTOR_IDEAL &&
                   static_cast<int>(RotorModel::dc_motor) == QUADSMC_ROTOR_DC_MOTOR &&
                   static_cast<int>(RotorModel::first_order) == QUADSMC_ROTOR_FIRST_ORDER &&
@@ -145,7 +145,7 @@ void to_c(const VehicleParams<Scalar>& v, typename CTypes<Scalar>::Vehicle& c) {
   c.rotor = {r.thrust_coeff, r.drag_coeff,    r.rotor_inertia, r.motor_gain,           r.friction_const,
              r.friction_lin, r.friction_quad, r.voltage_max,   c_rotor_model(r.model), r.time_constant,
              r.speed_min,    r.speed_max,     r.thrust_curve,  r.rotor_drag_coeff,     r.inflow_coeff};
-  c.airframe.layout = static_cast<int>(v.airframe.layout);
+  c.airframe.layout = static_cast<quadsmc_airframe_layout>(v.airframe.layout);
   copy_to(c.airframe.rotor_x, v.airframe.rotor_x);
   copy_to(c.airframe.rotor_y, v.airframe.rotor_y);
   copy_to(c.airframe.spin, v.airframe.spin);
@@ -183,7 +183,8 @@ bool from_c(const typename CTypes<Scalar>::Vehicle& c, VehicleParams<Scalar>& v)
   v.airframe.thrust_scale = vector_of(c.airframe.thrust_scale);
   v.airframe.drag_scale = vector_of(c.airframe.drag_scale);
   v.airframe.rotor_height = c.airframe.rotor_height;
-  return rotor_model_of(c.rotor.model, r.model) && enum_of(c.airframe.layout, airframe_layout_count, v.airframe.layout);
+  return rotor_model_of(static_cast<int>(c.rotor.model), r.model) &&
+         enum_of(static_cast<int>(c.airframe.layout), airframe_layout_count, v.airframe.layout);
 }
 
 // ---- configuration ----
@@ -195,7 +196,7 @@ void to_c(const SmcConfig<Scalar>& s, typename CTypes<Scalar>::Config& c) {
   copy_to(c.k, g.k);
   copy_to(c.boundary_layer, g.boundary_layer);
   copy_to(c.integral_gain, g.integral_gain);
-  c.switching = static_cast<int>(g.switching);
+  c.switching = static_cast<quadsmc_switching>(g.switching);
   c.command_filter_frequency = g.command_filter_frequency;
   c.rotor_speed_gain = g.rotor_speed_gain;
   const SmcLimits<Scalar>& l = s.limits;
@@ -210,11 +211,11 @@ void to_c(const SmcConfig<Scalar>& s, typename CTypes<Scalar>::Config& c) {
   c.max_speed = l.max_speed;
   c.max_angle = l.max_angle;
   c.max_rate = l.max_rate;
-  c.extraction = static_cast<int>(s.extraction);
-  c.angle_derivatives = static_cast<int>(s.angle_derivatives);
-  c.rotor_drag_feedforward = s.rotor_drag_feedforward ? 1 : 0;
-  c.command_filter_lead = s.command_filter_lead ? 1 : 0;
-  c.integral_thrust_scaling = s.integral_thrust_scaling ? 1 : 0;
+  c.extraction = static_cast<quadsmc_extraction>(s.extraction);
+  c.angle_derivatives = static_cast<quadsmc_angle_derivatives>(s.angle_derivatives);
+  c.rotor_drag_feedforward = s.rotor_drag_feedforward;
+  c.command_filter_lead = s.command_filter_lead;
+  c.integral_thrust_scaling = s.integral_thrust_scaling;
   c.reference_bandwidth = s.reference_model.bandwidth;
   c.reference_max_accel = s.reference_model.max_accel;
   c.reference_max_speed = s.reference_model.max_speed;
@@ -244,17 +245,18 @@ bool from_c(const typename CTypes<Scalar>::Config& c, SmcConfig<Scalar>& s) {
   l.max_speed = c.max_speed;
   l.max_angle = c.max_angle;
   l.max_rate = c.max_rate;
-  s.rotor_drag_feedforward = c.rotor_drag_feedforward != 0;
-  s.command_filter_lead = c.command_filter_lead != 0;
-  s.integral_thrust_scaling = c.integral_thrust_scaling != 0;
+  s.rotor_drag_feedforward = c.rotor_drag_feedforward;
+  s.command_filter_lead = c.command_filter_lead;
+  s.integral_thrust_scaling = c.integral_thrust_scaling;
   s.reference_model.bandwidth = c.reference_bandwidth;
   s.reference_model.max_accel = c.reference_max_accel;
   s.reference_model.max_speed = c.reference_max_speed;
   s.reference_model.lead_time = c.reference_lead_time;
   s.drag_adaptation_gain = c.drag_adaptation_gain;
   s.max_drag_adaptation = c.max_drag_adaptation;
-  return enum_of(c.switching, 3, g.switching) && enum_of(c.extraction, 2, s.extraction) &&
-         enum_of(c.angle_derivatives, 2, s.angle_derivatives);
+  return enum_of(static_cast<int>(c.switching), 3, g.switching) &&
+         enum_of(static_cast<int>(c.extraction), 2, s.extraction) &&
+         enum_of(static_cast<int>(c.angle_derivatives), 2, s.angle_derivatives);
 }
 
 template <class Scalar>
@@ -443,7 +445,7 @@ void update(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Sca
   ControlOutput<Scalar>& out = instance->output;
   QUADSMC_C_PROFILE(quadsmc_c_profile_begin());
   instance->controller.update(out, instance->converted.state, sp, dt,
-                              state->rotor_speed_valid == 1 ? &instance->measured : nullptr);
+                              state->rotor_speed_valid ? &instance->measured : nullptr);
   QUADSMC_C_PROFILE(quadsmc_c_profile_end());
   out.torque = body_vector_to(frames, out.torque);
   out.torque_request = body_vector_to(frames, out.torque_request);
@@ -480,64 +482,112 @@ void reset(typename CTypes<Scalar>::Storage* storage) {
   if (Instance<Scalar>* instance = instance_of<Scalar>(storage)) instance->controller.reset();
 }
 
+// ---- defaults and checks ----
+
+template <class Scalar>
+int vehicle_default(typename CTypes<Scalar>::Vehicle* out) {
+  if (out == nullptr) return QUADSMC_ERROR_NULL;
+  VehicleParams<Scalar> v{};  // the physical values 0 (Eigen's members are set: value-initialising leaves them)
+  v.inertia.setZero();
+  v.rotational_friction.setZero();
+  v.translational_drag.setZero();
+  to_c(v, *out);
+  return QUADSMC_OK;
+}
+
+template <class Scalar>
+int config_default(typename CTypes<Scalar>::Config* out) {
+  if (out == nullptr) return QUADSMC_ERROR_NULL;
+  SmcConfig<Scalar> c{};  // no gains: the C++ defaults of the rest
+  c.gains.lambda.setZero();
+  c.gains.k.setZero();
+  c.gains.boundary_layer.setZero();
+  to_c(c, *out);
+  return QUADSMC_OK;
+}
+
+template <class Scalar>
+int vehicle_check(const typename CTypes<Scalar>::Vehicle* vehicle, const char** message) {
+  if (vehicle == nullptr) return failed(QUADSMC_ERROR_NULL, "quadsmc_vehicle_check: vehicle is NULL", message);
+  VehicleParams<Scalar> v;
+  if (!from_c<Scalar>(*vehicle, v)) return failed(QUADSMC_ERROR_ARGUMENT, kVehicleEnums, message);
+  if (const char* e = validate(v)) return failed(QUADSMC_ERROR_VEHICLE, e, message);
+  if (const char* w = warning(v)) return failed(QUADSMC_WARNING, w, message);
+  return QUADSMC_OK;
+}
+
+template <class Scalar>
+int design_check(const typename CTypes<Scalar>::Vehicle* vehicle, const typename CTypes<Scalar>::Config* config,
+                 Scalar control_rate, Scalar budget_mass, Scalar budget_inertia, Scalar budget_wind,
+                 const char** message) {
+  if (vehicle == nullptr || config == nullptr) {
+    return failed(QUADSMC_ERROR_NULL, "quadsmc_design_check: vehicle or config is NULL", message);
+  }
+  VehicleParams<Scalar> v;
+  SmcConfig<Scalar> c;
+  const char* why = nullptr;
+  if (const int code = checked_from_c(*vehicle, *config, v, c, why)) return failed(code, why, message);
+  DesignSpec<Scalar> spec;
+  spec.control_rate = control_rate;
+  spec.budget = {budget_mass, budget_inertia, budget_wind};
+  if (const char* e = validate(spec)) return failed(QUADSMC_ERROR_ARGUMENT, e, message);
+  if (const char* w = check_design(v, c, spec)) return failed(QUADSMC_WARNING, w, message);
+  return QUADSMC_OK;
+}
+
 }  // namespace
 
 extern "C" {
 
-int quadsmc_vehicle_preset_f(quadsmc_vehicle_f* vehicle, int preset) { return vehicle_preset<float>(vehicle, preset); }
-int quadsmc_vehicle_preset_d(quadsmc_vehicle_d* vehicle, int preset) { return vehicle_preset<double>(vehicle, preset); }
-int quadsmc_config_preset_f(quadsmc_config_f* config, int preset, float rate) {
-  return config_preset<float>(config, preset, rate);
-}
-int quadsmc_config_preset_d(quadsmc_config_d* config, int preset, double rate) {
-  return config_preset<double>(config, preset, rate);
-}
-int quadsmc_config_design_f(quadsmc_config_f* config, const quadsmc_vehicle_f* vehicle, float rate, float mass,
-                            float inertia, float wind, const char** message) {
-  return config_design<float>(config, vehicle, rate, mass, inertia, wind, message);
-}
-int quadsmc_config_design_d(quadsmc_config_d* config, const quadsmc_vehicle_d* vehicle, double rate, double mass,
-                            double inertia, double wind, const char** message) {
-  return config_design<double>(config, vehicle, rate, mass, inertia, wind, message);
-}
-const char* quadsmc_design_problem_f(const quadsmc_vehicle_f* vehicle, float rate, float mass, float inertia,
-                                     float wind) {
-  return design_problem_of<float>(vehicle, rate, mass, inertia, wind);
-}
-const char* quadsmc_design_problem_d(const quadsmc_vehicle_d* vehicle, double rate, double mass, double inertia,
-                                     double wind) {
-  return design_problem_of<double>(vehicle, rate, mass, inertia, wind);
-}
-int quadsmc_init_f(quadsmc_controller_f* controller, const quadsmc_vehicle_f* vehicle, const quadsmc_config_f* config,
-                   int frame_convention, const char** message) {
-  return init<float>(controller, vehicle, config, frame_convention, message);
-}
-int quadsmc_init_d(quadsmc_controller_d* controller, const quadsmc_vehicle_d* vehicle, const quadsmc_config_d* config,
-                   int frame_convention, const char** message) {
-  return init<double>(controller, vehicle, config, frame_convention, message);
-}
-void quadsmc_update_f(quadsmc_controller_f* controller, const quadsmc_state_f* state,
-                      const quadsmc_setpoint_f* setpoint, float dt, quadsmc_output_f* output) {
-  update<float>(controller, state, setpoint, dt, output);
-}
-void quadsmc_update_d(quadsmc_controller_d* controller, const quadsmc_state_d* state,
-                      const quadsmc_setpoint_d* setpoint, double dt, quadsmc_output_d* output) {
-  update<double>(controller, state, setpoint, dt, output);
-}
-int quadsmc_retune_f(quadsmc_controller_f* controller, const quadsmc_vehicle_f* vehicle, const quadsmc_config_f* config,
-                     const char** message) {
-  return retune<float>(controller, vehicle, config, message);
-}
-int quadsmc_retune_d(quadsmc_controller_d* controller, const quadsmc_vehicle_d* vehicle, const quadsmc_config_d* config,
-                     const char** message) {
-  return retune<double>(controller, vehicle, config, message);
-}
-void quadsmc_reset_f(quadsmc_controller_f* controller) { reset<float>(controller); }
-void quadsmc_reset_d(quadsmc_controller_d* controller) { reset<double>(controller); }
+// The C entry points, float then double: each converts its enumerations to int and calls the
+// template above.
+#define QUADSMC_C_ENTRY_POINTS(S, T)                                                                               \
+  quadsmc_result quadsmc_vehicle_default_##S(quadsmc_vehicle_##S* vehicle) {                                       \
+    return quadsmc_result(vehicle_default<T>(vehicle));                                                            \
+  }                                                                                                                \
+  quadsmc_result quadsmc_config_default_##S(quadsmc_config_##S* config) {                                          \
+    return quadsmc_result(config_default<T>(config));                                                              \
+  }                                                                                                                \
+  quadsmc_result quadsmc_vehicle_preset_##S(quadsmc_vehicle_##S* vehicle, quadsmc_preset preset) {                 \
+    return quadsmc_result(vehicle_preset<T>(vehicle, int(preset)));                                                \
+  }                                                                                                                \
+  quadsmc_result quadsmc_config_preset_##S(quadsmc_config_##S* config, quadsmc_preset preset, T rate) {            \
+    return quadsmc_result(config_preset<T>(config, int(preset), rate));                                            \
+  }                                                                                                                \
+  quadsmc_result quadsmc_config_design_##S(quadsmc_config_##S* config, const quadsmc_vehicle_##S* vehicle, T rate, \
+                                           T mass, T inertia, T wind, const char** message) {                      \
+    return quadsmc_result(config_design<T>(config, vehicle, rate, mass, inertia, wind, message));                  \
+  }                                                                                                                \
+  const char* quadsmc_design_problem_##S(const quadsmc_vehicle_##S* vehicle, T rate, T mass, T inertia, T wind) {  \
+    return design_problem_of<T>(vehicle, rate, mass, inertia, wind);                                               \
+  }                                                                                                                \
+  quadsmc_result quadsmc_vehicle_check_##S(const quadsmc_vehicle_##S* vehicle, const char** message) {             \
+    return quadsmc_result(vehicle_check<T>(vehicle, message));                                                     \
+  }                                                                                                                \
+  quadsmc_result quadsmc_design_check_##S(const quadsmc_vehicle_##S* vehicle, const quadsmc_config_##S* config,    \
+                                          T rate, T mass, T inertia, T wind, const char** message) {               \
+    return quadsmc_result(design_check<T>(vehicle, config, rate, mass, inertia, wind, message));                   \
+  }                                                                                                                \
+  quadsmc_result quadsmc_init_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,          \
+                                  const quadsmc_config_##S* config, quadsmc_frame_convention convention,           \
+                                  const char** message) {                                                          \
+    return quadsmc_result(init<T>(controller, vehicle, config, int(convention), message));                         \
+  }                                                                                                                \
+  void quadsmc_update_##S(quadsmc_controller_##S* controller, const quadsmc_state_##S* state,                      \
+                          const quadsmc_setpoint_##S* setpoint, T dt, quadsmc_output_##S* output) {                \
+    update<T>(controller, state, setpoint, dt, output);                                                            \
+  }                                                                                                                \
+  quadsmc_result quadsmc_retune_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,        \
+                                    const quadsmc_config_##S* config, const char** message) {                      \
+    return quadsmc_result(retune<T>(controller, vehicle, config, message));                                        \
+  }                                                                                                                \
+  void quadsmc_reset_##S(quadsmc_controller_##S* controller) { reset<T>(controller); }                             \
+  size_t quadsmc_controller_size_##S(void) { return sizeof(quadsmc_controller_##S); }                              \
+  size_t quadsmc_controller_alignment_##S(void) { return alignof(quadsmc_controller_##S); }
+
+QUADSMC_C_ENTRY_POINTS(f, float)
+QUADSMC_C_ENTRY_POINTS(d, double)
+
 uint32_t quadsmc_abi_version(void) { return QUADSMC_ABI_VERSION; }
-size_t quadsmc_controller_size_f(void) { return sizeof(quadsmc_controller_f); }
-size_t quadsmc_controller_size_d(void) { return sizeof(quadsmc_controller_d); }
-size_t quadsmc_controller_alignment_f(void) { return alignof(quadsmc_controller_f); }
-size_t quadsmc_controller_alignment_d(void) { return alignof(quadsmc_controller_d); }
 
 }  // extern "C"

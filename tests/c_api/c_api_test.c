@@ -209,6 +209,50 @@ static void init_errors(void) {
   CHECK(out.status == QUADSMC_STATUS_CONFIG_INVALID, "refused init: status %#lx", (unsigned long)out.status);
 }
 
+/* The defaults: a vehicle and a configuration at their defaults are refused by init naming the
+ * first value to set; the checks return the C++ warnings as QUADSMC_WARNING with their text. */
+static void defaults_and_checks(void) {
+  quadsmc_vehicle_f vehicle;
+  quadsmc_config_f config;
+  static quadsmc_controller_f controller;
+  const char* message = NULL;
+  CHECK(quadsmc_vehicle_default_f(&vehicle) == QUADSMC_OK && quadsmc_config_default_f(&config) == QUADSMC_OK,
+        "defaults");
+  CHECK(vehicle.mass == 0.0f && vehicle.rotor.thrust_curve == 1.0f && vehicle.airframe.layout == QUADSMC_AIRFRAME_PLUS &&
+            vehicle.rotor.model == QUADSMC_ROTOR_DC_MOTOR,
+        "vehicle defaults");
+  CHECK(config.max_tilt == 0.6f && config.command_filter_frequency == 50.0f && config.lambda[0] == 0.0f &&
+            config.switching == QUADSMC_SWITCHING_SATURATION && !config.command_filter_lead,
+        "config defaults");
+  CHECK(quadsmc_init_f(&controller, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_VEHICLE &&
+            strstr(message, "mass must be in (0, 1e9]") == message,
+        "a default vehicle: %s", message);
+  quadsmc_vehicle_preset_f(&vehicle, QUADSMC_PRESET_CRAZYFLIE);
+  CHECK(quadsmc_init_f(&controller, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_CONFIG &&
+            strstr(message, "gains.lambda") != NULL,
+        "a default configuration: %s", message);
+
+  message = "untouched";
+  CHECK(quadsmc_vehicle_check_f(&vehicle, &message) == QUADSMC_OK && strcmp(message, "untouched") == 0,
+        "the Crazyflie deserves no warning: %s", message);
+  vehicle.inertia[2] = 1.03f * (vehicle.inertia[0] + vehicle.inertia[1]); /* 3 % beyond the triangle inequality */
+  CHECK(quadsmc_vehicle_check_f(&vehicle, &message) == QUADSMC_WARNING && strstr(message, "triangle") != NULL,
+        "an inertia beyond the triangle inequality: %s", message);
+  vehicle.mass = 0.0f;
+  CHECK(quadsmc_vehicle_check_f(&vehicle, &message) == QUADSMC_ERROR_VEHICLE, "mass 0: %s", message);
+
+  quadsmc_vehicle_preset_f(&vehicle, QUADSMC_PRESET_CRAZYFLIE);
+  quadsmc_config_design_f(&config, &vehicle, 500.0f, 0.5f, 0.3f, 2.0f, &message);
+  message = "untouched";
+  CHECK(quadsmc_design_check_f(&vehicle, &config, 500.0f, 0.5f, 0.3f, 2.0f, &message) == QUADSMC_OK &&
+            strcmp(message, "untouched") == 0,
+        "the design keeps its own rules: %s", message);
+  quadsmc_config_preset_f(&config, QUADSMC_PRESET_PAPER, 500.0f); /* the paper's gains on the Crazyflie */
+  CHECK(quadsmc_design_check_f(&vehicle, &config, 500.0f, 0.5f, 0.3f, 2.0f, &message) == QUADSMC_WARNING &&
+            strlen(message) > 10,
+        "the paper's gains on the Crazyflie break a rule: %s", message);
+}
+
 /* The design's rules reach C: a refused design names its rule, and a refused retune changes
  * nothing the controller flies. */
 static void design_and_retune(void) {
@@ -269,6 +313,7 @@ int main(void) {
   bad_inputs_d();
   init_errors();
   design_and_retune();
+  defaults_and_checks();
   printf("%s: %d failures\n", g_failures ? "FAILED" : "passed", g_failures);
   return g_failures ? 1 : 0;
 }

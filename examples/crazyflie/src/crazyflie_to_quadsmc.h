@@ -79,7 +79,7 @@ static inline void cf_state_to_quadsmc(const float position[3], const float velo
   out->quaternion[2] = quaternion_xyzw[1];
   out->quaternion[3] = quaternion_xyzw[2];
   for (i = 0; i < 4; ++i) out->rotor_speed[i] = 0.0f;
-  out->rotor_speed_valid = 0; /* the Crazyflie does not measure them */
+  out->rotor_speed_valid = false; /* the Crazyflie does not measure them */
 }
 
 /* The legacy state_t.attitude (degrees, pitch inverted) as quadsmc's ZYX (psi, theta, phi) in

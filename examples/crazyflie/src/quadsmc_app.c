@@ -3,8 +3,8 @@
 
 #include <string.h>
 
-int cf_app_init(cf_quadsmc_app* app, float control_rate_hz, const char** message) {
-  int code;
+quadsmc_result cf_app_init(cf_quadsmc_app* app, float control_rate_hz, const char** message) {
+  quadsmc_result code;
   memset(app, 0, sizeof *app);
   quadsmc_vehicle_preset_f(&app->vehicle, QUADSMC_PRESET_CRAZYFLIE);
   quadsmc_config_preset_f(&app->config, QUADSMC_PRESET_CRAZYFLIE, control_rate_hz);
@@ -16,8 +16,8 @@ int cf_app_init(cf_quadsmc_app* app, float control_rate_hz, const char** message
   return code;
 }
 
-int cf_app_apply(cf_quadsmc_app* app, const char** message) {
-  const int code = app->initialised
+quadsmc_result cf_app_apply(cf_quadsmc_app* app, const char** message) {
+  const quadsmc_result code = app->initialised
                        ? quadsmc_retune_f(&app->controller, &app->vehicle, &app->config, message)
                        : quadsmc_init_f(&app->controller, &app->vehicle, &app->config, QUADSMC_FRAME_ENU_FLU, message);
   app->apply_error = (uint32_t)code;

@@ -40,13 +40,13 @@ typedef struct {
 
 /* The Crazyflie preset with its designed gains at control_rate_hz. Returns QUADSMC_OK or the C
  * API's code, with *message naming the value. */
-int cf_app_init(cf_quadsmc_app* app, float control_rate_hz, const char** message);
+quadsmc_result cf_app_init(cf_quadsmc_app* app, float control_rate_hz, const char** message);
 
 /* Flies app->vehicle and app->config from the next tick on, keeping what the controller has
  * built up (quadsmc_retune_f: no integral is reset in flight). A refused set changes nothing the
  * vehicle flies: app->vehicle and app->config go back to what is flown, the code is kept in
  * apply_error and returned, *message names the value. */
-int cf_app_apply(cf_quadsmc_app* app, const char** message);
+quadsmc_result cf_app_apply(cf_quadsmc_app* app, const char** message);
 
 /* One control tick: the estimator's state in the firmware's units (position m, velocity m/s,
  * attitudeQuaternion x, y, z, w, gyro deg/s) and the setpoint. Writes the wrench; returns the

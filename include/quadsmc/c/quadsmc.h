@@ -1,52 +1,32 @@
 /* quadsmc C API: the sliding-mode controller for C hosts (crazyflie-firmware, Betaflight, any C99
  * flight stack). Plain structs, storage the caller places in static memory, no heap, no
  * exceptions. Link src/c_api/quadsmc_c.cpp, compiled by the host's C++17 compiler (or CMake's
- * quadsmc::c target).
+ * quadsmc::c target). docs/firmware.md shows it in use.
  *
- * Every type and function exists for float (suffix _f) and double (suffix _d), with the same
- * fields; below, T is the scalar and S the suffix:
+ * Every type and function exists for float (suffix _f) and double (suffix _d), written out below
+ * one after the other with the same fields. Units are SI and radians.
  *
- *   quadsmc_vehicle_S    mass, inertia, arm, rotors (quadsmc_rotor_S), airframe (quadsmc_airframe_S)
- *   quadsmc_config_S     gains, limits and choices of the controller
- *   quadsmc_state_S      the estimator's state in the host's frames: position and velocity in the
- *                        world frame, attitude quaternion (w, x, y, z, body to world), body rates;
- *                        optionally measured rotor speeds
- *   quadsmc_setpoint_S   position, velocity, acceleration (world frame), yaw, yaw rate, yaw
- *                        acceleration (about the world's vertical axis, as the host measures yaw)
- *   quadsmc_output_S     thrust and torques (host body frame), rotor speeds, voltages, normalised
- *                        motor commands, sliding surfaces, status bits
- *   quadsmc_controller_S storage of fixed size, QUADSMC_CONTROLLER_S_SIZE bytes
+ * Results. The quadsmc_result functions return QUADSMC_OK, QUADSMC_WARNING (the checks) or a
+ * QUADSMC_ERROR_* code. Those with a `message` argument set *message (when message is not NULL)
+ * on every failure and warning to a static string naming the value and its range or the rule, and
+ * leave it untouched on QUADSMC_OK. update never fails: an uninitialised or invalid controller
+ * outputs zeros with QUADSMC_STATUS_CONFIG_INVALID, a NULL or misaligned argument zeros with
+ * QUADSMC_STATUS_ARGUMENT_INVALID, bad numbers give a finite, saturated output and status bits.
  *
- *   int  quadsmc_vehicle_preset_S(quadsmc_vehicle_S* vehicle, int preset);
- *   int  quadsmc_config_preset_S(quadsmc_config_S* config, int preset, T control_rate_hz);
- *   int  quadsmc_config_design_S(quadsmc_config_S* config, const quadsmc_vehicle_S* vehicle, T control_rate_hz,
- *                                T budget_mass, T budget_inertia, T budget_wind_speed, const char** message);
- *   int  quadsmc_init_S(quadsmc_controller_S* controller, const quadsmc_vehicle_S* vehicle,
- *                       const quadsmc_config_S* config, int frame_convention, const char** message);
- *   void quadsmc_update_S(quadsmc_controller_S* controller, const quadsmc_state_S* state,
- *                         const quadsmc_setpoint_S* setpoint, T dt, quadsmc_output_S* output);
- *   void quadsmc_reset_S(quadsmc_controller_S* controller);
+ * Storage. quadsmc_controller_S is QUADSMC_CONTROLLER_S_SIZE bytes, aligned as long double (the
+ * strictest alignment C99 offers: 16 bytes on x86-64 and AArch64, 8 on 32-bit ARM). A variable of
+ * that type is aligned by the compiler; storage placed by hand (a byte buffer, memory from another
+ * language) must start at a multiple of quadsmc_controller_alignment_S(), else every call refuses
+ * it (QUADSMC_ERROR_ALIGNMENT, or QUADSMC_STATUS_ARGUMENT_INVALID from update) and writes nothing.
+ * A host checks at start-up that quadsmc_abi_version() == QUADSMC_ABI_VERSION and
+ * quadsmc_controller_size_S() == sizeof(quadsmc_controller_S).
  *
- *   uint32_t quadsmc_abi_version(void);          QUADSMC_ABI_VERSION of the library linked in
- *   size_t   quadsmc_controller_size_S(void);    sizeof(quadsmc_controller_S) in the library
- *   size_t   quadsmc_controller_alignment_S(void); the alignment it needs
- *
- * The int functions return QUADSMC_OK or a QUADSMC_ERROR_* code. Those with a `message`
- * argument set *message (when message is not NULL) on every failure to a static string naming
- * the bad value and its range, and leave it untouched on success. update never fails: an
- * uninitialised or invalid controller outputs zeros with QUADSMC_STATUS_CONFIG_INVALID, a NULL
- * or misaligned argument zeros with QUADSMC_STATUS_ARGUMENT_INVALID, bad numbers give a finite,
- * saturated output and status bits. Units are SI and radians.
- *
- * The controller's storage: quadsmc_controller_S is QUADSMC_CONTROLLER_S_SIZE bytes, aligned
- * as long double (the strictest alignment C99 offers: 16 bytes on x86-64 and AArch64, 8 on
- * 32-bit ARM). A variable of that type is aligned by the compiler; storage placed by hand (a
- * byte buffer, memory from another language) must start at a multiple of
- * quadsmc_controller_alignment_S(), else every call refuses it (QUADSMC_ERROR_ALIGNMENT, or
- * QUADSMC_STATUS_ARGUMENT_INVALID from update) and touches nothing. */
+ * Frames. The frame convention chosen at init applies to the state, the setpoint and the torques:
+ * world ENU with body FLU, or world NED with body FRD. */
 #ifndef QUADSMC_C_QUADSMC_H
 #define QUADSMC_C_QUADSMC_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -55,51 +35,79 @@ extern "C" {
 #endif
 
 /* The interface's version: raised whenever a struct's layout, a function's signature or a
-   documented behaviour changes. A host built against this header checks at start-up that
-   quadsmc_abi_version() == QUADSMC_ABI_VERSION and quadsmc_controller_size_S() ==
-   sizeof(quadsmc_controller_S). */
+   documented behaviour changes. */
 #define QUADSMC_ABI_VERSION 2u
 
-/* Return codes. */
-#define QUADSMC_OK 0
-#define QUADSMC_ERROR_NULL 1     /* a pointer argument is NULL */
-#define QUADSMC_ERROR_ARGUMENT 2 /* an enumeration value (preset, convention, model, ...) is unknown */
-#define QUADSMC_ERROR_VEHICLE 3  /* the vehicle fails validation: *message names the value */
-#define QUADSMC_ERROR_CONFIG 4   /* the configuration fails validation: *message names the value */
-#define QUADSMC_ERROR_ALIGNMENT 5 /* the controller storage is not at quadsmc_controller_alignment_S() */
+/* What a call returns. */
+typedef enum {
+  QUADSMC_OK = 0,
+  QUADSMC_ERROR_NULL = 1,      /* a pointer argument is NULL */
+  QUADSMC_ERROR_ARGUMENT = 2,  /* an enumeration value (preset, convention, model, ...) is unknown */
+  QUADSMC_ERROR_VEHICLE = 3,   /* the vehicle fails validation: *message names the value */
+  QUADSMC_ERROR_CONFIG = 4,    /* the configuration or the design fails: *message names the value or rule */
+  QUADSMC_ERROR_ALIGNMENT = 5, /* the controller storage is not at quadsmc_controller_alignment_S() */
+  QUADSMC_WARNING = 6,         /* valid, but a check found something to look at: *message says what */
+  QUADSMC_RESULT_FORCE_INT32 = 0x7fffffff /* keeps the type 32 bits wide and any int32 value valid */
+} quadsmc_result;
 
-/* Presets. */
-#define QUADSMC_PRESET_PAPER 0       /* the paper's vehicle (plus, DC motors) and gains */
-#define QUADSMC_PRESET_CRAZYFLIE 1   /* Crazyflie 2.x, X, first-order motors; designed gains */
-#define QUADSMC_PRESET_HUMMINGBIRD 2 /* 0.68 kg X quadrotor; designed gains */
+/* Vehicle presets (docs/model.md gives their sources). */
+typedef enum {
+  QUADSMC_PRESET_PAPER = 0,       /* the paper's vehicle (plus, DC motors) and gains */
+  QUADSMC_PRESET_CRAZYFLIE = 1,   /* Crazyflie 2.x, X, first-order motors; designed gains */
+  QUADSMC_PRESET_HUMMINGBIRD = 2, /* 0.68 kg X quadrotor; designed gains */
+  QUADSMC_PRESET_FORCE_INT32 = 0x7fffffff
+} quadsmc_preset;
 
 /* Frame conventions of the state, setpoint and torques. */
-#define QUADSMC_FRAME_ENU_FLU 0 /* world east-north-up, body forward-left-up (ROS, Crazyflie) */
-#define QUADSMC_FRAME_NED_FRD 1 /* world north-east-down, body forward-right-down (PX4, ArduPilot) */
+typedef enum {
+  QUADSMC_FRAME_ENU_FLU = 0, /* world east-north-up, body forward-left-up (ROS, Crazyflie) */
+  QUADSMC_FRAME_NED_FRD = 1, /* world north-east-down, body forward-right-down (PX4, ArduPilot) */
+  QUADSMC_FRAME_FORCE_INT32 = 0x7fffffff
+} quadsmc_frame_convention;
 
 /* quadsmc_rotor_S.model */
-#define QUADSMC_ROTOR_IDEAL 0
-#define QUADSMC_ROTOR_DC_MOTOR 1
-#define QUADSMC_ROTOR_FIRST_ORDER 2
-/* quadsmc_airframe_S.layout; rotor numbering and spins (s = +1 counter-clockwise seen from above,
-   -1 clockwise), in docs/frames.md. Every X layout: front right and back left +1, the others -1. */
-#define QUADSMC_AIRFRAME_PLUS 0              /* 1 +x, 2 +y, 3 -x, 4 -y (body FLU); s = -1, +1, -1, +1 */
-#define QUADSMC_AIRFRAME_X 1                 /* the Crazyflie's: 1 FR, 2 BR, 3 BL, 4 FL; s = +1, -1, +1, -1 */
-#define QUADSMC_AIRFRAME_CUSTOM 2            /* rotor_x, rotor_y, spin given */
-#define QUADSMC_AIRFRAME_PX4_QUAD_X 3        /* PX4's: 1 FR, 2 BL, 3 FL, 4 BR; s = +1, +1, -1, -1 */
-#define QUADSMC_AIRFRAME_BETAFLIGHT_QUAD_X 4 /* Betaflight's, props in: 1 BR, 2 FR, 3 BL, 4 FL; s = -1, +1, +1, -1 */
-/* quadsmc_config_S.switching */
-#define QUADSMC_SWITCHING_SIGN 0
-#define QUADSMC_SWITCHING_SATURATION 1
-#define QUADSMC_SWITCHING_TANH 2
-/* quadsmc_config_S.extraction */
-#define QUADSMC_EXTRACTION_PAPER_MODEL 0
-#define QUADSMC_EXTRACTION_RIGID_BODY 1
-/* quadsmc_config_S.angle_derivatives */
-#define QUADSMC_ANGLE_DERIVATIVES_ZERO 0
-#define QUADSMC_ANGLE_DERIVATIVES_COMMAND_FILTER 1
+typedef enum {
+  QUADSMC_ROTOR_IDEAL = 0,       /* the commanded speed at once, within speed_min and speed_max */
+  QUADSMC_ROTOR_DC_MOTOR = 1,    /* the paper's DC motor, eq. (14), driven by a voltage */
+  QUADSMC_ROTOR_FIRST_ORDER = 2, /* a first-order lag of time_constant, within speed_min and speed_max */
+  QUADSMC_ROTOR_FORCE_INT32 = 0x7fffffff
+} quadsmc_rotor_model;
 
-/* Status bits of quadsmc_output_S.status (quadsmc::ControlStatus). */
+/* quadsmc_airframe_S.layout: rotor numbering and spins (s = +1 counter-clockwise seen from above,
+   -1 clockwise); docs/frames.md gives them with their sources. The rotor outputs
+   (rotor_speed, voltage, motor_command) come in this numbering. */
+typedef enum {
+  QUADSMC_AIRFRAME_PLUS = 0,              /* 1 +x, 2 +y, 3 -x, 4 -y (body FLU); s = -1, +1, -1, +1 */
+  QUADSMC_AIRFRAME_X = 1,                 /* the Crazyflie's: 1 FR, 2 BR, 3 BL, 4 FL; s = +1, -1, +1, -1 */
+  QUADSMC_AIRFRAME_CUSTOM = 2,            /* rotor_x, rotor_y, spin as given */
+  QUADSMC_AIRFRAME_PX4_QUAD_X = 3,        /* PX4's: 1 FR, 2 BL, 3 FL, 4 BR; s = +1, +1, -1, -1 */
+  QUADSMC_AIRFRAME_BETAFLIGHT_QUAD_X = 4, /* Betaflight's, props in: 1 BR, 2 FR, 3 BL, 4 FL; s = -1, +1, +1, -1 */
+  QUADSMC_AIRFRAME_FORCE_INT32 = 0x7fffffff
+} quadsmc_airframe_layout;
+
+/* quadsmc_config_S.switching: the switching function of eq. (25) */
+typedef enum {
+  QUADSMC_SWITCHING_SIGN = 0,       /* sign(S) */
+  QUADSMC_SWITCHING_SATURATION = 1, /* sat(S / Phi) */
+  QUADSMC_SWITCHING_TANH = 2,       /* tanh(S / Phi) */
+  QUADSMC_SWITCHING_FORCE_INT32 = 0x7fffffff
+} quadsmc_switching;
+
+/* quadsmc_config_S.extraction: the desired roll and pitch from the position laws */
+typedef enum {
+  QUADSMC_EXTRACTION_PAPER_MODEL = 0, /* the paper's small-angle formula */
+  QUADSMC_EXTRACTION_RIGID_BODY = 1,  /* the rigid body's exact one */
+  QUADSMC_EXTRACTION_FORCE_INT32 = 0x7fffffff
+} quadsmc_extraction;
+
+/* quadsmc_config_S.angle_derivatives: the desired roll and pitch rates */
+typedef enum {
+  QUADSMC_ANGLE_DERIVATIVES_ZERO = 0,           /* taken as zero, as the paper does */
+  QUADSMC_ANGLE_DERIVATIVES_COMMAND_FILTER = 1, /* from a second-order command filter */
+  QUADSMC_ANGLE_DERIVATIVES_FORCE_INT32 = 0x7fffffff
+} quadsmc_angle_derivatives;
+
+/* Status bits of quadsmc_output_S.status (quadsmc::ControlStatus, and the C API's own). */
 #define QUADSMC_STATUS_CONFIG_INVALID (1u << 0)
 #define QUADSMC_STATUS_STATE_NONFINITE (1u << 1)
 #define QUADSMC_STATUS_SETPOINT_NONFINITE (1u << 2)
@@ -120,9 +128,9 @@ extern "C" {
    the output is zeros */
 #define QUADSMC_STATUS_ARGUMENT_INVALID (1u << 16)
 /* the output is the safe fallback, not the laws' result */
-#define QUADSMC_STATUS_FALLBACK_MASK                                                        \
-  (QUADSMC_STATUS_CONFIG_INVALID | QUADSMC_STATUS_STATE_NONFINITE | QUADSMC_STATUS_INTERNAL_NONFINITE | \
-   QUADSMC_STATUS_STATE_OUT_OF_RANGE)
+#define QUADSMC_STATUS_FALLBACK_MASK                                                   \
+  (QUADSMC_STATUS_CONFIG_INVALID | QUADSMC_STATUS_STATE_NONFINITE |                    \
+   QUADSMC_STATUS_INTERNAL_NONFINITE | QUADSMC_STATUS_STATE_OUT_OF_RANGE)
 /* Bits of quadsmc_output_S.conversion_status (the quaternion state's conversion). */
 #define QUADSMC_CONVERSION_QUATERNION_INVALID (1u << 0) /* zero, non-finite or |q| beyond 1 +- 0.1 */
 #define QUADSMC_CONVERSION_ATTITUDE_SINGULAR (1u << 1)  /* pitch within 1e-3 rad of +-90 degrees */
@@ -131,126 +139,406 @@ extern "C" {
 #define QUADSMC_CONTROLLER_F_SIZE 1664
 #define QUADSMC_CONTROLLER_D_SIZE 3328
 
-#define QUADSMC_C_TYPES(S, T, SIZE)                                                                     \
-  typedef struct {                                                                                      \
-    T thrust_coeff;      /* kf: F = kf w^2 (N s^2) */                                                  \
-    T drag_coeff;        /* kd: reaction torque kd w^2 (N m s^2) */                                    \
-    T rotor_inertia;     /* Jr (kg m^2) */                                                             \
-    T motor_gain;        /* DC motor, eq. (14): b (rad/s^2/V) */                                       \
-    T friction_const;    /* beta0 (rad/s^2) */                                                          \
-    T friction_lin;      /* beta1 (1/s) */                                                              \
-    T friction_quad;     /* beta2 (1/rad) */                                                            \
-    T voltage_max;       /* V_max (V) */                                                               \
-    int model;           /* QUADSMC_ROTOR_* */                                                          \
-    T time_constant;     /* first order: tau (s) */                                                     \
-    T speed_min;         /* first order, ideal: lowest speed (rad/s) */                                \
-    T speed_max;         /* first order, ideal: highest speed (rad/s) */                               \
-    T thrust_curve;      /* a of F / F_max = (1 - a) u + a u^2 for motor_command (-) */               \
-    T rotor_drag_coeff;  /* H-force per rotor and rad/s (N s^2/m) */                                    \
-    T inflow_coeff;      /* thrust lost in climb per rotor and rad/s (N s^2/m) */                       \
-  } quadsmc_rotor_##S;                                                                                  \
-  typedef struct {                                                                                      \
-    int layout;          /* QUADSMC_AIRFRAME_* */                                                       \
-    T rotor_x[4];        /* custom: hub positions, quadsmc's body frame FLU (m) */                      \
-    T rotor_y[4];                                                                                       \
-    T spin[4];           /* custom: +1 counter-clockwise seen from above, -1 clockwise */              \
-    T thrust_scale[4];   /* kf_i = thrust_scale_i kf (-) */                                             \
-    T drag_scale[4];     /* kd_i = drag_scale_i kd (-) */                                               \
-    T rotor_height;      /* hubs above the centre of mass (m) */                                        \
-  } quadsmc_airframe_##S;                                                                               \
-  typedef struct {                                                                                      \
-    T mass;                    /* kg */                                                                 \
-    T arm_length;              /* centre of mass to rotor axis (m) */                                   \
-    T gravity;                 /* m/s^2 */                                                              \
-    T inertia[3];              /* Ixx, Iyy, Izz, FLU body axes (kg m^2) */                              \
-    T rotational_friction[3];  /* Kfa (N m s^2) */                                                      \
-    T translational_drag[3];   /* Kft (N s/m) */                                                        \
-    quadsmc_rotor_##S rotor;                                                                            \
-    quadsmc_airframe_##S airframe;                                                                      \
-  } quadsmc_vehicle_##S;                                                                                \
-  typedef struct {                                                                                      \
-    /* channels x, y, z, psi, theta, phi */                                                            \
-    T lambda[6];               /* surface slopes (1/s) */                                               \
-    T k[6];                    /* switching gains (m/s^2, rad/s^2) */                                   \
-    T boundary_layer[6];       /* Phi (m/s, rad/s) */                                                   \
-    T integral_gain[6];        /* lambda_I (1/s^2) */                                                   \
-    int switching;             /* QUADSMC_SWITCHING_* */                                                \
-    T command_filter_frequency; /* rad/s */                                                            \
-    T rotor_speed_gain;        /* 1/s */                                                                \
-    T max_tilt, min_vertical_accel, min_thrust_cosine, max_dt, max_integral_accel;                      \
-    T max_tracking_error, max_tracking_tilt;                                                            \
-    T max_position, max_speed, max_angle, max_rate;                                                     \
-    int extraction;            /* QUADSMC_EXTRACTION_* */                                               \
-    int angle_derivatives;     /* QUADSMC_ANGLE_DERIVATIVES_* */                                        \
-    int rotor_drag_feedforward, command_filter_lead, integral_thrust_scaling; /* 0 or 1 */             \
-    /* the position reference model (docs/gain-design.md); reference_bandwidth 0: off */               \
-    T reference_bandwidth;     /* rad/s */                                                              \
-    T reference_max_accel;     /* m/s^2 */                                                              \
-    T reference_max_speed;     /* m/s */                                                                \
-    T reference_lead_time;     /* s */                                                                  \
-    T drag_adaptation_gain;    /* 1/m^2; 0: off */                                                      \
-    T max_drag_adaptation;     /* 1/s */                                                                \
-  } quadsmc_config_##S;                                                                                 \
-  typedef struct {                                                                                      \
-    T position[3];             /* world frame (m) */                                                   \
-    T velocity[3];             /* world frame (m/s) */                                                 \
-    T quaternion[4];           /* w, x, y, z: body to world (Hamilton) */                               \
-    T body_rate[3];            /* body frame (rad/s): a gyro's rates */                                 \
-    T rotor_speed[4];          /* measured rotor speeds (rad/s), when rotor_speed_valid is 1 */         \
-    int rotor_speed_valid;     /* 1: close the DC motors' speed loop on rotor_speed; 0: feed-forward */ \
-  } quadsmc_state_##S;                                                                                  \
-  typedef struct {                                                                                      \
-    T position[3];             /* world frame (m) */                                                   \
-    T velocity[3];             /* m/s */                                                                \
-    T acceleration[3];         /* m/s^2 */                                                              \
-    T yaw;                     /* heading of the body x axis, the host's yaw (rad) */                  \
-    T yaw_rate;                /* rad/s */                                                              \
-    T yaw_accel;               /* rad/s^2 */                                                            \
-  } quadsmc_setpoint_##S;                                                                               \
-  typedef struct {                                                                                      \
-    T thrust;                  /* N, along the body's up axis */                                       \
-    T torque[3];               /* N m, host body frame */                                               \
-    T thrust_request;          /* before the mixer (N) */                                               \
-    T torque_request[3];       /* before the mixer, host body frame (N m) */                            \
-    T rotor_speed[4];          /* rad/s */                                                              \
-    T voltage[4];              /* V, 0 without a DC-motor model */                                     \
-    T motor_command[4];        /* in [0, 1] through rotor.thrust_curve */                               \
-    T surface[6];              /* S_x, S_y, S_z, S_psi, S_theta, S_phi (quadsmc's ENU/FLU) */           \
-    uint32_t status;           /* QUADSMC_STATUS_* bits */                                              \
-    uint32_t conversion_status; /* QUADSMC_CONVERSION_* bits */                                        \
-  } quadsmc_output_##S;                                                                                 \
-  typedef struct {                                                                                      \
-    union {                                                                                             \
-      unsigned char bytes[SIZE];                                                                        \
-      long double align_long_double; /* the strictest alignment C99 offers */                          \
-      void* align_pointer;                                                                              \
-    } storage;                                                                                          \
-  } quadsmc_controller_##S;                                                                             \
-  int quadsmc_vehicle_preset_##S(quadsmc_vehicle_##S* vehicle, int preset);                            \
-  int quadsmc_config_preset_##S(quadsmc_config_##S* config, int preset, T control_rate_hz);            \
-  int quadsmc_config_design_##S(quadsmc_config_##S* config, const quadsmc_vehicle_##S* vehicle,        \
-                                T control_rate_hz, T budget_mass, T budget_inertia, T budget_wind_speed, \
-                                const char** message);                                                 \
-  /* Why quadsmc_config_design_S refuses (QUADSMC_ERROR_CONFIG) or would refuse these arguments:   \
-     the design rule or the vehicle's value, as a static string; NULL when it designs. */           \
-  const char* quadsmc_design_problem_##S(const quadsmc_vehicle_##S* vehicle, T control_rate_hz,       \
-                                         T budget_mass, T budget_inertia, T budget_wind_speed);        \
-  int quadsmc_init_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,          \
-                       const quadsmc_config_##S* config, int frame_convention, const char** message);  \
-  void quadsmc_update_##S(quadsmc_controller_##S* controller, const quadsmc_state_##S* state,           \
-                          const quadsmc_setpoint_##S* setpoint, T dt, quadsmc_output_##S* output);     \
-  /* A new vehicle and configuration between two updates, the controller kept flying: integrals  \
-     keep their acceleration, the command filter its angles. A refused pair changes nothing;       \
-     *message names the value (set only on failure). */                                            \
-  int quadsmc_retune_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,        \
-                         const quadsmc_config_##S* config, const char** message);                      \
-  void quadsmc_reset_##S(quadsmc_controller_##S* controller);                                          \
-  size_t quadsmc_controller_size_##S(void);                                                            \
-  size_t quadsmc_controller_alignment_##S(void);
+/* ==== float ==== */
 
-QUADSMC_C_TYPES(f, float, QUADSMC_CONTROLLER_F_SIZE)
-QUADSMC_C_TYPES(d, double, QUADSMC_CONTROLLER_D_SIZE)
+/* One rotor and its motor (float). Defaults: quadsmc_vehicle_default_f(). */
+typedef struct {
+  float thrust_coeff;                   /* kf: thrust F = kf w^2 (N s^2); default 0: set it */
+  float drag_coeff;                     /* kd: reaction torque kd w^2 (N m s^2); default 0: set it */
+  float rotor_inertia;                  /* Jr (kg m^2); default 0 */
+  float motor_gain;                     /* DC motor, eq. (14): b (rad/s^2/V); default 0 */
+  float friction_const;                 /* DC motor: beta0 (rad/s^2); default 0 */
+  float friction_lin;                   /* DC motor: beta1 (1/s); default 0 */
+  float friction_quad;                  /* DC motor: beta2 (1/rad); default 0 */
+  float voltage_max;                    /* DC motor: V_max (V); default 0 */
+  quadsmc_rotor_model model;            /* default QUADSMC_ROTOR_DC_MOTOR */
+  float time_constant;                  /* first order: tau (s); default 0 */
+  float speed_min;                      /* first order, ideal: lowest speed, an ESC's idle (rad/s); default 0 */
+  float speed_max;                      /* first order, ideal: highest speed (rad/s); default 0 */
+  float thrust_curve;                   /* a of F / F_max = (1 - a) u + a u^2 for motor_command (-); default 1 */
+  float rotor_drag_coeff;               /* H-force per rotor and rad/s (N s^2/m); default 0: none */
+  float inflow_coeff;                   /* thrust lost in climb per rotor and rad/s (N s^2/m); default 0: none */
+} quadsmc_rotor_f;
 
+/* Where the rotors are and how they spin (float). */
+typedef struct {
+  quadsmc_airframe_layout layout;       /* default QUADSMC_AIRFRAME_PLUS */
+  float rotor_x[4];                     /* custom: hub positions along the body's forward axis, FLU (m); default 0 */
+  float rotor_y[4];                     /* custom: hub positions along the body's left axis, FLU (m); default 0 */
+  float spin[4];                        /* custom: +1 counter-clockwise seen from above, -1 clockwise; default -1,
+                                           +1, -1, +1 */
+  float thrust_scale[4];                /* kf_i = thrust_scale_i kf (-); default 1 */
+  float drag_scale[4];                  /* kd_i = drag_scale_i kd (-); default 1 */
+  float rotor_height;                   /* hubs above the centre of mass (m); default 0 */
+} quadsmc_airframe_f;
+
+/* The vehicle the controller models (float). quadsmc_vehicle_default_f() gives the defaults below;
+ * quadsmc_vehicle_preset_f() a whole vehicle.
+ */
+typedef struct {
+  float mass;                           /* kg; default 0: set it */
+  float arm_length;                     /* centre of mass to rotor axis (m); default 0: set it */
+  float gravity;                        /* m/s^2; default 0: set it */
+  float inertia[3];                     /* Ixx, Iyy, Izz about the FLU body axes (kg m^2); default 0: set them */
+  float rotational_friction[3];         /* Kfa (N m s^2); default 0 */
+  float translational_drag[3];          /* Kft (N s/m); default 0 */
+  quadsmc_rotor_f rotor;                /* the four rotors' common parameters */
+  quadsmc_airframe_f airframe;          /* their layout */
+} quadsmc_vehicle_f;
+
+/* The controller's gains, limits and choices (float); channels x, y, z, psi, theta, phi. quadsmc_config_default_f()
+ * gives the defaults below (no gains: init names the first to set); quadsmc_config_preset_f() and
+ * quadsmc_config_design_f() a whole configuration.
+ */
+typedef struct {
+  float lambda[6];                      /* surface slopes (1/s); default 0: set them */
+  float k[6];                           /* switching gains (m/s^2, rad/s^2); default 0: set them */
+  float boundary_layer[6];              /* Phi of sat and tanh (m/s, rad/s); default 0: set them */
+  float integral_gain[6];               /* lambda_I (1/s^2); default 0: no integral surface */
+  quadsmc_switching switching;          /* default QUADSMC_SWITCHING_SATURATION */
+  float command_filter_frequency;       /* rad/s; default 50 */
+  float rotor_speed_gain;               /* rotor speed loop bandwidth with measured speeds (1/s); default 40 */
+  float max_tilt;                       /* bound on the desired roll and pitch (rad); default 0.6 */
+  float min_vertical_accel;             /* lower bound on U_z, against a commanded free fall (m/s^2); default 2 */
+  float min_thrust_cosine;              /* below this cos(theta) cos(phi) the thrust ramps to 0 (-); default 0.5 */
+  float max_dt;                         /* a longer controller period is refused (s); default 0.1 */
+  float max_integral_accel;             /* anti-windup bound on |lambda_I int(e)| (m/s^2, rad/s^2); default 3 */
+  float max_tracking_error;             /* tracking envelope: |setpoint - position| (m); default 2 */
+  float max_tracking_tilt;              /* tracking envelope: tilt from the vertical (rad); default 1.2 */
+  float max_position;                   /* plausible |x|, |y|, |z| of the state and setpoint (m); default 1e5 */
+  float max_speed;                      /* plausible velocities (m/s) and setpoint accelerations (m/s^2); default
+                                           1e3 */
+  float max_angle;                      /* plausible |psi|, |theta|, |phi| and setpoint yaw (rad); default 1e4 */
+  float max_rate;                       /* plausible body rates, setpoint yaw rate and acceleration (rad/s,
+                                           rad/s^2); default 1e3 */
+  quadsmc_extraction extraction;        /* default QUADSMC_EXTRACTION_RIGID_BODY */
+  quadsmc_angle_derivatives angle_derivatives;
+  /* default QUADSMC_ANGLE_DERIVATIVES_COMMAND_FILTER */
+  bool rotor_drag_feedforward;          /* default false */
+  bool command_filter_lead;             /* default false */
+  bool integral_thrust_scaling;         /* default false */
+  float reference_bandwidth;            /* position reference model, docs/gain-design.md (rad/s); default 0: off */
+  float reference_max_accel;            /* its bound on the acceleration it adds (m/s^2); default 3 */
+  float reference_max_speed;            /* its bound on the velocity it adds (m/s); default 1.2 */
+  float reference_lead_time;            /* the setpoint's acceleration given this far ahead (s); default 0 */
+  float drag_adaptation_gain;           /* gamma of the horizontal drag adaptation (1/m^2); default 0: off */
+  float max_drag_adaptation;            /* bound on the learnt drag rate (1/s); default 1 */
+} quadsmc_config_f;
+
+/* The estimator's state in the host's frames (float). */
+typedef struct {
+  float position[3];                    /* world frame (m) */
+  float velocity[3];                    /* world frame (m/s) */
+  float quaternion[4];                  /* w, x, y, z: body to world (Hamilton) */
+  float body_rate[3];                   /* body frame (rad/s): a gyro's rates */
+  float rotor_speed[4];                 /* measured rotor speeds (rad/s), read when rotor_speed_valid */
+  bool rotor_speed_valid;               /* true: close the DC motors' speed loop on rotor_speed; false: feed-
+                                           forward */
+} quadsmc_state_f;
+
+/* Where the vehicle should be (float): world frame, yaw about the host's vertical axis. */
+typedef struct {
+  float position[3];                    /* m */
+  float velocity[3];                    /* m/s */
+  float acceleration[3];                /* m/s^2 */
+  float yaw;                            /* heading of the body's forward axis, the host's yaw (rad) */
+  float yaw_rate;                       /* rad/s */
+  float yaw_accel;                      /* rad/s^2 */
+} quadsmc_setpoint_f;
+
+/* What one update gives (float). Rotor outputs come in the numbering of the vehicle's layout (QUADSMC_AIRFRAME_*). */
+typedef struct {
+  float thrust;                         /* N, along the body's up axis */
+  float torque[3];                      /* N m, host body frame */
+  float thrust_request;                 /* before the mixer (N) */
+  float torque_request[3];              /* before the mixer, host body frame (N m) */
+  float rotor_speed[4];                 /* rad/s */
+  float voltage[4];                     /* V, 0 without a DC-motor model */
+  float motor_command[4];               /* in [0, 1] through rotor.thrust_curve */
+  float surface[6];                     /* S_x, S_y, S_z, S_psi, S_theta, S_phi (quadsmc's ENU/FLU) */
+  uint32_t status;                      /* QUADSMC_STATUS_* bits */
+  uint32_t conversion_status;           /* QUADSMC_CONVERSION_* bits */
+} quadsmc_output_f;
+
+/* The controller's storage (float): QUADSMC_CONTROLLER_F_SIZE bytes, aligned as long double. Place it in static
+ * memory; storage placed by hand must start at a multiple of quadsmc_controller_alignment_f().
+ */
+typedef struct {
+  union {
+    unsigned char bytes[QUADSMC_CONTROLLER_F_SIZE];
+    long double align_long_double; /* the strictest alignment C99 offers */
+    void* align_pointer;
+  } storage;
+} quadsmc_controller_f;
+
+/* Every field at its default (the comments above): the physical values 0, to be set before init, which names the
+ * first one missing.
+ */
+quadsmc_result quadsmc_vehicle_default_f(quadsmc_vehicle_f* vehicle);
+
+/* Every field at its default: no gains (init names the first to set), the C++ limits and choices. */
+quadsmc_result quadsmc_config_default_f(quadsmc_config_f* config);
+
+/* A preset's whole vehicle (QUADSMC_ERROR_ARGUMENT for an unknown preset). */
+quadsmc_result quadsmc_vehicle_preset_f(quadsmc_vehicle_f* vehicle, quadsmc_preset preset);
+
+/* A preset's configuration at control_rate_hz: the paper's gains, or the design for the Crazyflie and the 0.68 kg
+ * quadrotor.
+ */
+quadsmc_result quadsmc_config_preset_f(quadsmc_config_f* config, quadsmc_preset preset, float control_rate_hz);
+
+/* The gains designed from the vehicle for control_rate_hz and the uncertainty budget (relative mass and inertia
+ * errors, steady wind in m/s; docs/gain-design.md). A vehicle, rate or budget it cannot design for is refused with
+ * the rule in *message.
+ */
+quadsmc_result quadsmc_config_design_f(quadsmc_config_f* config, const quadsmc_vehicle_f* vehicle,
+                                       float control_rate_hz, float budget_mass, float budget_inertia,
+                                       float budget_wind_speed, const char** message);
+
+/* Why quadsmc_config_design_f refuses (or would refuse) these arguments: the rule or the vehicle's value, as a static
+ * string; NULL when it designs.
+ */
+const char* quadsmc_design_problem_f(const quadsmc_vehicle_f* vehicle, float control_rate_hz, float budget_mass,
+                                     float budget_inertia, float budget_wind_speed);
+
+/* A valid vehicle that deserves a look (an inertia beyond the triangle inequality, ...): QUADSMC_WARNING with the
+ * reason in *message; QUADSMC_OK when there is none; the refusal's code and message for an invalid one.
+ */
+quadsmc_result quadsmc_vehicle_check_f(const quadsmc_vehicle_f* vehicle, const char** message);
+
+/* The design rules (docs/gain-design.md) checked on a configuration for this vehicle, rate and budget:
+ * QUADSMC_WARNING with the rule it breaks in *message, QUADSMC_OK when it keeps them all, the refusal's code and
+ * message for an invalid vehicle or configuration.
+ */
+quadsmc_result quadsmc_design_check_f(const quadsmc_vehicle_f* vehicle, const quadsmc_config_f* config,
+                                      float control_rate_hz, float budget_mass, float budget_inertia,
+                                      float budget_wind_speed, const char** message);
+
+/* Builds the controller in the caller's storage for this vehicle, configuration and frame convention. A refused one
+ * leaves no controller (update then gives zeros) and names the value and its range in *message.
+ */
+quadsmc_result quadsmc_init_f(quadsmc_controller_f* controller, const quadsmc_vehicle_f* vehicle,
+                              const quadsmc_config_f* config, quadsmc_frame_convention frame_convention,
+                              const char** message);
+
+/* One control update dt seconds after the previous one. Never fails: see the status bits. */
+void quadsmc_update_f(quadsmc_controller_f* controller, const quadsmc_state_f* state,
+                      const quadsmc_setpoint_f* setpoint, float dt, quadsmc_output_f* output);
+
+/* A new vehicle and configuration between two updates, the controller kept flying: integrals keep their acceleration,
+ * the command filter its angles. A refused pair changes nothing; *message names the value.
+ */
+quadsmc_result quadsmc_retune_f(quadsmc_controller_f* controller, const quadsmc_vehicle_f* vehicle,
+                                const quadsmc_config_f* config, const char** message);
+
+/* Forgets the integrals, the command filter, the reference model and the held setpoint. */
+void quadsmc_reset_f(quadsmc_controller_f* controller);
+
+/* sizeof(quadsmc_controller_f) and its alignment in the library linked in. */
+size_t quadsmc_controller_size_f(void);
+                                 size_t quadsmc_controller_alignment_f(void);
+
+/* ==== double ==== */
+
+/* One rotor and its motor (double). Defaults: quadsmc_vehicle_default_d(). */
+typedef struct {
+  double thrust_coeff;                  /* kf: thrust F = kf w^2 (N s^2); default 0: set it */
+  double drag_coeff;                    /* kd: reaction torque kd w^2 (N m s^2); default 0: set it */
+  double rotor_inertia;                 /* Jr (kg m^2); default 0 */
+  double motor_gain;                    /* DC motor, eq. (14): b (rad/s^2/V); default 0 */
+  double friction_const;                /* DC motor: beta0 (rad/s^2); default 0 */
+  double friction_lin;                  /* DC motor: beta1 (1/s); default 0 */
+  double friction_quad;                 /* DC motor: beta2 (1/rad); default 0 */
+  double voltage_max;                   /* DC motor: V_max (V); default 0 */
+  quadsmc_rotor_model model;            /* default QUADSMC_ROTOR_DC_MOTOR */
+  double time_constant;                 /* first order: tau (s); default 0 */
+  double speed_min;                     /* first order, ideal: lowest speed, an ESC's idle (rad/s); default 0 */
+  double speed_max;                     /* first order, ideal: highest speed (rad/s); default 0 */
+  double thrust_curve;                  /* a of F / F_max = (1 - a) u + a u^2 for motor_command (-); default 1 */
+  double rotor_drag_coeff;              /* H-force per rotor and rad/s (N s^2/m); default 0: none */
+  double inflow_coeff;                  /* thrust lost in climb per rotor and rad/s (N s^2/m); default 0: none */
+} quadsmc_rotor_d;
+
+/* Where the rotors are and how they spin (double). */
+typedef struct {
+  quadsmc_airframe_layout layout;       /* default QUADSMC_AIRFRAME_PLUS */
+  double rotor_x[4];                    /* custom: hub positions along the body's forward axis, FLU (m); default 0 */
+  double rotor_y[4];                    /* custom: hub positions along the body's left axis, FLU (m); default 0 */
+  double spin[4];                       /* custom: +1 counter-clockwise seen from above, -1 clockwise; default -1,
+                                           +1, -1, +1 */
+  double thrust_scale[4];               /* kf_i = thrust_scale_i kf (-); default 1 */
+  double drag_scale[4];                 /* kd_i = drag_scale_i kd (-); default 1 */
+  double rotor_height;                  /* hubs above the centre of mass (m); default 0 */
+} quadsmc_airframe_d;
+
+/* The vehicle the controller models (double). quadsmc_vehicle_default_d() gives the defaults below;
+ * quadsmc_vehicle_preset_d() a whole vehicle.
+ */
+typedef struct {
+  double mass;                          /* kg; default 0: set it */
+  double arm_length;                    /* centre of mass to rotor axis (m); default 0: set it */
+  double gravity;                       /* m/s^2; default 0: set it */
+  double inertia[3];                    /* Ixx, Iyy, Izz about the FLU body axes (kg m^2); default 0: set them */
+  double rotational_friction[3];        /* Kfa (N m s^2); default 0 */
+  double translational_drag[3];         /* Kft (N s/m); default 0 */
+  quadsmc_rotor_d rotor;                /* the four rotors' common parameters */
+  quadsmc_airframe_d airframe;          /* their layout */
+} quadsmc_vehicle_d;
+
+/* The controller's gains, limits and choices (double); channels x, y, z, psi, theta, phi. quadsmc_config_default_d()
+ * gives the defaults below (no gains: init names the first to set); quadsmc_config_preset_d() and
+ * quadsmc_config_design_d() a whole configuration.
+ */
+typedef struct {
+  double lambda[6];                     /* surface slopes (1/s); default 0: set them */
+  double k[6];                          /* switching gains (m/s^2, rad/s^2); default 0: set them */
+  double boundary_layer[6];             /* Phi of sat and tanh (m/s, rad/s); default 0: set them */
+  double integral_gain[6];              /* lambda_I (1/s^2); default 0: no integral surface */
+  quadsmc_switching switching;          /* default QUADSMC_SWITCHING_SATURATION */
+  double command_filter_frequency;      /* rad/s; default 50 */
+  double rotor_speed_gain;              /* rotor speed loop bandwidth with measured speeds (1/s); default 40 */
+  double max_tilt;                      /* bound on the desired roll and pitch (rad); default 0.6 */
+  double min_vertical_accel;            /* lower bound on U_z, against a commanded free fall (m/s^2); default 2 */
+  double min_thrust_cosine;             /* below this cos(theta) cos(phi) the thrust ramps to 0 (-); default 0.5 */
+  double max_dt;                        /* a longer controller period is refused (s); default 0.1 */
+  double max_integral_accel;            /* anti-windup bound on |lambda_I int(e)| (m/s^2, rad/s^2); default 3 */
+  double max_tracking_error;            /* tracking envelope: |setpoint - position| (m); default 2 */
+  double max_tracking_tilt;             /* tracking envelope: tilt from the vertical (rad); default 1.2 */
+  double max_position;                  /* plausible |x|, |y|, |z| of the state and setpoint (m); default 1e5 */
+  double max_speed;                     /* plausible velocities (m/s) and setpoint accelerations (m/s^2); default
+                                           1e3 */
+  double max_angle;                     /* plausible |psi|, |theta|, |phi| and setpoint yaw (rad); default 1e4 */
+  double max_rate;                      /* plausible body rates, setpoint yaw rate and acceleration (rad/s,
+                                           rad/s^2); default 1e3 */
+  quadsmc_extraction extraction;        /* default QUADSMC_EXTRACTION_RIGID_BODY */
+  quadsmc_angle_derivatives angle_derivatives;
+  /* default QUADSMC_ANGLE_DERIVATIVES_COMMAND_FILTER */
+  bool rotor_drag_feedforward;          /* default false */
+  bool command_filter_lead;             /* default false */
+  bool integral_thrust_scaling;         /* default false */
+  double reference_bandwidth;           /* position reference model, docs/gain-design.md (rad/s); default 0: off */
+  double reference_max_accel;           /* its bound on the acceleration it adds (m/s^2); default 3 */
+  double reference_max_speed;           /* its bound on the velocity it adds (m/s); default 1.2 */
+  double reference_lead_time;           /* the setpoint's acceleration given this far ahead (s); default 0 */
+  double drag_adaptation_gain;          /* gamma of the horizontal drag adaptation (1/m^2); default 0: off */
+  double max_drag_adaptation;           /* bound on the learnt drag rate (1/s); default 1 */
+} quadsmc_config_d;
+
+/* The estimator's state in the host's frames (double). */
+typedef struct {
+  double position[3];                   /* world frame (m) */
+  double velocity[3];                   /* world frame (m/s) */
+  double quaternion[4];                 /* w, x, y, z: body to world (Hamilton) */
+  double body_rate[3];                  /* body frame (rad/s): a gyro's rates */
+  double rotor_speed[4];                /* measured rotor speeds (rad/s), read when rotor_speed_valid */
+  bool rotor_speed_valid;               /* true: close the DC motors' speed loop on rotor_speed; false: feed-
+                                           forward */
+} quadsmc_state_d;
+
+/* Where the vehicle should be (double): world frame, yaw about the host's vertical axis. */
+typedef struct {
+  double position[3];                   /* m */
+  double velocity[3];                   /* m/s */
+  double acceleration[3];               /* m/s^2 */
+  double yaw;                           /* heading of the body's forward axis, the host's yaw (rad) */
+  double yaw_rate;                      /* rad/s */
+  double yaw_accel;                     /* rad/s^2 */
+} quadsmc_setpoint_d;
+
+/* What one update gives (double). Rotor outputs come in the numbering of the vehicle's layout (QUADSMC_AIRFRAME_*).
+ */
+typedef struct {
+  double thrust;                        /* N, along the body's up axis */
+  double torque[3];                     /* N m, host body frame */
+  double thrust_request;                /* before the mixer (N) */
+  double torque_request[3];             /* before the mixer, host body frame (N m) */
+  double rotor_speed[4];                /* rad/s */
+  double voltage[4];                    /* V, 0 without a DC-motor model */
+  double motor_command[4];              /* in [0, 1] through rotor.thrust_curve */
+  double surface[6];                    /* S_x, S_y, S_z, S_psi, S_theta, S_phi (quadsmc's ENU/FLU) */
+  uint32_t status;                      /* QUADSMC_STATUS_* bits */
+  uint32_t conversion_status;           /* QUADSMC_CONVERSION_* bits */
+} quadsmc_output_d;
+
+/* The controller's storage (double): QUADSMC_CONTROLLER_D_SIZE bytes, aligned as long double. Place it in static
+ * memory; storage placed by hand must start at a multiple of quadsmc_controller_alignment_d().
+ */
+typedef struct {
+  union {
+    unsigned char bytes[QUADSMC_CONTROLLER_D_SIZE];
+    long double align_long_double; /* the strictest alignment C99 offers */
+    void* align_pointer;
+  } storage;
+} quadsmc_controller_d;
+
+/* Every field at its default (the comments above): the physical values 0, to be set before init, which names the
+ * first one missing.
+ */
+quadsmc_result quadsmc_vehicle_default_d(quadsmc_vehicle_d* vehicle);
+
+/* Every field at its default: no gains (init names the first to set), the C++ limits and choices. */
+quadsmc_result quadsmc_config_default_d(quadsmc_config_d* config);
+
+/* A preset's whole vehicle (QUADSMC_ERROR_ARGUMENT for an unknown preset). */
+quadsmc_result quadsmc_vehicle_preset_d(quadsmc_vehicle_d* vehicle, quadsmc_preset preset);
+
+/* A preset's configuration at control_rate_hz: the paper's gains, or the design for the Crazyflie and the 0.68 kg
+ * quadrotor.
+ */
+quadsmc_result quadsmc_config_preset_d(quadsmc_config_d* config, quadsmc_preset preset, double control_rate_hz);
+
+/* The gains designed from the vehicle for control_rate_hz and the uncertainty budget (relative mass and inertia
+ * errors, steady wind in m/s; docs/gain-design.md). A vehicle, rate or budget it cannot design for is refused with
+ * the rule in *message.
+ */
+quadsmc_result quadsmc_config_design_d(quadsmc_config_d* config, const quadsmc_vehicle_d* vehicle,
+                                       double control_rate_hz, double budget_mass, double budget_inertia,
+                                       double budget_wind_speed, const char** message);
+
+/* Why quadsmc_config_design_d refuses (or would refuse) these arguments: the rule or the vehicle's value, as a static
+ * string; NULL when it designs.
+ */
+const char* quadsmc_design_problem_d(const quadsmc_vehicle_d* vehicle, double control_rate_hz, double budget_mass,
+                                     double budget_inertia, double budget_wind_speed);
+
+/* A valid vehicle that deserves a look (an inertia beyond the triangle inequality, ...): QUADSMC_WARNING with the
+ * reason in *message; QUADSMC_OK when there is none; the refusal's code and message for an invalid one.
+ */
+quadsmc_result quadsmc_vehicle_check_d(const quadsmc_vehicle_d* vehicle, const char** message);
+
+/* The design rules (docs/gain-design.md) checked on a configuration for this vehicle, rate and budget:
+ * QUADSMC_WARNING with the rule it breaks in *message, QUADSMC_OK when it keeps them all, the refusal's code and
+ * message for an invalid vehicle or configuration.
+ */
+quadsmc_result quadsmc_design_check_d(const quadsmc_vehicle_d* vehicle, const quadsmc_config_d* config,
+                                      double control_rate_hz, double budget_mass, double budget_inertia,
+                                      double budget_wind_speed, const char** message);
+
+/* Builds the controller in the caller's storage for this vehicle, configuration and frame convention. A refused one
+ * leaves no controller (update then gives zeros) and names the value and its range in *message.
+ */
+quadsmc_result quadsmc_init_d(quadsmc_controller_d* controller, const quadsmc_vehicle_d* vehicle,
+                              const quadsmc_config_d* config, quadsmc_frame_convention frame_convention,
+                              const char** message);
+
+/* One control update dt seconds after the previous one. Never fails: see the status bits. */
+void quadsmc_update_d(quadsmc_controller_d* controller, const quadsmc_state_d* state,
+                      const quadsmc_setpoint_d* setpoint, double dt, quadsmc_output_d* output);
+
+/* A new vehicle and configuration between two updates, the controller kept flying: integrals keep their acceleration,
+ * the command filter its angles. A refused pair changes nothing; *message names the value.
+ */
+quadsmc_result quadsmc_retune_d(quadsmc_controller_d* controller, const quadsmc_vehicle_d* vehicle,
+                                const quadsmc_config_d* config, const char** message);
+
+/* Forgets the integrals, the command filter, the reference model and the held setpoint. */
+void quadsmc_reset_d(quadsmc_controller_d* controller);
+
+/* sizeof(quadsmc_controller_d) and its alignment in the library linked in. */
+size_t quadsmc_controller_size_d(void);
+                                 size_t quadsmc_controller_alignment_d(void);
+
+/* QUADSMC_ABI_VERSION of the library linked in. */
 uint32_t quadsmc_abi_version(void);
 
 #ifdef __cplusplus
