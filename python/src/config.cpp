@@ -23,7 +23,7 @@ DesignSpec<double> spec_of(double control_rate, const Budget& budget) {
 
 Config design(const VehicleParams<double>& vehicle, double control_rate, const Budget& budget) {
   if (const char* error = validate(vehicle)) raise_value_error("vehicle: ", error);
-  if (!(control_rate > 0 && control_rate <= 1e6)) {
+  if (!ranges::control_rate.contains(control_rate)) {
     throw nb::value_error(("control_rate must be in (0, 1e6] Hz, got " + std::to_string(control_rate)).c_str());
   }
   if (const char* error = design_problem(vehicle, spec_of(control_rate, budget))) raise_value_error("", error);

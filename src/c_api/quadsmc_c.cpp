@@ -273,7 +273,7 @@ int vehicle_preset(typename CTypes<Scalar>::Vehicle* out, int preset) {
 template <class Scalar>
 int config_preset(typename CTypes<Scalar>::Config* out, int preset, Scalar control_rate) {
   if (out == nullptr) return QUADSMC_ERROR_NULL;
-  if (!(control_rate > Scalar(0) && control_rate <= Scalar(1e6))) return QUADSMC_ERROR_ARGUMENT;
+  if (!ranges::control_rate.contains(control_rate)) return QUADSMC_ERROR_ARGUMENT;
   switch (preset) {
     // the paper's gains with the rigid-body tilt: a physical vehicle's
     case QUADSMC_PRESET_PAPER:

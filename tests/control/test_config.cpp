@@ -137,3 +137,19 @@ TEST_CASE("Every vehicle and rotor range is refused outside and stated in valida
   check_field<V>(
       valid, dc_supply, "rotor.voltage_max", [](V& p, double x) { p.rotor.voltage_max = x; }, check);
 }
+
+TEST_CASE("Every design spec range is refused outside and stated in validate()'s message", "[config][design]") {
+  using D = DesignSpec<double>;
+  const D valid{};
+  const auto v = [](const D& d) { return validate(d); };
+  const char* (*check)(const D&) = v;
+  REQUIRE(check(valid) == nullptr);
+  check_field<D>(
+      valid, ranges::control_rate, "control_rate", [](D& d, double x) { d.control_rate = x; }, check);
+  check_field<D>(
+      valid, ranges::budget_mass, "budget.mass", [](D& d, double x) { d.budget.mass = x; }, check);
+  check_field<D>(
+      valid, ranges::budget_inertia, "budget.inertia", [](D& d, double x) { d.budget.inertia = x; }, check);
+  check_field<D>(
+      valid, ranges::budget_wind_speed, "budget.wind_speed", [](D& d, double x) { d.budget.wind_speed = x; }, check);
+}

@@ -336,7 +336,7 @@ constexpr Range kTorque{-10, 10, false, false}, kMismatch{-0.9, 10, false, false
 constexpr Range kNoiseAngle{0, 1, false, false}, kNoise{0, 10, false, false}, kLogEvery{1, 1e9, false, false};
 constexpr Range kFlights{0, 1e8, false, false}, kThreads{0, 1024, false, false}, kSigma{0, 1, false, false};
 constexpr Range kWindSigma{0, 10, false, false};
-constexpr Range kBudget{0, 0.8, false, false}, kBudgetWind{0, 100, false, false}, kWindSpeed{-100, 100, false, false};
+constexpr Range kWindSpeed{-100, 100, false, false};
 constexpr Range kMaxSteps{1, 9e15, false, false}, kMaxOutput{0, 9e15, false, false};
 
 constexpr const char* kChannels = "X,Y,Z,PSI,THETA,PHI";
@@ -484,11 +484,11 @@ const Option kOptions[] = {
         "--control-rate and the budget (docs/gain-design.md)",
         true),
     row<Number<ScenarioField<&Scenario::budget, &UncertaintyBudget<double>::mass>>>(
-        "budget-mass", "controller", "budget_mass", "NUM", "", &kBudget, "design budget: relative mass error"),
+        "budget-mass", "controller", "budget_mass", "NUM", "", &ranges::budget_mass, "design budget: relative mass error"),
     row<Number<ScenarioField<&Scenario::budget, &UncertaintyBudget<double>::inertia>>>(
-        "budget-inertia", "controller", "budget_inertia", "NUM", "", &kBudget, "design budget: relative inertia error"),
+        "budget-inertia", "controller", "budget_inertia", "NUM", "", &ranges::budget_inertia, "design budget: relative inertia error"),
     row<Number<ScenarioField<&Scenario::budget, &UncertaintyBudget<double>::wind_speed>>>(
-        "budget-wind", "controller", "budget_wind", "NUM", "m/s", &kBudgetWind, "design budget: steady wind"),
+        "budget-wind", "controller", "budget_wind", "NUM", "m/s", &ranges::budget_wind_speed, "design budget: steady wind"),
     row<Number<Limit<&Limits::max_tracking_error>>>("max-tracking-error", "controller", "max_tracking_error", "NUM",
                                                     "m", &ranges::max_tracking_error,
                                                     "tracking envelope: position error"),

@@ -37,15 +37,21 @@ struct DesignSpec {
   UncertaintyBudget<Scalar> budget;
 };
 
+namespace ranges {
+// the design spec's
+constexpr Range control_rate = positive(1e6);                                        ///< Hz
+constexpr Range budget_mass = non_negative(0.8), budget_inertia = non_negative(0.8);  ///< relative (-)
+constexpr Range budget_wind_speed = non_negative(100);                               ///< m/s
+}  // namespace ranges
+
 /// Names what is out of range in a design spec, or nullptr.
 template <class Scalar>
 const char* validate(const DesignSpec<Scalar>& spec) {
-  if (!(spec.control_rate > Scalar(0) && spec.control_rate <= Scalar(1e6)) ||
-      !(spec.budget.mass >= Scalar(0) && spec.budget.mass <= Scalar(0.8)) ||
-      !(spec.budget.inertia >= Scalar(0) && spec.budget.inertia <= Scalar(0.8)) ||
-      !(spec.budget.wind_speed >= Scalar(0) && spec.budget.wind_speed <= Scalar(100))) {
-    return "design spec: control_rate must be in (0, 1e6] Hz, budget.mass and budget.inertia in [0, 0.8], "
-           "wind_speed in [0, 100] m/s";
+  if (!ranges::control_rate.contains(spec.control_rate)) return "design spec: control_rate must be in (0, 1e6] Hz";
+  if (!ranges::budget_mass.contains(spec.budget.mass)) return "design spec: budget.mass must be in [0, 0.8]";
+  if (!ranges::budget_inertia.contains(spec.budget.inertia)) return "design spec: budget.inertia must be in [0, 0.8]";
+  if (!ranges::budget_wind_speed.contains(spec.budget.wind_speed)) {
+    return "design spec: budget.wind_speed must be in [0, 100] m/s";
   }
   return nullptr;
 }
