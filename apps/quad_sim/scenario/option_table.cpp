@@ -484,11 +484,14 @@ const Option kOptions[] = {
         "--control-rate and the budget (docs/gain-design.md)",
         true),
     row<Number<ScenarioField<&Scenario::budget, &UncertaintyBudget<double>::mass>>>(
-        "budget-mass", "controller", "budget_mass", "NUM", "", &ranges::budget_mass, "design budget: relative mass error"),
+        "budget-mass", "controller", "budget_mass", "NUM", "", &ranges::budget_mass,
+        "design budget: relative mass error"),
     row<Number<ScenarioField<&Scenario::budget, &UncertaintyBudget<double>::inertia>>>(
-        "budget-inertia", "controller", "budget_inertia", "NUM", "", &ranges::budget_inertia, "design budget: relative inertia error"),
+        "budget-inertia", "controller", "budget_inertia", "NUM", "", &ranges::budget_inertia,
+        "design budget: relative inertia error"),
     row<Number<ScenarioField<&Scenario::budget, &UncertaintyBudget<double>::wind_speed>>>(
-        "budget-wind", "controller", "budget_wind", "NUM", "m/s", &ranges::budget_wind_speed, "design budget: steady wind"),
+        "budget-wind", "controller", "budget_wind", "NUM", "m/s", &ranges::budget_wind_speed,
+        "design budget: steady wind"),
     row<Number<Limit<&Limits::max_tracking_error>>>("max-tracking-error", "controller", "max_tracking_error", "NUM",
                                                     "m", &ranges::max_tracking_error,
                                                     "tracking envelope: position error"),

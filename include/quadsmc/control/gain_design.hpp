@@ -39,9 +39,9 @@ struct DesignSpec {
 
 namespace ranges {
 // the design spec's
-constexpr Range control_rate = positive(1e6);                                        ///< Hz
+constexpr Range control_rate = positive(1e6);                                         ///< Hz
 constexpr Range budget_mass = non_negative(0.8), budget_inertia = non_negative(0.8);  ///< relative (-)
-constexpr Range budget_wind_speed = non_negative(100);                               ///< m/s
+constexpr Range budget_wind_speed = non_negative(100);                                ///< m/s
 }  // namespace ranges
 
 /// Names what is out of range in a design spec, or nullptr.
