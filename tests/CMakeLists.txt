@@ -340,6 +340,11 @@ endif()
 
 # The documentation: every link and quoted path resolves, nothing outside the repository is
 # cited, the README stays short and its measured figures name the version that measured them.
+# docs/px4.md's example compiles as it stands and holds a hover.
+add_test(NAME docs_px4_example_compiles_and_hovers
+  COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/px4.md -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DCXX=${CMAKE_CXX_COMPILER} -DEIGEN_INCLUDE=${EIGEN3_INCLUDE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/px4_example_test.cmake)
 add_test(NAME docs_links_paths_and_versions
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.cmake)
 
