@@ -1,10 +1,12 @@
 # Fuzz targets. Every build replays the corpus and the kept crash inputs through each target
 # (ctest fuzz_*_replay); with clang and QUADSMC_FUZZ=ON they are also libFuzzer executables:
 #   CXX=clang++ cmake -S . -B build-fuzz -DQUADSMC_FUZZ=ON && cmake --build build-fuzz && fuzz/run.sh 60 build-fuzz
-set(fuzz_targets cli config trajectory controller batch_resume merge campaign campaign_resume)
+set(fuzz_targets cli config trajectory controller c_api batch_resume merge campaign campaign_resume)
 foreach(t ${fuzz_targets})
   if(t STREQUAL "controller")
     set(libs quadsmc::quadsmc)
+  elseif(t STREQUAL "c_api")
+    set(libs quadsmc::c)  # the C API's one source, compiled into the target
   else()
     set(libs quadsmc_sim)
   endif()

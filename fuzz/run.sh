@@ -7,7 +7,7 @@ seconds=${1:-30}
 build=$(cd "${2:-build-fuzz}" && pwd)  # absolute: some targets work in a directory of their own
 here=$(cd "$(dirname "$0")" && pwd)
 status=0
-for t in cli config trajectory controller batch_resume merge campaign campaign_resume; do
+for t in cli config trajectory controller c_api batch_resume merge campaign campaign_resume; do
   corpus="$build/fuzz-corpus/$t"
   mkdir -p "$corpus" "$here/regressions/$t"
   cp "$here/corpus/$t/"* "$corpus/" 2>/dev/null

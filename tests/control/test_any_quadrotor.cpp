@@ -488,3 +488,27 @@ TEST_CASE("The motor command follows the documented thrust curve", "[motor_comma
     }
   }
 }
+
+TEST_CASE("In float the motor command follows the thrust curve for every a, down to denormal ones", "[motor_command]") {
+  // the root (sqrt((1 - a)^2 + 4 a f) - (1 - a)) / (2 a) gave 0 for a < 1e-7 and NaN for a denormal a
+  VehicleParams<float> v = presets::crazyflie<float>();
+  for (const float a : {0.0f, 1e-40f, 1e-30f, 1e-9f, 1e-7f, 1e-4f, 0.4f, 0.999999f}) {
+    v.rotor.thrust_curve = a;
+    SlidingModeController<float> controller(v, presets::crazyflie_config<float>(500.0f));
+    REQUIRE(controller.config_error() == nullptr);
+    Setpoint<float> sp;
+    sp.position = Vector3<float>(0, 0, 1);
+    BodyState<float> x = BodyState<float>::Zero();
+    x[StateIndex::z] = 1;
+    const ControlOutput<float> out = controller.update(x, sp, 2e-3f);
+    const float force_max = v.rotor.thrust_coeff * v.rotor.speed_max * v.rotor.speed_max;
+    for (int i = 0; i < 4; ++i) {
+      const float u = out.motor_command[i];
+      const float f = v.rotor.thrust_coeff * out.rotor_speed[i] * out.rotor_speed[i] / force_max;
+      INFO("a = " << a << ", u = " << u << ", F / F_max = " << f);
+      REQUIRE(std::isfinite(u));
+      CHECK(f > 0.05f);  // a hover: the command is far from 0
+      CHECK(std::abs((1 - a) * u + a * u * u - f) < 4e-7f);
+    }
+  }
+}

@@ -47,7 +47,9 @@ typedef enum {
   QUADSMC_ERROR_CONFIG = 4,    /* the configuration or the design fails: *message names the value or rule */
   QUADSMC_ERROR_ALIGNMENT = 5, /* the controller storage is not at quadsmc_controller_alignment_S() */
   QUADSMC_WARNING = 6,         /* valid, but a check found something to look at: *message says what */
-  QUADSMC_RESULT_FORCE_INT32 = 0x7fffffff /* keeps the type 32 bits wide and any int32 value valid */
+  QUADSMC_RESULT_FORCE_INT32 = 0x7fffffff, /* this and the next: the type is int32, and every int32 value a valid
+                                              one */
+  QUADSMC_RESULT_FORCE_INT32_MIN = -0x7fffffff - 1
 } quadsmc_result;
 
 /* Vehicle presets (docs/model.md gives their sources). */
@@ -55,14 +57,18 @@ typedef enum {
   QUADSMC_PRESET_PAPER = 0,       /* the paper's vehicle (plus, DC motors) and gains */
   QUADSMC_PRESET_CRAZYFLIE = 1,   /* Crazyflie 2.x, X, first-order motors; designed gains */
   QUADSMC_PRESET_HUMMINGBIRD = 2, /* 0.68 kg X quadrotor; designed gains */
-  QUADSMC_PRESET_FORCE_INT32 = 0x7fffffff
+  QUADSMC_PRESET_FORCE_INT32 = 0x7fffffff, /* this and the next: the type is int32, and every int32 value a valid
+                                              one */
+  QUADSMC_PRESET_FORCE_INT32_MIN = -0x7fffffff - 1
 } quadsmc_preset;
 
 /* Frame conventions of the state, setpoint and torques. */
 typedef enum {
   QUADSMC_FRAME_ENU_FLU = 0, /* world east-north-up, body forward-left-up (ROS, Crazyflie) */
   QUADSMC_FRAME_NED_FRD = 1, /* world north-east-down, body forward-right-down (PX4, ArduPilot) */
-  QUADSMC_FRAME_FORCE_INT32 = 0x7fffffff
+  QUADSMC_FRAME_FORCE_INT32 = 0x7fffffff, /* this and the next: the type is int32, and every int32 value a valid
+                                             one */
+  QUADSMC_FRAME_FORCE_INT32_MIN = -0x7fffffff - 1
 } quadsmc_frame_convention;
 
 /* quadsmc_rotor_S.model */
@@ -70,7 +76,9 @@ typedef enum {
   QUADSMC_ROTOR_IDEAL = 0,       /* the commanded speed at once, within speed_min and speed_max */
   QUADSMC_ROTOR_DC_MOTOR = 1,    /* the paper's DC motor, eq. (14), driven by a voltage */
   QUADSMC_ROTOR_FIRST_ORDER = 2, /* a first-order lag of time_constant, within speed_min and speed_max */
-  QUADSMC_ROTOR_FORCE_INT32 = 0x7fffffff
+  QUADSMC_ROTOR_FORCE_INT32 = 0x7fffffff, /* this and the next: the type is int32, and every int32 value a valid
+                                             one */
+  QUADSMC_ROTOR_FORCE_INT32_MIN = -0x7fffffff - 1
 } quadsmc_rotor_model;
 
 /* quadsmc_airframe_S.layout: rotor numbering and spins (s = +1 counter-clockwise seen from above,
@@ -82,7 +90,9 @@ typedef enum {
   QUADSMC_AIRFRAME_CUSTOM = 2,            /* rotor_x, rotor_y, spin as given */
   QUADSMC_AIRFRAME_PX4_QUAD_X = 3,        /* PX4's: 1 FR, 2 BL, 3 FL, 4 BR; s = +1, +1, -1, -1 */
   QUADSMC_AIRFRAME_BETAFLIGHT_QUAD_X = 4, /* Betaflight's, props in: 1 BR, 2 FR, 3 BL, 4 FL; s = -1, +1, +1, -1 */
-  QUADSMC_AIRFRAME_FORCE_INT32 = 0x7fffffff
+  QUADSMC_AIRFRAME_FORCE_INT32 = 0x7fffffff, /* this and the next: the type is int32, and every int32 value a valid
+                                                one */
+  QUADSMC_AIRFRAME_FORCE_INT32_MIN = -0x7fffffff - 1
 } quadsmc_airframe_layout;
 
 /* quadsmc_config_S.switching: the switching function of eq. (25) */
@@ -90,21 +100,27 @@ typedef enum {
   QUADSMC_SWITCHING_SIGN = 0,       /* sign(S) */
   QUADSMC_SWITCHING_SATURATION = 1, /* sat(S / Phi) */
   QUADSMC_SWITCHING_TANH = 2,       /* tanh(S / Phi) */
-  QUADSMC_SWITCHING_FORCE_INT32 = 0x7fffffff
+  QUADSMC_SWITCHING_FORCE_INT32 = 0x7fffffff, /* this and the next: the type is int32, and every int32 value a
+                                                 valid one */
+  QUADSMC_SWITCHING_FORCE_INT32_MIN = -0x7fffffff - 1
 } quadsmc_switching;
 
 /* quadsmc_config_S.extraction: the desired roll and pitch from the position laws */
 typedef enum {
   QUADSMC_EXTRACTION_PAPER_MODEL = 0, /* the paper's small-angle formula */
   QUADSMC_EXTRACTION_RIGID_BODY = 1,  /* the rigid body's exact one */
-  QUADSMC_EXTRACTION_FORCE_INT32 = 0x7fffffff
+  QUADSMC_EXTRACTION_FORCE_INT32 = 0x7fffffff, /* this and the next: the type is int32, and every int32 value a
+                                                  valid one */
+  QUADSMC_EXTRACTION_FORCE_INT32_MIN = -0x7fffffff - 1
 } quadsmc_extraction;
 
 /* quadsmc_config_S.angle_derivatives: the desired roll and pitch rates */
 typedef enum {
   QUADSMC_ANGLE_DERIVATIVES_ZERO = 0,           /* taken as zero, as the paper does */
   QUADSMC_ANGLE_DERIVATIVES_COMMAND_FILTER = 1, /* from a second-order command filter */
-  QUADSMC_ANGLE_DERIVATIVES_FORCE_INT32 = 0x7fffffff
+  QUADSMC_ANGLE_DERIVATIVES_FORCE_INT32 = 0x7fffffff, /* this and the next: the type is int32, and every int32
+                                                         value a valid one */
+  QUADSMC_ANGLE_DERIVATIVES_FORCE_INT32_MIN = -0x7fffffff - 1
 } quadsmc_angle_derivatives;
 
 /* Status bits of quadsmc_output_S.status (quadsmc::ControlStatus, and the C API's own). */

@@ -66,24 +66,20 @@ struct MotorVoltageMap {
 };
 
 /// The normalised command u in [0, 1] of each rotor: the thrust curve F / F_max = (1 - a) u + a u^2
-/// (rotor.thrust_curve = a) solved for u, u = (sqrt((1 - a)^2 + 4 a f) - (1 - a)) / (2 a) with
-/// f = F / F_max, and u = f at a = 0.
+/// (rotor.thrust_curve = a) solved for u, written u = 2 f / (sqrt((1 - a)^2 + 4 a f) + (1 - a)) with
+/// f = F / F_max: the root (sqrt((1 - a)^2 + 4 a f) - (1 - a)) / (2 a) without its cancellation,
+/// which in float gave 0 for every f once a < 1e-7 and NaN for a denormal a. u = f at a = 0.
 template <class Scalar>
 struct MotorCommandMap {
   Vector4<Scalar> inv_force_max;  ///< 1 / F_max,i (1/N)
   Scalar inv_speed_max;           ///< 1 / w_max (s/rad): u = w / w_max at a = 1
   Scalar linear;                  ///< 1 - a
   Scalar four_a;                  ///< 4 a
-  Scalar inv_two_a;               ///< 1 / (2 a), 0 at a = 0
   bool speed_proportional;        ///< a = 1
 
   static MotorCommandMap from(const RotorParams<Scalar>& r, const MixerConstants<Scalar>& mixer) {
     const Scalar a = r.thrust_curve;
-    return {mixer.rotor_force_max.cwiseInverse(),
-            Scalar(1) / max_rotor_speed(r),
-            Scalar(1) - a,
-            Scalar(4) * a,
-            a > Scalar(0) ? Scalar(1) / (Scalar(2) * a) : Scalar(0),
+    return {mixer.rotor_force_max.cwiseInverse(), Scalar(1) / max_rotor_speed(r), Scalar(1) - a, Scalar(4) * a,
             exactly(a, Scalar(1))};
   }
 
@@ -97,9 +93,8 @@ struct MotorCommandMap {
     QUADSMC_UNROLL
     for (int i = 0; i < 4; ++i) {
       const Scalar f = clamp(rotor_force[i] * inv_force_max[i], Scalar(0), Scalar(1));
-      const Scalar u =
-          inv_two_a > Scalar(0) ? (sqrt_nonnegative(linear * linear + four_a * f) - linear) * inv_two_a : f;
-      command[i] = clamp(u, Scalar(0), Scalar(1));
+      const Scalar denominator = sqrt_nonnegative(linear * linear + four_a * f) + linear;  // > 0: a < 1 here
+      command[i] = clamp(Scalar(2) * f / denominator, Scalar(0), Scalar(1));
     }
   }
 };
