@@ -11,17 +11,7 @@
 
 #include "quadsmc/c/quadsmc.h"
 
-static int g_failures = 0;
-
-#define CHECK(cond, ...)            \
-  do {                              \
-    if (!(cond)) {                  \
-      ++g_failures;                 \
-      fprintf(stderr, "FAILED: ");  \
-      fprintf(stderr, __VA_ARGS__); \
-      fprintf(stderr, "\n");        \
-    }                               \
-  } while (0)
+#include "check.h"
 
 #define QUADSMC_TEST_STORAGE(S, T, SIZE)                                                                        \
   /* the storage after a char: where the compiler places it, its alignment in C99 (no alignof) */             \

@@ -9,17 +9,7 @@
 #include "quadsmc/c/quadsmc.h"
 #include "reference.hpp"
 
-static int g_failures = 0;
-
-#define CHECK(cond, ...)                 \
-  do {                                   \
-    if (!(cond)) {                       \
-      ++g_failures;                      \
-      fprintf(stderr, "FAILED: ");       \
-      fprintf(stderr, __VA_ARGS__);      \
-      fprintf(stderr, "\n");             \
-    }                                    \
-  } while (0)
+#include "check.h"
 
 /* A rigid body in the host's frames, flown on the controller's thrust and torques (ideal
  * rotors), Euler steps of 1 ms: it only has to give the controller realistic inputs. */

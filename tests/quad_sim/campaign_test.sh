@@ -194,13 +194,8 @@ full_tmpfs)
   kept_some=0
   for free in 0 4 8 16; do
     run_on_full_tmpfs $free whole.csv campaign long.toml --out whole.csv
-    [ "$(cat full_rc.txt)" = 1 ] || fail "$free KiB free: exit $(cat full_rc.txt), expected 1: $(cat full_err.txt)"
-    grep -q "whole.csv.partial failed: No space left on device; the finished flights are kept in whole.csv.partial" \
-      full_err.txt || fail "$free KiB free: message: $(cat full_err.txt)"
-    [ -e kept/whole.csv.partial ] || fail "$free KiB free: the temporary is gone"
-    [ "$(cat resume_rc.txt)" = 0 ] || fail "$free KiB free: resume exit $(cat resume_rc.txt): $(cat resume_err.txt)"
-    cmp resumed/whole.csv single/whole.csv || fail "$free KiB free: the resumed shard differs from a single run"
-    [ "$(grep -c '^[0-9]' kept/whole.csv.partial)" -gt 0 ] && kept_some=1
+    rows=$(expect_full_disk_resumed $free whole.csv single/whole.csv) || { echo "$rows"; exit 1; }
+    [ "$rows" -gt 0 ] && kept_some=1
   done
   [ $kept_some = 1 ] || fail "no size left the disk full after some finished flights" ;;
 two_writers)

@@ -259,14 +259,7 @@ full_tmpfs)
   kept_some=0
   for free in 0 4 8 16 24; do
     run_on_full_tmpfs $free b.csv "${batch[@]}"
-    [ "$(cat full_rc.txt)" = 1 ] || fail "$free KiB free: exit $(cat full_rc.txt), expected 1: $(cat full_err.txt)"
-    grep -q "writing b.csv.partial failed: No space left on device; the finished flights are kept in b.csv.partial" \
-      full_err.txt || fail "$free KiB free: message: $(cat full_err.txt)"
-    [ -e kept/b.csv.partial ] || fail "$free KiB free: the temporary is gone"
-    [ "$(cat resume_rc.txt)" = 0 ] || fail "$free KiB free: resume exit $(cat resume_rc.txt): $(cat resume_err.txt)"
-    cmp resumed/b.csv whole/b.csv || fail "$free KiB free: the resumed batch differs from a single run"
-    rows=$(grep -c '^[0-9]' kept/b.csv.partial)  # finished flights: a last row without its newline is not one
-    [ "$rows" -gt 0 ] && [ -n "$(tail -c 1 kept/b.csv.partial)" ] && rows=$((rows - 1))
+    rows=$(expect_full_disk_resumed $free b.csv whole/b.csv) || { echo "$rows"; exit 1; }
     if [ "$rows" -gt 0 ]; then
       kept_some=1
       grep -q "resumed: $rows flights were kept" resume_err.txt || fail "$free KiB free: $rows rows kept: $(cat resume_err.txt)"

@@ -49,3 +49,20 @@ exit 0
 INNER
   [ $? = 0 ] || fail "could not mount the tmpfs"
 }
+
+# expect_full_disk_resumed FREE_KIB OUT SINGLE: what run_on_full_tmpfs left must be a refusal naming
+# the full disk and OUT.partial (exit 1), a kept temporary, and a resume (exit 0) to the bytes
+# of SINGLE, a single run's OUT. Prints how many finished flights the temporary kept.
+expect_full_disk_resumed() {
+  local free=$1 out=$2 single=$3
+  [ "$(cat full_rc.txt)" = 1 ] || fail "$free KiB free: exit $(cat full_rc.txt), expected 1: $(cat full_err.txt)"
+  grep -q "writing $out.partial failed: No space left on device; the finished flights are kept in $out.partial" \
+    full_err.txt || fail "$free KiB free: message: $(cat full_err.txt)"
+  [ -e "kept/$out.partial" ] || fail "$free KiB free: the temporary is gone"
+  [ "$(cat resume_rc.txt)" = 0 ] || fail "$free KiB free: resume exit $(cat resume_rc.txt): $(cat resume_err.txt)"
+  cmp -s "resumed/$out" "$single" || fail "$free KiB free: the resumed run differs from a single run"
+  local rows
+  rows=$(grep -c '^[0-9]' "kept/$out.partial")  # finished flights: a last row without its newline is not one
+  [ "$rows" -gt 0 ] && [ -n "$(tail -c 1 "kept/$out.partial")" ] && rows=$((rows - 1))
+  echo "$rows"
+}
