@@ -34,7 +34,7 @@ enum class Engine : std::uint8_t {
 
 /// What flies: one flight's path, plant, vehicle and controller, initial state, measurement
 /// noise, disturbances, and the time its error statistics start. All of it is recorded in the
-/// CSV's provenance; a campaign draws and sweeps these fields (set_scenario_value).
+/// CSV's provenance; a campaign draws and sweeps these fields (through the option table's Option::set_value).
 struct Scenario {
   // path and timing
   TrajectoryKind trajectory = TrajectoryKind::circle;
