@@ -384,3 +384,36 @@ TEST_CASE(
   CHECK(std::fabs((kept - unchanged) - new_term) < 0.05 * std::fabs(fresh - unchanged));
   CHECK(std::fabs(new_term) > 0.2 * std::fabs(fresh - unchanged));
 }
+
+TEST_CASE(
+    "retune() before the first update takes the new vehicle as a new controller would (a corrected "
+    "mass is flown at once), after updates the force held is kept instead",
+    "[smc][retune]") {
+  const VehicleParams<double> preset = presets::crazyflie<double>();
+  VehicleParams<double> heavier = preset;
+  heavier.mass = 0.030;
+  const SmcConfig<double> config = quadsmc_test::designed_config(preset, 100.0);
+  Setpoint<double> sp;
+  sp.position = Vector3<double>(0.0, 0.0, 1.0);
+  const BodyState<double> x = make_body_state<double>(Vector3<double>(0, 0, 1), Vector3<double>::Zero(),
+                                                      Vector3<double>::Zero(), Vector3<double>::Zero());
+  SlidingModeController<double> retuned(preset, config), fresh(heavier, config);
+  REQUIRE(retuned.retune(heavier, config) == nullptr);
+  const ControlOutput<double> a = retuned.update(x, sp, 0.01), b = fresh.update(x, sp, 0.01);
+  for (int i = 0; i < 4; ++i) CHECK(quadsmc_test::same_bits(a.rotor_speed[i], b.rotor_speed[i]));
+  CHECK(a.thrust == Approx(heavier.mass * heavier.gravity).epsilon(1e-9));
+
+  // the same after reset(): nothing built up
+  REQUIRE(retuned.retune(preset, config) == nullptr);
+  retuned.reset();
+  REQUIRE(retuned.retune(heavier, config) == nullptr);
+  CHECK(retuned.update(x, sp, 0.01).thrust == Approx(heavier.mass * heavier.gravity).epsilon(1e-9));
+
+  // in flight the force held goes on: the first thrust after the correction is the one before
+  SlidingModeController<double> flying(preset, config);
+  double before = 0.0;
+  for (int k = 0; k < 50; ++k) before = flying.update(x, sp, 0.01).thrust;
+  REQUIRE(flying.retune(heavier, config) == nullptr);
+  CHECK(flying.update(x, sp, 0.01).thrust == Approx(before).epsilon(1e-6));
+  CHECK(std::fabs(before - heavier.mass * heavier.gravity) > 0.02);
+}

@@ -58,8 +58,10 @@ class SlidingModeController {
   /// (the z channel's with gravity: m (g + a)), so that a change of gains or of the vehicle's
   /// mass is bumpless; a channel whose lambda_I becomes 0 forgets it. The command filter keeps
   /// its angles and rates, the reference model its path, the learnt drag rate stays within the
-  /// new bound. An invalid configuration is refused and nothing changes. Returns what is wrong
-  /// (the vehicle's or the configuration's), or nullptr.
+  /// new bound. Before the first update (after construction or reset()) nothing is built up, so
+  /// the new vehicle and configuration are taken as a new controller would take them. An invalid
+  /// configuration is refused and nothing changes. Returns what is wrong (the vehicle's or the
+  /// configuration's), or nullptr.
   const char* retune(const SmcConfig<Scalar>& config) noexcept { return retune(vehicle_, config); }
 
   /// The same with a new vehicle description as well (a mass or inertia corrected in flight):
@@ -68,6 +70,7 @@ class SlidingModeController {
     if (const char* error = validate(vehicle)) return error;
     if (const char* error = validate(config)) return error;
     const bool was_valid = config_error_ == nullptr;
+    const bool has_flown = have_setpoint_;  // set by the first update, cleared by reset()
     // what each integral gives at rest (eq. (25) with e = edot = 0), as a force or torque; a
     // channel whose law, mass and gravity stay the same keeps its integral bit for bit
     Scalar held_force[Channel::count], held_surface[Channel::count];
@@ -100,7 +103,7 @@ class SlidingModeController {
         continue;
       }
       const Scalar bound = config.limits.max_integral_accel / gain;
-      if (unchanged[c]) {
+      if (unchanged[c] || !has_flown) {
         integral_[c] = clamp(integral_[c], -bound, bound);
       } else {
         const Scalar per_mass = held_force[c] / model_mass_of(vehicle, c);
