@@ -5,7 +5,7 @@ find_package(tomlplusplus 3 REQUIRED)
 # targets, the Python package and the benchmark link too.
 set(quad_sim_dir ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim)
 add_library(quadsmc_sim STATIC
-  quad_sim/io/arguments.cpp quad_sim/io/text.cpp quad_sim/io/output_file.cpp quad_sim/io/plot.cpp
+  quad_sim/io/arguments.cpp quad_sim/io/text.cpp quad_sim/io/output_file.cpp quad_sim/io/plot.cpp quad_sim/io/animation.cpp
   quad_sim/scenario/options.cpp quad_sim/scenario/option_table.cpp quad_sim/scenario/checks.cpp
   quad_sim/flight/observers.cpp quad_sim/flight/simulation.cpp quad_sim/flight/flight.cpp
   quad_sim/engine/lanes_engine.cpp quad_sim/engine/lanes/scalar_side.cpp quad_sim/engine/lanes/kernel_sse2.cpp

@@ -139,6 +139,12 @@ if(TARGET quad_sim)
               "-DARGS=${plot_args}|--duration|3" -P ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/plot_case.cmake)
     set_tests_properties(quad_sim_plot_${plot_name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
   endforeach()
+  # the animated GIF: its frame count from its own blocks, its delays, no temporaries, a failure leaves none
+  find_program(QUADSMC_TEST_PYTHON3 python3 REQUIRED)
+  add_test(NAME quad_sim_animate
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/animate -DPYTHON=${QUADSMC_TEST_PYTHON3}
+            -DCOUNTER=${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/gif_frames.py -P ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/animate_case.cmake)
+  set_tests_properties(quad_sim_animate PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 
   quad_sim_case(default_circle 0 "--traj|circle" STDERR "position error.*RMS" PRESENT quad_sim_circle.csv
                 LAST_LINE "^# complete: 20001 rows$" LAST_LINE_FILE quad_sim_circle.csv)
@@ -200,6 +206,10 @@ if(TARGET quad_sim)
   quad_sim_case(plant_mismatch_not_physical 2 "--mass-error|10" STDERR "--mass-error/--inertia-error: .*cannot lift")
   quad_sim_case(unwritable_output 2 "--out|/nonexistent/dir/run.csv" STDERR "--out: cannot write /nonexistent/dir/run.csv")
   quad_sim_case(plot_needs_file 2 "--out|-|--plot|figs" STDERR "--plot: needs a CSV file")
+  quad_sim_case(animate_needs_file 2 "--no-output|--animate|a.gif" STDERR "--animate: needs a CSV file")
+  quad_sim_case(animate_one_flight 2 "--batch|3|--animate|a.gif" STDERR "--animate: not with --batch")
+  quad_sim_case(animate_not_the_csv 2 "--out|run.csv|--animate|run.csv" STDERR "--animate: run.csv is the CSV file")
+  quad_sim_case(animate_speed_range 2 "--animate|a.gif|--animate-speed|0" STDERR "--animate-speed: .*\\(0, 1000\\]")
   quad_sim_case(config_missing 2 "--config|missing.toml" STDERR "--config: cannot read missing.toml: No such file")
   quad_sim_case(config_malformed 2 "--config|config.toml" CONFIG_TEXT "[scenario]\ndt = 0.001\nduration = = 3\n"
                 STDERR "--config: config.toml:3:")

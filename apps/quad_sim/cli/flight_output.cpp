@@ -8,6 +8,7 @@
 
 #include "cli/run_command.hpp"
 #include "flight/simulation.hpp"
+#include "io/animation.hpp"
 #include "io/output_file.hpp"
 #include "io/plot.hpp"
 
@@ -31,6 +32,18 @@ RunFigureLabels figure_labels(const Scenario& o) {
   labels.rotor_speed_max = o.vehicle.rotor.speed_max;
   labels.thrust_coeff = o.vehicle.rotor.thrust_coeff;
   return labels;
+}
+
+// The vehicle's hubs as the plant flies them, and the figures' title.
+AnimationVehicle animation_vehicle(const Scenario& o) {
+  const auto g = RotorGeometry<double>::from(o.vehicle.airframe, o.vehicle.arm_length, o.vehicle.rotor);
+  AnimationVehicle v;
+  for (int i = 0; i < 4; ++i) {
+    v.hub_x.push_back(g.x[i]);
+    v.hub_y.push_back(g.y[i]);
+  }
+  v.title = figure_labels(o).title;
+  return v;
 }
 
 // "dir/name.csv" -> "dir/name.FAILED.csv"; other names get ".FAILED" appended.
@@ -76,6 +89,11 @@ int write_flight(const SimOptions& options, const std::string& command_line, con
          render_plots(output.target(), options.run.plot_dir, figure_labels(options.scenario))) {
       std::fprintf(stderr, "  plotted %s\n", png.c_str());
     }
+  }
+  if (!options.run.animate_gif.empty()) {
+    const long long frames = render_animation(output.target(), options.run.animate_gif, options.run.animate_speed,
+                                              animation_vehicle(options.scenario));
+    std::fprintf(stderr, "  animated %s (%lld frames)\n", options.run.animate_gif.c_str(), frames);
   }
   return kExitDone;
 }

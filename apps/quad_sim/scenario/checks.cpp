@@ -96,6 +96,10 @@ void check_run(const SimOptions& o) {
   const bool to_file = !run.no_output && default_output_path(o) != "-";
   if (run.plot_dir.size() && !to_file) throw UsageError("--plot: needs a CSV file (not --out - nor --no-output)");
   if (run.plot_dir.size() && o.batch.flights > 0) throw UsageError("--plot: not with --batch (plot one flight)");
+  if (run.animate_gif.size() && !to_file) throw UsageError("--animate: needs a CSV file (not --out - nor --no-output)");
+  if (run.animate_gif.size() && o.batch.flights > 0) throw UsageError("--animate: not with --batch (one flight)");
+  if (run.animate_gif.size() && run.animate_gif == default_output_path(o))
+    throw UsageError("--animate: " + run.animate_gif + " is the CSV file (--out): name another file");
   if (run.resume && o.batch.flights == 0)
     throw UsageError("--resume: only a --batch can be resumed (a flight is flown again)");
   if (run.resume && !to_file) throw UsageError("--resume: needs the batch's CSV file (not --out - nor --no-output)");

@@ -333,6 +333,7 @@ constexpr Range kYaw0{-100, 100, false, false}, kYawRate{-10, 10, false, false},
 constexpr Range kYawFrequency{0, 20, false, false}, kInitialVelocity{-100, 100, false, false};
 constexpr Range kInitialAttitude{-1.4, 1.4, false, false}, kWind{-100, 100, false, false};
 constexpr Range kTorque{-10, 10, false, false}, kMismatch{-0.9, 10, false, false};
+constexpr Range kAnimateSpeed{0, 1000, true, false};
 constexpr Range kNoiseAngle{0, 1, false, false}, kNoise{0, 10, false, false}, kLogEvery{1, 1e9, false, false};
 constexpr Range kFlights{0, 1e8, false, false}, kThreads{0, 1024, false, false}, kSigma{0, 1, false, false};
 constexpr Range kWindSigma{0, 10, false, false};
@@ -560,6 +561,12 @@ const Option kOptions[] = {
                                                        "error statistics start at this time"),
     row<Text<RunField<&RunSettings::plot_dir>>>("plot", "output", "plot", "DIR", "", nullptr,
                                                 "render the PNG figures of the run into DIR (gnuplot)"),
+    row<Text<RunField<&RunSettings::animate_gif>>>(
+        "animate", "output", "animate", "FILE", "", nullptr,
+        "draw the flight as an animated GIF (gnuplot), 25 frames per second"),
+    row<Number<RunField<&RunSettings::animate_speed>>>("animate-speed", "output", "animate_speed", "NUM", "",
+                                                       &kAnimateSpeed,
+                                                       "--animate's playback: flight seconds per second"),
     row<Boolean<RunField<&RunSettings::no_output>>>("no-output", "output", "no_output", "", "", nullptr,
                                                     "run and print the summary only, write no CSV", true),
     row<Whole<RunField<&RunSettings::max_steps>>>("max-steps", "output", "max_steps", "N", "", &kMaxSteps,

@@ -89,6 +89,8 @@ struct RunSettings {
   std::string out;  // empty: quad_sim_<traj>.csv
   std::int64_t log_every = 1;
   std::string plot_dir;
+  std::string animate_gif;     // empty: no animation
+  double animate_speed = 1.0;  // flight seconds per second of playback
   bool no_output = false;
   std::string config_file;
   // resource budgets: a run beyond them is refused unless they are raised

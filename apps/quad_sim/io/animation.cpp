@@ -1,0 +1,207 @@
+#include "io/animation.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "io/plot.hpp"
+
+namespace quadsmc::sim {
+
+namespace {
+
+// The columns the animation reads, in this order.
+const char* const kColumns[] = {"t", "x", "y", "z", "psi", "theta", "phi", "x_ref", "y_ref", "z_ref"};
+constexpr int kColumnCount = 10;
+
+struct FlightRow {
+  double value[kColumnCount];  // kColumns' values
+};
+
+std::vector<std::string> split_commas(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+  return fields;
+}
+
+// The flight's rows from quad_sim's CSV: '#' lines skipped, columns found by name in the header.
+std::vector<FlightRow> read_flight(const std::string& csv) {
+  std::ifstream in(csv);
+  if (!in) throw OutputError("--animate: cannot read " + csv + ": " + std::strerror(errno));
+  std::string line;
+  long long line_number = 0;
+  while (std::getline(in, line) && ++line_number && !line.empty() && line[0] == '#') {
+  }
+  const std::vector<std::string> header = split_commas(line);
+  int index[kColumnCount];
+  for (int c = 0; c < kColumnCount; ++c) {
+    const auto found = std::find(header.begin(), header.end(), kColumns[c]);
+    if (found == header.end()) throw OutputError("--animate: " + csv + " has no column " + kColumns[c]);
+    index[c] = int(found - header.begin());
+  }
+  std::vector<FlightRow> rows;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty() || line[0] == '#') continue;  // the provenance and the completion note
+    const std::vector<std::string> fields = split_commas(line);
+    FlightRow row{};
+    for (int c = 0; c < kColumnCount; ++c) {
+      char* end = nullptr;
+      const char* text = std::size_t(index[c]) < fields.size() ? fields[std::size_t(index[c])].c_str() : "";
+      row.value[c] = std::strtod(text, &end);
+      if (end == text || !std::isfinite(row.value[c])) {
+        throw OutputError("--animate: " + csv + ": line " + std::to_string(line_number) + " has no number in column " +
+                          kColumns[c]);
+      }
+    }
+    rows.push_back(row);
+  }
+  if (rows.empty()) throw OutputError("--animate: " + csv + " holds no rows");
+  return rows;
+}
+
+// The last row at or before time t (rows are in time order).
+std::size_t row_at(const std::vector<FlightRow>& rows, double t) {
+  const double tolerance = 1e-9 * std::max(1.0, std::fabs(t));
+  std::size_t lo = 0, hi = rows.size();
+  while (hi - lo > 1) {
+    const std::size_t mid = (lo + hi) / 2;
+    (rows[mid].value[0] <= t + tolerance ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+struct Scene {
+  double low[3], high[3];  // the drawn box (m)
+  double scale;            // the vehicle is drawn this many times its size
+};
+
+// A cube around the path and the reference, and a scale that draws the arms 8 % of its side.
+Scene scene_of(const std::vector<FlightRow>& rows, const AnimationVehicle& v) {
+  Scene s{};
+  for (int a = 0; a < 3; ++a) {
+    s.low[a] = s.high[a] = rows[0].value[1 + a];
+    for (const FlightRow& r : rows) {
+      for (double p : {r.value[1 + a], r.value[7 + a]}) {
+        s.low[a] = std::min(s.low[a], p);
+        s.high[a] = std::max(s.high[a], p);
+      }
+    }
+  }
+  double side = 0.5;
+  for (int a = 0; a < 3; ++a) side = std::max(side, s.high[a] - s.low[a]);
+  side *= 1.2;
+  for (int a = 0; a < 3; ++a) {
+    const double mid = (s.low[a] + s.high[a]) / 2;
+    s.low[a] = mid - side / 2;
+    s.high[a] = mid + side / 2;
+  }
+  double arm = 0;
+  for (std::size_t i = 0; i < v.hub_x.size(); ++i) arm = std::max(arm, std::hypot(v.hub_x[i], v.hub_y[i]));
+  s.scale = arm > 0 ? std::max(1.0, 0.08 * side / arm) : 1.0;
+  return s;
+}
+
+// World position of body point (bx, by, 0) of `row`: p + Rz(psi) Ry(theta) Rx(phi) b (docs/frames.md).
+void body_to_world(const FlightRow& row, double bx, double by, double out[3]) {
+  const double cps = std::cos(row.value[4]), sps = std::sin(row.value[4]);
+  const double cth = std::cos(row.value[5]), sth = std::sin(row.value[5]);
+  const double cph = std::cos(row.value[6]), sph = std::sin(row.value[6]);
+  out[0] = row.value[1] + cps * cth * bx + (cps * sth * sph - sps * cph) * by;
+  out[1] = row.value[2] + sps * cth * bx + (sps * sth * sph + cps * cph) * by;
+  out[2] = row.value[3] - sth * bx + cth * sph * by;
+}
+
+// One frame's vehicle: an arm to each hub, a disc at each (front rotors red, rear blue), as
+// gnuplot blocks "x y z colour"; the frame ends with two blank lines (gnuplot's index).
+void write_vehicle(std::FILE* f, const FlightRow& row, const AnimationVehicle& v, double scale) {
+  double centre[3], p[3];
+  body_to_world(row, 0, 0, centre);
+  double radius = 0;
+  for (std::size_t i = 0; i < v.hub_x.size(); ++i) radius = std::max(radius, std::hypot(v.hub_x[i], v.hub_y[i]));
+  radius *= 0.45 * scale;
+  for (std::size_t i = 0; i < v.hub_x.size(); ++i) {
+    const double hx = scale * v.hub_x[i], hy = scale * v.hub_y[i];
+    body_to_world(row, hx, hy, p);
+    std::fprintf(f, "%.6g %.6g %.6g 0\n%.6g %.6g %.6g 0\n\n", centre[0], centre[1], centre[2], p[0], p[1], p[2]);
+    const long colour = v.hub_x[i] > 0 ? 0xd62728 : 0x1f77b4;
+    for (int k = 0; k <= 16; ++k) {
+      const double a = 2 * 3.14159265358979323846 * k / 16;
+      body_to_world(row, hx + radius * std::cos(a), hy + radius * std::sin(a), p);
+      std::fprintf(f, "%.6g %.6g %.6g %ld\n", p[0], p[1], p[2], colour);
+    }
+    std::fprintf(f, "\n");
+  }
+  std::fprintf(f, "\n");
+}
+
+struct Temporaries {
+  std::vector<std::string> paths;
+  ~Temporaries() {
+    for (const std::string& p : paths) std::remove(p.c_str());
+  }
+};
+
+std::FILE* open_temporary(const std::string& path, Temporaries& t) {
+  std::FILE* f = std::fopen(path.c_str(), "w");  // the name is this run's (GIF.*.partial)
+  if (f == nullptr) throw OutputError("--animate: cannot write " + path + ": " + std::strerror(errno));
+  t.paths.push_back(path);
+  return f;
+}
+
+void close_temporary(std::FILE* f, const std::string& path) {
+  const bool failed = std::ferror(f) != 0;
+  if (std::fclose(f) != 0 || failed) throw OutputError("--animate: cannot write " + path + ": " + std::strerror(errno));
+}
+
+}  // namespace
+
+long long animation_frame_count(double duration_s, double speed) {
+  return static_cast<long long>(std::floor(duration_s * kAnimationFramesPerSecond / speed + 1e-9)) + 1;
+}
+
+long long render_animation(const std::string& csv, const std::string& gif, double speed,
+                           const AnimationVehicle& vehicle) {
+  const std::vector<FlightRow> rows = read_flight(csv);
+  const double t0 = rows.front().value[0];
+  const long long frames = animation_frame_count(rows.back().value[0] - t0, speed);
+  const Scene scene = scene_of(rows, vehicle);
+  Temporaries temporaries;
+  const std::string vehicle_path = gif + ".vehicle.partial", path_path = gif + ".path.partial";
+  const std::string scene_path = gif + ".scene.partial", partial = gif + ".partial";
+  std::FILE* drawn = open_temporary(vehicle_path, temporaries);
+  std::FILE* path = open_temporary(path_path, temporaries);
+  std::FILE* settings = open_temporary(scene_path, temporaries);
+  std::fprintf(settings, "n_frames = %lld\nscale = %.3g\narray frame_time[%lld]\n", frames, scene.scale, frames);
+  for (long long k = 0; k < frames; ++k) {
+    const FlightRow& row = rows[row_at(rows, t0 + double(k) * speed / kAnimationFramesPerSecond)];
+    write_vehicle(drawn, row, vehicle, scene.scale);
+    std::fprintf(path, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", row.value[0], row.value[1], row.value[2], row.value[3],
+                 row.value[7], row.value[8], row.value[9]);
+    std::fprintf(settings, "frame_time[%lld] = %.9g\n", k + 1, row.value[0]);  // the row drawn, gnuplot counts from 1
+  }
+  const char axis[] = {'x', 'y', 'z'};
+  for (int a = 0; a < 3; ++a) std::fprintf(settings, "set %crange [%.6g:%.6g]\n", axis[a], scene.low[a], scene.high[a]);
+  close_temporary(drawn, vehicle_path);
+  close_temporary(path, path_path);
+  close_temporary(settings, scene_path);
+  temporaries.paths.push_back(partial);
+  std::remove(partial.c_str());  // gnuplot's own temporary of an earlier, killed run
+  run_plot_script("animate.gp", {{"gif", partial},
+                                 {"scene", scene_path},
+                                 {"vehicle", vehicle_path},
+                                 {"path", path_path},
+                                 {"label", vehicle.title}});
+  if (std::rename(partial.c_str(), gif.c_str()) != 0) {
+    throw OutputError("--animate: cannot write " + gif + ": " + std::strerror(errno));
+  }
+  return frames;
+}
+
+}  // namespace quadsmc::sim

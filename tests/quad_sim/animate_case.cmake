@@ -1,0 +1,51 @@
+# quad_sim --animate as a user would see it: the GIF's frames, counted from its own blocks
+# (gif_frames.py), are one at t = 0 and one every SPEED / 25 s of flight after it, each shown
+# 4/100 s; no temporary is left beside it; a gnuplot that fails leaves no GIF.
+#   -DEXE=quad_sim -DWORK=dir -DPYTHON=python3 -DCOUNTER=gif_frames.py -DSOURCE_DIR=src
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+find_program(gnuplot_exe gnuplot)
+if(NOT gnuplot_exe)
+  message("SKIPPED: gnuplot not found (apt-get install gnuplot-nox)")
+  return()
+endif()
+# duration (s), playback speed, the frames they give
+foreach(flight "2|1|51" "3|2.5|31" "1.5|0.5|76")
+  string(REPLACE "|" ";" flight "${flight}")
+  list(GET flight 0 duration)
+  list(GET flight 1 speed)
+  list(GET flight 2 expected)
+  execute_process(COMMAND ${EXE} --vehicle crazyflie --design-gains --traj circle --duration ${duration}
+                          --out run.csv --animate flight.gif --animate-speed ${speed}
+    WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "--duration ${duration} --animate-speed ${speed}: exit ${rc}: ${err}")
+  endif()
+  execute_process(COMMAND ${PYTHON} ${COUNTER} ${WORK}/flight.gif OUTPUT_VARIABLE counted RESULT_VARIABLE rc)
+  string(STRIP "${counted}" counted)
+  if(NOT rc EQUAL 0 OR NOT counted STREQUAL "frames ${expected} delays 4")
+    message(FATAL_ERROR "--duration ${duration} --animate-speed ${speed}: '${counted}', expected 'frames ${expected} delays 4'")
+  endif()
+  if(NOT err MATCHES "animated flight.gif \\(${expected} frames\\)")
+    message(FATAL_ERROR "quad_sim did not say what it drew: ${err}")
+  endif()
+  file(GLOB left ${WORK}/*.partial)
+  if(left)
+    message(FATAL_ERROR "temporaries left: ${left}")
+  endif()
+  message(STATUS "--duration ${duration} --animate-speed ${speed}: ${counted}")
+endforeach()
+# a failing gnuplot script: exit 1 with the script named, and no GIF (the earlier one was replaced first)
+file(REMOVE ${WORK}/flight.gif)
+file(MAKE_DIRECTORY ${WORK}/broken)
+file(WRITE ${WORK}/broken/animate.gp "this is not gnuplot\n")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env QUADSMC_PLOT_DIR=${WORK}/broken
+                        ${EXE} --traj circle --duration 0.2 --out run.csv --animate flight.gif
+  WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "gnuplot failed on .*animate.gp")
+  message(FATAL_ERROR "a broken script: exit ${rc}, ${err}")
+endif()
+file(GLOB left ${WORK}/flight.gif ${WORK}/*.partial)
+if(left)
+  message(FATAL_ERROR "a failed animation left: ${left}")
+endif()
