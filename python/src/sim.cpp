@@ -31,7 +31,8 @@ using namespace quadsmc::sim;
 // gets the data and saves it where it wants.
 void refuse_program_options(const std::vector<std::string>& args, const char* function) {
   for (const std::string& a : args) {
-    for (const char* name : {"--out", "--plot", "--no-output", "--resume", "--help", "--version", "--progress"}) {
+    for (const char* name : {"--out", "--plot", "--animate", "--animate-speed", "--no-output", "--resume", "--help",
+                             "--version", "--progress"}) {
       const std::string n(name);
       if (a == n || a.rfind(n + "=", 0) == 0) {
         throw nb::value_error((std::string(function) + ": " + n.substr(2) +

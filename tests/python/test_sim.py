@@ -58,6 +58,8 @@ def test_invalid_options_raise_value_error_naming_the_option():
         sim.fly(no_such_option=1)
     with pytest.raises(ValueError, match="out is quad_sim's"):
         sim.fly(out="x.csv")
+    with pytest.raises(ValueError, match="animate is quad_sim's"):
+        sim.fly(animate="x.gif")
     with pytest.raises(ValueError, match="call batch"):
         sim.fly(batch=3)
     with pytest.raises(ValueError, match="config.*params|params.*config"):

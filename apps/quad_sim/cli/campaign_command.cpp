@@ -232,6 +232,7 @@ int fly_one(const Campaign& c, const CampaignArgs& a) {
   o.scenario = f.scenario;
   o.batch.flights = 0;
   o.run.plot_dir.clear();
+  o.run.animate_gif.clear();
   o.run.no_output = false;
   o.run.out = a.out.empty() ? "flight_" + std::to_string(a.flight) + ".csv" : a.out;
   return write_flight(o, "quad_sim campaign " + a.file + " --flight " + std::to_string(a.flight), "quad_sim campaign");
