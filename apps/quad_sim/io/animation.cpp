@@ -4,12 +4,12 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sstream>
+#include <stdexcept>
 
 #include "io/plot.hpp"
+#include "io/text.hpp"
 
 namespace quadsmc::sim {
 
@@ -23,13 +23,6 @@ struct FlightRow {
   double value[kColumnCount];  // kColumns' values
 };
 
-std::vector<std::string> split_commas(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
-  return fields;
-}
-
 // The flight's rows from quad_sim's CSV: '#' lines skipped, columns found by name in the header.
 std::vector<FlightRow> read_flight(const std::string& csv) {
   std::ifstream in(csv);
@@ -38,7 +31,7 @@ std::vector<FlightRow> read_flight(const std::string& csv) {
   long long line_number = 0;
   while (std::getline(in, line) && ++line_number && !line.empty() && line[0] == '#') {
   }
-  const std::vector<std::string> header = split_commas(line);
+  const std::vector<std::string> header = split_fields(line);
   int index[kColumnCount];
   for (int c = 0; c < kColumnCount; ++c) {
     const auto found = std::find(header.begin(), header.end(), kColumns[c]);
@@ -49,13 +42,12 @@ std::vector<FlightRow> read_flight(const std::string& csv) {
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty() || line[0] == '#') continue;  // the provenance and the completion note
-    const std::vector<std::string> fields = split_commas(line);
+    const std::vector<std::string> fields = split_fields(line);
     FlightRow row{};
     for (int c = 0; c < kColumnCount; ++c) {
-      char* end = nullptr;
-      const char* text = std::size_t(index[c]) < fields.size() ? fields[std::size_t(index[c])].c_str() : "";
-      row.value[c] = std::strtod(text, &end);
-      if (end == text || !std::isfinite(row.value[c])) {
+      try {  // quad_sim's own reading of a number: locale-independent, whole field, finite
+        row.value[c] = parse_number(std::size_t(index[c]) < fields.size() ? fields[std::size_t(index[c])] : "");
+      } catch (const std::invalid_argument&) {
         throw OutputError("--animate: " + csv + ": line " + std::to_string(line_number) + " has no number in column " +
                           kColumns[c]);
       }
