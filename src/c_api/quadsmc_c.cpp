@@ -326,13 +326,19 @@ const char* design_problem_of(const typename CTypes<Scalar>::Vehicle* vehicle, S
   return design_problem(v, spec);
 }
 
+// The C++ output in the C struct, torques in the host's body frame (FRD = (x, -y, -z) of FLU).
 template <class Scalar>
-void write_output(const ControlOutput<Scalar>& out, std::uint32_t conversion_status,
+void write_output(const ControlOutput<Scalar>& out, FrameConvention frames, std::uint32_t conversion_status,
                   typename CTypes<Scalar>::Output& output) {
+  const Scalar flip = frames == FrameConvention::ned_frd ? Scalar(-1) : Scalar(1);
   output.thrust = out.thrust;
-  copy_to(output.torque, out.torque);
+  output.torque[0] = out.torque[0];
+  output.torque[1] = flip * out.torque[1];
+  output.torque[2] = flip * out.torque[2];
   output.thrust_request = out.thrust_request;
-  copy_to(output.torque_request, out.torque_request);
+  output.torque_request[0] = out.torque_request[0];
+  output.torque_request[1] = flip * out.torque_request[1];
+  output.torque_request[2] = flip * out.torque_request[2];
   copy_to(output.rotor_speed, out.rotor_speed);
   copy_to(output.voltage, out.voltage);
   copy_to(output.motor_command, out.motor_command);
@@ -432,7 +438,7 @@ void update(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Sca
   estimate.velocity_W = vector_of(state->velocity);
   estimate.q_WB = {state->quaternion[0], state->quaternion[1], state->quaternion[2], state->quaternion[3]};
   estimate.rate_B = vector_of(state->body_rate);
-  instance->converted = from_estimator(estimate, frames);
+  from_estimator(estimate, frames, instance->converted);
   Setpoint<Scalar>& sp = instance->setpoint;
   sp.position = vector_of(setpoint->position);
   sp.velocity = vector_of(setpoint->velocity);
@@ -441,15 +447,13 @@ void update(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Sca
   sp.yaw_rate = setpoint->yaw_rate;
   sp.yaw_accel = setpoint->yaw_accel;
   setpoint_from_host(sp, frames);  // NED world to ENU, yaw from north to from east
-  instance->measured = vector_of(state->rotor_speed);
+  const bool measured = state->rotor_speed_valid;
+  if (measured) instance->measured = vector_of(state->rotor_speed);
   ControlOutput<Scalar>& out = instance->output;
   QUADSMC_C_PROFILE(quadsmc_c_profile_begin());
-  instance->controller.update(out, instance->converted.state, sp, dt,
-                              state->rotor_speed_valid ? &instance->measured : nullptr);
+  instance->controller.update(out, instance->converted.state, sp, dt, measured ? &instance->measured : nullptr);
   QUADSMC_C_PROFILE(quadsmc_c_profile_end());
-  out.torque = body_vector_to(frames, out.torque);
-  out.torque_request = body_vector_to(frames, out.torque_request);
-  write_output(out, instance->converted.status, *output);
+  write_output(out, frames, instance->converted.status, *output);
 }
 
 // A new vehicle and configuration for an initialised controller, kept flying: what it has built

@@ -93,11 +93,12 @@ Vector3<Scalar> body_vector_to(FrameConvention c, const Vector3<Scalar>& v_FLU) 
 /// The controller's state from the estimator's. ZYX angles of R_WB = Rz(psi) Ry(theta) Rx(phi),
 /// Euler rates etadot = T^-1 w (eq. (3)). At pitch +-90 deg only phidot - psidot is observable:
 /// the yaw rate is set to 0, and the status says so. q and -q give the same state.
+/// Written into `out` (a flight controller's storage, no copy on the way).
 template <class Scalar>
-ConvertedState<Scalar> from_estimator(const EstimatorState<Scalar>& in, FrameConvention c) {
+void from_estimator(const EstimatorState<Scalar>& in, FrameConvention c, ConvertedState<Scalar>& out) {
   using std::sqrt;
   const bool ned = c == FrameConvention::ned_frd;
-  ConvertedState<Scalar> out;
+  out.status = conversion_ok;
   const Vector3<Scalar> p = ned ? detail::swap_world(in.position_W) : in.position_W;
   const Vector3<Scalar> v = ned ? detail::swap_world(in.velocity_W) : in.velocity_W;
   const Vector3<Scalar> w = ned ? detail::swap_body(in.rate_B) : in.rate_B;
@@ -107,7 +108,7 @@ ConvertedState<Scalar> from_estimator(const EstimatorState<Scalar>& in, FrameCon
     const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
     out.state = make_body_state<Scalar>(p, v, Vector3<Scalar>::Constant(nan), Vector3<Scalar>::Constant(nan));
     out.status = conversion_quaternion_invalid;
-    return out;
+    return;
   }
   const AttitudeQuaternion<Scalar> unit{q.w / norm, q.x / norm, q.y / norm, q.z / norm};
   const Matrix3<Scalar> r = ned ? detail::swap_frames(detail::rotation_of(unit)) : detail::rotation_of(unit);
@@ -133,6 +134,12 @@ ConvertedState<Scalar> from_estimator(const EstimatorState<Scalar>& in, FrameCon
     out.status |= conversion_attitude_singular;
   }
   out.state = make_body_state<Scalar>(p, v, Vector3<Scalar>(psi, theta, phi), eta_dot);
+}
+
+template <class Scalar>
+ConvertedState<Scalar> from_estimator(const EstimatorState<Scalar>& in, FrameConvention c) {
+  ConvertedState<Scalar> out;
+  from_estimator(in, c, out);
   return out;
 }
 
