@@ -73,7 +73,7 @@ Matrix3<Scalar> swap_frames(const Matrix3<Scalar>& r) {
 
 // R_WB of a unit quaternion (Hamilton).
 template <class Scalar>
-Matrix3<Scalar> rotation_of(const AttitudeQuaternion<Scalar>& q) {
+inline QUADSMC_ALWAYS_INLINE Matrix3<Scalar> rotation_of(const AttitudeQuaternion<Scalar>& q) {
   const Scalar w = q.w, x = q.x, y = q.y, z = q.z, two = Scalar(2);
   Matrix3<Scalar> r;
   r << Scalar(1) - two * (y * y + z * z), two * (x * y - w * z), two * (x * z + w * y), two * (x * y + w * z),

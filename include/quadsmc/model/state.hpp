@@ -64,8 +64,9 @@ Vector3Of<D> euler_rates(const Eigen::MatrixBase<D>& s) {
 
 /// Builds a body state from position, velocity, eta = (psi, theta, phi) and etadot.
 template <class Scalar>
-BodyState<Scalar> make_body_state(const Vector3<Scalar>& p, const Vector3<Scalar>& v, const Vector3<Scalar>& eta,
-                                  const Vector3<Scalar>& eta_dot) {
+inline QUADSMC_ALWAYS_INLINE BodyState<Scalar> make_body_state(const Vector3<Scalar>& p, const Vector3<Scalar>& v,
+                                                               const Vector3<Scalar>& eta,
+                                                               const Vector3<Scalar>& eta_dot) {
   BodyState<Scalar> s;
   s << p[0], v[0], p[1], v[1], p[2], v[2], eta[0], eta_dot[0], eta[1], eta_dot[1], eta[2], eta_dot[2];
   return s;
