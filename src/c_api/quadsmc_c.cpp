@@ -326,19 +326,14 @@ const char* design_problem_of(const typename CTypes<Scalar>::Vehicle* vehicle, S
   return design_problem(v, spec);
 }
 
-// The C++ output in the C struct, torques in the host's body frame (FRD = (x, -y, -z) of FLU).
+// The C++ output in the C struct, torques in the host's body frame (body_vector_to).
 template <class Scalar>
 void write_output(const ControlOutput<Scalar>& out, FrameConvention frames, std::uint32_t conversion_status,
                   typename CTypes<Scalar>::Output& output) {
-  const Scalar flip = frames == FrameConvention::ned_frd ? Scalar(-1) : Scalar(1);
   output.thrust = out.thrust;
-  output.torque[0] = out.torque[0];
-  output.torque[1] = flip * out.torque[1];
-  output.torque[2] = flip * out.torque[2];
+  copy_to(output.torque, body_vector_to(frames, out.torque));
   output.thrust_request = out.thrust_request;
-  output.torque_request[0] = out.torque_request[0];
-  output.torque_request[1] = flip * out.torque_request[1];
-  output.torque_request[2] = flip * out.torque_request[2];
+  copy_to(output.torque_request, body_vector_to(frames, out.torque_request));
   copy_to(output.rotor_speed, out.rotor_speed);
   copy_to(output.voltage, out.voltage);
   copy_to(output.motor_command, out.motor_command);

@@ -72,6 +72,7 @@ std::size_t row_at(const std::vector<FlightRow>& rows, double t) {
 struct Scene {
   double low[3], high[3];  // the drawn box (m)
   double scale;            // the vehicle is drawn this many times its size
+  double disc_radius;      // of each rotor as drawn (m): 0.45 of the longest arm drawn
 };
 
 // A cube around the path and the reference, and a scale that draws the arms 8 % of its side.
@@ -97,6 +98,7 @@ Scene scene_of(const std::vector<FlightRow>& rows, const AnimationVehicle& v) {
   double arm = 0;
   for (std::size_t i = 0; i < v.hub_x.size(); ++i) arm = std::max(arm, std::hypot(v.hub_x[i], v.hub_y[i]));
   s.scale = arm > 0 ? std::max(1.0, 0.08 * side / arm) : 1.0;
+  s.disc_radius = 0.45 * s.scale * arm;
   return s;
 }
 
@@ -112,14 +114,12 @@ void body_to_world(const FlightRow& row, double bx, double by, double out[3]) {
 
 // One frame's vehicle: an arm to each hub, a disc at each (front rotors red, rear blue), as
 // gnuplot blocks "x y z colour"; the frame ends with two blank lines (gnuplot's index).
-void write_vehicle(std::FILE* f, const FlightRow& row, const AnimationVehicle& v, double scale) {
+void write_vehicle(std::FILE* f, const FlightRow& row, const AnimationVehicle& v, const Scene& scene) {
   double centre[3], p[3];
   body_to_world(row, 0, 0, centre);
-  double radius = 0;
-  for (std::size_t i = 0; i < v.hub_x.size(); ++i) radius = std::max(radius, std::hypot(v.hub_x[i], v.hub_y[i]));
-  radius *= 0.45 * scale;
+  const double radius = scene.disc_radius;
   for (std::size_t i = 0; i < v.hub_x.size(); ++i) {
-    const double hx = scale * v.hub_x[i], hy = scale * v.hub_y[i];
+    const double hx = scene.scale * v.hub_x[i], hy = scene.scale * v.hub_y[i];
     body_to_world(row, hx, hy, p);
     std::fprintf(f, "%.6g %.6g %.6g 0\n%.6g %.6g %.6g 0\n\n", centre[0], centre[1], centre[2], p[0], p[1], p[2]);
     const long colour = v.hub_x[i] > 0 ? 0xd62728 : 0x1f77b4;
@@ -173,7 +173,7 @@ long long render_animation(const std::string& csv, const std::string& gif, doubl
   std::fprintf(settings, "n_frames = %lld\nscale = %.3g\narray frame_time[%lld]\n", frames, scene.scale, frames);
   for (long long k = 0; k < frames; ++k) {
     const FlightRow& row = rows[row_at(rows, t0 + double(k) * speed / kAnimationFramesPerSecond)];
-    write_vehicle(drawn, row, vehicle, scene.scale);
+    write_vehicle(drawn, row, vehicle, scene);
     std::fprintf(path, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", row.value[0], row.value[1], row.value[2], row.value[3],
                  row.value[7], row.value[8], row.value[9]);
     std::fprintf(settings, "frame_time[%lld] = %.9g\n", k + 1, row.value[0]);  // the row drawn, gnuplot counts from 1
