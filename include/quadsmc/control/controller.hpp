@@ -231,7 +231,11 @@ class SlidingModeController {
   const Setpoint<Scalar>& hold_setpoint(const Setpoint<Scalar>& setpoint, const BodyState<Scalar>& state,
                                         std::uint32_t status) {
     if ((status & (status_setpoint_nonfinite | status_setpoint_out_of_range)) == 0) {
-      setpoint_ = setpoint;
+      if constexpr (detail::has_magnitude_bits<Scalar>) {
+        detail::copy_packed<Scalar, 12>(setpoint_, setpoint);  // 8 instructions on a Cortex-M4F
+      } else {
+        setpoint_ = setpoint;
+      }
       have_setpoint_ = true;
     } else if (!have_setpoint_) {
       setpoint_ = Setpoint<Scalar>{};

@@ -59,8 +59,9 @@ template <class Scalar>
 inline QUADSMC_ALWAYS_INLINE Scalar sliding_law(const SlidingLaw<Scalar>& law, SwitchingFunction kind,
                                                 ChannelError<Scalar> e, Scalar& surface) {
   const Scalar s = e.error_rate + law.lambda * e.error;
-  surface = s;
-  return e.reference_accel + law.lambda * e.error_rate + law.k * law.switch_term(kind, s);
+  const Scalar v = e.reference_accel + law.lambda * e.error_rate + law.k * law.switch_term(kind, s);
+  surface = s;  // written last: `surface` may alias the gains, which would then be read again
+  return v;
 }
 
 /// With the integral surface I = int(e): S = edot + lambda e + lambda_I I;
@@ -69,8 +70,10 @@ template <class Scalar>
 Scalar integral_sliding_law(const SlidingLaw<Scalar>& law, SwitchingFunction kind, ChannelError<Scalar> e,
                             Scalar integral, Scalar& surface) {
   const Scalar s = e.error_rate + law.lambda * e.error + law.integral_gain * integral;
+  const Scalar v =
+      e.reference_accel + law.lambda * e.error_rate + law.integral_gain * e.error + law.k * law.switch_term(kind, s);
   surface = s;
-  return e.reference_accel + law.lambda * e.error_rate + law.integral_gain * e.error + law.k * law.switch_term(kind, s);
+  return v;
 }
 
 /// The surface S at which k sw(S) is `accel`: the inverse of the switching term, for an integral

@@ -3,6 +3,7 @@
 // traps on), and on a Cortex-M4F it is several times cheaper than a chain of float compares.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -42,6 +43,23 @@ typename MagnitudeBits<Scalar>::Bits bit_pattern(Scalar x) {
 template <class Scalar>
 typename MagnitudeBits<Scalar>::Bits magnitude_bits(Scalar x) {
   return bit_pattern(x) & MagnitudeBits<Scalar>::abs_mask;
+}
+
+/// dst = src for a struct of N packed floats or doubles (Eigen's fixed-size vectors included),
+/// as one block of words: GCC and Clang copy an aggregate of words with load/store-multiple (8
+/// instructions for 12 floats on a Cortex-M4F), where the member-wise copy of Eigen types is a
+/// loop of single loads and stores. The words type may alias anything, so this is no type pun.
+template <class Scalar, std::size_t N, class T>
+inline void copy_packed(T& dst, const T& src) {
+  static_assert(has_magnitude_bits<Scalar> && sizeof(T) == N * sizeof(Scalar), "a struct of N packed scalars");
+#if defined(__GNUC__)
+  struct __attribute__((may_alias)) Words {
+    typename MagnitudeBits<Scalar>::Bits word[N];
+  };
+  *reinterpret_cast<Words*>(&dst) = *reinterpret_cast<const Words*>(&src);
+#else
+  dst = src;
+#endif
 }
 
 }  // namespace quadsmc::detail
