@@ -71,6 +71,12 @@ TEST_CASE("Every controller range is refused outside and stated in validate()'s 
   check_field<C>(
       valid, ranges::integral_gain, "gains.integral_gain", [](C& c, double x) { c.gains.integral_gain[5] = x; }, check);
   check_field<C>(
+      valid, ranges::twisting_root_gain, "gains.twisting_root_gain",
+      [](C& c, double x) { c.gains.twisting_root_gain[1] = x; }, check);
+  check_field<C>(
+      valid, ranges::twisting_sign_gain, "gains.twisting_sign_gain",
+      [](C& c, double x) { c.gains.twisting_sign_gain[3] = x; }, check);
+  check_field<C>(
       valid, ranges::command_filter_frequency, "gains.command_filter_frequency",
       [](C& c, double x) { c.gains.command_filter_frequency = x; }, check);
   check_field<C>(
@@ -152,4 +158,8 @@ TEST_CASE("Every design spec range is refused outside and stated in validate()'s
       valid, ranges::budget_inertia, "budget.inertia", [](D& d, double x) { d.budget.inertia = x; }, check);
   check_field<D>(
       valid, ranges::budget_wind_speed, "budget.wind_speed", [](D& d, double x) { d.budget.wind_speed = x; }, check);
+  D unknown_law = valid;
+  unknown_law.algorithm = static_cast<SlidingAlgorithm>(2);
+  REQUIRE(check(unknown_law) != nullptr);
+  CHECK(std::string(check(unknown_law)).find("algorithm") != std::string::npos);
 }

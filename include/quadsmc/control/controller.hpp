@@ -1,4 +1,5 @@
-// quadsmc: the sliding-mode controller of the paper, eqs. (15)-(34), as corrected in docs/model.md.
+// quadsmc: the sliding-mode controller of the paper, eqs. (15)-(34), as corrected in docs/model.md,
+// with the paper's first-order laws or super-twisting on the same surfaces (SlidingAlgorithm).
 // Tracks x, y, z and yaw; deduces the desired roll and pitch.
 // No allocation, no exceptions, no virtual calls, no I/O, no globals.
 #pragma once
@@ -47,21 +48,23 @@ class SlidingModeController {
     reference_model_.reset();
     have_setpoint_ = false;
     integral_.setZero();
+    twisting_.setZero();
     drag_estimate_ = Scalar(0);
     surface_mean_[0] = surface_mean_[1] = Scalar(0);
     integrate_ = true;
   }
 
   /// A new configuration for the same vehicle, between two updates (gains changed in flight).
-  /// What the controller has built up goes on where it keeps its meaning: an integral keeps the
-  /// force or torque it gives at rest, k sw(lambda_I int(e)) times the model's mass or inertia
-  /// (the z channel's with gravity: m (g + a)), so that a change of gains or of the vehicle's
-  /// mass is bumpless; a channel whose lambda_I becomes 0 forgets it. The command filter keeps
-  /// its angles and rates, the reference model its path, the learnt drag rate stays within the
-  /// new bound. Before the first update (after construction or reset()) nothing is built up, so
-  /// the new vehicle and configuration are taken as a new controller would take them. An invalid
-  /// configuration is refused and nothing changes. Returns what is wrong (the vehicle's or the
-  /// configuration's), or nullptr.
+  /// What the controller has built up goes on where it keeps its meaning: each channel's integral
+  /// term keeps the force or torque it gives at rest, times the model's mass or inertia (the z
+  /// channel's with gravity: m (g + a)), so that a change of gains, of the vehicle's mass or of the
+  /// law is bumpless. The integral term is k sw(lambda_I int(e)) with an integral surface, w with
+  /// super-twisting; a channel that has neither after the change forgets it. The command filter
+  /// keeps its angles and rates, the reference model its path, the learnt drag rate stays within
+  /// the new bound. Before the first update (after construction or reset()) nothing is built up,
+  /// so the new vehicle and configuration are taken as a new controller would take them. An
+  /// invalid configuration is refused and nothing changes. Returns what is wrong (the vehicle's or
+  /// the configuration's), or nullptr.
   const char* retune(const SmcConfig<Scalar>& config) noexcept { return retune(vehicle_, config); }
 
   /// The same with a new vehicle description as well (a mass or inertia corrected in flight):
@@ -71,22 +74,28 @@ class SlidingModeController {
     if (const char* error = validate(config)) return error;
     const bool was_valid = config_error_ == nullptr;
     const bool has_flown = have_setpoint_;  // set by the first update, cleared by reset()
-    // what each integral gives at rest (eq. (25) with e = edot = 0), as a force or torque; a
-    // channel whose law, mass and gravity stay the same keeps its integral bit for bit
+    const bool was_twisting = config_.gains.algorithm == SlidingAlgorithm::super_twisting;
+    const bool twisting = config.gains.algorithm == SlidingAlgorithm::super_twisting;
+    // what each channel's integral term gives at rest (eq. (25) with e = edot = 0), as a force or
+    // torque; a channel whose law, mass and gravity stay the same keeps its state bit for bit
     Scalar held_force[Channel::count], held_surface[Channel::count];
     bool unchanged[Channel::count];
     for (int c = 0; c < Channel::count; ++c) {
       const Scalar gain = config_.gains.integral_gain[c];
       held_surface[c] = gain * integral_[c];
-      const Scalar accel = was_valid && gain > Scalar(0)
-                               ? laws_[c].k * laws_[c].switch_term(config_.gains.switching, held_surface[c])
-                               : Scalar(0);
+      Scalar accel = Scalar(0);
+      if (was_valid && was_twisting) {
+        accel = twisting_[c];
+      } else if (was_valid && gain > Scalar(0)) {
+        accel = laws_[c].k * laws_[c].switch_term(config_.gains.switching, held_surface[c]);
+      }
       held_force[c] = model_mass_of(vehicle_, c) * (c == Channel::z ? vehicle_.gravity + accel : accel);
-      unchanged[c] = same_value(gain, config.gains.integral_gain[c]) && same_value(laws_[c].k, config.gains.k[c]) &&
-                     same_value(laws_[c].boundary_layer, config.gains.boundary_layer[c]) &&
-                     config_.gains.switching == config.gains.switching &&
-                     same_value(model_mass_of(vehicle_, c), model_mass_of(vehicle, c)) &&
-                     same_value(vehicle_.gravity, vehicle.gravity);
+      unchanged[c] =
+          was_twisting == twisting && same_value(model_mass_of(vehicle_, c), model_mass_of(vehicle, c)) &&
+          same_value(vehicle_.gravity, vehicle.gravity) &&
+          (twisting || (same_value(gain, config.gains.integral_gain[c]) && same_value(laws_[c].k, config.gains.k[c]) &&
+                        same_value(laws_[c].boundary_layer, config.gains.boundary_layer[c]) &&
+                        config_.gains.switching == config.gains.switching));
     }
     drag_estimate_ = config.drag_adaptation_gain > Scalar(0)
                          ? clamp(drag_estimate_, -config.max_drag_adaptation, config.max_drag_adaptation)
@@ -96,18 +105,29 @@ class SlidingModeController {
     config_error_ = nullptr;
     command_filter_.set_frequency(config.gains.command_filter_frequency);
     precompute();
+    const Scalar max_accel = config.limits.max_integral_accel;
     for (int c = 0; c < Channel::count; ++c) {
+      const Scalar per_mass = held_force[c] / model_mass_of(vehicle, c);
+      const Scalar accel = c == Channel::z ? per_mass - vehicle.gravity : per_mass;  // at the new mass
       const Scalar gain = config.gains.integral_gain[c];
+      if (twisting) {
+        integral_[c] = Scalar(0);
+        if (!was_valid || !has_flown) {
+          twisting_[c] = Scalar(0);
+        } else {
+          twisting_[c] = clamp_abs(unchanged[c] ? twisting_[c] : accel, max_accel);
+        }
+        continue;
+      }
+      twisting_[c] = Scalar(0);
       if (!(was_valid && gain > Scalar(0))) {
         integral_[c] = Scalar(0);
         continue;
       }
-      const Scalar bound = config.limits.max_integral_accel / gain;
+      const Scalar bound = max_accel / gain;
       if (unchanged[c] || !has_flown) {
         integral_[c] = clamp(integral_[c], -bound, bound);
       } else {
-        const Scalar per_mass = held_force[c] / model_mass_of(vehicle, c);
-        const Scalar accel = c == Channel::z ? per_mass - vehicle.gravity : per_mass;
         const Scalar surface = surface_for_switch_accel(laws_[c], config.gains.switching, accel, held_surface[c]);
         integral_[c] = clamp(surface / gain, -bound, bound);
       }
@@ -132,7 +152,8 @@ class SlidingModeController {
     if (config_error_ != nullptr) return safe_output(out, status_config_invalid);
     std::uint32_t status = check_setpoint_and_dt(setpoint, dt);
     if (!state_in_range(state)) return safe_output(out, status | state_fault(state));
-    const LawContext context{dt, (status & status_dt_invalid) == 0, has_integral_, config_.gains.switching};
+    const LawContext context{dt, (status & status_dt_invalid) == 0, has_integral_, super_twisting_,
+                             config_.gains.switching};
     const Setpoint<Scalar>& held = hold_setpoint(setpoint, state, status);
     // the tracking envelope is the setpoint's, with or without the reference model
     if ((held.position - position(state)).squaredNorm() > tracking_error_squared_) status |= status_tracking_lost;
@@ -149,6 +170,7 @@ class SlidingModeController {
     if (!(all_finite_scalars(thrust, torque[0], torque[1], torque[2], out.theta_ref, out.phi_ref) &&
           (!has_integral_ || all_finite(integral_)))) {
       integral_.setZero();
+      twisting_.setZero();
       command_filter_.reset();
       reference_model_.reset();
       drag_estimate_ = Scalar(0);
@@ -156,8 +178,9 @@ class SlidingModeController {
       return safe_output(out, status | status_internal_nonfinite);
     }
     drive_rotors(out, thrust, torque, status, measured_rotor_speed);
-    // anti-windup: no integration while the command was limited or saturated
-    if (has_integral_) {
+    // anti-windup: no integration (of int(e) or of super-twisting's w) while the command was limited
+    // or saturated
+    if (integrates_) {
       integrate_ = (out.status & (status_tilt_limited | status_vertical_accel_limited | status_thrust_saturated |
                                   status_roll_pitch_saturated)) == 0u;
     }
@@ -170,6 +193,7 @@ class SlidingModeController {
     Scalar dt;
     bool dt_valid;
     bool with_integral;
+    bool super_twisting;
     SwitchingFunction switching;
   };
 
@@ -186,12 +210,21 @@ class SlidingModeController {
     using std::tan;
     const SmcGains<Scalar>& g = config_.gains;
     for (int c = 0; c < Channel::count; ++c) {
-      laws_[c] = {g.lambda[c], g.k[c], g.boundary_layer[c], Scalar(1) / g.boundary_layer[c], g.integral_gain[c]};
+      laws_[c] = {g.lambda[c],
+                  g.k[c],
+                  g.boundary_layer[c],
+                  Scalar(1) / g.boundary_layer[c],
+                  g.integral_gain[c],
+                  g.twisting_root_gain[c],
+                  g.twisting_sign_gain[c]};
     }
     has_integral_ = (g.integral_gain.array() > Scalar(0)).any();
+    super_twisting_ = g.algorithm == SlidingAlgorithm::super_twisting;
+    integrates_ = has_integral_ || super_twisting_;
     has_reference_model_ = config_.reference_model.bandwidth > Scalar(0);
-    thrust_scale_from_integral_ = config_.integral_thrust_scaling && g.integral_gain[Channel::z] > Scalar(0) &&
-                                  g.switching == SwitchingFunction::saturation;
+    thrust_scale_from_integral_ =
+        config_.integral_thrust_scaling &&
+        (super_twisting_ || (g.integral_gain[Channel::z] > Scalar(0) && g.switching == SwitchingFunction::saturation));
     const SmcLimits<Scalar>& l = config_.limits;
     tan_max_tilt_ = tan(l.max_tilt);
     position_bound_ = Check::bound(l.max_position);
@@ -266,16 +299,28 @@ class SlidingModeController {
     return shaped_;
   }
 
-  // One law of eq. (25), with its integral surface where that channel has one.
+  // One law of eq. (25), with its integral surface where that channel has one, or super-twisting.
+  // The integrals and w wait while the reference model joins its setpoint: that error is the
+  // vehicle's lag behind a planned approach, not a disturbance (docs/gain-design.md).
   QUADSMC_ALWAYS_INLINE Scalar law(int channel, ChannelError<Scalar> e, const LawContext& context, Scalar& surface) {
     const SlidingLaw<Scalar>& l = laws_[channel];
+    if (context.super_twisting) return twisting_law(channel, e, context, surface);
     if (!(context.with_integral && l.integral_gain > Scalar(0))) return sliding_law(l, context.switching, e, surface);
-    // the position integrals wait while the reference model joins its setpoint: that error is
-    // the vehicle's lag behind a planned approach, not a disturbance (docs/gain-design.md)
     integral_[channel] = integrate_error(l, e, integral_[channel], context.dt,
                                          integrate_ && context.dt_valid && !reference_joining_[channel],
                                          config_.limits.max_integral_accel);
     return integral_sliding_law(l, context.switching, e, integral_[channel], surface);
+  }
+
+  // Super-twisting on one channel, and the step of its w.
+  QUADSMC_ALWAYS_INLINE Scalar twisting_law(int channel, ChannelError<Scalar> e, const LawContext& context,
+                                            Scalar& surface) {
+    const SlidingLaw<Scalar>& l = laws_[channel];
+    const Scalar v = super_twisting_law(l, e, twisting_[channel], surface);
+    twisting_[channel] = twisting_step(l, surface, twisting_[channel], context.dt,
+                                       integrate_ && context.dt_valid && !reference_joining_[channel],
+                                       config_.limits.max_integral_accel);
+    return v;
   }
 
   // Position laws, eq. (25): out.accel_command = (u_x, u_y, U_z), with U_z floored (no commanded
@@ -336,7 +381,9 @@ class SlidingModeController {
   // for (docs/gain-design.md, "Mismatch and disturbances"). rho is kept in [1/2, 2].
   QUADSMC_ALWAYS_INLINE void scale_horizontal_by_thrust_error(Vector3<Scalar>& accel) const {
     const SlidingLaw<Scalar>& l = laws_[Channel::z];
-    const Scalar share = l.k * l.switch_term(SwitchingFunction::saturation, l.integral_gain * integral_[Channel::z]);
+    // one of the two terms is 0: w_z without super-twisting, int(e_z) with it
+    const Scalar share = twisting_[Channel::z] +
+                         l.k * l.switch_term(SwitchingFunction::saturation, l.integral_gain * integral_[Channel::z]);
     const Scalar nominal = accel[2] - share;
     const Scalar floor = config_.limits.min_vertical_accel;
     const Scalar ratio = clamp(accel[2] / (nominal > floor ? nominal : floor), Scalar(0.5), Scalar(2));
@@ -489,7 +536,9 @@ class SlidingModeController {
   SlidingLaw<Scalar> laws_[Channel::count] = {};
   bool has_integral_ = false;                // any lambda_I > 0
   bool has_reference_model_ = false;         // reference_model.bandwidth > 0
-  bool thrust_scale_from_integral_ = false;  // integral_thrust_scaling with lambda_I,z > 0 and sat
+  bool super_twisting_ = false;              // gains.algorithm is super_twisting
+  bool integrates_ = false;                  // an integral surface or super-twisting's w (anti-windup)
+  bool thrust_scale_from_integral_ = false;  // integral_thrust_scaling: lambda_I,z > 0 with sat, or super-twisting
   Scalar tan_max_tilt_ = Scalar(0);
   typename Check::Bound position_bound_{}, speed_bound_{}, angle_bound_{}, rate_bound_{}, max_dt_bound_{};
   MixerConstants<Scalar> mixer_{};
@@ -507,6 +556,7 @@ class SlidingModeController {
   bool reference_joining_[Channel::count] = {false, false, false, false, false, false};
   bool have_setpoint_ = false;
   Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
+  Vector6<Scalar> twisting_ = Vector6<Scalar>::Zero();  // super-twisting's w of each channel (m/s^2, rad/s^2)
   Scalar drag_estimate_ = Scalar(0);                    // theta, the learnt drag rate (1/s)
   Scalar surface_mean_[2] = {Scalar(0), Scalar(0)};     // S_x, S_y averaged over about 2 s (m/s)
   bool integrate_ = true;

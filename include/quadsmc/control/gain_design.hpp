@@ -11,6 +11,8 @@
 //   reference  w_r = 2 w_p, A = 0.45 g tan(max_tilt), V = 2 A / w_r, T_lead = 2 / w_f
 //   drag       the rotors' drag at the reference velocity fed forward (rotor_drag_feedforward);
 //              the rest learnt with gamma = 1/m^2, |theta| <= max(0.5, 2 x the modelled rate) 1/s
+//   twisting   k1 = 1.5 sqrt(C), k2 = 1.1 C (Levant 1998) for a disturbance rate C: position
+//              D w_p / 6 (D: the budget's disturbance), attitude 0.7 k^2 / Phi; no integral surface
 // b_max = 1 / (1 - mass budget) is the largest gain a mass error gives the position loop.
 #pragma once
 
@@ -35,6 +37,7 @@ template <class Scalar>
 struct DesignSpec {
   Scalar control_rate = Scalar(500);  ///< controller rate f_c (Hz)
   UncertaintyBudget<Scalar> budget;
+  SlidingAlgorithm algorithm = SlidingAlgorithm::first_order;  ///< the law the gains are for
 };
 
 namespace ranges {
@@ -52,6 +55,9 @@ const char* validate(const DesignSpec<Scalar>& spec) {
   if (!ranges::budget_inertia.contains(spec.budget.inertia)) return "design spec: budget.inertia must be in [0, 0.8]";
   if (!ranges::budget_wind_speed.contains(spec.budget.wind_speed)) {
     return "design spec: budget.wind_speed must be in [0, 100] m/s";
+  }
+  if (spec.algorithm != SlidingAlgorithm::first_order && spec.algorithm != SlidingAlgorithm::super_twisting) {
+    return "design spec: algorithm must be first_order or super_twisting";
   }
   return nullptr;
 }
@@ -192,7 +198,7 @@ const char* check_design(const VehicleParams<Scalar>& v, const SmcConfig<Scalar>
       return "position switching gain below the matched uncertainty of the budget, and no integral surface";
     }
   }
-  if (c.gains.integral_gain[Channel::z] > Scalar(0) &&
+  if ((c.gains.integral_gain[Channel::z] > Scalar(0) || c.gains.algorithm == SlidingAlgorithm::super_twisting) &&
       c.limits.max_integral_accel * slack < spec.budget.mass / (Scalar(1) - spec.budget.mass) * v.gravity) {
     return "limits.max_integral_accel below the thrust error of the mass budget (delta / (1 - delta) g)";
   }
@@ -207,6 +213,53 @@ const char* check_design(const VehicleParams<Scalar>& v, const SmcConfig<Scalar>
 /// rule the designed configuration itself would break (validate(), check_design()).
 template <class Scalar>
 const char* design_problem(const VehicleParams<Scalar>& v, const DesignSpec<Scalar>& spec);
+
+namespace design {
+constexpr double twisting_root_factor = 1.5;      ///< k1 = 1.5 sqrt(C) (Levant 1998) ...
+constexpr double twisting_sign_factor = 1.1;      ///< ... and k2 = 1.1 C
+constexpr double twisting_position_settle = 6.0;  ///< w_x,y,z reach their disturbance in 6 / w_p
+constexpr double twisting_attitude_share = 0.7;   ///< attitude: C at most 0.7 k^2 / Phi
+constexpr double twisting_min_horizontal = 0.05;  ///< x, y sized for at least 0.05 g
+/// Behind a first-order lag tau, super-twisting with k1 = 1.5 sqrt(C), k2 = 1.1 C keeps a limit
+/// cycle of |S| = 0.70 C tau^2 at 0.22 / tau Hz (the normalised loop integrated: docs/gain-design.md),
+/// so an error of about 0.5 C tau^3 (m, rad) ...
+constexpr double twisting_cycle_error = 0.5;
+constexpr double twisting_max_cycle = 1e-3;  ///< ... which C keeps below 1 mm or 1 mrad
+}  // namespace design
+
+/// Super-twisting gains on the first-order design (docs/gain-design.md, "Super-twisting"): each
+/// channel's law is sized for a disturbance rate C with Levant's k1 = 1.5 sqrt(C), k2 = 1.1 C
+/// (Automatica 34(3), 1998). Position: w reaches the budget's disturbance D (z: the mass error's
+/// thrust error and the wind; x, y: the wind's drag, at least 0.05 g) in 6 / w_p, C = D w_p / 6.
+/// Attitude: C = 0.7 k^2 / Phi, the rate at which the first-order law's k crosses its boundary
+/// layer, scaled down. Every C is then capped by the limit cycle the law keeps behind the lag of
+/// what acts on its channel (Boiko and Fridman, IEEE TAC 50(9), 2005): the rotors and half a
+/// control period for z and the angles, the attitude loop as well for x and y. k and Phi are kept:
+/// the law keeps the first-order law's linear term k S / Phi; the integral surfaces are removed,
+/// w integrates instead.
+template <class Scalar>
+void design_super_twisting(const VehicleParams<Scalar>& v, const UncertaintyBudget<Scalar>& b, Scalar control_rate,
+                           SmcGains<Scalar>& g) {
+  g.algorithm = SlidingAlgorithm::super_twisting;
+  const Scalar horizontal_floor = Scalar(design::twisting_min_horizontal) * v.gravity;
+  const Scalar wind = wind_drag_acceleration(v, b);
+  const Scalar disturbance[3] = {wind > horizontal_floor ? wind : horizontal_floor,
+                                 wind > horizontal_floor ? wind : horizontal_floor, matched_position_uncertainty(v, b)};
+  const Scalar rotor_lag = Scalar(1) / motor_bandwidth(v, g.rotor_speed_gain) + Scalar(0.5) / control_rate;
+  // the attitude loop's time constant: 1 / its slower pole, min(lambda, k / Phi), on roll and pitch
+  const auto slower_pole = [&](int c) { return std::fmin(g.lambda[c], g.k[c] / g.boundary_layer[c]); };
+  const Scalar attitude_lag = Scalar(1) / std::fmin(slower_pole(Channel::theta), slower_pole(Channel::phi));
+  for (int i = 0; i < Channel::count; ++i) {
+    Scalar rate = i <= Channel::z ? disturbance[i] * g.lambda[i] / Scalar(design::twisting_position_settle)
+                                  : Scalar(design::twisting_attitude_share) * g.k[i] * g.k[i] / g.boundary_layer[i];
+    const Scalar lag = i < Channel::z ? rotor_lag + attitude_lag : rotor_lag;
+    const Scalar cap = Scalar(design::twisting_max_cycle) / (Scalar(design::twisting_cycle_error) * lag * lag * lag);
+    rate = rate < cap ? rate : cap;
+    g.twisting_root_gain[i] = Scalar(design::twisting_root_factor) * std::sqrt(rate);
+    g.twisting_sign_gain[i] = Scalar(design::twisting_sign_factor) * rate;
+    g.integral_gain[i] = Scalar(0);
+  }
+}
 
 /// A configuration for this vehicle, control rate and budget by the rules above: the rigid-body
 /// extraction, the command filter, integral surfaces on x, y and z, the position reference model.
@@ -276,6 +329,7 @@ SmcConfig<Scalar> design_config(const VehicleParams<Scalar>& v, const DesignSpec
   const Scalar modelled_drag_rate = Scalar(4) * v.rotor.rotor_drag_coeff * hover_rotor_speed(v) / v.mass;
   c.drag_adaptation_gain = Scalar(design::drag_adaptation_gain);
   c.max_drag_adaptation = Scalar(2) * modelled_drag_rate > Scalar(0.5) ? Scalar(2) * modelled_drag_rate : Scalar(0.5);
+  if (spec.algorithm == SlidingAlgorithm::super_twisting) design_super_twisting(v, spec.budget, spec.control_rate, g);
   return c;
 }
 

@@ -1,5 +1,6 @@
 // quadsmc: one channel's sliding-mode law, eq. (25) with the switching-term sign corrected in
-// docs/model.md, and the conditional integration of its optional integral surface.
+// docs/model.md, the conditional integration of its optional integral surface, and the
+// super-twisting law on the same surface.
 #pragma once
 
 #include <cmath>
@@ -29,6 +30,12 @@ Scalar switching(SwitchingFunction kind, Scalar surface, Scalar boundary_layer) 
   return Scalar(0);
 }
 
+/// The law on each channel's surface S = edot + lambda e.
+enum class SlidingAlgorithm : std::uint8_t {
+  first_order,     ///< eq. (25): k sw(S), with the switching function of SwitchingFunction
+  super_twisting,  ///< Levant's second-order law: k1 |S|^(1/2) sign(S) + w, w' = k2 sign(S)
+};
+
 /// The gains of one channel, with 1/Phi worked out once.
 template <class Scalar>
 struct SlidingLaw {
@@ -37,6 +44,8 @@ struct SlidingLaw {
   Scalar boundary_layer;      ///< Phi: m/s (x, y, z), rad/s (angles)
   Scalar inv_boundary_layer;  ///< 1/Phi
   Scalar integral_gain;       ///< lambda_I of the integral surface (1/s^2); 0: the paper's law
+  Scalar twisting_root_gain;  ///< k1 of super-twisting: (m/s)^(1/2)/s (x, y, z), rad^(1/2)/s^(3/2) (angles)
+  Scalar twisting_sign_gain;  ///< k2 of super-twisting: m/s^3 (x, y, z), rad/s^3 (angles)
 
   /// sw(S); sat multiplies by the stored 1/Phi.
   QUADSMC_ALWAYS_INLINE Scalar switch_term(SwitchingFunction kind, Scalar surface) const {
@@ -74,6 +83,31 @@ Scalar integral_sliding_law(const SlidingLaw<Scalar>& law, SwitchingFunction kin
       e.reference_accel + law.lambda * e.error_rate + law.integral_gain * e.error + law.k * law.switch_term(kind, s);
   surface = s;
   return v;
+}
+
+/// Super-twisting (Levant, Int. J. Control 58(6), 1993; docs/gain-design.md, "Super-twisting"):
+/// v = xdd_d + lambda edot + k1 |S|^(1/2) sign(S) + w. The control is continuous in S: the
+/// discontinuous sign(S) acts only through w' = k2 sign(S), so that S and S' reach 0 in finite time
+/// under a disturbance whose rate is bounded, without a boundary layer. Writes S, returns v.
+template <class Scalar>
+inline QUADSMC_ALWAYS_INLINE Scalar super_twisting_law(const SlidingLaw<Scalar>& law, ChannelError<Scalar> e,
+                                                       Scalar twisting, Scalar& surface) {
+  const Scalar s = e.error_rate + law.lambda * e.error;
+  const Scalar root = sqrt_nonnegative(std::fabs(s));
+  const Scalar v = e.reference_accel + law.lambda * e.error_rate + law.k * law.inv_boundary_layer * s +
+                   law.twisting_root_gain * (s < Scalar(0) ? -root : root) + twisting;
+  surface = s;
+  return v;
+}
+
+/// One explicit Euler step of w' = k2 sign(S) for the next update, held while not `enabled`
+/// (saturation, a bad dt, the reference model joining) and bounded by |w| <= max_accel.
+template <class Scalar>
+inline QUADSMC_ALWAYS_INLINE Scalar twisting_step(const SlidingLaw<Scalar>& law, Scalar surface, Scalar twisting,
+                                                  Scalar dt, bool enabled, Scalar max_accel) {
+  const Scalar rate = law.twisting_sign_gain * dt;
+  if (enabled) twisting += surface > Scalar(0) ? rate : (surface < Scalar(0) ? -rate : Scalar(0));
+  return clamp_abs(twisting, max_accel);
 }
 
 /// The surface S at which k sw(S) is `accel`: the inverse of the switching term, for an integral

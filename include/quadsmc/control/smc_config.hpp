@@ -31,6 +31,12 @@ struct SmcGains {
   /// leaves e = Phi d / (k lambda); the integral removes it (see docs/gain-design.md).
   Vector6<Scalar> integral_gain = Vector6<Scalar>::Zero();
   SwitchingFunction switching = SwitchingFunction::saturation;
+  /// The law on every surface: eq. (25) (k, Phi, switching, lambda_I) or super-twisting (k1, k2).
+  SlidingAlgorithm algorithm = SlidingAlgorithm::first_order;
+  /// k1 of super-twisting, the gain of |S|^(1/2) sign(S): (m/s)^(1/2)/s (x, y, z), rad^(1/2)/s^(3/2) (angles).
+  Vector6<Scalar> twisting_root_gain = Vector6<Scalar>::Zero();
+  /// k2 of super-twisting, the rate of w: m/s^3 (x, y, z), rad/s^3 (angles). |w| <= limits.max_integral_accel.
+  Vector6<Scalar> twisting_sign_gain = Vector6<Scalar>::Zero();
   Scalar command_filter_frequency = Scalar(50);  ///< natural frequency of the command filter (rad/s)
   Scalar rotor_speed_gain = Scalar(40);          ///< rotor speed loop bandwidth when speeds are measured (1/s)
 
@@ -41,6 +47,9 @@ struct SmcGains {
             boundary_layer.template cast<Other>(),
             integral_gain.template cast<Other>(),
             switching,
+            algorithm,
+            twisting_root_gain.template cast<Other>(),
+            twisting_sign_gain.template cast<Other>(),
             Other(command_filter_frequency),
             Other(rotor_speed_gain)};
   }
@@ -126,6 +135,7 @@ namespace ranges {
 constexpr Range lambda = positive(1e4), command_filter_frequency = positive(1e4);
 constexpr Range switching_gain = non_negative(1e4), integral_gain = non_negative(1e4),
                 rotor_speed_gain = non_negative(1e4);
+constexpr Range twisting_root_gain = non_negative(1e4), twisting_sign_gain = non_negative(1e6);
 constexpr Range boundary_layer = {1e-6, 1e4, false, false};
 // limits
 // max_tilt from 1 mrad: below, the command filter's rounding (subnormal numbers) could pass it
@@ -150,6 +160,18 @@ const char* validate(const SmcGains<Scalar>& g) {
     if (!ranges::switching_gain.contains(g.k[i])) return "gains.k must be in [0, 1e4]";
     if (!ranges::boundary_layer.contains(g.boundary_layer[i])) return "gains.boundary_layer must be in [1e-6, 1e4]";
     if (!ranges::integral_gain.contains(g.integral_gain[i])) return "gains.integral_gain must be in [0, 1e4]";
+    if (!ranges::twisting_root_gain.contains(g.twisting_root_gain[i])) {
+      return "gains.twisting_root_gain must be in [0, 1e4]";
+    }
+    if (!ranges::twisting_sign_gain.contains(g.twisting_sign_gain[i])) {
+      return "gains.twisting_sign_gain must be in [0, 1e6]";
+    }
+  }
+  if (g.algorithm != SlidingAlgorithm::first_order && g.algorithm != SlidingAlgorithm::super_twisting) {
+    return "gains.algorithm must be first_order or super_twisting";
+  }
+  if (g.algorithm == SlidingAlgorithm::super_twisting && (g.integral_gain.array() > Scalar(0)).any()) {
+    return "gains.integral_gain must be 0 with the super-twisting law (its w term integrates)";
   }
   if (!ranges::command_filter_frequency.contains(g.command_filter_frequency)) {
     return "gains.command_filter_frequency must be in (0, 1e4] rad/s";
