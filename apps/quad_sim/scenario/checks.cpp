@@ -85,6 +85,7 @@ ScenarioWarnings scenario_warnings(const Scenario& o) {
     DesignSpec<double> spec;
     spec.control_rate = o.control_rate;
     spec.budget = o.budget;
+    spec.algorithm = o.controller.gains.algorithm;
     w.gains = check_design(o.vehicle, o.controller, spec);
   }
   return w;

@@ -137,6 +137,8 @@ constexpr Choice<AirframeLayout> kAirframes[] = {{"plus", AirframeLayout::plus},
                                                  {"betaflight-quad-x", AirframeLayout::betaflight_quad_x}};
 constexpr Choice<SwitchingFunction> kSwitching[] = {
     {"sign", SwitchingFunction::sign}, {"sat", SwitchingFunction::saturation}, {"tanh", SwitchingFunction::tanh}};
+constexpr Choice<SlidingAlgorithm> kAlgorithm[] = {{"first-order", SlidingAlgorithm::first_order},
+                                                   {"super-twisting", SlidingAlgorithm::super_twisting}};
 constexpr Choice<DesiredAngleDerivatives> kDerivatives[] = {{"zero", DesiredAngleDerivatives::zero},
                                                             {"filter", DesiredAngleDerivatives::command_filter}};
 constexpr Choice<AttitudeExtraction> kExtraction[] = {{"paper", AttitudeExtraction::paper_model},
@@ -478,6 +480,16 @@ const Option kOptions[] = {
                                                 "integral surface gains lambda_I (0: the paper's law)"),
     row<OneOf<Gain<&Gains::switching>, kSwitching>>("switching", "gains", "switching", "sign|sat|tanh", "", nullptr,
                                                     "sign(S), sat(S/Phi) or tanh(S/Phi)"),
+    row<OneOf<Gain<&Gains::algorithm>, kAlgorithm>>(
+        "law", "gains", "law", "first-order|super-twisting", "", nullptr,
+        "the law on every surface: eq. (25) with k and the switching function, or super-twisting with k1, k2 "
+        "(designed with --design-gains)"),
+    row<Vector<Gain<&Gains::twisting_root_gain>, 6>>("k1", "gains", "twisting_root_gain", kChannels,
+                                                     "(m/s)^0.5/s | rad^0.5/s^1.5", &ranges::twisting_root_gain,
+                                                     "super-twisting gains k1_1..6 of |S|^(1/2) sign(S)"),
+    row<Vector<Gain<&Gains::twisting_sign_gain>, 6>>("k2", "gains", "twisting_sign_gain", kChannels, "m/s^3 | rad/s^3",
+                                                     &ranges::twisting_sign_gain,
+                                                     "super-twisting gains k2_1..6, the rate of w"),
     // controller choices, tuning and limits
     row<Boolean<ScenarioField<&Scenario::design_gains>>>(
         "design-gains", "controller", "design_gains", "", "", nullptr,

@@ -242,6 +242,7 @@ void finish_scenario(Scenario& s) {
     DesignSpec<double> spec;
     spec.control_rate = s.control_rate;
     spec.budget = s.budget;
+    spec.algorithm = s.controller.gains.algorithm;  // --law: the gains are designed for it
     // a vehicle that is not valid is named by check_scenario; one that is gets the design's rules
     if (validate(s.vehicle) == nullptr) {
       if (const char* e = design_problem(s.vehicle, spec)) throw UsageError(std::string("--design-gains: ") + e);
