@@ -32,6 +32,7 @@ from ._core import (  # noqa: F401
     Rotor,
     RotorModel,
     Setpoint,
+    SlidingAlgorithm,
     SwitchingFunction,
     Vehicle,
     check_design,
@@ -66,5 +67,6 @@ Output.conversion_status = property(_conversion_status)
 __all__ = [
     "AirframeLayout", "Airframe", "AttitudeExtraction", "Budget", "Config", "ConversionStatus", "Controller",
     "DesiredAngleDerivatives", "Gains", "Limits", "Output", "Plant", "PlantModel", "ReferenceModel", "Rotor",
-    "RotorModel", "Setpoint", "Status", "SwitchingFunction", "Vehicle", "check_design", "design_config",
+    "RotorModel", "Setpoint", "SlidingAlgorithm", "Status", "SwitchingFunction", "Vehicle", "check_design",
+    "design_config",
 ]

@@ -14,20 +14,24 @@ using Reference = ReferenceModelParams<double>;
 using Config = SmcConfig<double>;
 using Budget = UncertaintyBudget<double>;
 
-DesignSpec<double> spec_of(double control_rate, const Budget& budget) {
+DesignSpec<double> spec_of(double control_rate, const Budget& budget,
+                           SlidingAlgorithm algorithm = SlidingAlgorithm::first_order) {
   DesignSpec<double> spec;
   spec.control_rate = control_rate;
   spec.budget = budget;
+  spec.algorithm = algorithm;
   return spec;
 }
 
-Config design(const VehicleParams<double>& vehicle, double control_rate, const Budget& budget) {
+Config design(const VehicleParams<double>& vehicle, double control_rate, const Budget& budget,
+              SlidingAlgorithm algorithm) {
   if (const char* error = validate(vehicle)) raise_value_error("vehicle: ", error);
   if (!ranges::control_rate.contains(control_rate)) {
     throw nb::value_error(("control_rate must be in (0, 1e6] Hz, got " + std::to_string(control_rate)).c_str());
   }
-  if (const char* error = design_problem(vehicle, spec_of(control_rate, budget))) raise_value_error("", error);
-  return design_config(vehicle, spec_of(control_rate, budget));
+  const DesignSpec<double> spec = spec_of(control_rate, budget, algorithm);
+  if (const char* error = design_problem(vehicle, spec)) raise_value_error("", error);
+  return design_config(vehicle, spec);
 }
 
 Config preset(const std::string& name, double control_rate) {
@@ -38,8 +42,10 @@ Config preset(const std::string& name, double control_rate) {
     c.gains = presets::robust_gains<double>();
     return c;
   }
-  if (name == "crazyflie") return design(presets::crazyflie<double>(), control_rate, Budget{});
-  if (name == "hummingbird") return design(presets::hummingbird<double>(), control_rate, Budget{});
+  if (name == "crazyflie")
+    return design(presets::crazyflie<double>(), control_rate, Budget{}, SlidingAlgorithm::first_order);
+  if (name == "hummingbird")
+    return design(presets::hummingbird<double>(), control_rate, Budget{}, SlidingAlgorithm::first_order);
   throw nb::value_error(
       ("configuration preset '" + name + "' is unknown (paper, paper_rigid_body, robust, crazyflie, hummingbird)")
           .c_str());
@@ -52,6 +58,10 @@ void bind_config(nb::module_& m) {
       .value("sign", SwitchingFunction::sign, "sign(S): ideal sliding mode")
       .value("saturation", SwitchingFunction::saturation, "sat(S / Phi)")
       .value("tanh", SwitchingFunction::tanh, "tanh(S / Phi)");
+  nb::enum_<SlidingAlgorithm>(m, "SlidingAlgorithm", "The law on every surface S = edot + lambda e.")
+      .value("first_order", SlidingAlgorithm::first_order, "eq. (25): k sw(S), with the switching function")
+      .value("super_twisting", SlidingAlgorithm::super_twisting,
+             "Levant's super-twisting: k1 |S|^(1/2) sign(S) + w, w' = k2 sign(S)");
   nb::enum_<AttitudeExtraction>(m, "AttitudeExtraction",
                                 "How the desired roll and pitch are deduced from the position laws.")
       .value("paper_model", AttitudeExtraction::paper_model, "eqs. (33)-(34), for the paper's plant only")
@@ -67,7 +77,12 @@ void bind_config(nb::module_& m) {
   vector_field<6>(gains, "boundary_layer", &Gains::boundary_layer, "Phi (m/s, rad/s)");
   vector_field<6>(gains, "integral_gain", &Gains::integral_gain,
                   "lambda_I of the integral surface (1/s^2); 0: the paper's law");
+  vector_field<6>(gains, "twisting_root_gain", &Gains::twisting_root_gain,
+                  "super-twisting k1, the gain of |S|^(1/2) sign(S) ((m/s)^(1/2)/s, rad^(1/2)/s^(3/2))");
+  vector_field<6>(gains, "twisting_sign_gain", &Gains::twisting_sign_gain,
+                  "super-twisting k2, the rate of w (m/s^3, rad/s^3)");
   gains.def_rw("switching", &Gains::switching, "SwitchingFunction")
+      .def_rw("algorithm", &Gains::algorithm, "SlidingAlgorithm")
       .def_rw("command_filter_frequency", &Gains::command_filter_frequency, "rad/s")
       .def_rw("rotor_speed_gain", &Gains::rotor_speed_gain, "rotor speed loop bandwidth (1/s)");
 
@@ -131,7 +146,8 @@ void bind_config(nb::module_& m) {
       .def_rw("wind_speed", &Budget::wind_speed, "steady wind up to this (m/s)");
 
   m.def("design_config", &design, nb::arg("vehicle"), nb::arg("control_rate") = 500.0, nb::arg("budget") = Budget{},
-        "Gains designed from the vehicle for a control rate (Hz) and a budget (docs/gain-design.md).");
+        nb::arg("algorithm") = SlidingAlgorithm::first_order,
+        "Gains designed from the vehicle for a control rate (Hz), a budget and a law (docs/gain-design.md).");
   m.def(
       "check_design",
       [](const VehicleParams<double>& v, const Config& c, double control_rate, const Budget& budget) -> const char* {

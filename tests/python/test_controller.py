@@ -174,6 +174,37 @@ def test_set_config_keeps_what_the_controller_built_up():
     assert list(retuned.config.gains.integral_gain) == list(doubled.gains.integral_gain)
 
 
+def test_super_twisting_is_designed_by_levants_rule_and_integrates_w():
+    v = quadsmc.Vehicle.preset("crazyflie")
+    first = quadsmc.design_config(v, RATE)
+    sta = quadsmc.design_config(v, RATE, algorithm=quadsmc.SlidingAlgorithm.super_twisting)
+    g = sta.gains
+    assert g.algorithm == quadsmc.SlidingAlgorithm.super_twisting
+    assert list(g.integral_gain) == [0.0] * 6
+    k1, k2 = np.array(g.twisting_root_gain), np.array(g.twisting_sign_gain)
+    # k1 = 1.5 sqrt(C), k2 = 1.1 C: k2 / k1^2 = 1.1 / 2.25 on every channel
+    assert np.allclose(k2 / k1**2, 1.1 / 2.25, rtol=1e-12)
+    # attitude: C = 0.7 k^2 / Phi of the first-order design, capped by the limit cycle behind the
+    # rotors' lag and half a control period: 0.5 C tau^3 <= 1 mrad (the Crazyflie's rotors are slow)
+    k, phi = np.array(first.gains.k), np.array(first.gains.boundary_layer)
+    tau = v.rotor.time_constant + 0.5 / RATE
+    cap = 1e-3 / (0.5 * tau**3)
+    assert cap < 0.7 * k[3:].min() ** 2 / phi[3:].max()
+    assert np.allclose(k2[3:], 1.1 * cap, rtol=1e-12)
+    sta.reference_model.bandwidth = 0.0  # the laws on the setpoint itself: a constant error
+    c = quadsmc.Controller(v, sta)
+    sp = quadsmc.Setpoint(position=[0, 0, 1])
+    low = ([0, 0, 0.98], [0, 0, 0], [1, 0, 0, 0], [0, 0, 0])  # 2 cm below, at rest
+    thrusts = [c.update(*low, sp, 1 / RATE).thrust for _ in range(50)]
+    # the root term is constant at rest; w adds k2 dt sign(S) per update
+    steps = np.diff(thrusts)
+    assert np.allclose(steps, v.mass * k2[2] / RATE, rtol=1e-9)
+    with_integral = quadsmc.design_config(v, RATE, algorithm=quadsmc.SlidingAlgorithm.super_twisting)
+    with_integral.gains.integral_gain = [0, 0, 1.0, 0, 0, 0]
+    with pytest.raises(ValueError, match="gains.integral_gain"):
+        c.set_config(with_integral)
+
+
 def test_no_input_crashes_the_bindings():
     """Random objects, shapes, dtypes and values: each call returns a finite output or raises
     TypeError or ValueError."""
