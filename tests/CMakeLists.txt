@@ -324,10 +324,10 @@ endif()
 add_executable(quadsmc_fw_golden firmware/golden_tool.cpp)
 target_link_libraries(quadsmc_fw_golden PRIVATE quadsmc_c_tested quadsmc_warnings)
 target_compile_options(quadsmc_fw_golden PRIVATE -ffp-contract=off)  # as the firmware build
-# The budgets of a flight build: 512 B of stack (measured 432 B through the C API), 1150
-# instructions per controller update (measured 1139, SlidingModeController::update with everything
+# The budgets of a flight build: 512 B of stack (measured 440 B through the C API), 1150
+# instructions per controller update (measured 1129, SlidingModeController::update with everything
 # it calls, the paper's preset: no reference model, no drag adaptation) and 1800 per C API update
-# (measured 1615: the conversion from the estimator's state adds 476). Never raise them quietly.
+# (measured 1604: the conversion from the estimator's state adds 475). Never raise them quietly.
 set(QUADSMC_FW_MAX_STACK 512 CACHE STRING "stack budget of one controller update on the target (bytes)")
 set(QUADSMC_FW_MAX_INSTRUCTIONS_C_API 1800 CACHE STRING "instruction budget of one C API update on the target")
 set(QUADSMC_FW_MAX_INSTRUCTIONS 1150 CACHE STRING "instruction budget of one controller update on the target (Cortex-M4F, -O2)")
