@@ -26,6 +26,23 @@ inline quadsmc::PlantConfig<double> rigid_first_order_plant(const quadsmc::Vehic
   return pc;
 }
 
+/// The 1 m circle at 0.2 Hz (1.26 m/s) the designed configurations are flown on.
+inline quadsmc::Reference<double> designed_circle() {
+  quadsmc::Reference<double> ref;
+  ref.path.kind = quadsmc::PathKind::circle;
+  ref.path.rate = 2 * quadsmc::pi<double>() * 0.2;
+  ref.path.radius = 1;
+  return ref;
+}
+
+/// 25 s of `ref` at a physics step of 1 ms and this control rate, from hover at its start.
+inline quadsmc::LoopConfigError circle_flight_spec(const quadsmc::VehicleParams<double>& plant_vehicle,
+                                                   const quadsmc::Reference<double>& ref, double control_rate,
+                                                   quadsmc::ClosedLoopSpec<double>& spec) {
+  spec.initial_state = quadsmc::hover_state(plant_vehicle, ref(0.0).position);
+  return quadsmc::make_loop_config(0.0, 1e-3, 1.0 / control_rate, 25.0, spec.loop);
+}
+
 /// Bit-for-bit equality of two floating-point values (what == means in these tests, without
 /// tripping -Wfloat-equal; -0.0 and 0.0 differ, NaN equals the same NaN).
 template <class Scalar>

@@ -74,13 +74,9 @@ Flight fly_circle(const VehicleParams<double>& v, const SmcConfig<double>& confi
   Plant<double> plant(pc);
   SlidingModeController<double> controller(v, config);
   REQUIRE(controller.config_error() == nullptr);
-  Reference<double> ref;
-  ref.path.kind = PathKind::circle;
-  ref.path.rate = 2 * pi<double>() * 0.2;
-  ref.path.radius = 1;
+  const Reference<double> ref = quadsmc_test::designed_circle();
   ClosedLoopSpec<double> spec_loop;
-  REQUIRE(make_loop_config(0.0, 1e-3, 1.0 / control_rate, 25.0, spec_loop.loop) == LoopConfigError::none);
-  spec_loop.initial_state = hover_state(pc.vehicle, ref(0.0).position);
+  REQUIRE(quadsmc_test::circle_flight_spec(pc.vehicle, ref, control_rate, spec_loop) == LoopConfigError::none);
   Flight f;
   TrackingError<double> tracking(5.0);
   double last_thrust = std::numeric_limits<double>::quiet_NaN(), yaw_squared = 0;
