@@ -1,5 +1,5 @@
 // Fuzz target: the controller fed arbitrary bit patterns as state, setpoint, gains, limits,
-// dt and measured rotor speeds, float and double. Either the configuration is refused (and
+// dt and measured rotor speeds, float and double, with either law. Either the configuration is refused (and
 // the output is zero voltages) or every output is finite and inside its bounds, every update.
 #include <cmath>
 #include <cstddef>
@@ -39,6 +39,12 @@ void check(const std::uint8_t* data, std::size_t size) {
     c.limits.max_tilt = in.next();
     c.limits.min_vertical_accel = in.next();
     c.gains.command_filter_frequency = in.next();
+  }
+  if (mode & 128) {  // super-twisting, with arbitrary k1, k2 after the rest when the gains are
+    c.gains.algorithm = SlidingAlgorithm::super_twisting;
+    c.gains.integral_gain.setZero();
+    for (int i = 0; i < 6; ++i) c.gains.twisting_root_gain[i] = (mode & 1) ? in.next() : Scalar(3);
+    for (int i = 0; i < 6; ++i) c.gains.twisting_sign_gain[i] = (mode & 1) ? in.next() : Scalar(5);
   }
   c.gains.switching = static_cast<SwitchingFunction>((mode >> 1) % 3);
   c.extraction = (mode & 8) ? AttitudeExtraction::rigid_body : AttitudeExtraction::paper_model;
