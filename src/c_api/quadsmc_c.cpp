@@ -197,6 +197,9 @@ void to_c(const SmcConfig<Scalar>& s, typename CTypes<Scalar>::Config& c) {
   copy_to(c.boundary_layer, g.boundary_layer);
   copy_to(c.integral_gain, g.integral_gain);
   c.switching = static_cast<quadsmc_switching>(g.switching);
+  c.algorithm = static_cast<quadsmc_algorithm>(g.algorithm);
+  copy_to(c.twisting_root_gain, g.twisting_root_gain);
+  copy_to(c.twisting_sign_gain, g.twisting_sign_gain);
   c.command_filter_frequency = g.command_filter_frequency;
   c.rotor_speed_gain = g.rotor_speed_gain;
   const SmcLimits<Scalar>& l = s.limits;
@@ -231,6 +234,8 @@ bool from_c(const typename CTypes<Scalar>::Config& c, SmcConfig<Scalar>& s) {
   g.k = vector_of(c.k);
   g.boundary_layer = vector_of(c.boundary_layer);
   g.integral_gain = vector_of(c.integral_gain);
+  g.twisting_root_gain = vector_of(c.twisting_root_gain);
+  g.twisting_sign_gain = vector_of(c.twisting_sign_gain);
   g.command_filter_frequency = c.command_filter_frequency;
   g.rotor_speed_gain = c.rotor_speed_gain;
   SmcLimits<Scalar>& l = s.limits;
@@ -255,6 +260,7 @@ bool from_c(const typename CTypes<Scalar>::Config& c, SmcConfig<Scalar>& s) {
   s.drag_adaptation_gain = c.drag_adaptation_gain;
   s.max_drag_adaptation = c.max_drag_adaptation;
   return enum_of(static_cast<int>(c.switching), 3, g.switching) &&
+         enum_of(static_cast<int>(c.algorithm), 2, g.algorithm) &&
          enum_of(static_cast<int>(c.extraction), 2, s.extraction) &&
          enum_of(static_cast<int>(c.angle_derivatives), 2, s.angle_derivatives);
 }
@@ -297,7 +303,7 @@ constexpr const char* kVehicleEnums =
 
 template <class Scalar>
 int config_design(typename CTypes<Scalar>::Config* out, const typename CTypes<Scalar>::Vehicle* vehicle,
-                  Scalar control_rate, Scalar budget_mass, Scalar budget_inertia, Scalar budget_wind,
+                  Scalar control_rate, Scalar budget_mass, Scalar budget_inertia, Scalar budget_wind, int algorithm,
                   const char** message) {
   if (out == nullptr || vehicle == nullptr) {
     return failed(QUADSMC_ERROR_NULL, "quadsmc_config_design: config or vehicle is NULL", message);
@@ -306,6 +312,10 @@ int config_design(typename CTypes<Scalar>::Config* out, const typename CTypes<Sc
   if (!from_c<Scalar>(*vehicle, v)) return failed(QUADSMC_ERROR_ARGUMENT, kVehicleEnums, message);
   if (const char* e = validate(v)) return failed(QUADSMC_ERROR_VEHICLE, e, message);
   DesignSpec<Scalar> spec;
+  if (!enum_of(algorithm, 2, spec.algorithm)) {
+    return failed(QUADSMC_ERROR_ARGUMENT, "quadsmc_config_design_law: algorithm is not a QUADSMC_ALGORITHM_* value",
+                  message);
+  }
   spec.control_rate = control_rate;
   spec.budget = {budget_mass, budget_inertia, budget_wind};
   if (const char* e = validate(spec)) return failed(QUADSMC_ERROR_ARGUMENT, e, message);
@@ -368,7 +378,7 @@ int checked_from_c(const typename CTypes<Scalar>::Vehicle& vehicle, const typena
     return QUADSMC_ERROR_ARGUMENT;
   }
   if (!from_c<Scalar>(config, c)) {
-    why = "config.switching, extraction or angle_derivatives is not a QUADSMC_* value";
+    why = "config.switching, algorithm, extraction or angle_derivatives is not a QUADSMC_* value";
     return QUADSMC_ERROR_ARGUMENT;
   }
   if (const char* e = validate(v)) {
@@ -540,48 +550,53 @@ extern "C" {
 
 // The C entry points, float then double: each converts its enumerations to int and calls the
 // template above.
-#define QUADSMC_C_ENTRY_POINTS(S, T)                                                                               \
-  quadsmc_result quadsmc_vehicle_default_##S(quadsmc_vehicle_##S* vehicle) {                                       \
-    return quadsmc_result(vehicle_default<T>(vehicle));                                                            \
-  }                                                                                                                \
-  quadsmc_result quadsmc_config_default_##S(quadsmc_config_##S* config) {                                          \
-    return quadsmc_result(config_default<T>(config));                                                              \
-  }                                                                                                                \
-  quadsmc_result quadsmc_vehicle_preset_##S(quadsmc_vehicle_##S* vehicle, quadsmc_preset preset) {                 \
-    return quadsmc_result(vehicle_preset<T>(vehicle, int(preset)));                                                \
-  }                                                                                                                \
-  quadsmc_result quadsmc_config_preset_##S(quadsmc_config_##S* config, quadsmc_preset preset, T rate) {            \
-    return quadsmc_result(config_preset<T>(config, int(preset), rate));                                            \
-  }                                                                                                                \
-  quadsmc_result quadsmc_config_design_##S(quadsmc_config_##S* config, const quadsmc_vehicle_##S* vehicle, T rate, \
-                                           T mass, T inertia, T wind, const char** message) {                      \
-    return quadsmc_result(config_design<T>(config, vehicle, rate, mass, inertia, wind, message));                  \
-  }                                                                                                                \
-  const char* quadsmc_design_problem_##S(const quadsmc_vehicle_##S* vehicle, T rate, T mass, T inertia, T wind) {  \
-    return design_problem_of<T>(vehicle, rate, mass, inertia, wind);                                               \
-  }                                                                                                                \
-  quadsmc_result quadsmc_vehicle_check_##S(const quadsmc_vehicle_##S* vehicle, const char** message) {             \
-    return quadsmc_result(vehicle_check<T>(vehicle, message));                                                     \
-  }                                                                                                                \
-  quadsmc_result quadsmc_design_check_##S(const quadsmc_vehicle_##S* vehicle, const quadsmc_config_##S* config,    \
-                                          T rate, T mass, T inertia, T wind, const char** message) {               \
-    return quadsmc_result(design_check<T>(vehicle, config, rate, mass, inertia, wind, message));                   \
-  }                                                                                                                \
-  quadsmc_result quadsmc_init_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,          \
-                                  const quadsmc_config_##S* config, quadsmc_frame_convention convention,           \
-                                  const char** message) {                                                          \
-    return quadsmc_result(init<T>(controller, vehicle, config, int(convention), message));                         \
-  }                                                                                                                \
-  void quadsmc_update_##S(quadsmc_controller_##S* controller, const quadsmc_state_##S* state,                      \
-                          const quadsmc_setpoint_##S* setpoint, T dt, quadsmc_output_##S* output) {                \
-    update<T>(controller, state, setpoint, dt, output);                                                            \
-  }                                                                                                                \
-  quadsmc_result quadsmc_retune_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,        \
-                                    const quadsmc_config_##S* config, const char** message) {                      \
-    return quadsmc_result(retune<T>(controller, vehicle, config, message));                                        \
-  }                                                                                                                \
-  void quadsmc_reset_##S(quadsmc_controller_##S* controller) { reset<T>(controller); }                             \
-  size_t quadsmc_controller_size_##S(void) { return sizeof(quadsmc_controller_##S); }                              \
+#define QUADSMC_C_ENTRY_POINTS(S, T)                                                                                   \
+  quadsmc_result quadsmc_vehicle_default_##S(quadsmc_vehicle_##S* vehicle) {                                           \
+    return quadsmc_result(vehicle_default<T>(vehicle));                                                                \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_config_default_##S(quadsmc_config_##S* config) {                                              \
+    return quadsmc_result(config_default<T>(config));                                                                  \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_vehicle_preset_##S(quadsmc_vehicle_##S* vehicle, quadsmc_preset preset) {                     \
+    return quadsmc_result(vehicle_preset<T>(vehicle, int(preset)));                                                    \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_config_preset_##S(quadsmc_config_##S* config, quadsmc_preset preset, T rate) {                \
+    return quadsmc_result(config_preset<T>(config, int(preset), rate));                                                \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_config_design_##S(quadsmc_config_##S* config, const quadsmc_vehicle_##S* vehicle, T rate,     \
+                                           T mass, T inertia, T wind, const char** message) {                          \
+    return quadsmc_result(config_design<T>(config, vehicle, rate, mass, inertia, wind, 0, message));                   \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_config_design_law_##S(quadsmc_config_##S* config, const quadsmc_vehicle_##S* vehicle, T rate, \
+                                               T mass, T inertia, T wind, quadsmc_algorithm algorithm,                 \
+                                               const char** message) {                                                 \
+    return quadsmc_result(config_design<T>(config, vehicle, rate, mass, inertia, wind, int(algorithm), message));      \
+  }                                                                                                                    \
+  const char* quadsmc_design_problem_##S(const quadsmc_vehicle_##S* vehicle, T rate, T mass, T inertia, T wind) {      \
+    return design_problem_of<T>(vehicle, rate, mass, inertia, wind);                                                   \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_vehicle_check_##S(const quadsmc_vehicle_##S* vehicle, const char** message) {                 \
+    return quadsmc_result(vehicle_check<T>(vehicle, message));                                                         \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_design_check_##S(const quadsmc_vehicle_##S* vehicle, const quadsmc_config_##S* config,        \
+                                          T rate, T mass, T inertia, T wind, const char** message) {                   \
+    return quadsmc_result(design_check<T>(vehicle, config, rate, mass, inertia, wind, message));                       \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_init_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,              \
+                                  const quadsmc_config_##S* config, quadsmc_frame_convention convention,               \
+                                  const char** message) {                                                              \
+    return quadsmc_result(init<T>(controller, vehicle, config, int(convention), message));                             \
+  }                                                                                                                    \
+  void quadsmc_update_##S(quadsmc_controller_##S* controller, const quadsmc_state_##S* state,                          \
+                          const quadsmc_setpoint_##S* setpoint, T dt, quadsmc_output_##S* output) {                    \
+    update<T>(controller, state, setpoint, dt, output);                                                                \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_retune_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,            \
+                                    const quadsmc_config_##S* config, const char** message) {                          \
+    return quadsmc_result(retune<T>(controller, vehicle, config, message));                                            \
+  }                                                                                                                    \
+  void quadsmc_reset_##S(quadsmc_controller_##S* controller) { reset<T>(controller); }                                 \
+  size_t quadsmc_controller_size_##S(void) { return sizeof(quadsmc_controller_##S); }                                  \
   size_t quadsmc_controller_alignment_##S(void) { return alignof(quadsmc_controller_##S); }
 
 QUADSMC_C_ENTRY_POINTS(f, float)

@@ -23,7 +23,7 @@
     out[1] = 2 * (x * y + w * z) * v[0] + (1 - 2 * (x * x + z * z)) * v[1] + 2 * (y * z - w * x) * v[2];  \
     out[2] = 2 * (x * z - w * y) * v[0] + 2 * (y * z + w * x) * v[1] + (1 - 2 * (x * x + y * y)) * v[2];  \
   }                                                                                                       \
-  static void fly_##S(int convention) {                                                                   \
+  static void fly_##S(int convention, int algorithm) {                                                    \
     quadsmc_vehicle_##S vehicle;                                                                          \
     quadsmc_config_##S config;                                                                            \
     quadsmc_controller_##S controller;                                                                    \
@@ -36,10 +36,17 @@
     long k, updates = 0, mismatches = 0;                                                                  \
     T error = 0;                                                                                          \
     CHECK(quadsmc_vehicle_preset_##S(&vehicle, QUADSMC_PRESET_CRAZYFLIE) == QUADSMC_OK, "preset");        \
-    CHECK(quadsmc_config_preset_##S(&config, QUADSMC_PRESET_CRAZYFLIE, rate) == QUADSMC_OK, "config");    \
+    if (algorithm == QUADSMC_ALGORITHM_FIRST_ORDER) {                                                     \
+      CHECK(quadsmc_config_preset_##S(&config, QUADSMC_PRESET_CRAZYFLIE, rate) == QUADSMC_OK, "config");  \
+    } else {                                                                                              \
+      CHECK(quadsmc_config_design_law_##S(&config, &vehicle, rate, (T)0.5, (T)0.3, (T)2,                  \
+                                          (quadsmc_algorithm)algorithm, &message) == QUADSMC_OK &&        \
+                config.algorithm == QUADSMC_ALGORITHM_SUPER_TWISTING && config.twisting_sign_gain[3] > 0, \
+            "super-twisting design: %s", message ? message : "");                                         \
+    }                                                                                                     \
     CHECK(quadsmc_init_##S(&controller, &vehicle, &config, convention, &message) == QUADSMC_OK, "init: %s", \
           message);                                                                                       \
-    reference_init_##S(QUADSMC_PRESET_CRAZYFLIE, rate, convention);                                       \
+    reference_init_##S(QUADSMC_PRESET_CRAZYFLIE, rate, convention, algorithm);                            \
     memset(&state, 0, sizeof state);                                                                      \
     state.quaternion[0] = 1;                                                                              \
     state.position[0] = 1; /* on the circle's start, 1 m up */                                           \
@@ -98,8 +105,10 @@
     }                                                                                                     \
     for (k = 0; k < 3; ++k) error += (state.position[k] - setpoint.position[k]) * (state.position[k] - setpoint.position[k]); \
     error = (T)sqrt(error);                                                                               \
-    printf(#T " %s: %ld updates, %ld differ from the C++ API; final error %.4f m\n",                      \
-           convention == QUADSMC_FRAME_ENU_FLU ? "ENU/FLU" : "NED/FRD", updates, mismatches, (double)error); \
+    printf(#T " %s, %s: %ld updates, %ld differ from the C++ API; final error %.4f m\n",                  \
+           convention == QUADSMC_FRAME_ENU_FLU ? "ENU/FLU" : "NED/FRD",                                   \
+           algorithm == QUADSMC_ALGORITHM_FIRST_ORDER ? "first-order" : "super-twisting", updates,       \
+           mismatches, (double)error);                                                                    \
     CHECK(mismatches == 0, #T ": outputs differ from the C++ API");                                       \
     CHECK(error < (T)0.05, #T ": the closed loop does not track (frames mixed up?)");                     \
   }                                                                                                       \
@@ -112,7 +121,7 @@
     quadsmc_vehicle_preset_##S(&vehicle, QUADSMC_PRESET_CRAZYFLIE);                                       \
     quadsmc_config_preset_##S(&config, QUADSMC_PRESET_CRAZYFLIE, (T)500);                                 \
     quadsmc_init_##S(&controller, &vehicle, &config, QUADSMC_FRAME_NED_FRD, NULL);                        \
-    reference_init_##S(QUADSMC_PRESET_CRAZYFLIE, (T)500, QUADSMC_FRAME_NED_FRD);                          \
+    reference_init_##S(QUADSMC_PRESET_CRAZYFLIE, (T)500, QUADSMC_FRAME_NED_FRD, QUADSMC_ALGORITHM_FIRST_ORDER); \
     memset(&expected, 0, sizeof expected);                                                                \
     quadsmc_update_##S(&controller, &state, &setpoint, dt, &out);                                         \
     reference_update_##S(&state, &setpoint, dt, &expected);                                               \
@@ -270,6 +279,36 @@ static void design_and_retune(void) {
             strcmp(message, "untouched") == 0,
         "design at 500 Hz, message left as it was");
 
+  {
+    /* the law's design: first-order is quadsmc_config_design_f's, an unknown law is refused, and a
+       configuration naming an unknown law too */
+    quadsmc_config_f first_order, designed, twisting;
+    static quadsmc_controller_f refused;
+    memset(&first_order, 0xA5, sizeof first_order); /* the padding the same on both sides */
+    memset(&designed, 0xA5, sizeof designed);
+    quadsmc_config_design_f(&designed, &vehicle, 500.0f, 0.5f, 0.3f, 2.0f, &message);
+    CHECK(quadsmc_config_design_law_f(&first_order, &vehicle, 500.0f, 0.5f, 0.3f, 2.0f, QUADSMC_ALGORITHM_FIRST_ORDER,
+                                      &message) == QUADSMC_OK &&
+              memcmp(&first_order, &designed, sizeof designed) == 0,
+          "the first-order law's design is not quadsmc_config_design_f's");
+    message = NULL;
+    CHECK(quadsmc_config_design_law_f(&twisting, &vehicle, 500.0f, 0.5f, 0.3f, 2.0f, (quadsmc_algorithm)2, &message) ==
+                  QUADSMC_ERROR_ARGUMENT &&
+              message != NULL && strstr(message, "algorithm") != NULL,
+          "law 2: %s", message ? message : "(no message)");
+    twisting = config;
+    twisting.algorithm = (quadsmc_algorithm)-1;
+    message = NULL;
+    CHECK(quadsmc_init_f(&refused, &vehicle, &twisting, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_ARGUMENT &&
+              message != NULL && strstr(message, "algorithm") != NULL,
+          "init with law -1: %s", message ? message : "(no message)");
+    twisting.algorithm = QUADSMC_ALGORITHM_SUPER_TWISTING; /* with the first-order design's integral surfaces */
+    message = NULL;
+    CHECK(quadsmc_init_f(&refused, &vehicle, &twisting, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_CONFIG &&
+              message != NULL && strstr(message, "gains.integral_gain") != NULL,
+          "super-twisting with integral surfaces: %s", message ? message : "(no message)");
+  }
+
   CHECK(quadsmc_retune_f(&flown, &vehicle, &config, &message) == QUADSMC_ERROR_ARGUMENT, "retune before init");
   CHECK(quadsmc_init_f(&flown, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_OK, "init");
   CHECK(quadsmc_init_f(&retuned, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_OK, "init");
@@ -295,10 +334,14 @@ static void design_and_retune(void) {
 }
 
 int main(void) {
-  fly_f(QUADSMC_FRAME_ENU_FLU);
-  fly_f(QUADSMC_FRAME_NED_FRD);
-  fly_d(QUADSMC_FRAME_ENU_FLU);
-  fly_d(QUADSMC_FRAME_NED_FRD);
+  fly_f(QUADSMC_FRAME_ENU_FLU, QUADSMC_ALGORITHM_FIRST_ORDER);
+  fly_f(QUADSMC_FRAME_NED_FRD, QUADSMC_ALGORITHM_FIRST_ORDER);
+  fly_d(QUADSMC_FRAME_ENU_FLU, QUADSMC_ALGORITHM_FIRST_ORDER);
+  fly_d(QUADSMC_FRAME_NED_FRD, QUADSMC_ALGORITHM_FIRST_ORDER);
+  fly_f(QUADSMC_FRAME_ENU_FLU, QUADSMC_ALGORITHM_SUPER_TWISTING);
+  fly_f(QUADSMC_FRAME_NED_FRD, QUADSMC_ALGORITHM_SUPER_TWISTING);
+  fly_d(QUADSMC_FRAME_ENU_FLU, QUADSMC_ALGORITHM_SUPER_TWISTING);
+  fly_d(QUADSMC_FRAME_NED_FRD, QUADSMC_ALGORITHM_SUPER_TWISTING);
   bad_inputs_f();
   bad_inputs_d();
   init_errors();

@@ -25,16 +25,22 @@ VehicleParams<Scalar> vehicle_of(int preset) {
                                                 : presets::paper<Scalar>();
 }
 template <class Scalar>
-SmcConfig<Scalar> config_of(int preset, Scalar rate) {
+SmcConfig<Scalar> config_of(int preset, Scalar rate, int algorithm) {
+  if (algorithm == QUADSMC_ALGORITHM_SUPER_TWISTING) {
+    DesignSpec<Scalar> spec;
+    spec.control_rate = rate;
+    spec.algorithm = SlidingAlgorithm::super_twisting;
+    return design_config(vehicle_of<Scalar>(preset), spec);
+  }
   return preset == QUADSMC_PRESET_CRAZYFLIE     ? presets::crazyflie_config<Scalar>(rate)
          : preset == QUADSMC_PRESET_HUMMINGBIRD ? presets::hummingbird_config<Scalar>(rate)
                                                 : presets::paper_config<Scalar>(AttitudeExtraction::rigid_body);
 }
 
 template <class Scalar>
-void init(Reference<Scalar>& r, int preset, Scalar rate, int convention) {
+void init(Reference<Scalar>& r, int preset, Scalar rate, int convention, int algorithm) {
   r.controller = ::new (static_cast<void*>(r.storage))
-      SlidingModeController<Scalar>(vehicle_of<Scalar>(preset), config_of<Scalar>(preset, rate));
+      SlidingModeController<Scalar>(vehicle_of<Scalar>(preset), config_of<Scalar>(preset, rate, algorithm));
   r.convention = convention == QUADSMC_FRAME_NED_FRD ? FrameConvention::ned_frd : FrameConvention::enu_flu;
 }
 
@@ -82,8 +88,12 @@ void update(Reference<Scalar>& r, const State* in, const SetpointC* sp_in, Scala
 }  // namespace
 
 extern "C" {
-void reference_init_f(int preset, float rate, int convention) { init(g_float, preset, rate, convention); }
-void reference_init_d(int preset, double rate, int convention) { init(g_double, preset, rate, convention); }
+void reference_init_f(int preset, float rate, int convention, int algorithm) {
+  init(g_float, preset, rate, convention, algorithm);
+}
+void reference_init_d(int preset, double rate, int convention, int algorithm) {
+  init(g_double, preset, rate, convention, algorithm);
+}
 void reference_update_f(const quadsmc_state_f* s, const quadsmc_setpoint_f* sp, float dt, quadsmc_output_f* o) {
   update(g_float, s, sp, dt, o);
 }

@@ -33,7 +33,8 @@ static void narrow_vehicle(quadsmc_vehicle_f* f, const quadsmc_vehicle_d* d) {
 static void narrow_config(quadsmc_config_f* f, const quadsmc_config_d* d) {
   int i;
   N6(f, d, lambda); N6(f, d, k); N6(f, d, boundary_layer); N6(f, d, integral_gain);
-  I1(f, d, switching); N1(f, d, command_filter_frequency); N1(f, d, rotor_speed_gain);
+  I1(f, d, switching); I1(f, d, algorithm); N6(f, d, twisting_root_gain); N6(f, d, twisting_sign_gain);
+  N1(f, d, command_filter_frequency); N1(f, d, rotor_speed_gain);
   N1(f, d, max_tilt); N1(f, d, min_vertical_accel); N1(f, d, min_thrust_cosine); N1(f, d, max_dt);
   N1(f, d, max_integral_accel); N1(f, d, max_tracking_error); N1(f, d, max_tracking_tilt);
   N1(f, d, max_position); N1(f, d, max_speed); N1(f, d, max_angle); N1(f, d, max_rate);

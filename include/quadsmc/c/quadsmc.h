@@ -36,7 +36,7 @@ extern "C" {
 
 /* The interface's version: raised whenever a struct's layout, a function's signature or a
    documented behaviour changes. */
-#define QUADSMC_ABI_VERSION 2u
+#define QUADSMC_ABI_VERSION 3u
 
 /* What a call returns. */
 typedef enum {
@@ -104,6 +104,15 @@ typedef enum {
                                                  valid one */
   QUADSMC_SWITCHING_FORCE_INT32_MIN = -0x7fffffff - 1
 } quadsmc_switching;
+
+/* quadsmc_config_S.algorithm: the law on every surface (docs/gain-design.md) */
+typedef enum {
+  QUADSMC_ALGORITHM_FIRST_ORDER = 0,    /* eq. (25): k, Phi, switching, integral_gain */
+  QUADSMC_ALGORITHM_SUPER_TWISTING = 1, /* super-twisting: twisting_root_gain, twisting_sign_gain */
+  QUADSMC_ALGORITHM_FORCE_INT32 = 0x7fffffff, /* this and the next: the type is int32, and every int32 value a
+                                                 valid one */
+  QUADSMC_ALGORITHM_FORCE_INT32_MIN = -0x7fffffff - 1
+} quadsmc_algorithm;
 
 /* quadsmc_config_S.extraction: the desired roll and pitch from the position laws */
 typedef enum {
@@ -212,6 +221,9 @@ typedef struct {
   float boundary_layer[6];              /* Phi of sat and tanh (m/s, rad/s); default 0: set them */
   float integral_gain[6];               /* lambda_I (1/s^2); default 0: no integral surface */
   quadsmc_switching switching;          /* default QUADSMC_SWITCHING_SATURATION */
+  quadsmc_algorithm algorithm;          /* default QUADSMC_ALGORITHM_FIRST_ORDER */
+  float twisting_root_gain[6];          /* super-twisting k1 ((m/s)^(1/2)/s, rad^(1/2)/s^(3/2)); default 0 */
+  float twisting_sign_gain[6];          /* super-twisting k2, the rate of w (m/s^3, rad/s^3); default 0 */
   float command_filter_frequency;       /* rad/s; default 50 */
   float rotor_speed_gain;               /* rotor speed loop bandwidth with measured speeds (1/s); default 40 */
   float max_tilt;                       /* bound on the desired roll and pitch (rad); default 0.6 */
@@ -310,6 +322,15 @@ quadsmc_result quadsmc_config_preset_f(quadsmc_config_f* config, quadsmc_preset 
 quadsmc_result quadsmc_config_design_f(quadsmc_config_f* config, const quadsmc_vehicle_f* vehicle,
                                        float control_rate_hz, float budget_mass, float budget_inertia,
                                        float budget_wind_speed, const char** message);
+
+/* The same for a law: QUADSMC_ALGORITHM_SUPER_TWISTING adds the super-twisting gains to the design
+ * (docs/gain-design.md, "Super-twisting"); an algorithm that is not a QUADSMC_ALGORITHM_* value is refused
+ * (QUADSMC_ERROR_ARGUMENT).
+ */
+quadsmc_result quadsmc_config_design_law_f(quadsmc_config_f* config, const quadsmc_vehicle_f* vehicle,
+                                           float control_rate_hz, float budget_mass, float budget_inertia,
+                                           float budget_wind_speed, quadsmc_algorithm algorithm,
+                                           const char** message);
 
 /* Why quadsmc_config_design_f refuses (or would refuse) these arguments: the rule or the vehicle's value, as a static
  * string; NULL when it designs.
@@ -411,6 +432,9 @@ typedef struct {
   double boundary_layer[6];             /* Phi of sat and tanh (m/s, rad/s); default 0: set them */
   double integral_gain[6];              /* lambda_I (1/s^2); default 0: no integral surface */
   quadsmc_switching switching;          /* default QUADSMC_SWITCHING_SATURATION */
+  quadsmc_algorithm algorithm;          /* default QUADSMC_ALGORITHM_FIRST_ORDER */
+  double twisting_root_gain[6];         /* super-twisting k1 ((m/s)^(1/2)/s, rad^(1/2)/s^(3/2)); default 0 */
+  double twisting_sign_gain[6];         /* super-twisting k2, the rate of w (m/s^3, rad/s^3); default 0 */
   double command_filter_frequency;      /* rad/s; default 50 */
   double rotor_speed_gain;              /* rotor speed loop bandwidth with measured speeds (1/s); default 40 */
   double max_tilt;                      /* bound on the desired roll and pitch (rad); default 0.6 */
@@ -510,6 +534,15 @@ quadsmc_result quadsmc_config_preset_d(quadsmc_config_d* config, quadsmc_preset 
 quadsmc_result quadsmc_config_design_d(quadsmc_config_d* config, const quadsmc_vehicle_d* vehicle,
                                        double control_rate_hz, double budget_mass, double budget_inertia,
                                        double budget_wind_speed, const char** message);
+
+/* The same for a law: QUADSMC_ALGORITHM_SUPER_TWISTING adds the super-twisting gains to the design
+ * (docs/gain-design.md, "Super-twisting"); an algorithm that is not a QUADSMC_ALGORITHM_* value is refused
+ * (QUADSMC_ERROR_ARGUMENT).
+ */
+quadsmc_result quadsmc_config_design_law_d(quadsmc_config_d* config, const quadsmc_vehicle_d* vehicle,
+                                           double control_rate_hz, double budget_mass, double budget_inertia,
+                                           double budget_wind_speed, quadsmc_algorithm algorithm,
+                                           const char** message);
 
 /* Why quadsmc_config_design_d refuses (or would refuse) these arguments: the rule or the vehicle's value, as a static
  * string; NULL when it designs.
