@@ -198,6 +198,60 @@ TEST_CASE("A gain set applied in flight keeps what the controller has built up",
   CHECK(same(b.app.flown_vehicle.mass, 0.0324f));
 }
 
+TEST_CASE("ctrlSmc.law switches to super-twisting in flight with its designed gains, bumpless", "[crazyflie_app]") {
+  // 20 % heavier than the controller believes: the z integral holds the difference, then w does
+  Harness h(storage_a, 1.2);
+  const Vector3<double> target(0.0, 0.0, 1.0);
+  const cf_setpoint_view hold = position_setpoint(0.0f, 0.0f, 1.0f);
+  h.fly(hold, 8.0, target);
+  // the gains designed for it are in the parameters already, for the same vehicle and rate
+  quadsmc_config_f designed;
+  REQUIRE(quadsmc_config_design_law_f(&designed, &h.app.vehicle, 500.0f, 0.5f, 0.3f, 2.0f,
+                                      QUADSMC_ALGORITHM_SUPER_TWISTING, nullptr) == QUADSMC_OK);
+  for (int c = 0; c < 6; ++c) {
+    CHECK(same(h.app.config.twisting_root_gain[c], designed.twisting_root_gain[c]));
+    CHECK(same(h.app.config.twisting_sign_gain[c], designed.twisting_sign_gain[c]));
+  }
+  REQUIRE(designed.twisting_sign_gain[Channel::z] > 0.0f);
+  // law = 1 with the integral surfaces still on: refused, and the vehicle flies on
+  h.app.config.algorithm = QUADSMC_ALGORITHM_SUPER_TWISTING;
+  const char* message = nullptr;
+  CHECK(cf_app_apply(&h.app, &message) == QUADSMC_ERROR_CONFIG);
+  REQUIRE(message != nullptr);
+  CHECK(std::string(message).find("gains.integral_gain") != std::string::npos);
+  CHECK(h.app.config.algorithm == QUADSMC_ALGORITHM_FIRST_ORDER);  // the parameter shows what flies
+  CHECK(h.fly(hold, 0.5, target) < 1e-3);
+  // law = 1 with ki_* = 0: the weight the z integral held passes to w, no thrust step
+  const double thrust_before = double(h.wrench.thrust_N);
+  h.app.config.algorithm = QUADSMC_ALGORITHM_SUPER_TWISTING;
+  for (int c = 0; c < 3; ++c) h.app.config.integral_gain[c] = 0.0f;
+  REQUIRE(cf_app_apply(&h.app, &message) == QUADSMC_OK);
+  h.step(hold);
+  h.step(hold);
+  INFO("thrust " << thrust_before << " N before the switch, " << h.wrench.thrust_N << " N after");
+  CHECK(std::fabs(double(h.wrench.thrust_N) - thrust_before) < 0.002 * thrust_before);
+  const double worst = h.fly(hold, 4.0, target);
+  // the last second: w carries the weight (the thrust's mean), around it the cycle behind the
+  // rotors' lag (docs/gain-design.md, "Super-twisting")
+  double thrust_sum = 0, thrust_low = 1e9, thrust_high = 0;
+  for (int k = 0; k < 1000; ++k) {
+    h.step(hold);
+    if (k % 2 == 0) {
+      thrust_sum += double(h.wrench.thrust_N);
+      thrust_low = std::min(thrust_low, double(h.wrench.thrust_N));
+      thrust_high = std::max(thrust_high, double(h.wrench.thrust_N));
+    }
+    REQUIRE(wrench_finite(h.wrench));
+  }
+  const double weight = 1.2 * h.vehicle.mass * h.vehicle.gravity;
+  INFO("super-twisting hover, 20 % heavy: within " << worst * 1e3 << " mm; thrust " << thrust_sum / 500 << " N mean, "
+                                                   << thrust_low << " to " << thrust_high << " N; weight " << weight);
+  CHECK(worst < 3e-3);
+  CHECK((h.position_W() - target).norm() < 3e-3);
+  CHECK(thrust_sum / 500 == Approx(weight).epsilon(1e-2));  // measured 0.47 % above (a part of a cycle)
+  CHECK(thrust_high - thrust_low < 0.25 * weight);          // measured 0.042 N, 13 % of the weight
+}
+
 TEST_CASE("A NaN or infinite setpoint value is held over for that tick only", "[crazyflie_app]") {
   Harness h(storage_a);
   h.fly(hover_setpoint(0.0f, 0.0f, 1.0f, 0.0f), 2.0, Vector3<double>(0.0, 0.0, 1.0));

@@ -8,6 +8,13 @@ quadsmc_result cf_app_init(cf_quadsmc_app* app, float control_rate_hz, const cha
   memset(app, 0, sizeof *app);
   quadsmc_vehicle_preset_f(&app->vehicle, QUADSMC_PRESET_CRAZYFLIE);
   quadsmc_config_preset_f(&app->config, QUADSMC_PRESET_CRAZYFLIE, control_rate_hz);
+  /* the super-twisting gains designed for the same vehicle, rate and default budget, in the
+     parameters for when ctrlSmc.law selects that law (flown_config is the scratch: set below) */
+  if (quadsmc_config_design_law_f(&app->flown_config, &app->vehicle, control_rate_hz, 0.5f, 0.3f, 2.0f,
+                                  QUADSMC_ALGORITHM_SUPER_TWISTING, NULL) == QUADSMC_OK) {
+    memcpy(app->config.twisting_root_gain, app->flown_config.twisting_root_gain, sizeof app->config.twisting_root_gain);
+    memcpy(app->config.twisting_sign_gain, app->flown_config.twisting_sign_gain, sizeof app->config.twisting_sign_gain);
+  }
   code = quadsmc_init_f(&app->controller, &app->vehicle, &app->config, QUADSMC_FRAME_ENU_FLU, message);
   app->apply_error = (uint32_t)code;
   app->initialised = code == QUADSMC_OK;

@@ -38,8 +38,9 @@ typedef struct {
   int initialised;           /* the controller flies a configuration */
 } cf_quadsmc_app;
 
-/* The Crazyflie preset with its designed gains at control_rate_hz. Returns QUADSMC_OK or the C
- * API's code, with *message naming the value. */
+/* The Crazyflie preset with its designed gains at control_rate_hz, flying the first-order law;
+ * the super-twisting gains designed for it are in the configuration too, for a switch of law in
+ * flight. Returns QUADSMC_OK or the C API's code, with *message naming the value. */
 quadsmc_result cf_app_init(cf_quadsmc_app* app, float control_rate_hz, const char** message);
 
 /* Flies app->vehicle and app->config from the next tick on, keeping what the controller has

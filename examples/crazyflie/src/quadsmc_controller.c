@@ -30,6 +30,8 @@ void appMain(void) {
 /* Everything in static storage: no heap. The parameters point into g_app.vehicle and
  * g_app.config; the controller flies them only once applied. */
 static cf_quadsmc_app g_app;
+/* ctrlSmc.law is written as a PARAM_INT32 */
+_Static_assert(sizeof g_app.config.algorithm == sizeof(int32_t), "quadsmc_algorithm is 32 bits wide");
 static volatile uint8_t g_apply_pending;
 static uint8_t g_apply;
 
@@ -109,9 +111,10 @@ void controllerOutOfTree(control_t* control, const setpoint_t* setpoint, const s
   control->torqueZ = wrench.torque_Nm[2];
 }
 
-/* Gains of the six laws (x, y, z, yaw, pitch, roll), the command filter, the limits and the
- * mass. Set apply to 1 to fly them, integrals kept; a refused set is logged (ctrlSmc.initError,
- * and the console) and the vehicle flies on with the previous one. */
+/* Gains of the six laws (x, y, z, yaw, pitch, roll), the law (0 first-order, 1 super-twisting
+ * with k1_*, k2_* and every ki_* 0), the command filter, the limits and the mass. Set apply to 1
+ * to fly them, integrals kept; a refused set is logged (ctrlSmc.initError, and the console) and
+ * the vehicle flies on with the previous one. */
 PARAM_GROUP_START(ctrlSmc)
 PARAM_ADD(PARAM_FLOAT, lambda_x, &g_app.config.lambda[0])
 PARAM_ADD(PARAM_FLOAT, lambda_y, &g_app.config.lambda[1])
@@ -134,6 +137,19 @@ PARAM_ADD(PARAM_FLOAT, phi_roll, &g_app.config.boundary_layer[5])
 PARAM_ADD(PARAM_FLOAT, ki_x, &g_app.config.integral_gain[0])
 PARAM_ADD(PARAM_FLOAT, ki_y, &g_app.config.integral_gain[1])
 PARAM_ADD(PARAM_FLOAT, ki_z, &g_app.config.integral_gain[2])
+PARAM_ADD(PARAM_INT32, law, &g_app.config.algorithm)
+PARAM_ADD(PARAM_FLOAT, k1_x, &g_app.config.twisting_root_gain[0])
+PARAM_ADD(PARAM_FLOAT, k1_y, &g_app.config.twisting_root_gain[1])
+PARAM_ADD(PARAM_FLOAT, k1_z, &g_app.config.twisting_root_gain[2])
+PARAM_ADD(PARAM_FLOAT, k1_yaw, &g_app.config.twisting_root_gain[3])
+PARAM_ADD(PARAM_FLOAT, k1_pitch, &g_app.config.twisting_root_gain[4])
+PARAM_ADD(PARAM_FLOAT, k1_roll, &g_app.config.twisting_root_gain[5])
+PARAM_ADD(PARAM_FLOAT, k2_x, &g_app.config.twisting_sign_gain[0])
+PARAM_ADD(PARAM_FLOAT, k2_y, &g_app.config.twisting_sign_gain[1])
+PARAM_ADD(PARAM_FLOAT, k2_z, &g_app.config.twisting_sign_gain[2])
+PARAM_ADD(PARAM_FLOAT, k2_yaw, &g_app.config.twisting_sign_gain[3])
+PARAM_ADD(PARAM_FLOAT, k2_pitch, &g_app.config.twisting_sign_gain[4])
+PARAM_ADD(PARAM_FLOAT, k2_roll, &g_app.config.twisting_sign_gain[5])
 PARAM_ADD(PARAM_FLOAT, filterFreq, &g_app.config.command_filter_frequency)
 PARAM_ADD(PARAM_FLOAT, maxTilt, &g_app.config.max_tilt)
 PARAM_ADD(PARAM_FLOAT, maxIntegral, &g_app.config.max_integral_accel)
