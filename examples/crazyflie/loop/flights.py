@@ -53,20 +53,24 @@ def scenarios():
 class Controllers:
     """The firmware's controllers by name, each behind ``(reset(mass_kg), step(control, setpoint,
     sensors, state, tick))``, each told the plant's mass: Lee and Mellinger in their ``mass`` field,
-    the app through its ``ctrlSmc.mass`` parameter and ``apply``, flown from the first tick."""
+    the app through its ``ctrlSmc.mass`` parameter and ``apply``, flown from the first tick. The app
+    flies twice: its default first-order law ("quadsmc") and super-twisting ("quadsmc STA",
+    ``ctrlSmc.law = 1`` with ``ki_*`` 0 in the same apply)."""
 
     def __init__(self, cf):
         self.cf = cf
 
     def names(self):
-        return ["quadsmc", "Lee", "Mellinger"]
+        return ["quadsmc", "quadsmc STA", "Lee", "Mellinger"]
 
     def make(self, name, mass_kg):
         cf = self.cf
-        if name == "quadsmc":
+        if name in ("quadsmc", "quadsmc STA"):
             cf.controllerOutOfTreeInit()
             if not cf.controllerOutOfTreeTest():
                 raise RuntimeError("controllerOutOfTreeTest failed: the app refused its preset")
+            if name == "quadsmc STA":
+                cf.quadsmcSetLawParameter(1)
             cf.quadsmcSetMassParameter(mass_kg)
             return cf.controllerOutOfTree
         if name == "Lee":
