@@ -234,6 +234,15 @@ void fly(Random& d, std::int64_t updates, CampaignResult& r, std::int64_t index)
   const PlantConfig<double> config = draw_plant(d, r);
   SmcConfig<Scalar> smc = presets::paper_config<Scalar>(extraction_for(config.model));
   smc.gains.switching = static_cast<SwitchingFunction>(d.index(3));
+  if ((index / 2) % 2 == 1) {  // half the scenarios of each precision, without a draw of their own
+    SmcGains<double> twisting = presets::paper_config<double>(extraction_for(config.model)).gains;
+    design_super_twisting(nominal, UncertaintyBudget<double>{}, 1000.0, twisting);
+    smc.gains.algorithm = SlidingAlgorithm::super_twisting;
+    smc.gains.integral_gain.setZero();
+    smc.gains.twisting_root_gain = twisting.twisting_root_gain.template cast<Scalar>();
+    smc.gains.twisting_sign_gain = twisting.twisting_sign_gain.template cast<Scalar>();
+    ++r.injected[fault_super_twisting];
+  }
   SlidingModeController<Scalar> ctl(nominal.cast<Scalar>(), smc);
   const Reference<double> ref = draw_reference(d, r);
   ClosedLoopSpec<double> spec;
@@ -293,7 +302,8 @@ const char* fault_name(int f) {
                                       "inverted start (scenarios)",
                                       "yaw reference of many turns (scenarios)",
                                       "float controller (scenarios)",
-                                      "bad rotor speed reading"};
+                                      "bad rotor speed reading",
+                                      "super-twisting law (scenarios)"};
   return f >= 0 && f < fault_count ? names[f] : "?";
 }
 

@@ -51,6 +51,7 @@ enum CampaignFault : int {
   fault_many_turns_yaw,
   fault_float_controller,
   fault_bad_rotor_speed,
+  fault_super_twisting,
   fault_count
 };
 
