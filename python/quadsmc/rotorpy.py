@@ -19,7 +19,7 @@ import warnings
 
 import numpy as np
 
-from . import Budget, Controller, Setpoint, design_config
+from . import Budget, Controller, Setpoint, SlidingAlgorithm, design_config
 from ._core import Airframe, AirframeLayout, Rotor, RotorModel, Vehicle
 
 __all__ = ["SMCControl", "vehicle_from_rotorpy"]
@@ -116,14 +116,19 @@ class SMCControl:
         Model errors and wind the gains must tolerate (quadsmc's defaults otherwise).
     precision : "double" or "float"
         The controller's scalar; "float" computes as a flight controller's firmware does.
+    algorithm : quadsmc.SlidingAlgorithm
+        The law the gains are designed for: ``first_order`` (eq. (25), the default) or
+        ``super_twisting``.
     """
 
-    def __init__(self, quad_params, control_rate=100.0, budget=None, precision="double"):
+    def __init__(self, quad_params, control_rate=100.0, budget=None, precision="double",
+                 algorithm=SlidingAlgorithm.first_order):
         if not (float(control_rate) > 0):
             raise ValueError(f"control_rate must be > 0 Hz, got {control_rate}")
         self.control_rate = float(control_rate)
         self.vehicle = vehicle_from_rotorpy(quad_params)
-        self.config = design_config(self.vehicle, self.control_rate, budget if budget is not None else Budget())
+        self.config = design_config(self.vehicle, self.control_rate, budget if budget is not None else Budget(),
+                                    algorithm=algorithm)
         self.controller = Controller(self.vehicle, self.config, frame="enu_flu", precision=precision)
         self._inertia = np.array(self.vehicle.inertia)
         self._kf = self.vehicle.rotor.thrust_coeff

@@ -14,6 +14,7 @@ from rotorpy.trajectories.hover_traj import HoverTraj  # noqa: E402
 from rotorpy.vehicles.multirotor import Multirotor  # noqa: E402
 from rotorpy.wind.default_winds import NoWind  # noqa: E402
 
+from quadsmc import SlidingAlgorithm  # noqa: E402
 from quadsmc.rotorpy import SMCControl, vehicle_from_rotorpy  # noqa: E402
 
 
@@ -39,10 +40,10 @@ def fly(quad_params, controller, trajectory, start, t_final, abstraction="cmd_mo
     return r["time"], r["state"]["x"], r["flat"]["x"]
 
 
-def smc(quad_params):
+def smc(quad_params, algorithm=SlidingAlgorithm.first_order):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the Crazyflie's identified inertia: Izz 1 % above Ixx + Iyy
-        return SMCControl(quad_params, control_rate=100)
+        return SMCControl(quad_params, control_rate=100, algorithm=algorithm)
 
 
 # (vehicle, circle RMS bound over t > 5 s): measured 4.5 mm and 10.1 mm (SE3Control: 12.5, 55.7 mm)
@@ -58,6 +59,23 @@ def test_circle_1m_at_0_2hz_beside_se3(name, bound_mm):
     print(f"{ROTORPY}, {name} circle RMS over t > 5 s: quadsmc {errors['smc']:.2f} mm, SE3Control {errors['se3']:.2f} mm")
     assert errors["smc"] < bound_mm
     assert errors["smc"] < 0.5 * errors["se3"]
+
+
+# super-twisting designed for the same vehicle: measured 2.26 and 6.77 mm, where the first-order law
+# gives 4.47 and 10.14 mm
+@pytest.mark.parametrize("name,bound_mm", [("crazyflie", 4.5), ("hummingbird", 13.0)])
+def test_super_twisting_circle_beside_the_first_order_law(name, bound_mm):
+    p = vehicle_params(name)
+    circle = ThreeDCircularTraj(center=np.zeros(3), radius=np.array([1, 1, 0]), freq=np.array([0.2, 0.2, 0]))
+    errors = {}
+    for algorithm in (SlidingAlgorithm.first_order, SlidingAlgorithm.super_twisting):
+        t, x, ref = fly(p, smc(p, algorithm), circle, [1.0, 0, 0], 20.0)
+        e = np.linalg.norm(x - ref, axis=1)[t > 5]
+        errors[algorithm] = 1000 * np.sqrt(np.mean(e ** 2))
+    sta, first = errors[SlidingAlgorithm.super_twisting], errors[SlidingAlgorithm.first_order]
+    print(f"{ROTORPY}, {name} circle RMS over t > 5 s: super-twisting {sta:.2f} mm, first-order {first:.2f} mm")
+    assert sta < bound_mm
+    assert sta < 0.85 * first
 
 
 @pytest.mark.parametrize("name", ["crazyflie", "hummingbird"])
