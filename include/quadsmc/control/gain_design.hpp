@@ -12,7 +12,8 @@
 //   drag       the rotors' drag at the reference velocity fed forward (rotor_drag_feedforward);
 //              the rest learnt with gamma = 1/m^2, |theta| <= max(0.5, 2 x the modelled rate) 1/s
 //   twisting   k1 = 1.5 sqrt(C), k2 = 1.1 C (Levant 1998) for a disturbance rate C: position
-//              D w_p / 6 (D: the budget's disturbance), attitude 0.7 k^2 / Phi; no integral surface
+//              D w_p / 6 (D: the budget's disturbance), attitude 0.7 k^2 / Phi; each C at most
+//              1e-3 / (0.5 tau^3), tau the lag acting on its channel; no integral surface
 // b_max = 1 / (1 - mass budget) is the largest gain a mass error gives the position loop.
 #pragma once
 
@@ -243,8 +244,8 @@ void design_super_twisting(const VehicleParams<Scalar>& v, const UncertaintyBudg
   g.algorithm = SlidingAlgorithm::super_twisting;
   const Scalar horizontal_floor = Scalar(design::twisting_min_horizontal) * v.gravity;
   const Scalar wind = wind_drag_acceleration(v, b);
-  const Scalar disturbance[3] = {wind > horizontal_floor ? wind : horizontal_floor,
-                                 wind > horizontal_floor ? wind : horizontal_floor, matched_position_uncertainty(v, b)};
+  const Scalar horizontal = std::fmax(wind, horizontal_floor);
+  const Scalar disturbance[3] = {horizontal, horizontal, matched_position_uncertainty(v, b)};
   const Scalar rotor_lag = Scalar(1) / motor_bandwidth(v, g.rotor_speed_gain) + Scalar(0.5) / control_rate;
   // the attitude loop's time constant: 1 / its slower pole, min(lambda, k / Phi), on roll and pitch
   const auto slower_pole = [&](int c) { return std::fmin(g.lambda[c], g.k[c] / g.boundary_layer[c]); };

@@ -33,7 +33,7 @@ Scalar switching(SwitchingFunction kind, Scalar surface, Scalar boundary_layer) 
 /// The law on each channel's surface S = edot + lambda e.
 enum class SlidingAlgorithm : std::uint8_t {
   first_order,     ///< eq. (25): k sw(S), with the switching function of SwitchingFunction
-  super_twisting,  ///< Levant's second-order law: k1 |S|^(1/2) sign(S) + w, w' = k2 sign(S)
+  super_twisting,  ///< Levant's second-order law: (k/Phi) S + k1 |S|^(1/2) sign(S) + w, w' = k2 sign(S)
 };
 
 /// The gains of one channel, with 1/Phi worked out once.
@@ -85,8 +85,9 @@ Scalar integral_sliding_law(const SlidingLaw<Scalar>& law, SwitchingFunction kin
   return v;
 }
 
-/// Super-twisting (Levant, Int. J. Control 58(6), 1993; docs/gain-design.md, "Super-twisting"):
-/// v = xdd_d + lambda edot + k1 |S|^(1/2) sign(S) + w. The control is continuous in S: the
+/// Super-twisting (Levant, Int. J. Control 58(6), 1993; docs/gain-design.md, "Super-twisting")
+/// with the first-order law's linear term (Moreno and Osorio, IEEE TAC 57(4), 2012):
+/// v = xdd_d + lambda edot + (k/Phi) S + k1 |S|^(1/2) sign(S) + w. The control is continuous in S: the
 /// discontinuous sign(S) acts only through w' = k2 sign(S), so that S and S' reach 0 in finite time
 /// under a disturbance whose rate is bounded, without a boundary layer. Writes S, returns v.
 template <class Scalar>
