@@ -145,6 +145,11 @@ bad_merges)
   refused "its columns are not those of a.csv: a shard of another campaign or version (this shard: quadsmc " merge --out merged.csv a.csv extra.csv
   sed 's/^\(# campaign [0-9a-f]*\): 30 flights/\1: 999999999999 flights/' a.csv >huge.csv
   refused "999999999984 of 999999999999 flights missing: 15 to 999999999998" merge --out merged.csv huge.csv
+  # a shard line's numbers are untrusted too: the last flight at the int64 limit is refused, not overflowed
+  sed 's/^# shard 1\/2: flights 15 to 29$/# shard 1\/2: flights 15 to 9223372036854775807/' b.csv >endless.csv
+  refused "a bad shard line (0 <= I < K <= 1000000, 0 <= B <= E < 1e12)" merge --out merged.csv a.csv endless.csv
+  sed 's/^# shard 1\/2:/# shard 2\/2:/' b.csv >index.csv
+  refused "a bad shard line (0 <= I < K <= 1000000" merge --out merged.csv a.csv index.csv
   cp a.csv a.kept
   refused "--out: a.csv is the shard a.csv: the merge writes a new file and never replaces its inputs" \
     merge --out a.csv a.csv b.csv

@@ -55,11 +55,17 @@ void read_version(const std::string& line, ShardHeader& s) {
   if (plain) s.version = named;
 }
 
-// "# shard I/K: flights B to E": sets [begin, end). Throws UsageError.
+// "# shard I/K: flights B to E": sets [begin, end). Throws UsageError, also for numbers out of range.
 void read_shard_line(const std::string& line, const std::string& path, std::int64_t& begin, std::int64_t& end) {
   long long shard = 0, shards = 0, b = 0, e = 0;
   if (std::sscanf(line.c_str(), "# shard %lld/%lld: flights %lld to %lld", &shard, &shards, &b, &e) != 4) {
     throw UsageError("merge: " + path + ": a bad shard line: " + echo(line));
+  }
+  // untrusted numbers: a campaign has at most 1e12 flights, so E + 1 cannot overflow
+  constexpr long long kMaxFlights = 1000000000000LL;
+  if (shard < 0 || shard >= shards || shards > 1000000 || b < 0 || e < b || e >= kMaxFlights) {
+    throw UsageError("merge: " + path +
+                     ": a bad shard line (0 <= I < K <= 1000000, 0 <= B <= E < 1e12): " + echo(line));
   }
   begin = b;
   end = e + 1;
