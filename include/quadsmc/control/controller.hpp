@@ -9,9 +9,9 @@
 
 #include "quadsmc/control/attitude_extraction.hpp"
 #include "quadsmc/control/command_filter.hpp"
-#include "quadsmc/control/mixer.hpp"
-#include "quadsmc/control/motor_voltage.hpp"
+#include "quadsmc/control/input_guard.hpp"
 #include "quadsmc/control/reference_model.hpp"
+#include "quadsmc/control/rotor_drive.hpp"
 #include "quadsmc/control/setpoint.hpp"
 #include "quadsmc/control/sliding_law.hpp"
 #include "quadsmc/control/smc_config.hpp"
@@ -46,7 +46,7 @@ class SlidingModeController {
   void reset() noexcept {
     command_filter_.reset();
     reference_model_.reset();
-    have_setpoint_ = false;
+    held_setpoint_.reset();
     integral_.setZero();
     twisting_.setZero();
     drag_estimate_ = Scalar(0);
@@ -73,7 +73,7 @@ class SlidingModeController {
     if (const char* error = validate(vehicle)) return error;
     if (const char* error = validate(config)) return error;
     const bool was_valid = config_error_ == nullptr;
-    const bool has_flown = have_setpoint_;  // set by the first update, cleared by reset()
+    const bool has_flown = held_setpoint_.held();  // set by the first update, cleared by reset()
     const bool was_twisting = config_.gains.algorithm == SlidingAlgorithm::super_twisting;
     const bool twisting = config.gains.algorithm == SlidingAlgorithm::super_twisting;
     // what each channel's integral term gives at rest (eq. (25) with e = edot = 0), as a force or
@@ -150,11 +150,11 @@ class SlidingModeController {
   void update(ControlOutput<Scalar>& out, const BodyState<Scalar>& state, const Setpoint<Scalar>& setpoint, Scalar dt,
               const Vector4<Scalar>* measured_rotor_speed = nullptr) noexcept {
     if (config_error_ != nullptr) return safe_output(out, status_config_invalid);
-    std::uint32_t status = check_setpoint_and_dt(setpoint, dt);
-    if (!state_in_range(state)) return safe_output(out, status | state_fault(state));
+    std::uint32_t status = guard_.setpoint_and_dt(setpoint, dt);
+    if (!guard_.state_in_range(state)) return safe_output(out, status | InputGuard<Scalar>::state_fault(state));
     const LawContext context{dt, (status & status_dt_invalid) == 0, has_integral_, super_twisting_,
                              config_.gains.switching};
-    const Setpoint<Scalar>& held = hold_setpoint(setpoint, state, status);
+    const Setpoint<Scalar>& held = held_setpoint_.hold(setpoint, state, status);
     // the tracking envelope is the setpoint's, with or without the reference model
     if ((held.position - position(state)).squaredNorm() > tracking_error_squared_) status |= status_tracking_lost;
     const Setpoint<Scalar>& sp = shaped_setpoint(held, state, context);
@@ -187,7 +187,6 @@ class SlidingModeController {
   }
 
  private:
-  using Check = RangeCheck<Scalar>;
   // What every law of one update needs, read once.
   struct LawContext {
     Scalar dt;
@@ -227,11 +226,7 @@ class SlidingModeController {
         (super_twisting_ || (g.integral_gain[Channel::z] > Scalar(0) && g.switching == SwitchingFunction::saturation));
     const SmcLimits<Scalar>& l = config_.limits;
     tan_max_tilt_ = tan(l.max_tilt);
-    position_bound_ = Check::bound(l.max_position);
-    speed_bound_ = Check::bound(l.max_speed);
-    angle_bound_ = Check::bound(l.max_angle);
-    rate_bound_ = Check::bound(l.max_rate);
-    max_dt_bound_ = Check::bound(l.max_dt);
+    guard_ = InputGuard<Scalar>::from(l);
     tracking_error_squared_ = l.max_tracking_error * l.max_tracking_error;
     // the rotors' H-forces at hover, -4 c_h w_h v: the drag rate they give the vehicle (1/s)
     drag_feedforward_ = Scalar(0);
@@ -239,44 +234,7 @@ class SlidingModeController {
       drag_feedforward_ = Scalar(4) * vehicle_.rotor.rotor_drag_coeff * hover_rotor_speed(vehicle_) / vehicle_.mass;
     }
     cos_tracking_tilt_ = std::cos(l.max_tracking_tilt);
-    mixer_ = MixerConstants<Scalar>::from(vehicle_);
-    drives_voltage_ = vehicle_.rotor.model == RotorModel::dc_motor;
-    if (drives_voltage_) voltage_map_ = MotorVoltageMap<Scalar>::from(vehicle_.rotor, g.rotor_speed_gain);
-    motor_command_ = MotorCommandMap<Scalar>::from(vehicle_.rotor, mixer_);
-  }
-
-  // Status bits of a bad setpoint and a bad dt (both are checked before a bad state is refused,
-  // so that the status names every fault).
-  QUADSMC_ALWAYS_INLINE std::uint32_t check_setpoint_and_dt(const Setpoint<Scalar>& setpoint, Scalar dt) const {
-    std::uint32_t status = status_ok;
-    if (!setpoint_in_range(setpoint)) {
-      status |= setpoint_finite(setpoint) ? status_setpoint_out_of_range : status_setpoint_nonfinite;
-    }
-    if (!dt_in_range(dt)) status |= status_dt_invalid;
-    return status;
-  }
-  static std::uint32_t state_fault(const BodyState<Scalar>& state) {
-    return all_finite(state) ? status_state_out_of_range : status_state_nonfinite;
-  }
-
-  // The setpoint the laws track: this one if valid, else the last valid one, else the current
-  // position and heading.
-  const Setpoint<Scalar>& hold_setpoint(const Setpoint<Scalar>& setpoint, const BodyState<Scalar>& state,
-                                        std::uint32_t status) {
-    if ((status & (status_setpoint_nonfinite | status_setpoint_out_of_range)) == 0) {
-      if constexpr (detail::has_magnitude_bits<Scalar>) {
-        detail::copy_packed<Scalar, 12>(setpoint_, setpoint);  // 8 instructions on a Cortex-M4F
-      } else {
-        setpoint_ = setpoint;
-      }
-      have_setpoint_ = true;
-    } else if (!have_setpoint_) {
-      setpoint_ = Setpoint<Scalar>{};
-      setpoint_.position = position(state);
-      setpoint_.yaw = state[StateIndex::psi];
-      have_setpoint_ = true;
-    }
-    return setpoint_;
+    rotor_drive_ = RotorDrive<Scalar>::from(vehicle_, g.rotor_speed_gain);
   }
 
   // The setpoint the position laws track: through the reference model when it is on
@@ -459,22 +417,7 @@ class SlidingModeController {
   // Allocation to the rotors (mixer), their voltages (eq. (14) inverted), and the final status.
   void drive_rotors(ControlOutput<Scalar>& out, Scalar thrust, const Vector3<Scalar>& torque, std::uint32_t status,
                     const Vector4<Scalar>* measured_rotor_speed) const {
-    const MixerOutput<Scalar> mixed = allocate(mixer_, thrust, torque);
-    if (mixed.saturation & mixer_thrust_clipped) status |= status_thrust_saturated;
-    if (mixed.saturation & mixer_roll_pitch_scaled) status |= status_roll_pitch_saturated;
-    if (mixed.saturation & mixer_yaw_scaled) status |= status_yaw_saturated;
-    out.thrust = mixed.wrench.thrust;
-    out.torque = mixed.wrench.torque;
-    out.rotor_speed = mixed.rotor_speed;
-    motor_command_.commands(mixed.rotor_force, mixed.rotor_speed, out.motor_command);
-    if (drives_voltage_) {
-      if (!voltage_map_.voltages(out.rotor_speed, measured_rotor_speed, out.voltage)) {
-        status |= status_rotor_feedback_invalid;
-      }
-    } else {
-      out.voltage.setZero();
-    }
-    out.status = status;
+    rotor_drive_.drive(out, thrust, torque, status, measured_rotor_speed);
   }
 
   // Safe output when the laws cannot run on this input: hover thrust m g, no torque, rotors at
@@ -491,44 +434,6 @@ class SlidingModeController {
     drive_rotors(out, hover, Vector3<Scalar>::Zero(), status, nullptr);
   }
 
-  static bool setpoint_finite(const Setpoint<Scalar>& s) {
-    using std::isfinite;
-    return all_finite(s.position) && all_finite(s.velocity) && all_finite(s.acceleration) && isfinite(s.yaw) &&
-           isfinite(s.yaw_rate) && isfinite(s.yaw_accel);
-  }
-  // dt in (0, max_dt]. For float and double one unsigned comparison of bit patterns: positive
-  // floats order like their patterns, and +-0, negative numbers, infinity and NaN fall outside.
-  bool dt_in_range(Scalar dt) const {
-    if constexpr (detail::has_magnitude_bits<Scalar>) {
-      return detail::bit_pattern(dt) - 1u < max_dt_bound_.value;
-    } else {
-      return std::isgreater(dt, Scalar(0)) && std::islessequal(dt, config_.limits.max_dt);
-    }
-  }
-  // Finite and within the plausibility limits.
-  bool state_in_range(const BodyState<Scalar>& s) const {
-    Check check;
-    for (int i = 0; i < 3; ++i) {
-      check.check(s[2 * i], position_bound_);
-      check.check(s[2 * i + 1], speed_bound_);
-      check.check(s[StateIndex::psi + 2 * i], angle_bound_);
-      check.check(s[StateIndex::psi + 2 * i + 1], rate_bound_);
-    }
-    return check.ok();
-  }
-  bool setpoint_in_range(const Setpoint<Scalar>& s) const {
-    Check check;
-    check.check(s.yaw, angle_bound_);
-    check.check(s.yaw_rate, rate_bound_);
-    check.check(s.yaw_accel, rate_bound_);
-    for (int i = 0; i < 3; ++i) {
-      check.check(s.position[i], position_bound_);
-      check.check(s.velocity[i], speed_bound_);
-      check.check(s.acceleration[i], speed_bound_);
-    }
-    return check.ok();
-  }
-
   VehicleParams<Scalar> vehicle_;
   SmcConfig<Scalar> config_;
   const char* config_error_ = nullptr;
@@ -540,21 +445,17 @@ class SlidingModeController {
   bool integrates_ = false;                  // an integral surface or super-twisting's w (anti-windup)
   bool thrust_scale_from_integral_ = false;  // integral_thrust_scaling: lambda_I,z > 0 with sat, or super-twisting
   Scalar tan_max_tilt_ = Scalar(0);
-  typename Check::Bound position_bound_{}, speed_bound_{}, angle_bound_{}, rate_bound_{}, max_dt_bound_{};
-  MixerConstants<Scalar> mixer_{};
-  MotorVoltageMap<Scalar> voltage_map_{};
-  bool drives_voltage_ = false;  // the rotor has eq. (14)'s DC motor
-  MotorCommandMap<Scalar> motor_command_{};
+  InputGuard<Scalar> guard_{};
+  RotorDrive<Scalar> rotor_drive_{};
   Scalar tracking_error_squared_ = Scalar(0), cos_tracking_tilt_ = Scalar(0);
   Scalar drag_feedforward_ = Scalar(0);  // 4 c_h w_h / m (1/s)
   // state between updates
   CommandFilter<Scalar, 2> command_filter_;  // desired pitch, roll
   PositionReferenceModel<Scalar> reference_model_;
-  Setpoint<Scalar> setpoint_;
+  HeldSetpoint<Scalar> held_setpoint_;
   Setpoint<Scalar> shaped_;  // the held setpoint with the reference model's position, velocity, acceleration
   // per channel: the reference model's joining(axis) at this update (x, y, z; never the angles)
   bool reference_joining_[Channel::count] = {false, false, false, false, false, false};
-  bool have_setpoint_ = false;
   Vector6<Scalar> integral_ = Vector6<Scalar>::Zero();  // int(e) dt of each channel (m s, rad s)
   Vector6<Scalar> twisting_ = Vector6<Scalar>::Zero();  // super-twisting's w of each channel (m/s^2, rad/s^2)
   Scalar drag_estimate_ = Scalar(0);                    // theta, the learnt drag rate (1/s)
