@@ -5,6 +5,7 @@
 #include <quadsmc/firmware.hpp>
 
 template class quadsmc::SlidingModeController<float>;
+template class quadsmc::GeometricController<float>;
 template struct quadsmc::AttitudeTrig<float>;
 
 namespace quadsmc_float_core {
@@ -23,6 +24,15 @@ float touch_everything(const BodyState<float>& s, const Setpoint<float>& sp) {
          switching(SwitchingFunction::tanh, o.surface[0], 0.1f) + steady_state_voltage(v.rotor, 200.0f) +
          rotor_acceleration(v.rotor, 200.0f, 7.0f) + (validate(v) == nullptr ? 0.0f : 1.0f);
 }
+float touch_geometric(const BodyState<float>& s, const Setpoint<float>& sp) {
+  const VehicleParams<float> v = presets::crazyflie<float>();
+  DesignSpec<float> spec;
+  GeometricConfig<float> c = design_geometric(v, spec);
+  c.jerk_feedforward = true;
+  GeometricController<float> ctl(v, c);
+  const ControlOutput<float> o = ctl.update(s, sp, 2e-3f);
+  return o.thrust + o.torque.sum() + o.theta_ref + o.phi_ref;
+}
 }  // namespace quadsmc_float_core
 
 // The update never throws: a firmware built with exceptions on can call it from an interrupt.
@@ -38,4 +48,8 @@ constexpr bool update_is_noexcept() {
                                        std::declval<const Setpoint<Scalar>&>(), Scalar(0), nullptr));
 }
 static_assert(update_is_noexcept<float>() && update_is_noexcept<double>(), "SlidingModeController::update is noexcept");
+static_assert(noexcept(std::declval<quadsmc::GeometricController<float>&>().update(
+                  std::declval<quadsmc::ControlOutput<float>&>(), std::declval<const quadsmc::BodyState<float>&>(),
+                  std::declval<const quadsmc::Setpoint<float>&>(), 0.0f, nullptr)),
+              "GeometricController::update is noexcept");
 }  // namespace quadsmc_float_core
