@@ -81,7 +81,7 @@ template <class Scalar>
 Flight<Scalar>::Flight(const Scenario& o, std::FILE* csv, std::int64_t log_every)
     : spec_(closed_loop_spec<Scalar>(o)),
       plant_(plant_config<Scalar>(o)),
-      controller_(o.vehicle.cast<Scalar>(), o.controller.cast<Scalar>()),
+      controller_(o),
       reference_(make_reference(o)),
       reference_in_{&reference_},
       measure_(o),

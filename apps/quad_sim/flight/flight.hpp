@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <type_traits>
 
+#include "flight/chosen_controller.hpp"
 #include "flight/observers.hpp"
 #include "flight/result.hpp"
 #include "scenario/checks.hpp"
@@ -54,7 +55,7 @@ class NoisyMeasurement {
 template <class Scalar>
 class Flight {
  public:
-  using Steps = ClosedLoopSteps<Scalar, SlidingModeController<Scalar>, ReferenceIn<Scalar>, NoisyMeasurement<Scalar>,
+  using Steps = ClosedLoopSteps<Scalar, ChosenController<Scalar>, ReferenceIn<Scalar>, NoisyMeasurement<Scalar>,
                                 FlightStatistics<Scalar>, CsvRows<Scalar>, DivergenceMonitor<Scalar>>;
   /// Checks the scenario (UsageError) and sets the flight up; one row every `log_every` physics
   /// steps goes to `csv` when it is not null.
@@ -74,7 +75,7 @@ class Flight {
  private:
   ClosedLoopSpec<Scalar> spec_;
   Plant<Scalar> plant_;
-  SlidingModeController<Scalar> controller_;
+  ChosenController<Scalar> controller_;
   ScenarioReference reference_;
   ReferenceIn<Scalar> reference_in_;
   NoisyMeasurement<Scalar> measure_;

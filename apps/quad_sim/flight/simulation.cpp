@@ -40,9 +40,11 @@ std::string summary_text(const Scenario& o, const RunResult& r) {
     << (o.rotors == RotorModel::ideal      ? "ideal"
         : o.rotors == RotorModel::dc_motor ? "dc"
                                            : "first-order")
-    << " rotors, " << o.vehicle_preset << " vehicle" << (o.design_gains ? ", designed gains" : "")
-    << (o.precision == Precision::single_precision ? ", in float" : "") << ", " << n(double(s.steps) * o.dt)
-    << " s flown at dt " << n(o.dt) << " s, control " << n(o.control_rate) << " Hz\n";
+    << " rotors, " << o.vehicle_preset << " vehicle"
+    << (o.controller_kind == ControllerKind::geometric ? ", geometric controller" : "")
+    << (o.design_gains ? ", designed gains" : "") << (o.precision == Precision::single_precision ? ", in float" : "")
+    << ", " << n(double(s.steps) * o.dt) << " s flown at dt " << n(o.dt) << " s, control " << n(o.control_rate)
+    << " Hz\n";
   if (s.error_samples > 0) {
     t << "  position error (t >= " << n(o.settle_time) << " s): RMS " << n(s.rms_position) << " m, max "
       << n(s.max_position) << " m\n";

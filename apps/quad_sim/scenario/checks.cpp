@@ -13,6 +13,12 @@ VehicleParams<double> plant_vehicle(const Scenario& o) {
   return v;
 }
 
+GeometricConfig<double> geometric_config(const Scenario& o) {
+  GeometricConfig<double> c = o.geometric;
+  c.limits = o.controller.limits;
+  return c;
+}
+
 namespace {
 // The widest rows: every number in its longest shortest-round-trip form (24 characters).
 constexpr double kFlightRowBytes = 37 * 25 + 11;
@@ -46,6 +52,9 @@ LoopConfig<double> check_scenario(const Scenario& o) {
     throw UsageError(std::string("--mass-error/--inertia-error: the plant's vehicle is not physical: ") + e);
   }
   if (const char* e = validate(o.controller)) throw UsageError(std::string("controller parameters: ") + e);
+  if (o.controller_kind == ControllerKind::geometric) {
+    if (const char* e = validate(geometric_config(o))) throw UsageError(std::string("--controller geometric: ") + e);
+  }
   {
     PlantConfig<double> plant;
     plant.vehicle = o.vehicle;
@@ -81,7 +90,7 @@ LoopConfig<double> check_scenario(const Scenario& o) {
 ScenarioWarnings scenario_warnings(const Scenario& o) {
   ScenarioWarnings w;
   w.vehicle = warning(o.vehicle);
-  if (o.vehicle_preset != "paper" || o.design_gains) {
+  if (o.controller_kind == ControllerKind::sliding_mode && (o.vehicle_preset != "paper" || o.design_gains)) {
     DesignSpec<double> spec;
     spec.control_rate = o.control_rate;
     spec.budget = o.budget;

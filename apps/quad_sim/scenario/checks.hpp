@@ -8,6 +8,8 @@ namespace quadsmc::sim {
 
 /// The vehicle the plant flies: the scenario's vehicle with its mass, inertia and rotor-drag errors.
 VehicleParams<double> plant_vehicle(const Scenario& o);
+/// The geometric controller's configuration: its gains with the scenario's controller limits.
+GeometricConfig<double> geometric_config(const Scenario& o);
 
 /// Checks everything one flight needs beyond single-option ranges (vehicle validity, rates,
 /// whole step counts) and returns its loop. Throws UsageError naming the option.

@@ -139,6 +139,8 @@ constexpr Choice<SwitchingFunction> kSwitching[] = {
     {"sign", SwitchingFunction::sign}, {"sat", SwitchingFunction::saturation}, {"tanh", SwitchingFunction::tanh}};
 constexpr Choice<SlidingAlgorithm> kAlgorithm[] = {{"first-order", SlidingAlgorithm::first_order},
                                                    {"super-twisting", SlidingAlgorithm::super_twisting}};
+constexpr Choice<ControllerKind> kControllerKind[] = {{"smc", ControllerKind::sliding_mode},
+                                                      {"geometric", ControllerKind::geometric}};
 constexpr Choice<DesiredAngleDerivatives> kDerivatives[] = {{"zero", DesiredAngleDerivatives::zero},
                                                             {"filter", DesiredAngleDerivatives::command_filter}};
 constexpr Choice<AttitudeExtraction> kExtraction[] = {{"paper", AttitudeExtraction::paper_model},
@@ -322,6 +324,8 @@ using Gain = ScenarioField<&Scenario::controller, &SmcConfig<double>::gains, Pat
 template <auto... Path>
 using Limit = ScenarioField<&Scenario::controller, &SmcConfig<double>::limits, Path...>;
 template <auto... Path>
+using GeometricGain = ScenarioField<&Scenario::geometric, &GeometricConfig<double>::gains, Path...>;
+template <auto... Path>
 using VehicleField = ScenarioField<&Scenario::vehicle, Path...>;
 template <auto... Path>
 using RotorField = ScenarioField<&Scenario::vehicle, &Vehicle::rotor, Path...>;
@@ -490,11 +494,31 @@ const Option kOptions[] = {
     row<Vector<Gain<&Gains::twisting_sign_gain>, 6>>("k2", "gains", "twisting_sign_gain", kChannels, "m/s^3 | rad/s^3",
                                                      &ranges::twisting_sign_gain,
                                                      "super-twisting gains k2_1..6, the rate of w"),
+    // the geometric controller's gains (--controller geometric)
+    row<Vector<GeometricGain<&GeometricGains<double>::position>, 3>>(
+        "geo-kx", "geometric", "position", "KX,KY,KZ", "1/s^2", &ranges::geometric_gain,
+        "geometric controller: position gains k_x / m (default: crazyflie-firmware's controller_lee.c)"),
+    row<Vector<GeometricGain<&GeometricGains<double>::velocity>, 3>>("geo-kv", "geometric", "velocity", "KX,KY,KZ",
+                                                                     "1/s", &ranges::geometric_gain,
+                                                                     "geometric controller: velocity gains k_v / m"),
+    row<Vector<GeometricGain<&GeometricGains<double>::attitude>, 3>>(
+        "geo-kr", "geometric", "attitude", "KX,KY,KZ", "1/s^2", &ranges::geometric_gain,
+        "geometric controller: attitude gains k_R / J about body x, y, z"),
+    row<Vector<GeometricGain<&GeometricGains<double>::rate>, 3>>(
+        "geo-kw", "geometric", "rate", "KX,KY,KZ", "1/s", &ranges::geometric_gain,
+        "geometric controller: body-rate gains k_W / J about body x, y, z"),
+    row<Boolean<ScenarioField<&Scenario::geometric, &GeometricConfig<double>::jerk_feedforward>>>(
+        "geo-jerk", "geometric", "jerk_feedforward", "true|false", "", nullptr,
+        "geometric controller: Omega_d from the setpoint's jerk (its acceleration's change between updates)"),
     // controller choices, tuning and limits
+    row<OneOf<ScenarioField<&Scenario::controller_kind>, kControllerKind>>(
+        "controller", "controller", "type", "smc|geometric", "", nullptr,
+        "the controller that flies: quadsmc's sliding-mode controller (--law), or the geometric baseline on "
+        "SE(3) of Lee et al. with the --geo-* gains (docs/baselines.md)"),
     row<Boolean<ScenarioField<&Scenario::design_gains>>>(
         "design-gains", "controller", "design_gains", "", "", nullptr,
         "replace gains, filter and integrals by the ones designed from the vehicle, "
-        "--control-rate and the budget (docs/gain-design.md)",
+        "--control-rate and the budget (docs/gain-design.md); the --geo-* gains too (docs/baselines.md)",
         true),
     row<Number<ScenarioField<&Scenario::budget, &UncertaintyBudget<double>::mass>>>(
         "budget-mass", "controller", "budget_mass", "NUM", "", &ranges::budget_mass,

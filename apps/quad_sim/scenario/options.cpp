@@ -249,6 +249,9 @@ void finish_scenario(Scenario& s) {
     }
     const SmcLimits<double> limits = s.controller.limits;
     const double max_integral = s.controller.limits.max_integral_accel;
+    const bool jerk_feedforward = s.geometric.jerk_feedforward;
+    s.geometric = design_geometric(s.vehicle, spec);
+    s.geometric.jerk_feedforward = jerk_feedforward;
     s.controller = design_config(s.vehicle, spec);
     const double designed_integral = s.controller.limits.max_integral_accel;
     s.controller.limits = limits;  // the safety limits stay the user's, the integral bound is the design's

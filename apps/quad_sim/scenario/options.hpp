@@ -32,6 +32,12 @@ enum class Engine : std::uint8_t {
   avx2,       // packets of 4 flights
 };
 
+/// Which controller flies: quadsmc's sliding-mode controller, or the geometric baseline.
+enum class ControllerKind {
+  sliding_mode,  // SlidingModeController with --law
+  geometric,     // GeometricController (Lee et al. 2010)
+};
+
 /// What flies: one flight's path, plant, vehicle and controller, initial state, measurement
 /// noise, disturbances, and the time its error statistics start. All of it is recorded in the
 /// CSV's provenance; a campaign draws and sweeps these fields (through the option table's Option::set_value).
@@ -57,10 +63,12 @@ struct Scenario {
   // vehicle and controller (the controller's model of the vehicle; the plant may differ)
   VehicleParams<double> vehicle = presets::paper<double>();
   SmcConfig<double> controller = presets::paper_config<double>();
+  ControllerKind controller_kind = ControllerKind::sliding_mode;
+  GeometricConfig<double> geometric;           // its gains and jerk feed-forward; its limits are controller.limits
   bool extraction_set = false;                 // else chosen from the plant
   std::string vehicle_preset = "paper";        // paper, crazyflie or hummingbird: applied before the vehicle's fields
   bool plant_set = false, rotors_set = false;  // else the preset's (paper: paper plant, DC rotors)
-  bool design_gains = false;                   // replace the gains by design_config() of the vehicle
+  bool design_gains = false;                   // replace the gains by design_config() (or design_geometric())
   UncertaintyBudget<double> budget;            // for --design-gains and the design check
   // initial state
   Vec3 initial_position = Vec3::Zero();
