@@ -369,7 +369,8 @@ set(python_run ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh)
 add_test(NAME python_package_install
          COMMAND sh ${python_run} install ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${QUADSMC_PYTHON_VENV})
 set_tests_properties(python_package_install PROPERTIES FIXTURES_SETUP python_package)
-foreach(test_file test_package.py test_controller.py test_fuzz.py test_plant.py test_sim.py test_rotorpy.py test_examples.py
+foreach(test_file test_package.py test_controller.py test_fuzz.py test_plant.py test_sim.py test_rotorpy.py test_geometric.py
+                  test_examples.py
                   test_crazyflie_in_the_loop.py)
   string(REPLACE ".py" "" name ${test_file})
   add_test(NAME python_package_${name}

@@ -24,6 +24,9 @@ from ._core import (  # noqa: F401
     Controller,
     DesiredAngleDerivatives,
     Gains,
+    GeometricConfig,
+    GeometricController,
+    GeometricGains,
     Limits,
     Output,
     Plant,
@@ -37,6 +40,7 @@ from ._core import (  # noqa: F401
     Vehicle,
     check_design,
     design_config,
+    design_geometric,
 )
 
 __version__ = _core.__version__
@@ -66,7 +70,7 @@ Output.conversion_status = property(_conversion_status)
 
 __all__ = [
     "AirframeLayout", "Airframe", "AttitudeExtraction", "Budget", "Config", "ConversionStatus", "Controller",
-    "DesiredAngleDerivatives", "Gains", "Limits", "Output", "Plant", "PlantModel", "ReferenceModel", "Rotor",
+    "DesiredAngleDerivatives", "Gains", "GeometricConfig", "GeometricController", "GeometricGains", "Limits", "Output", "Plant", "PlantModel", "ReferenceModel", "Rotor",
     "RotorModel", "Setpoint", "SlidingAlgorithm", "Status", "SwitchingFunction", "Vehicle", "check_design",
-    "design_config",
+    "design_config", "design_geometric",
 ]

@@ -1,6 +1,7 @@
 """quadsmc's controller with RotorPy's controller interface, built from RotorPy's vehicle dictionary.
 
-:class:`SMCControl` drops into ``rotorpy.environments.Environment`` in place of ``SE3Control``::
+:class:`SMCControl` drops into ``rotorpy.environments.Environment`` in place of ``SE3Control``
+(and :class:`GeometricControl`, quadsmc's geometric baseline, the same way)::
 
     from rotorpy.vehicles.crazyflie_params import quad_params
     from quadsmc.rotorpy import SMCControl
@@ -19,10 +20,11 @@ import warnings
 
 import numpy as np
 
-from . import Budget, Controller, Setpoint, SlidingAlgorithm, design_config
+from . import (Budget, Controller, GeometricController, Setpoint, SlidingAlgorithm, design_config,
+               design_geometric)
 from ._core import Airframe, AirframeLayout, Rotor, RotorModel, Vehicle
 
-__all__ = ["SMCControl", "vehicle_from_rotorpy"]
+__all__ = ["GeometricControl", "SMCControl", "vehicle_from_rotorpy"]
 
 
 def vehicle_from_rotorpy(quad_params):
@@ -103,33 +105,14 @@ def _attitude_xyzw(accel, yaw):
     return q
 
 
-class SMCControl:
-    """quadsmc's designed sliding-mode controller behind RotorPy's controller interface.
+class _RotorPyAdapter:
+    """What both adapters share: RotorPy's clock, state and flat outputs in, its control dictionary out."""
 
-    Parameters
-    ----------
-    quad_params : dict
-        RotorPy's vehicle dictionary (``crazyflie_params.quad_params``, ``hummingbird_params``...).
-    control_rate : float
-        The rate RotorPy calls :meth:`update` at (its ``sim_rate``), Hz: the gains are designed for it.
-    budget : quadsmc.Budget, optional
-        Model errors and wind the gains must tolerate (quadsmc's defaults otherwise).
-    precision : "double" or "float"
-        The controller's scalar; "float" computes as a flight controller's firmware does.
-    algorithm : quadsmc.SlidingAlgorithm
-        The law the gains are designed for: ``first_order`` (eq. (25), the default) or
-        ``super_twisting``.
-    """
-
-    def __init__(self, quad_params, control_rate=100.0, budget=None, precision="double",
-                 algorithm=SlidingAlgorithm.first_order):
+    def _setup(self, quad_params, control_rate):
         if not (float(control_rate) > 0):
             raise ValueError(f"control_rate must be > 0 Hz, got {control_rate}")
         self.control_rate = float(control_rate)
         self.vehicle = vehicle_from_rotorpy(quad_params)
-        self.config = design_config(self.vehicle, self.control_rate, budget if budget is not None else Budget(),
-                                    algorithm=algorithm)
-        self.controller = Controller(self.vehicle, self.config, frame="enu_flu", precision=precision)
         self._inertia = np.array(self.vehicle.inertia)
         self._kf = self.vehicle.rotor.thrust_coeff
         self._k_w = float(quad_params.get("k_w", 1.0))  # RotorPy's body-rate gain of cmd_ctbr
@@ -182,3 +165,55 @@ class SMCControl:
             "cmd_v": np.asarray(state["v"], dtype=float) + (accel - np.array([0.0, 0.0, 9.81])) / self._k_v,
             "cmd_acc": accel,
         }
+
+
+class SMCControl(_RotorPyAdapter):
+    """quadsmc's designed sliding-mode controller behind RotorPy's controller interface.
+
+    Parameters
+    ----------
+    quad_params : dict
+        RotorPy's vehicle dictionary (``crazyflie_params.quad_params``, ``hummingbird_params``...).
+    control_rate : float
+        The rate RotorPy calls :meth:`update` at (its ``sim_rate``), Hz: the gains are designed for it.
+    budget : quadsmc.Budget, optional
+        Model errors and wind the gains must tolerate (quadsmc's defaults otherwise).
+    precision : "double" or "float"
+        The controller's scalar; "float" computes as a flight controller's firmware does.
+    algorithm : quadsmc.SlidingAlgorithm
+        The law the gains are designed for: ``first_order`` (eq. (25), the default) or
+        ``super_twisting``.
+    """
+
+    def __init__(self, quad_params, control_rate=100.0, budget=None, precision="double",
+                 algorithm=SlidingAlgorithm.first_order):
+        self._setup(quad_params, control_rate)
+        self.config = design_config(self.vehicle, self.control_rate, budget if budget is not None else Budget(),
+                                    algorithm=algorithm)
+        self.controller = Controller(self.vehicle, self.config, frame="enu_flu", precision=precision)
+
+
+class GeometricControl(_RotorPyAdapter):
+    """quadsmc's geometric baseline (Lee et al. 2010) behind RotorPy's controller interface.
+
+    Parameters
+    ----------
+    quad_params : dict
+        RotorPy's vehicle dictionary.
+    control_rate : float
+        The rate RotorPy calls :meth:`update` at, Hz: the designed gains are for it.
+    config : quadsmc.GeometricConfig, optional
+        Gains and limits; by default ``design_geometric`` of the vehicle at ``control_rate`` with
+        ``budget``, the poles quadsmc's sliding-mode design places.
+    budget : quadsmc.Budget, optional
+        For the designed gains (quadsmc's defaults otherwise).
+    precision : "double" or "float"
+        The controller's scalar.
+    """
+
+    def __init__(self, quad_params, control_rate=100.0, config=None, budget=None, precision="double"):
+        self._setup(quad_params, control_rate)
+        if config is None:
+            config = design_geometric(self.vehicle, self.control_rate, budget if budget is not None else Budget())
+        self.config = config
+        self.controller = GeometricController(self.vehicle, self.config, frame="enu_flu", precision=precision)

@@ -39,20 +39,75 @@ Output widen(const ControlOutput<S>& o, std::uint32_t conversion) {
   return w;
 }
 
+FrameConvention frame_named(const std::string& frame) {
+  if (frame == "enu_flu") return FrameConvention::enu_flu;
+  if (frame == "ned_frd") return FrameConvention::ned_frd;
+  throw nb::value_error(("frame must be 'enu_flu' or 'ned_frd', got '" + frame + "'").c_str());
+}
+
+// The host's estimator state read from Python: position, velocity, quaternion [w, x, y, z], body
+// rates, and the measured rotor speeds if given.
+struct HostInput {
+  EstimatorState<double> state;
+  bool measured = false;
+  Vector4<double> speeds = Vector4<double>::Zero();
+};
+
+HostInput read_host_input(nb::handle position, nb::handle velocity, nb::handle quaternion, nb::handle body_rate,
+                          nb::handle rotor_speed) {
+  HostInput h;
+  h.state.position_W = read_vector<3>(position, "position");
+  h.state.velocity_W = read_vector<3>(velocity, "velocity");
+  const Vector4<double> q = read_vector<4>(quaternion, "quaternion");
+  h.state.q_WB = {q[0], q[1], q[2], q[3]};
+  h.state.rate_B = read_vector<3>(body_rate, "body_rate");
+  h.measured = !rotor_speed.is_none();
+  if (h.measured) h.speeds = read_vector<4>(rotor_speed, "rotor_speed");
+  return h;
+}
+
+// One update of any of quadsmc's controllers from the host's frame convention, as the C API does:
+// the state and setpoint into ENU/FLU, the torques back into the host's body frame.
+template <class Control>
+Output estimator_update(Control& c, FrameConvention frame, const HostInput& h, const Setpoint<double>& sp, double dt) {
+  using S = typename Control::Scalar;
+  EstimatorState<S> in;
+  in.position_W = h.state.position_W.cast<S>();
+  in.velocity_W = h.state.velocity_W.cast<S>();
+  in.q_WB = {S(h.state.q_WB.w), S(h.state.q_WB.x), S(h.state.q_WB.y), S(h.state.q_WB.z)};
+  in.rate_B = h.state.rate_B.cast<S>();
+  const ConvertedState<S> converted = from_estimator(in, frame);
+  Setpoint<S> enu = sp.cast<S>();
+  setpoint_from_host(enu, frame);
+  const Vector4<S> s = h.speeds.cast<S>();
+  ControlOutput<S> out = c.update(converted.state, enu, S(dt), h.measured ? &s : nullptr);
+  out.torque = body_vector_to(frame, out.torque);
+  out.torque_request = body_vector_to(frame, out.torque_request);
+  return widen(out, converted.status);
+}
+
+// One update from the paper's state of eq. (22), ENU.
+template <class Control>
+Output state_update(Control& c, nb::handle state, const Setpoint<double>& setpoint, double dt, nb::handle rotor_speed) {
+  using S = typename Control::Scalar;
+  const BodyState<double> x = read_vector<12>(state, "state");
+  const bool measured = !rotor_speed.is_none();
+  const Vector4<S> speeds =
+      measured ? Vector4<S>(read_vector<4>(rotor_speed, "rotor_speed").cast<S>()) : Vector4<S>::Zero();
+  return widen(c.update(x.cast<S>(), setpoint.cast<S>(), S(dt), measured ? &speeds : nullptr), 0);
+}
+
+void check_precision(const std::string& precision) {
+  if (precision != "float" && precision != "double") {
+    throw nb::value_error(("precision must be 'float' or 'double', got '" + precision + "'").c_str());
+  }
+}
+
 class Controller {
  public:
   Controller(const Vehicle& vehicle, const Config& config, const std::string& frame, const std::string& precision)
-      : vehicle_(vehicle), config_(config) {
-    if (frame == "enu_flu") {
-      frame_ = FrameConvention::enu_flu;
-    } else if (frame == "ned_frd") {
-      frame_ = FrameConvention::ned_frd;
-    } else {
-      throw nb::value_error(("frame must be 'enu_flu' or 'ned_frd', got '" + frame + "'").c_str());
-    }
-    if (precision != "float" && precision != "double") {
-      throw nb::value_error(("precision must be 'float' or 'double', got '" + precision + "'").c_str());
-    }
+      : vehicle_(vehicle), config_(config), frame_(frame_named(frame)) {
+    check_precision(precision);
     if (const char* error = validate(vehicle)) raise_value_error("vehicle: ", error);
     if (const char* error = validate(config)) raise_value_error("config: ", error);
     if (const char* w = warning(vehicle)) warn(std::string("vehicle: ") + w);
@@ -66,27 +121,14 @@ class Controller {
 
   Output update(nb::handle position, nb::handle velocity, nb::handle quaternion, nb::handle body_rate,
                 const Setpoint<double>& setpoint, double dt, nb::handle rotor_speed) {
-    EstimatorState<double> e;
-    e.position_W = read_vector<3>(position, "position");
-    e.velocity_W = read_vector<3>(velocity, "velocity");
-    const Vector4<double> q = read_vector<4>(quaternion, "quaternion");
-    e.q_WB = {q[0], q[1], q[2], q[3]};
-    e.rate_B = read_vector<3>(body_rate, "body_rate");
-    const bool measured = !rotor_speed.is_none();
-    const Vector4<double> speeds = measured ? read_vector<4>(rotor_speed, "rotor_speed") : Vector4<double>::Zero();
-    return single_ ? estimator_update(*single_, e, setpoint, dt, measured, speeds)
-                   : estimator_update(*double_, e, setpoint, dt, measured, speeds);
+    const HostInput h = read_host_input(position, velocity, quaternion, body_rate, rotor_speed);
+    return single_ ? estimator_update(*single_, frame_, h, setpoint, dt)
+                   : estimator_update(*double_, frame_, h, setpoint, dt);
   }
 
   Output update_state(nb::handle state, const Setpoint<double>& setpoint, double dt, nb::handle rotor_speed) {
-    const BodyState<double> x = read_vector<12>(state, "state");
-    const bool measured = !rotor_speed.is_none();
-    const Vector4<double> speeds = measured ? read_vector<4>(rotor_speed, "rotor_speed") : Vector4<double>::Zero();
-    if (single_) {
-      const Vector4<float> s = speeds.cast<float>();
-      return widen(single_->update(x.cast<float>(), setpoint.cast<float>(), float(dt), measured ? &s : nullptr), 0);
-    }
-    return widen(double_->update(x, setpoint, dt, measured ? &speeds : nullptr), 0);
+    return single_ ? state_update(*single_, state, setpoint, dt, rotor_speed)
+                   : state_update(*double_, state, setpoint, dt, rotor_speed);
   }
 
   void reset() {
@@ -106,29 +148,54 @@ class Controller {
   std::string precision() const { return single_ ? "float" : "double"; }
 
  private:
-  template <class S>
-  Output estimator_update(SlidingModeController<S>& c, const EstimatorState<double>& e, const Setpoint<double>& sp,
-                          double dt, bool measured, const Vector4<double>& speeds) {
-    EstimatorState<S> in;
-    in.position_W = e.position_W.cast<S>();
-    in.velocity_W = e.velocity_W.cast<S>();
-    in.q_WB = {S(e.q_WB.w), S(e.q_WB.x), S(e.q_WB.y), S(e.q_WB.z)};
-    in.rate_B = e.rate_B.cast<S>();
-    const ConvertedState<S> converted = from_estimator(in, frame_);
-    Setpoint<S> enu = sp.cast<S>();
-    setpoint_from_host(enu, frame_);
-    const Vector4<S> s = speeds.cast<S>();
-    ControlOutput<S> out = c.update(converted.state, enu, S(dt), measured ? &s : nullptr);
-    out.torque = body_vector_to(frame_, out.torque);
-    out.torque_request = body_vector_to(frame_, out.torque_request);
-    return widen(out, converted.status);
-  }
-
   Vehicle vehicle_;
   Config config_;
   FrameConvention frame_ = FrameConvention::enu_flu;
   std::unique_ptr<SlidingModeController<float>> single_;
   std::unique_ptr<SlidingModeController<double>> double_;
+};
+
+// The geometric baseline, with the same inputs and outputs as Controller.
+class Geometric {
+ public:
+  Geometric(const Vehicle& vehicle, const GeometricConfig<double>& config, const std::string& frame,
+            const std::string& precision)
+      : vehicle_(vehicle), config_(config), frame_(frame_named(frame)) {
+    check_precision(precision);
+    if (const char* error = validate(vehicle)) raise_value_error("vehicle: ", error);
+    if (const char* error = validate(config)) raise_value_error("config: ", error);
+    if (precision == "float") {
+      single_ = std::make_unique<GeometricController<float>>(vehicle.cast<float>(), config.cast<float>());
+      if (const char* error = single_->config_error()) raise_value_error("in float: ", error);
+    } else {
+      double_ = std::make_unique<GeometricController<double>>(vehicle, config);
+    }
+  }
+  Output update(nb::handle position, nb::handle velocity, nb::handle quaternion, nb::handle body_rate,
+                const Setpoint<double>& setpoint, double dt, nb::handle rotor_speed) {
+    const HostInput h = read_host_input(position, velocity, quaternion, body_rate, rotor_speed);
+    return single_ ? estimator_update(*single_, frame_, h, setpoint, dt)
+                   : estimator_update(*double_, frame_, h, setpoint, dt);
+  }
+  Output update_state(nb::handle state, const Setpoint<double>& setpoint, double dt, nb::handle rotor_speed) {
+    return single_ ? state_update(*single_, state, setpoint, dt, rotor_speed)
+                   : state_update(*double_, state, setpoint, dt, rotor_speed);
+  }
+  void reset() {
+    if (single_) single_->reset();
+    if (double_) double_->reset();
+  }
+  const Vehicle& vehicle() const { return vehicle_; }
+  const GeometricConfig<double>& config() const { return config_; }
+  std::string frame() const { return frame_ == FrameConvention::enu_flu ? "enu_flu" : "ned_frd"; }
+  std::string precision() const { return single_ ? "float" : "double"; }
+
+ private:
+  Vehicle vehicle_;
+  GeometricConfig<double> config_;
+  FrameConvention frame_;
+  std::unique_ptr<GeometricController<float>> single_;
+  std::unique_ptr<GeometricController<double>> double_;
 };
 
 template <class Member>
@@ -239,6 +306,48 @@ void bind_controller(nb::module_& m) {
       .def_prop_ro("config", &Controller::config)
       .def_prop_ro("frame", &Controller::frame)
       .def_prop_ro("precision", &Controller::precision);
+
+  using GGains = GeometricGains<double>;
+  using GConfig = GeometricConfig<double>;
+  nb::class_<GGains> ggains(m, "GeometricGains",
+                            "Lee's gains per unit mass and inertia (defaults: crazyflie-firmware's controller_lee.c).");
+  ggains.def(nb::init<>()).def_rw("rotor_speed_gain", &GGains::rotor_speed_gain, "k_w of the DC motors (1/s)");
+  vector_field<3>(ggains, "position", &GGains::position, "k_x / m (1/s^2)");
+  vector_field<3>(ggains, "velocity", &GGains::velocity, "k_v / m (1/s)");
+  vector_field<3>(ggains, "attitude", &GGains::attitude, "k_R / J about body x, y, z (1/s^2)");
+  vector_field<3>(ggains, "rate", &GGains::rate, "k_W / J about body x, y, z (1/s)");
+  nb::class_<GConfig>(m, "GeometricConfig", "The geometric controller's gains, limits and jerk feed-forward.")
+      .def(nb::init<>())
+      .def_rw("gains", &GConfig::gains)
+      .def_rw("limits", &GConfig::limits)
+      .def_rw("jerk_feedforward", &GConfig::jerk_feedforward,
+              "Omega_d from the setpoint's jerk (its acceleration's change between updates)");
+  m.def(
+      "design_geometric",
+      [](const Vehicle& vehicle, double control_rate, const UncertaintyBudget<double>& budget) {
+        if (const char* error = validate(vehicle)) raise_value_error("vehicle: ", error);
+        DesignSpec<double> spec;
+        spec.control_rate = control_rate;
+        spec.budget = budget;
+        if (const char* error = validate(spec)) raise_value_error("", error);
+        return design_geometric(vehicle, spec);
+      },
+      nb::arg("vehicle"), nb::arg("control_rate") = 500.0, nb::arg("budget") = UncertaintyBudget<double>{},
+      "Geometric gains placing the sliding-mode design's poles (docs/baselines.md).");
+  nb::class_<Geometric>(m, "GeometricController",
+                        "The geometric tracking controller on SE(3) (Lee et al. 2010), with Controller's interface.")
+      .def(nb::init<const Vehicle&, const GConfig&, const std::string&, const std::string&>(), nb::arg("vehicle"),
+           nb::arg("config") = GConfig{}, nb::arg("frame") = "enu_flu", nb::arg("precision") = "double")
+      .def("update", &Geometric::update, nb::arg("position"), nb::arg("velocity"), nb::arg("quaternion"),
+           nb::arg("body_rate"), nb::arg("setpoint"), nb::arg("dt"), nb::arg("rotor_speed") = nb::none(),
+           "One control tick from the estimator's state, as Controller.update.")
+      .def("update_state", &Geometric::update_state, nb::arg("state"), nb::arg("setpoint"), nb::arg("dt"),
+           nb::arg("rotor_speed") = nb::none(), "One control tick from the paper's state of eq. (22), ENU.")
+      .def("reset", &Geometric::reset, "Forgets the held setpoint and the last setpoint acceleration.")
+      .def_prop_ro("vehicle", &Geometric::vehicle)
+      .def_prop_ro("config", &Geometric::config)
+      .def_prop_ro("frame", &Geometric::frame)
+      .def_prop_ro("precision", &Geometric::precision);
 }
 
 }  // namespace quadsmc::python
