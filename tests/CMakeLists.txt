@@ -14,7 +14,7 @@ add_executable(quadsmc_tests
   model/test_dynamics.cpp model/test_rotors.cpp model/test_estimator_state.cpp model/test_airframe_layout.cpp
   model/test_independent_plant.cpp
   control/test_config.cpp control/test_smc.cpp control/test_command_filter.cpp control/test_reference_model.cpp
-  control/test_any_quadrotor.cpp control/test_super_twisting.cpp control/test_geometric.cpp
+  control/test_any_quadrotor.cpp control/test_super_twisting.cpp control/test_geometric.cpp control/test_pid.cpp
   sim/test_rk4.cpp sim/test_loop.cpp sim/test_trajectory.cpp sim/test_closed_loop.cpp sim/test_tracking_error.cpp
   bench/test_bench_reference.cpp)
 target_link_libraries(quadsmc_tests PRIVATE quadsmc::quadsmc quadsmc_warnings quadsmc_test_main)

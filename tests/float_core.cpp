@@ -6,6 +6,7 @@
 
 template class quadsmc::SlidingModeController<float>;
 template class quadsmc::GeometricController<float>;
+template class quadsmc::PidController<float>;
 template struct quadsmc::AttitudeTrig<float>;
 
 namespace quadsmc_float_core {
@@ -30,6 +31,16 @@ float touch_geometric(const BodyState<float>& s, const Setpoint<float>& sp) {
   GeometricConfig<float> c = design_geometric(v, spec);
   c.jerk_feedforward = true;
   GeometricController<float> ctl(v, c);
+  const ControlOutput<float> o = ctl.update(s, sp, 2e-3f);
+  return o.thrust + o.torque.sum() + o.theta_ref + o.phi_ref;
+}
+float touch_pid(const BodyState<float>& s, const Setpoint<float>& sp) {
+  const VehicleParams<float> v = presets::hummingbird<float>();
+  DesignSpec<float> spec;
+  PidConfig<float> c = design_pid(v, spec);
+  c.gains.rate_d = Vector3<float>(0.1f, 0.1f, 0.0f);
+  c.gains.rate_i = Vector3<float>(1.0f, 1.0f, 1.0f);
+  PidController<float> ctl(v, c);
   const ControlOutput<float> o = ctl.update(s, sp, 2e-3f);
   return o.thrust + o.torque.sum() + o.theta_ref + o.phi_ref;
 }

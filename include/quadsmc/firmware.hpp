@@ -6,6 +6,7 @@
 #include "quadsmc/control/controller.hpp"
 #include "quadsmc/control/gain_design.hpp"
 #include "quadsmc/control/geometric_design.hpp"
+#include "quadsmc/control/pid_design.hpp"
 #include "quadsmc/control/output_invariants.hpp"
 #include "quadsmc/core/version.hpp"
 #include "quadsmc/model/estimator_state.hpp"
