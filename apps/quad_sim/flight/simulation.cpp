@@ -41,7 +41,9 @@ std::string summary_text(const Scenario& o, const RunResult& r) {
         : o.rotors == RotorModel::dc_motor ? "dc"
                                            : "first-order")
     << " rotors, " << o.vehicle_preset << " vehicle"
-    << (o.controller_kind == ControllerKind::geometric ? ", geometric controller" : "")
+    << (o.controller_kind == ControllerKind::geometric ? ", geometric controller"
+        : o.controller_kind == ControllerKind::pid     ? ", PID controller"
+                                                       : "")
     << (o.design_gains ? ", designed gains" : "") << (o.precision == Precision::single_precision ? ", in float" : "")
     << ", " << n(double(s.steps) * o.dt) << " s flown at dt " << n(o.dt) << " s, control " << n(o.control_rate)
     << " Hz\n";

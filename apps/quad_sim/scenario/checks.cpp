@@ -19,6 +19,8 @@ GeometricConfig<double> geometric_config(const Scenario& o) {
   return c;
 }
 
+PidConfig<double> pid_config(const Scenario& o) { return {o.pid, o.controller.limits}; }
+
 namespace {
 // The widest rows: every number in its longest shortest-round-trip form (24 characters).
 constexpr double kFlightRowBytes = 37 * 25 + 11;
@@ -54,6 +56,9 @@ LoopConfig<double> check_scenario(const Scenario& o) {
   if (const char* e = validate(o.controller)) throw UsageError(std::string("controller parameters: ") + e);
   if (o.controller_kind == ControllerKind::geometric) {
     if (const char* e = validate(geometric_config(o))) throw UsageError(std::string("--controller geometric: ") + e);
+  }
+  if (o.controller_kind == ControllerKind::pid) {
+    if (const char* e = validate(pid_config(o))) throw UsageError(std::string("--controller pid: ") + e);
   }
   {
     PlantConfig<double> plant;

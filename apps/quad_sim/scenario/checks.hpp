@@ -10,6 +10,8 @@ namespace quadsmc::sim {
 VehicleParams<double> plant_vehicle(const Scenario& o);
 /// The geometric controller's configuration: its gains with the scenario's controller limits.
 GeometricConfig<double> geometric_config(const Scenario& o);
+/// The PID's configuration: its gains with the scenario's controller limits.
+PidConfig<double> pid_config(const Scenario& o);
 
 /// Checks everything one flight needs beyond single-option ranges (vehicle validity, rates,
 /// whole step counts) and returns its loop. Throws UsageError naming the option.

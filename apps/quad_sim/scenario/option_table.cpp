@@ -139,8 +139,8 @@ constexpr Choice<SwitchingFunction> kSwitching[] = {
     {"sign", SwitchingFunction::sign}, {"sat", SwitchingFunction::saturation}, {"tanh", SwitchingFunction::tanh}};
 constexpr Choice<SlidingAlgorithm> kAlgorithm[] = {{"first-order", SlidingAlgorithm::first_order},
                                                    {"super-twisting", SlidingAlgorithm::super_twisting}};
-constexpr Choice<ControllerKind> kControllerKind[] = {{"smc", ControllerKind::sliding_mode},
-                                                      {"geometric", ControllerKind::geometric}};
+constexpr Choice<ControllerKind> kControllerKind[] = {
+    {"smc", ControllerKind::sliding_mode}, {"geometric", ControllerKind::geometric}, {"pid", ControllerKind::pid}};
 constexpr Choice<DesiredAngleDerivatives> kDerivatives[] = {{"zero", DesiredAngleDerivatives::zero},
                                                             {"filter", DesiredAngleDerivatives::command_filter}};
 constexpr Choice<AttitudeExtraction> kExtraction[] = {{"paper", AttitudeExtraction::paper_model},
@@ -512,9 +512,10 @@ const Option kOptions[] = {
         "geometric controller: Omega_d from the setpoint's jerk (its acceleration's change between updates)"),
     // controller choices, tuning and limits
     row<OneOf<ScenarioField<&Scenario::controller_kind>, kControllerKind>>(
-        "controller", "controller", "type", "smc|geometric", "", nullptr,
-        "the controller that flies: quadsmc's sliding-mode controller (--law), or the geometric baseline on "
-        "SE(3) of Lee et al. with the --geo-* gains (docs/baselines.md)"),
+        "controller", "controller", "type", "smc|geometric|pid", "", nullptr,
+        "the controller that flies: quadsmc's sliding-mode controller (--law), the geometric baseline on "
+        "SE(3) of Lee et al. with the --geo-* gains, or the cascaded PID of crazyflie-firmware's structure "
+        "(its defaults, or designed by --design-gains) (docs/baselines.md)"),
     row<Boolean<ScenarioField<&Scenario::design_gains>>>(
         "design-gains", "controller", "design_gains", "", "", nullptr,
         "replace gains, filter and integrals by the ones designed from the vehicle, "

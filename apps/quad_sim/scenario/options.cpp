@@ -251,6 +251,7 @@ void finish_scenario(Scenario& s) {
     const double max_integral = s.controller.limits.max_integral_accel;
     const bool jerk_feedforward = s.geometric.jerk_feedforward;
     s.geometric = design_geometric(s.vehicle, spec);
+    s.pid = design_pid(s.vehicle, spec).gains;
     s.geometric.jerk_feedforward = jerk_feedforward;
     s.controller = design_config(s.vehicle, spec);
     const double designed_integral = s.controller.limits.max_integral_accel;

@@ -36,6 +36,7 @@ enum class Engine : std::uint8_t {
 enum class ControllerKind {
   sliding_mode,  // SlidingModeController with --law
   geometric,     // GeometricController (Lee et al. 2010)
+  pid,           // PidController (crazyflie-firmware's controller_pid structure)
 };
 
 /// What flies: one flight's path, plant, vehicle and controller, initial state, measurement
@@ -65,6 +66,7 @@ struct Scenario {
   SmcConfig<double> controller = presets::paper_config<double>();
   ControllerKind controller_kind = ControllerKind::sliding_mode;
   GeometricConfig<double> geometric;           // its gains and jerk feed-forward; its limits are controller.limits
+  PidGains<double> pid;                        // the PID's gains (designed by --design-gains); its limits too
   bool extraction_set = false;                 // else chosen from the plant
   std::string vehicle_preset = "paper";        // paper, crazyflie or hummingbird: applied before the vehicle's fields
   bool plant_set = false, rotors_set = false;  // else the preset's (paper: paper plant, DC rotors)
