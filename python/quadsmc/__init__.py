@@ -29,6 +29,9 @@ from ._core import (  # noqa: F401
     GeometricGains,
     Limits,
     Output,
+    PidConfig,
+    PidController,
+    PidGains,
     Plant,
     PlantModel,
     ReferenceModel,
@@ -41,6 +44,7 @@ from ._core import (  # noqa: F401
     check_design,
     design_config,
     design_geometric,
+    design_pid,
 )
 
 __version__ = _core.__version__
@@ -70,7 +74,7 @@ Output.conversion_status = property(_conversion_status)
 
 __all__ = [
     "AirframeLayout", "Airframe", "AttitudeExtraction", "Budget", "Config", "ConversionStatus", "Controller",
-    "DesiredAngleDerivatives", "Gains", "GeometricConfig", "GeometricController", "GeometricGains", "Limits", "Output", "Plant", "PlantModel", "ReferenceModel", "Rotor",
+    "DesiredAngleDerivatives", "Gains", "GeometricConfig", "GeometricController", "GeometricGains", "Limits", "Output", "PidConfig", "PidController", "PidGains", "Plant", "PlantModel", "ReferenceModel", "Rotor",
     "RotorModel", "Setpoint", "SlidingAlgorithm", "Status", "SwitchingFunction", "Vehicle", "check_design",
-    "design_config", "design_geometric",
+    "design_config", "design_geometric", "design_pid",
 ]

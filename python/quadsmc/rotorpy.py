@@ -1,7 +1,7 @@
 """quadsmc's controller with RotorPy's controller interface, built from RotorPy's vehicle dictionary.
 
 :class:`SMCControl` drops into ``rotorpy.environments.Environment`` in place of ``SE3Control``
-(and :class:`GeometricControl`, quadsmc's geometric baseline, the same way)::
+(and :class:`GeometricControl` and :class:`PidControl`, quadsmc's baselines, the same way)::
 
     from rotorpy.vehicles.crazyflie_params import quad_params
     from quadsmc.rotorpy import SMCControl
@@ -20,11 +20,11 @@ import warnings
 
 import numpy as np
 
-from . import (Budget, Controller, GeometricController, Setpoint, SlidingAlgorithm, design_config,
-               design_geometric)
+from . import (Budget, Controller, GeometricController, PidController, Setpoint, SlidingAlgorithm, design_config,
+               design_geometric, design_pid)
 from ._core import Airframe, AirframeLayout, Rotor, RotorModel, Vehicle
 
-__all__ = ["GeometricControl", "SMCControl", "vehicle_from_rotorpy"]
+__all__ = ["GeometricControl", "PidControl", "SMCControl", "vehicle_from_rotorpy"]
 
 
 def vehicle_from_rotorpy(quad_params):
@@ -217,3 +217,16 @@ class GeometricControl(_RotorPyAdapter):
             config = design_geometric(self.vehicle, self.control_rate, budget if budget is not None else Budget())
         self.config = config
         self.controller = GeometricController(self.vehicle, self.config, frame="enu_flu", precision=precision)
+
+
+class PidControl(_RotorPyAdapter):
+    """quadsmc's cascaded PID (crazyflie-firmware's controller_pid structure) behind RotorPy's
+    controller interface; ``config`` a :class:`quadsmc.PidConfig`, by default ``design_pid`` of the
+    vehicle at ``control_rate`` with ``budget``."""
+
+    def __init__(self, quad_params, control_rate=100.0, config=None, budget=None, precision="double"):
+        self._setup(quad_params, control_rate)
+        if config is None:
+            config = design_pid(self.vehicle, self.control_rate, budget if budget is not None else Budget())
+        self.config = config
+        self.controller = PidController(self.vehicle, self.config, frame="enu_flu", precision=precision)

@@ -155,20 +155,21 @@ class Controller {
   std::unique_ptr<SlidingModeController<double>> double_;
 };
 
-// The geometric baseline, with the same inputs and outputs as Controller.
-class Geometric {
+// A baseline controller (GeometricController, PidController) in float or double, with the same
+// inputs and outputs as Controller.
+template <template <class> class Control, class ConfigType>
+class Baseline {
  public:
-  Geometric(const Vehicle& vehicle, const GeometricConfig<double>& config, const std::string& frame,
-            const std::string& precision)
+  Baseline(const Vehicle& vehicle, const ConfigType& config, const std::string& frame, const std::string& precision)
       : vehicle_(vehicle), config_(config), frame_(frame_named(frame)) {
     check_precision(precision);
     if (const char* error = validate(vehicle)) raise_value_error("vehicle: ", error);
     if (const char* error = validate(config)) raise_value_error("config: ", error);
     if (precision == "float") {
-      single_ = std::make_unique<GeometricController<float>>(vehicle.cast<float>(), config.cast<float>());
+      single_ = std::make_unique<Control<float>>(vehicle.cast<float>(), config.template cast<float>());
       if (const char* error = single_->config_error()) raise_value_error("in float: ", error);
     } else {
-      double_ = std::make_unique<GeometricController<double>>(vehicle, config);
+      double_ = std::make_unique<Control<double>>(vehicle, config);
     }
   }
   Output update(nb::handle position, nb::handle velocity, nb::handle quaternion, nb::handle body_rate,
@@ -186,17 +187,43 @@ class Geometric {
     if (double_) double_->reset();
   }
   const Vehicle& vehicle() const { return vehicle_; }
-  const GeometricConfig<double>& config() const { return config_; }
+  const ConfigType& config() const { return config_; }
   std::string frame() const { return frame_ == FrameConvention::enu_flu ? "enu_flu" : "ned_frd"; }
   std::string precision() const { return single_ ? "float" : "double"; }
 
+  /// Binds it as `name`, with Controller's methods.
+  static void bind(nb::module_& m, const char* name, const char* doc) {
+    nb::class_<Baseline>(m, name, doc)
+        .def(nb::init<const Vehicle&, const ConfigType&, const std::string&, const std::string&>(), nb::arg("vehicle"),
+             nb::arg("config") = ConfigType{}, nb::arg("frame") = "enu_flu", nb::arg("precision") = "double")
+        .def("update", &Baseline::update, nb::arg("position"), nb::arg("velocity"), nb::arg("quaternion"),
+             nb::arg("body_rate"), nb::arg("setpoint"), nb::arg("dt"), nb::arg("rotor_speed") = nb::none(),
+             "One control tick from the estimator's state, as Controller.update.")
+        .def("update_state", &Baseline::update_state, nb::arg("state"), nb::arg("setpoint"), nb::arg("dt"),
+             nb::arg("rotor_speed") = nb::none(), "One control tick from the paper's state of eq. (22), ENU.")
+        .def("reset", &Baseline::reset, "Forgets what the controller built up (held setpoint, integrals).")
+        .def_prop_ro("vehicle", &Baseline::vehicle)
+        .def_prop_ro("config", &Baseline::config)
+        .def_prop_ro("frame", &Baseline::frame)
+        .def_prop_ro("precision", &Baseline::precision);
+  }
+
  private:
   Vehicle vehicle_;
-  GeometricConfig<double> config_;
+  ConfigType config_;
   FrameConvention frame_;
-  std::unique_ptr<GeometricController<float>> single_;
-  std::unique_ptr<GeometricController<double>> double_;
+  std::unique_ptr<Control<float>> single_;
+  std::unique_ptr<Control<double>> double_;
 };
+
+DesignSpec<double> baseline_spec(const Vehicle& vehicle, double control_rate, const UncertaintyBudget<double>& budget) {
+  if (const char* error = validate(vehicle)) raise_value_error("vehicle: ", error);
+  DesignSpec<double> spec;
+  spec.control_rate = control_rate;
+  spec.budget = budget;
+  if (const char* error = validate(spec)) raise_value_error("", error);
+  return spec;
+}
 
 template <class Member>
 auto vector_getter(Member member) {
@@ -325,29 +352,44 @@ void bind_controller(nb::module_& m) {
   m.def(
       "design_geometric",
       [](const Vehicle& vehicle, double control_rate, const UncertaintyBudget<double>& budget) {
-        if (const char* error = validate(vehicle)) raise_value_error("vehicle: ", error);
-        DesignSpec<double> spec;
-        spec.control_rate = control_rate;
-        spec.budget = budget;
-        if (const char* error = validate(spec)) raise_value_error("", error);
-        return design_geometric(vehicle, spec);
+        return design_geometric(vehicle, baseline_spec(vehicle, control_rate, budget));
       },
       nb::arg("vehicle"), nb::arg("control_rate") = 500.0, nb::arg("budget") = UncertaintyBudget<double>{},
       "Geometric gains placing the sliding-mode design's poles (docs/baselines.md).");
-  nb::class_<Geometric>(m, "GeometricController",
-                        "The geometric tracking controller on SE(3) (Lee et al. 2010), with Controller's interface.")
-      .def(nb::init<const Vehicle&, const GConfig&, const std::string&, const std::string&>(), nb::arg("vehicle"),
-           nb::arg("config") = GConfig{}, nb::arg("frame") = "enu_flu", nb::arg("precision") = "double")
-      .def("update", &Geometric::update, nb::arg("position"), nb::arg("velocity"), nb::arg("quaternion"),
-           nb::arg("body_rate"), nb::arg("setpoint"), nb::arg("dt"), nb::arg("rotor_speed") = nb::none(),
-           "One control tick from the estimator's state, as Controller.update.")
-      .def("update_state", &Geometric::update_state, nb::arg("state"), nb::arg("setpoint"), nb::arg("dt"),
-           nb::arg("rotor_speed") = nb::none(), "One control tick from the paper's state of eq. (22), ENU.")
-      .def("reset", &Geometric::reset, "Forgets the held setpoint and the last setpoint acceleration.")
-      .def_prop_ro("vehicle", &Geometric::vehicle)
-      .def_prop_ro("config", &Geometric::config)
-      .def_prop_ro("frame", &Geometric::frame)
-      .def_prop_ro("precision", &Geometric::precision);
+  Baseline<GeometricController, GConfig>::bind(
+      m, "GeometricController",
+      "The geometric tracking controller on SE(3) (Lee et al. 2010), with Controller's interface.");
+
+  using PGains = PidGains<double>;
+  using PConfig = PidConfig<double>;
+  nb::class_<PGains> pgains(m, "PidGains", "The cascaded PID's gains per unit mass and inertia (SI).");
+  pgains.def(nb::init<>())
+      .def_rw("max_speed_offset", &PGains::max_speed_offset, "|v_cmd - v_d| bound (m/s)")
+      .def_rw("max_velocity_integral", &PGains::max_velocity_integral, "(m/s^2)")
+      .def_rw("max_attitude_integral", &PGains::max_attitude_integral, "(rad/s)")
+      .def_rw("max_rate_integral", &PGains::max_rate_integral, "(rad/s^2)")
+      .def_rw("rotor_speed_gain", &PGains::rotor_speed_gain, "k_w of the DC motors (1/s)");
+  vector_field<3>(pgains, "position_p", &PGains::position_p, "1/s");
+  vector_field<3>(pgains, "velocity_p", &PGains::velocity_p, "1/s");
+  vector_field<3>(pgains, "velocity_i", &PGains::velocity_i, "1/s^2");
+  vector_field<3>(pgains, "attitude_p", &PGains::attitude_p, "roll, pitch, yaw (1/s)");
+  vector_field<3>(pgains, "attitude_i", &PGains::attitude_i, "1/s^2");
+  vector_field<3>(pgains, "rate_p", &PGains::rate_p, "body x, y, z (1/s)");
+  vector_field<3>(pgains, "rate_i", &PGains::rate_i, "1/s^2");
+  vector_field<3>(pgains, "rate_d", &PGains::rate_d, "-");
+  nb::class_<PConfig>(m, "PidConfig", "The cascaded PID's gains and limits.")
+      .def(nb::init<>())
+      .def_rw("gains", &PConfig::gains)
+      .def_rw("limits", &PConfig::limits);
+  m.def(
+      "design_pid",
+      [](const Vehicle& vehicle, double control_rate, const UncertaintyBudget<double>& budget) {
+        return design_pid(vehicle, baseline_spec(vehicle, control_rate, budget));
+      },
+      nb::arg("vehicle"), nb::arg("control_rate") = 500.0, nb::arg("budget") = UncertaintyBudget<double>{},
+      "PID gains closing the sliding-mode design's poles (docs/baselines.md).");
+  Baseline<PidController, PConfig>::bind(
+      m, "PidController", "The cascaded PID of crazyflie-firmware's structure, with Controller's interface.");
 }
 
 }  // namespace quadsmc::python

@@ -108,3 +108,35 @@ def test_in_rotorpy_it_flies_se3controls_circle(name):
     print(f"{name} circle RMS over t > 5 s: SE3Control {rms['se3']:.2f} mm, quadsmc geometric with its gains "
           f"{rms['quadsmc']:.2f} mm, with designed gains {rms['designed']:.2f} mm")
     assert abs(rms["quadsmc"] - rms["se3"]) < 0.01 * rms["se3"]  # measured equal to 0.01 mm
+
+
+@pytest.mark.filterwarnings("ignore::UserWarning")
+def test_pid_flies_rotorpys_circle_and_refuses_a_bad_gain():
+    """The designed cascaded PID in RotorPy's simulator (Crazyflie, 100 Hz, aerodynamics on):
+    measured 13.7 mm RMS over t > 5 s on its 1 m circle at 0.2 Hz (SE3Control: 12.5 mm)."""
+    from rotorpy.environments import Environment
+    from rotorpy.trajectories.circular_traj import ThreeDCircularTraj
+    from rotorpy.vehicles.multirotor import Multirotor
+    from rotorpy.wind.default_winds import NoWind
+
+    from quadsmc.rotorpy import PidControl
+
+    p = rotorpy_params("crazyflie")
+    circle = ThreeDCircularTraj(center=np.zeros(3), radius=np.array([1, 1, 0]), freq=np.array([0.2, 0.2, 0]))
+    hover = np.sqrt(p["mass"] * 9.81 / (4 * p["k_eta"]))
+    x0 = {"x": np.array([1.0, 0, 0]), "v": np.zeros(3), "q": np.array([0, 0, 0, 1.0]), "w": np.zeros(3),
+          "wind": np.zeros(3), "rotor_speeds": np.full(4, hover)}
+    env = Environment(vehicle=Multirotor(p, initial_state=x0, aero=True, control_abstraction="cmd_motor_speeds"),
+                      controller=PidControl(p, 100), trajectory=circle, wind_profile=NoWind(), sim_rate=100)
+    r = env.run(t_final=20.0, plot=False, animate_bool=False, verbose=False)
+    e = np.linalg.norm(r["state"]["x"] - r["flat"]["x"], axis=1)[r["time"] > 5]
+    rms = 1000 * np.sqrt(np.mean(e ** 2))
+    print(f"crazyflie circle RMS over t > 5 s, quadsmc PID with designed gains: {rms:.2f} mm")
+    assert rms < 25.0
+    config = quadsmc.design_pid(vehicle_from_rotorpy(p), 100.0)
+    gains = config.gains
+    gains.rate_p = (0.0, 1.0, 1.0)
+    config.gains = gains
+    with pytest.raises(ValueError, match="gains.rate_p"):
+        quadsmc.PidController(vehicle_from_rotorpy(p), config)
+
