@@ -69,3 +69,28 @@ TEMPLATE_TEST_CASE("Controller update, plant derivative and RK4 step allocate no
   ::operator delete(::operator new(16));
   CHECK(g_allocations.load() - probe_before == 1);
 }
+
+TEMPLATE_TEST_CASE("The baselines' updates allocate nothing", "[alloc]", float, double) {
+  using Scalar = TestType;
+  const VehicleParams<Scalar> v = presets::crazyflie<Scalar>();
+  DesignSpec<Scalar> spec;
+  GeometricConfig<Scalar> geometric = design_geometric(v, spec);
+  geometric.jerk_feedforward = true;
+  GeometricController<Scalar> lee(v, geometric);
+  PidController<Scalar> pid(v, design_pid(v, spec));
+  const Reference<Scalar> ref{};
+  BodyState<Scalar> x =
+      hover_state(v, Vector3<Scalar>(Scalar(0.2), Scalar(0), Scalar(0.9))).template head<StateIndex::body_size>();
+  const long before = g_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  Scalar checksum = Scalar(0);
+  for (int k = 0; k < 200; ++k) {
+    const Scalar t = Scalar(k) * Scalar(2e-3);
+    if (k % 50 == 7) x[StateIndex::theta] = std::numeric_limits<Scalar>::quiet_NaN();  // the fallback too
+    checksum += lee.update(x, ref(t), Scalar(2e-3)).thrust + pid.update(x, ref(t), Scalar(2e-3)).thrust;
+    x[StateIndex::theta] = Scalar(0.01) * Scalar(k % 7);
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  CHECK(g_allocations.load() - before == 0);
+  CHECK(std::isfinite(checksum));
+}
