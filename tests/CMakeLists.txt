@@ -311,7 +311,15 @@ if(TARGET quad_sim)
   add_test(NAME quad_sim_batch_same_whatever_the_threads
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/batch
             -P ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/batch_threads.cmake)
+  foreach(baseline geometric pid)
+    add_test(NAME quad_sim_batch_${baseline}_same_whatever_the_threads
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quad_sim> -DWORK=${cli_work}/batch_${baseline}
+              -DCONTROLLER=${baseline} -P ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/batch_threads.cmake)
+  endforeach()
   quad_sim_case(bad_batch 2 "--batch|-3" STDERR "--batch: expected a whole number in \\[0, 100000000\\], got -3")
+  quad_sim_case(baseline_on_paper_plant 2 "--controller|geometric|--duration|1" STDERR
+                "--controller geometric: the baselines compute a rigid body's torques, not the paper model's eq. \\(1\\)")
+  quad_sim_case(bad_controller 2 "--controller|lqr" STDERR "--controller: expected one of smc, geometric, pid, got 'lqr'")
   # A small fault campaign; the long one (100,000 scenarios) is a documented command.
   add_test(NAME fault_campaign_small COMMAND quadsmc_fault_campaign --scenarios 200 --updates 2000 --seed 1)
   set_tests_properties(fault_campaign_small PROPERTIES PASS_REGULAR_EXPRESSION " passed, 0 failed" TIMEOUT 600)

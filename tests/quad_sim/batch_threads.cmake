@@ -1,7 +1,12 @@
 # A batch gives the same flights whatever the thread count and the engine (SIMD lanes or one by
-# one), in double and in float.  -DEXE=quad_sim -DWORK=dir
+# one), in double and in float.  -DEXE=quad_sim -DWORK=dir [-DCONTROLLER=geometric|pid: that
+# baseline with designed gains]
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
+set(controller "")
+if(DEFINED CONTROLLER)
+  set(controller --controller ${CONTROLLER} --design-gains --vehicle crazyflie)
+endif()
 foreach(precision double float)
   foreach(run 1:auto 2:auto 3:auto 2:scalar 2:sse2)
     string(REPLACE ":" ";" run "${run}")
@@ -9,7 +14,7 @@ foreach(precision double float)
     list(GET run 1 engine)
     execute_process(COMMAND ${EXE} --batch 12 --duration 2 --settle-time 1 --plant rigid --mc-mass-error 0.1
                             --mc-inertia-error 0.1 --mc-wind 0.2 --noise-attitude 0.003 --seed 5 --threads ${threads}
-                            --engine ${engine} --precision ${precision} --out t.csv
+                            --engine ${engine} --precision ${precision} ${controller} --out t.csv
                     WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc ERROR_VARIABLE err)
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "batch with ${threads} threads, engine ${engine}, ${precision}, failed (${rc}): ${err}")
@@ -38,4 +43,4 @@ endforeach()
 if(rows_double STREQUAL rows_float)
   message(FATAL_ERROR "--precision float gave the flights of double")
 endif()
-message(STATUS "12 flights identical with 1, 2 and 3 threads and with every engine, in double and in float")
+message(STATUS "12 flights (${controller}) identical with 1, 2 and 3 threads and with every engine, in double and in float")

@@ -54,6 +54,12 @@ LoopConfig<double> check_scenario(const Scenario& o) {
     throw UsageError(std::string("--mass-error/--inertia-error: the plant's vehicle is not physical: ") + e);
   }
   if (const char* e = validate(o.controller)) throw UsageError(std::string("controller parameters: ") + e);
+  if (o.controller_kind != ControllerKind::sliding_mode && o.plant == PlantModel::paper) {
+    throw UsageError(std::string("--controller ") +
+                     (o.controller_kind == ControllerKind::geometric ? "geometric" : "pid") +
+                     ": the baselines compute a rigid body's torques, not the paper model's eq. (1), whose tilt signs "
+                     "differ: fly them with --plant rigid");
+  }
   if (o.controller_kind == ControllerKind::geometric) {
     if (const char* e = validate(geometric_config(o))) throw UsageError(std::string("--controller geometric: ") + e);
   }
