@@ -1,6 +1,8 @@
 // Shared helpers of the tests: per-scalar tolerances and seeded random states.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <random>
@@ -41,6 +43,58 @@ inline quadsmc::LoopConfigError circle_flight_spec(const quadsmc::VehicleParams<
                                                    quadsmc::ClosedLoopSpec<double>& spec) {
   spec.initial_state = quadsmc::hover_state(plant_vehicle, ref(0.0).position);
   return quadsmc::make_loop_config(0.0, 1e-3, 1.0 / control_rate, 25.0, spec.loop);
+}
+
+/// What a flight of designed_circle() from hover at its start (25 s), or of a 1 m step in x at
+/// t = 1 s (8 s, from hover at the start), gave: RMS over t >= 5 s as quad_sim measures it, the
+/// largest error, the step's overshoot and its last time outside 5 cm after the step.
+struct FlightFigures {
+  double rms = 0, max_error = 0, overshoot = 0, settle_time = 0;
+  bool finite = true;  // also false when the loop could not be set up
+  std::uint32_t status = 0;
+};
+
+/// One such flight of `controller` (any of quadsmc's) on the rigid body with first-order motors,
+/// the plant's mass `1 + mass_error` times the vehicle's.
+template <class Controller>
+FlightFigures fly_designed_path(const quadsmc::VehicleParams<double>& v, Controller& controller, double control_rate,
+                                bool step, double mass_error = 0) {
+  using namespace quadsmc;
+  PlantConfig<double> pc = rigid_first_order_plant(v);
+  pc.vehicle.mass *= 1 + mass_error;
+  Plant<double> plant(pc);
+  Reference<double> ref = designed_circle();
+  ClosedLoopSpec<double> spec;
+  FlightFigures f;
+  LoopConfigError e;
+  if (step) {
+    ref.path.kind = PathKind::step;
+    ref.path.step_offset = Vector3<double>(1, 0, 0);
+    ref.path.step_time = 1;
+    e = make_loop_config(0.0, 1e-3, 1.0 / control_rate, 8.0, spec.loop);
+    spec.initial_state = hover_state(pc.vehicle, ref(0.0).position);
+  } else {
+    e = circle_flight_spec(pc.vehicle, ref, control_rate, spec);
+  }
+  if (e != LoopConfigError::none) {
+    f.finite = false;
+    return f;
+  }
+  TrackingError<double> tracking(5.0);
+  const auto observe = [&](const Tick<double>& t) {
+    f.finite = f.finite && all_finite(t.state);
+    tracking(t);
+    f.max_error = std::max(f.max_error, (t.setpoint.position - position(t.state)).norm());
+    if (step) {
+      f.overshoot = std::max(f.overshoot, t.state[StateIndex::x] - 1);
+      if (t.time >= 1 && std::fabs(t.state[StateIndex::x] - 1) > 0.05) f.settle_time = t.time - 1;
+    }
+    if (t.control_tick) f.status |= t.control.status;
+    return f.finite;
+  };
+  simulate_closed_loop(spec, plant, controller, ref, PerfectMeasurement<double>{}, observe);
+  if (!step) f.rms = tracking.rms_position();
+  return f;
 }
 
 /// Bit-for-bit equality of two floating-point values (what == means in these tests, without

@@ -30,50 +30,6 @@ Setpoint<double> hover_at(const Vector3<double>& p, double yaw = 0) {
   return sp;
 }
 
-struct Flown {
-  double rms = 0, max_error = 0, overshoot = 0, settle_time = 0;
-  bool finite = true;
-  std::uint32_t status = 0;
-};
-
-// 25 s of the designed circle from hover at its start, or 8 s of a 1 m step in x at t = 1 s, on the
-// rigid body with first-order motors and rotor drag; RMS over t >= 5 s as quad_sim measures it.
-template <class Controller>
-Flown fly(const VehicleParams<double>& v, Controller& controller, double control_rate, bool step,
-          double mass_error = 0) {
-  PlantConfig<double> pc = quadsmc_test::rigid_first_order_plant(v);
-  pc.vehicle.mass *= 1 + mass_error;
-  Plant<double> plant(pc);
-  Reference<double> ref = quadsmc_test::designed_circle();
-  ClosedLoopSpec<double> spec;
-  if (step) {
-    ref.path.kind = PathKind::step;
-    ref.path.step_offset = Vector3<double>(1, 0, 0);
-    ref.path.step_time = 1;
-    REQUIRE(make_loop_config(0.0, 1e-3, 1.0 / control_rate, 8.0, spec.loop) == LoopConfigError::none);
-    spec.initial_state = hover_state(pc.vehicle, ref(0.0).position);
-  } else {
-    REQUIRE(quadsmc_test::circle_flight_spec(pc.vehicle, ref, control_rate, spec) == LoopConfigError::none);
-  }
-  Flown f;
-  TrackingError<double> tracking(5.0);
-  const auto observe = [&](const Tick<double>& t) {
-    f.finite = f.finite && all_finite(t.state);
-    tracking(t);
-    const double error = (t.setpoint.position - position(t.state)).norm();
-    f.max_error = std::max(f.max_error, error);
-    if (step) {
-      f.overshoot = std::max(f.overshoot, t.state[StateIndex::x] - 1);
-      if (t.time >= 1 && std::fabs(t.state[StateIndex::x] - 1) > 0.05) f.settle_time = t.time - 1;
-    }
-    if (t.control_tick) f.status |= t.control.status;
-    return f.finite;
-  };
-  simulate_closed_loop(spec, plant, controller, ref, PerfectMeasurement<double>{}, observe);
-  if (!step) f.rms = tracking.rms_position();
-  return f;
-}
-
 }  // namespace
 
 TEST_CASE("At hover on its setpoint the geometric controller asks m g and no torque", "[geometric]") {
@@ -241,11 +197,11 @@ TEST_CASE("Designed geometric gains fly the circle and a step without integral w
   const double rate = GENERATE(100.0, 500.0);
   const GeometricConfig<double> config = designed_geometric(v, rate);
   GeometricController<double> circle_controller(v, config);
-  const Flown circle = fly(v, circle_controller, rate, false);
+  const quadsmc_test::FlightFigures circle = quadsmc_test::fly_designed_path(v, circle_controller, rate, false);
   GeometricController<double> step_controller(v, config);
-  const Flown step = fly(v, step_controller, rate, true);
+  const quadsmc_test::FlightFigures step = quadsmc_test::fly_designed_path(v, step_controller, rate, true);
   GeometricController<double> heavy_controller(v, config);
-  const Flown heavy = fly(v, heavy_controller, rate, false, 0.3);
+  const quadsmc_test::FlightFigures heavy = quadsmc_test::fly_designed_path(v, heavy_controller, rate, false, 0.3);
   INFO("mass " << v.mass << " kg, " << rate << " Hz: circle RMS " << circle.rms << " m, max " << circle.max_error
                << " m; step overshoot " << step.overshoot << " m, within 5 cm after " << step.settle_time
                << " s; +30 % mass circle RMS " << heavy.rms << " m");

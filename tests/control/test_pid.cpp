@@ -30,46 +30,11 @@ Setpoint<double> hover_at(const Vector3<double>& p, double yaw = 0) {
   return sp;
 }
 
-struct Flown {
-  double rms = 0, overshoot = 0, settle_time = 0;
-  bool finite = true;
-  std::uint32_t status = 0;
-};
-
-// The designed circle from hover at its start (RMS over t >= 5 s) or a 1 m step in x at t = 1 s,
-// on the rigid body with first-order motors and rotor drag.
-Flown fly(const VehicleParams<double>& v, double control_rate, bool step, double mass_error = 0) {
+// A designed PID's flight of the designed circle or step (support.hpp).
+quadsmc_test::FlightFigures fly(const VehicleParams<double>& v, double control_rate, bool step, double mass_error = 0) {
   PidController<double> controller(v, designed_pid(v, control_rate));
   REQUIRE(controller.config_error() == nullptr);
-  PlantConfig<double> pc = quadsmc_test::rigid_first_order_plant(v);
-  pc.vehicle.mass *= 1 + mass_error;
-  Plant<double> plant(pc);
-  Reference<double> ref = quadsmc_test::designed_circle();
-  ClosedLoopSpec<double> spec;
-  if (step) {
-    ref.path.kind = PathKind::step;
-    ref.path.step_offset = Vector3<double>(1, 0, 0);
-    ref.path.step_time = 1;
-    REQUIRE(make_loop_config(0.0, 1e-3, 1.0 / control_rate, 8.0, spec.loop) == LoopConfigError::none);
-    spec.initial_state = hover_state(pc.vehicle, ref(0.0).position);
-  } else {
-    REQUIRE(quadsmc_test::circle_flight_spec(pc.vehicle, ref, control_rate, spec) == LoopConfigError::none);
-  }
-  Flown f;
-  TrackingError<double> tracking(5.0);
-  const auto observe = [&](const Tick<double>& t) {
-    f.finite = f.finite && all_finite(t.state);
-    tracking(t);
-    if (step) {
-      f.overshoot = std::max(f.overshoot, t.state[StateIndex::x] - 1);
-      if (t.time >= 1 && std::fabs(t.state[StateIndex::x] - 1) > 0.05) f.settle_time = t.time - 1;
-    }
-    if (t.control_tick) f.status |= t.control.status;
-    return f.finite;
-  };
-  simulate_closed_loop(spec, plant, controller, ref, PerfectMeasurement<double>{}, observe);
-  if (!step) f.rms = tracking.rms_position();
-  return f;
+  return quadsmc_test::fly_designed_path(v, controller, control_rate, step, mass_error);
 }
 
 }  // namespace
@@ -203,9 +168,9 @@ TEST_CASE("The designed PID places the sliding-mode design's poles", "[pid][desi
 TEST_CASE("Designed PID gains fly the circle and a step and carry a heavier vehicle", "[pid][flight]") {
   const VehicleParams<double> v = GENERATE(presets::crazyflie<double>(), presets::hummingbird<double>());
   const double rate = GENERATE(100.0, 500.0);
-  const Flown circle = fly(v, rate, false);
-  const Flown step = fly(v, rate, true);
-  const Flown heavy = fly(v, rate, false, 0.3);
+  const quadsmc_test::FlightFigures circle = fly(v, rate, false);
+  const quadsmc_test::FlightFigures step = fly(v, rate, true);
+  const quadsmc_test::FlightFigures heavy = fly(v, rate, false, 0.3);
   INFO("mass " << v.mass << " kg, " << rate << " Hz: circle RMS " << circle.rms << " m; step overshoot "
                << step.overshoot << " m, within 5 cm after " << step.settle_time << " s; +30 % mass circle RMS "
                << heavy.rms << " m");

@@ -424,14 +424,7 @@ class SlidingModeController {
   // the matching speed. With an invalid vehicle or configuration nothing is trusted: all-zero
   // output (motors off); the caller checks config_error() before flying.
   void safe_output(ControlOutput<Scalar>& out, std::uint32_t status) const {
-    out.clear();
-    if (config_error_ != nullptr) {
-      out.status = status | status_config_invalid;
-      return;
-    }
-    const Scalar hover = vehicle_.mass * vehicle_.gravity;
-    out.thrust_request = hover;
-    drive_rotors(out, hover, Vector3<Scalar>::Zero(), status, nullptr);
+    rotor_drive_.drive_safe(out, config_error_ == nullptr, vehicle_.mass * vehicle_.gravity, status);
   }
 
   VehicleParams<Scalar> vehicle_;

@@ -228,6 +228,37 @@ constexpr double twisting_cycle_error = 0.5;
 constexpr double twisting_max_cycle = 1e-3;  ///< ... which C keeps below 1 mm or 1 mrad
 }  // namespace design
 
+/// The bandwidths the design places (rad/s), from the vehicle, the control rate and the budget:
+/// the rules in this file's header, shared by every controller's design.
+template <class Scalar>
+struct DesignBandwidths {
+  Scalar motor;     ///< w_m
+  Scalar attitude;  ///< w_a = min(w_m / 2, pi f_c / 10)
+  Scalar position;  ///< w_p = min(w_a / 2.33, 5.7 / b_max)
+  Scalar yaw;       ///< w_y = min(w_a, sqrt(k_y))
+  Scalar yaw_gain;  ///< k_y: 0.3 of the airframe's yaw acceleration authority (rad/s^2)
+};
+
+template <class Scalar>
+DesignBandwidths<Scalar> design_bandwidths(const VehicleParams<Scalar>& v, const DesignSpec<Scalar>& spec,
+                                           Scalar rotor_speed_gain) {
+  DesignBandwidths<Scalar> w;
+  w.motor = motor_bandwidth(v, rotor_speed_gain);
+  const Scalar nyquist = Scalar(3.14159265358979323846) * spec.control_rate;
+  w.attitude = Scalar(design::motor_fraction) * w.motor;
+  const Scalar sampled = Scalar(design::nyquist_fraction) * nyquist;
+  w.attitude = sampled < w.attitude ? sampled : w.attitude;
+  const Scalar b_max = Scalar(1) / (Scalar(1) - spec.budget.mass);
+  w.position = w.attitude / Scalar(design::cascade_ratio);
+  const Scalar gain_limited = Scalar(design::position_gain_limit) / b_max;
+  w.position = gain_limited < w.position ? gain_limited : w.position;
+  const MixerConstants<Scalar> mixer = MixerConstants<Scalar>::from(v);
+  w.yaw_gain = Scalar(design::yaw_authority_fraction) * mixer.torque_max[2] / v.inertia[2];
+  w.yaw = std::sqrt(w.yaw_gain);
+  w.yaw = w.attitude < w.yaw ? w.attitude : w.yaw;
+  return w;
+}
+
 /// Super-twisting gains on the first-order design (docs/gain-design.md, "Super-twisting"): each
 /// channel's law is sized for a disturbance rate C with Levant's k1 = 1.5 sqrt(C), k2 = 1.1 C
 /// (Automatica 34(3), 1998). Position: w reaches the budget's disturbance D (z: the mass error's
@@ -271,19 +302,9 @@ SmcConfig<Scalar> design_config(const VehicleParams<Scalar>& v, const DesignSpec
   c.angle_derivatives = DesiredAngleDerivatives::command_filter;
   c.integral_thrust_scaling = true;
   SmcGains<Scalar>& g = c.gains;
-  const Scalar motor = motor_bandwidth(v, g.rotor_speed_gain);
-  const Scalar nyquist = Scalar(3.14159265358979323846) * spec.control_rate;
-  Scalar attitude = Scalar(design::motor_fraction) * motor;
-  const Scalar sampled = Scalar(design::nyquist_fraction) * nyquist;
-  attitude = sampled < attitude ? sampled : attitude;
-  const Scalar b_max = Scalar(1) / (Scalar(1) - spec.budget.mass);
-  Scalar position = attitude / Scalar(design::cascade_ratio);
-  const Scalar gain_limited = Scalar(design::position_gain_limit) / b_max;
-  position = gain_limited < position ? gain_limited : position;
+  const DesignBandwidths<Scalar> w = design_bandwidths(v, spec, g.rotor_speed_gain);
+  const Scalar motor = w.motor, attitude = w.attitude, position = w.position, yaw = w.yaw, yaw_gain = w.yaw_gain;
   const MixerConstants<Scalar> mixer = MixerConstants<Scalar>::from(v);
-  const Scalar yaw_gain = Scalar(design::yaw_authority_fraction) * mixer.torque_max[2] / v.inertia[2];
-  Scalar yaw = std::sqrt(yaw_gain);
-  yaw = attitude < yaw ? attitude : yaw;
 
   const Scalar matched = matched_position_uncertainty(v, spec.budget);
   const Scalar position_k = Scalar(design::switching_margin) * matched;

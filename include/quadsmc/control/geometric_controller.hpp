@@ -229,14 +229,7 @@ class GeometricController {
 
   // Hover thrust m g, no torque, as SlidingModeController's; all-zero with an invalid configuration.
   void safe_output(ControlOutput<Scalar>& out, std::uint32_t status) const {
-    out.clear();
-    if (config_error_ != nullptr) {
-      out.status = status | status_config_invalid;
-      return;
-    }
-    const Scalar hover = vehicle_.mass * vehicle_.gravity;
-    out.thrust_request = hover;
-    rotor_drive_.drive(out, hover, Vector3<Scalar>::Zero(), status, nullptr);
+    rotor_drive_.drive_safe(out, config_error_ == nullptr, vehicle_.mass * vehicle_.gravity, status);
   }
 
   VehicleParams<Scalar> vehicle_;

@@ -19,23 +19,14 @@ template <class Scalar>
 GeometricConfig<Scalar> design_geometric(const VehicleParams<Scalar>& v, const DesignSpec<Scalar>& spec) {
   GeometricConfig<Scalar> c;
   GeometricGains<Scalar>& g = c.gains;
-  const Scalar motor = motor_bandwidth(v, g.rotor_speed_gain);
-  const Scalar sampled = Scalar(design::nyquist_fraction) * Scalar(3.14159265358979323846) * spec.control_rate;
-  Scalar attitude = Scalar(design::motor_fraction) * motor;
-  attitude = sampled < attitude ? sampled : attitude;
-  const Scalar b_max = Scalar(1) / (Scalar(1) - spec.budget.mass);
-  Scalar position = attitude / Scalar(design::cascade_ratio);
-  const Scalar gain_limited = Scalar(design::position_gain_limit) / b_max;
-  position = gain_limited < position ? gain_limited : position;
-  const MixerConstants<Scalar> mixer = MixerConstants<Scalar>::from(v);
-  Scalar yaw = std::sqrt(Scalar(design::yaw_authority_fraction) * mixer.torque_max[2] / v.inertia[2]);
-  yaw = attitude < yaw ? attitude : yaw;
+  const DesignBandwidths<Scalar> w = design_bandwidths(v, spec, g.rotor_speed_gain);
+  const Scalar attitude = w.attitude, position = w.position, yaw = w.yaw;
   for (int i = 0; i < 3; ++i) {
     g.position[i] = position * position;
     g.velocity[i] = Scalar(2) * position;
-    const Scalar w = i == 2 ? yaw : attitude;
-    g.attitude[i] = Scalar(2) * w * w;
-    g.rate[i] = Scalar(3) * w;
+    const Scalar loop = i == 2 ? yaw : attitude;
+    g.attitude[i] = Scalar(2) * loop * loop;
+    g.rate[i] = Scalar(3) * loop;
   }
   return c;
 }

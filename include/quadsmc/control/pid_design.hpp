@@ -20,24 +20,15 @@ template <class Scalar>
 PidConfig<Scalar> design_pid(const VehicleParams<Scalar>& v, const DesignSpec<Scalar>& spec) {
   PidConfig<Scalar> c;
   PidGains<Scalar>& g = c.gains;
-  const Scalar motor = motor_bandwidth(v, g.rotor_speed_gain);
-  const Scalar sampled = Scalar(design::nyquist_fraction) * Scalar(3.14159265358979323846) * spec.control_rate;
-  Scalar attitude = Scalar(design::motor_fraction) * motor;
-  attitude = sampled < attitude ? sampled : attitude;
-  const Scalar b_max = Scalar(1) / (Scalar(1) - spec.budget.mass);
-  Scalar position = attitude / Scalar(design::cascade_ratio);
-  const Scalar gain_limited = Scalar(design::position_gain_limit) / b_max;
-  position = gain_limited < position ? gain_limited : position;
-  const MixerConstants<Scalar> mixer = MixerConstants<Scalar>::from(v);
-  Scalar yaw = std::sqrt(Scalar(design::yaw_authority_fraction) * mixer.torque_max[2] / v.inertia[2]);
-  yaw = attitude < yaw ? attitude : yaw;
+  const DesignBandwidths<Scalar> w = design_bandwidths(v, spec, g.rotor_speed_gain);
+  const Scalar attitude = w.attitude, position = w.position, yaw = w.yaw;
   for (int i = 0; i < 3; ++i) {
     g.position_p[i] = position / Scalar(2);
     g.velocity_p[i] = Scalar(2) * position;
     g.velocity_i[i] = position * position / Scalar(4);
-    const Scalar w = i == 2 ? yaw : attitude;
-    g.attitude_p[i] = Scalar(2) * w / Scalar(3);
-    g.rate_p[i] = Scalar(3) * w;
+    const Scalar loop = i == 2 ? yaw : attitude;
+    g.attitude_p[i] = Scalar(2) * loop / Scalar(3);
+    g.rate_p[i] = Scalar(3) * loop;
     g.attitude_i[i] = g.rate_i[i] = g.rate_d[i] = Scalar(0);
   }
   return c;

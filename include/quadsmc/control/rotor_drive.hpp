@@ -48,6 +48,20 @@ class RotorDrive {
     out.status = status;
   }
 
+  /// The controllers' safe output when their laws cannot run: `hover_thrust` (m g) and no torque,
+  /// rotors at the matching speed; with `configuration_valid` false nothing is trusted: all-zero
+  /// output (motors off) and status_config_invalid, the caller checks config_error() before flying.
+  void drive_safe(ControlOutput<Scalar>& out, bool configuration_valid, Scalar hover_thrust,
+                  std::uint32_t status) const {
+    out.clear();
+    if (!configuration_valid) {
+      out.status = status | status_config_invalid;
+      return;
+    }
+    out.thrust_request = hover_thrust;
+    drive(out, hover_thrust, Vector3<Scalar>::Zero(), status, nullptr);
+  }
+
   const MixerConstants<Scalar>& mixer() const { return mixer_; }
 
  private:
