@@ -15,6 +15,7 @@
 #include "quadsmc/control/status.hpp"
 #include "quadsmc/core/math.hpp"
 #include "quadsmc/core/range.hpp"
+#include "quadsmc/core/trig.hpp"
 #include "quadsmc/model/kinematics.hpp"
 #include "quadsmc/model/state.hpp"
 #include "quadsmc/model/vehicle.hpp"
@@ -125,31 +126,34 @@ class GeometricController {
     const Vector3<Scalar> omega = body_rates(trig, eta_dot);  // W, body frame
 
     const Vector3<Scalar> force = desired_force(sp, state, status);  // F (N), inertial
-    const Scalar thrust = force.dot(r.col(2));                       // f = F . R e3
+    const Scalar thrust = dot3(force, r.col(2));                     // f = F . R e3
     const Matrix3<Scalar> r_d = desired_rotation(force, sp.yaw);
     const Vector3<Scalar> jerk = setpoint_jerk(sp, dt, status);
     // e_R = (R_d^T R - R^T R_d)^v / 2, e_W = W - R^T R_d W_d
-    const Matrix3<Scalar> rdt_r = r_d.transpose() * r;
+    const Matrix3<Scalar> rdt_r = transpose_times(r_d, r);
     const Vector3<Scalar> e_r =
         Scalar(0.5) * Vector3<Scalar>(rdt_r(2, 1) - rdt_r(1, 2), rdt_r(0, 2) - rdt_r(2, 0), rdt_r(1, 0) - rdt_r(0, 1));
-    const Vector3<Scalar> omega_r = rdt_r.transpose() * desired_rates(r_d, force, jerk, sp.yaw_rate);
+    const Vector3<Scalar> omega_r = transpose_times(rdt_r, desired_rates(r_d, force, jerk, sp.yaw_rate));
     const Vector3<Scalar> e_w = omega - omega_r;
     // M = J (-k_R e_R - k_W e_W) + W x J W - J (W x R^T R_d W_d), with dW_d/dt taken as 0
     const GeometricGains<Scalar>& g = config_.gains;
     const Vector3<Scalar> angular = -(g.attitude.cwiseProduct(e_r) + g.rate.cwiseProduct(e_w));
     const Vector3<Scalar>& inertia = vehicle_.inertia;
     const Vector3<Scalar> torque =
-        inertia.cwiseProduct(angular - omega.cross(omega_r)) + gyroscopic_term(omega, inertia);
+        inertia.cwiseProduct(angular - cross3(omega, omega_r)) + gyroscopic_term(omega, inertia);
 
-    if ((sp.position - position(state)).squaredNorm() > tracking_error_squared_ ||
+    const Vector3<Scalar> position_error = sp.position - position(state);
+    if (dot3(position_error, position_error) > tracking_error_squared_ ||
         trig.c_theta * trig.c_phi < cos_tracking_tilt_) {
       status |= status_tracking_lost;
     }
     out.surface.setZero();
     out.accel_command = force / vehicle_.mass;
     out.angular_accel_command = angular;
-    out.theta_ref = std::asin(clamp(-r_d(2, 0), Scalar(-1), Scalar(1)));
-    out.phi_ref = std::atan2(r_d(2, 1), r_d(2, 2));
+    // R_d's ZYX pitch and roll, -asin(r20) and atan2(r21, r22), as arctangents: the tilt limit
+    // keeps r22 = cos(theta) cos(phi) > 0
+    out.theta_ref = arctan(-r_d(2, 0) / sqrt_nonnegative(r_d(2, 1) * r_d(2, 1) + r_d(2, 2) * r_d(2, 2)));
+    out.phi_ref = arctan(r_d(2, 1) / r_d(2, 2));
     out.thrust_request = thrust;
     out.torque_request = torque;
     if (!all_finite_scalars(thrust, torque[0], torque[1], torque[2], out.theta_ref, out.phi_ref)) {
@@ -192,13 +196,13 @@ class GeometricController {
   // R_d = [b1d b2d b3d]: b3d along F, b2d = b3d x b1c / |b3d x b1c| with b1c the desired heading,
   // b1d = b2d x b3d. The tilt limit keeps |b3d x b1c| >= cos(max_tilt) > 0.
   static Matrix3<Scalar> desired_rotation(const Vector3<Scalar>& force, Scalar yaw) {
-    const Vector3<Scalar> b3 = force / force.norm();
+    const Vector3<Scalar> b3 = force / norm3(force);
     const SinCos<Scalar> heading = sin_cos(yaw);
     const Vector3<Scalar> b1c(heading.cos, heading.sin, Scalar(0));
-    const Vector3<Scalar> b3_cross_b1c = b3.cross(b1c);
-    const Vector3<Scalar> b2 = b3_cross_b1c / b3_cross_b1c.norm();
+    const Vector3<Scalar> b3_cross_b1c = cross3(b3, b1c);
+    const Vector3<Scalar> b2 = b3_cross_b1c / norm3(b3_cross_b1c);
     Matrix3<Scalar> r_d;
-    r_d.col(0) = b2.cross(b3);
+    r_d.col(0) = cross3(b2, b3);
     r_d.col(1) = b2;
     r_d.col(2) = b3;
     return r_d;
@@ -223,8 +227,8 @@ class GeometricController {
   Vector3<Scalar> desired_rates(const Matrix3<Scalar>& r_d, const Vector3<Scalar>& force, const Vector3<Scalar>& jerk,
                                 Scalar yaw_rate) const {
     const Vector3<Scalar> b3 = r_d.col(2);
-    const Vector3<Scalar> h = (vehicle_.mass / force.norm()) * (jerk - b3.dot(jerk) * b3);
-    return {-h.dot(r_d.col(1)), h.dot(r_d.col(0)), yaw_rate * b3[2]};
+    const Vector3<Scalar> h = (vehicle_.mass / norm3(force)) * (jerk - dot3(b3, jerk) * b3);
+    return {-dot3(h, r_d.col(1)), dot3(h, r_d.col(0)), yaw_rate * b3[2]};
   }
 
   // Hover thrust m g, no torque, as SlidingModeController's; all-zero with an invalid configuration.

@@ -150,7 +150,10 @@ MixerOutput<Scalar> mix_any_airframe(const MixerConstants<Scalar>& c, Scalar thr
     out.rotor_force[i] = clamp(base[i] + fraction * yaw[i], c.rotor_force_min[i], c.rotor_force_max[i]);
     out.rotor_speed[i] = sqrt_nonnegative(out.rotor_force[i] * c.inv_rotor_thrust_coeff[i]);
   }
-  const Vector4<Scalar> wrench = c.allocation * out.rotor_force;
+  // the wrench the forces give, A f, its sums written out column by column (as a host's SIMD
+  // product adds them): the same bits on a target without SIMD (math.hpp's dot3)
+  Vector4<Scalar> wrench = c.allocation.col(0) * out.rotor_force[0];
+  for (int j = 1; j < 4; ++j) wrench += c.allocation.col(j) * out.rotor_force[j];
   out.wrench.thrust = wrench[0];
   out.wrench.torque = wrench.template tail<3>();
   out.saturation = flags;

@@ -156,14 +156,15 @@ class PidController {
     const DesiredTilt<Scalar> tilt =
         desired_tilt(AttitudeExtraction::rigid_body, accel, sp.yaw, Scalar(1), config_.limits.max_tilt);
     const Matrix3<Scalar> r = rotation_matrix(state[StateIndex::psi], trig);
-    const Scalar thrust = vehicle_.mass * accel.dot(r.col(2));  // f = m a . R e3
+    const Scalar thrust = vehicle_.mass * dot3(accel, r.col(2));  // f = m a . R e3
     const Vector3<Scalar> eta_dot(state[StateIndex::psi_dot], state[StateIndex::theta_dot], state[StateIndex::phi_dot]);
     const Vector3<Scalar> omega = body_rates(trig, eta_dot);
     const Vector3<Scalar> rate_command = attitude_loop(sp, state, tilt, integrate);
     const Vector3<Scalar> angular = rate_loop(rate_command, omega, step, integrate);
     const Vector3<Scalar> torque = vehicle_.inertia.cwiseProduct(angular);
 
-    if ((sp.position - position(state)).squaredNorm() > tracking_error_squared_ ||
+    const Vector3<Scalar> position_error = sp.position - position(state);
+    if (dot3(position_error, position_error) > tracking_error_squared_ ||
         trig.c_theta * trig.c_phi < cos_tracking_tilt_) {
       status |= status_tracking_lost;
     }
@@ -200,7 +201,7 @@ class PidController {
                                 std::uint32_t& status) {
     const PidGains<Scalar>& g = config_.gains;
     Vector3<Scalar> offset = g.position_p.cwiseProduct(sp.position - position(state));
-    const Scalar offset_norm = offset.norm();
+    const Scalar offset_norm = norm3(offset);
     if (offset_norm > g.max_speed_offset) offset *= g.max_speed_offset / offset_norm;
     const Vector3<Scalar> velocity_error = sp.velocity + offset - velocity(state);
     for (int i = 0; i < 3; ++i) {

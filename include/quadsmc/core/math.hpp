@@ -80,6 +80,46 @@ Scalar wrap_pi(Scalar angle) {
   return wrapped;
 }
 
+// Products of 3-vectors and 3x3 matrices with their operations written out in one order: Eigen's
+// vectorised reductions add in another order on a host with SIMD than on a target without, and a
+// controller must give the same bits on both.
+
+/// a . b = (a0 b0 + a1 b1) + a2 b2
+template <class A, class B>
+typename A::Scalar dot3(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
+  return a.coeff(0) * b.coeff(0) + a.coeff(1) * b.coeff(1) + a.coeff(2) * b.coeff(2);
+}
+
+/// |a|, as sqrt(a . a)
+template <class A>
+typename A::Scalar norm3(const Eigen::MatrixBase<A>& a) {
+  using std::sqrt;
+  return sqrt(dot3(a, a));
+}
+
+/// a x b
+template <class A, class B>
+Vector3<typename A::Scalar> cross3(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
+  return {a.coeff(1) * b.coeff(2) - a.coeff(2) * b.coeff(1), a.coeff(2) * b.coeff(0) - a.coeff(0) * b.coeff(2),
+          a.coeff(0) * b.coeff(1) - a.coeff(1) * b.coeff(0)};
+}
+
+/// M^T v: the dot products of M's columns with v
+template <class Scalar>
+Vector3<Scalar> transpose_times(const Matrix3<Scalar>& m, const Vector3<Scalar>& v) {
+  return {dot3(m.col(0), v), dot3(m.col(1), v), dot3(m.col(2), v)};
+}
+
+/// A^T B: the dot products of A's and B's columns
+template <class Scalar>
+Matrix3<Scalar> transpose_times(const Matrix3<Scalar>& a, const Matrix3<Scalar>& b) {
+  Matrix3<Scalar> p;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) p(i, j) = dot3(a.col(i), b.col(j));
+  }
+  return p;
+}
+
 /// True when every entry is finite; raises no floating-point exception for NaN or infinity.
 /// For float and double: a magnitude reaches the sign bit when one unit of exponent is added
 /// iff its exponent is all ones (infinity or NaN).
