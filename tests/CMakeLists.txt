@@ -51,6 +51,15 @@ add_executable(quadsmc_c_api_storage_cpp c_api/c_api_storage.cpp)
 target_link_libraries(quadsmc_c_api_storage_cpp PRIVATE quadsmc_c_tested)
 target_compile_options(quadsmc_c_api_storage_cpp PRIVATE -Wall -Wextra -Werror)
 add_test(NAME c_api_storage_alignment_from_cpp COMMAND quadsmc_c_api_storage_cpp)
+# A firmware that flies one controller builds the C API with QUADSMC_C_CONTROLLERS: the
+# sliding-mode controller alone refuses the baselines' inits and flies.
+add_library(quadsmc_c_sliding_mode_only STATIC ${PROJECT_SOURCE_DIR}/src/c_api/quadsmc_c.cpp)
+target_link_libraries(quadsmc_c_sliding_mode_only PUBLIC quadsmc::quadsmc PRIVATE quadsmc_warnings)
+target_compile_definitions(quadsmc_c_sliding_mode_only PRIVATE QUADSMC_C_CONTROLLERS=1u)
+add_executable(quadsmc_c_api_subset c_api/c_api_subset.c)
+target_link_libraries(quadsmc_c_api_subset PRIVATE quadsmc_c_sliding_mode_only)
+set_source_files_properties(c_api/c_api_subset.c PROPERTIES COMPILE_OPTIONS "-std=c99;-Wall;-Wextra;-pedantic;-Werror")
+add_test(NAME c_api_without_the_baselines_refuses_them COMMAND quadsmc_c_api_subset)
 
 # The Crazyflie app's conversion header and its logic flown in the loop, on the host (no firmware
 # sources needed).
@@ -332,29 +341,44 @@ endif()
 add_executable(quadsmc_fw_golden firmware/golden_tool.cpp)
 target_link_libraries(quadsmc_fw_golden PRIVATE quadsmc_c_tested quadsmc_warnings)
 target_compile_options(quadsmc_fw_golden PRIVATE -ffp-contract=off)  # as the firmware build
-# The budgets of a flight build: 512 B of stack (measured 440 B through the C API), 1150
-# instructions per controller update (measured 1129, SlidingModeController::update with everything
-# it calls, the paper's preset: no reference model, no drag adaptation) and 1800 per C API update
-# (measured 1604: the conversion from the estimator's state adds 475). Never raise them quietly.
+# The budgets of a flight build, per controller (never raise them quietly): 512 B of stack for
+# each; instructions per controller update (the C++ update with everything it calls) and per C API
+# update (the conversion from the estimator's state added). The sliding-mode controller: 1150 and
+# 1800 (measured 1142 and 1622, the paper's preset: no reference model, no drag adaptation).
 set(QUADSMC_FW_MAX_STACK 512 CACHE STRING "stack budget of one controller update on the target (bytes)")
 set(QUADSMC_FW_MAX_INSTRUCTIONS_C_API 1800 CACHE STRING "instruction budget of one C API update on the target")
 set(QUADSMC_FW_MAX_INSTRUCTIONS 1150 CACHE STRING "instruction budget of one controller update on the target (Cortex-M4F, -O2)")
+# The baselines fly the Crazyflie with their designed gains at 500 Hz (its X airframe's general
+# mixer and first-order rotors), stack 640 B each: the geometric controller 1620 and 2100 (measured
+# 1569 and 2045, 568 B of stack), the PID 1640 and 2120 (measured 1589 and 2067, 520 B).
+set(fw_budget_sliding_mode ${QUADSMC_FW_MAX_INSTRUCTIONS} ${QUADSMC_FW_MAX_INSTRUCTIONS_C_API} ${QUADSMC_FW_MAX_STACK})
+set(fw_budget_geometric 1620 2100 640)
+set(fw_budget_pid 1640 2120 640)
 find_program(ARM_GCC arm-none-eabi-gcc)
 find_program(QEMU_ARM qemu-system-arm)
-if(ARM_GCC AND QEMU_ARM)
-  add_test(NAME firmware_cortex_m4f_qemu
-    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/firmware
-            -DGOLDEN_TOOL=$<TARGET_FILE:quadsmc_fw_golden> -DGENERATOR=${CMAKE_GENERATOR}
-            -DMAX_STACK=${QUADSMC_FW_MAX_STACK} -DMAX_INSTRUCTIONS=${QUADSMC_FW_MAX_INSTRUCTIONS}
-            -DMAX_INSTRUCTIONS_C_API=${QUADSMC_FW_MAX_INSTRUCTIONS_C_API}
-            -DMAX_ERROR_FULL_SCALE=1e-5
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/firmware_test.cmake)
-  set_tests_properties(firmware_cortex_m4f_qemu PROPERTIES TIMEOUT 900)
-else()
-  add_test(NAME firmware_cortex_m4f_qemu COMMAND ${CMAKE_COMMAND} -E echo
-    "SKIPPED: arm-none-eabi-gcc or qemu-system-arm not found (apt-get install gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi qemu-system-arm)")
-  set_tests_properties(firmware_cortex_m4f_qemu PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
-endif()
+foreach(fw_controller sliding_mode geometric pid)
+  set(fw_test firmware_cortex_m4f_qemu)
+  if(NOT fw_controller STREQUAL "sliding_mode")
+    set(fw_test firmware_cortex_m4f_qemu_${fw_controller})
+  endif()
+  list(GET fw_budget_${fw_controller} 0 fw_max_instructions)
+  list(GET fw_budget_${fw_controller} 1 fw_max_instructions_c_api)
+  list(GET fw_budget_${fw_controller} 2 fw_max_stack)
+  if(ARM_GCC AND QEMU_ARM)
+    add_test(NAME ${fw_test}
+      COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${fw_test}
+              -DGOLDEN_TOOL=$<TARGET_FILE:quadsmc_fw_golden> -DGENERATOR=${CMAKE_GENERATOR}
+              -DCONTROLLER=${fw_controller} -DMAX_STACK=${fw_max_stack}
+              -DMAX_INSTRUCTIONS=${fw_max_instructions} -DMAX_INSTRUCTIONS_C_API=${fw_max_instructions_c_api}
+              -DMAX_ERROR_FULL_SCALE=1e-5
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/firmware_test.cmake)
+    set_tests_properties(${fw_test} PROPERTIES TIMEOUT 900)
+  else()
+    add_test(NAME ${fw_test} COMMAND ${CMAKE_COMMAND} -E echo
+      "SKIPPED: arm-none-eabi-gcc or qemu-system-arm not found (apt-get install gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi qemu-system-arm)")
+    set_tests_properties(${fw_test} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+  endif()
+endforeach()
 
 # The documentation: every link and quoted path resolves, nothing outside the repository is
 # cited, the README stays short and its measured figures name the version that measured them.

@@ -49,19 +49,62 @@ static_assert(QUADSMC_CONVERSION_QUATERNION_INVALID == conversion_quaternion_inv
 
 constexpr std::uint32_t kMagic = 0x51534D43u;  // "QSMC": the storage holds an initialised controller
 
-// What the caller's storage holds: the controller, and the update's working values, so that they
-// live in the caller's (static) memory rather than on the stack.
-template <class Scalar>
+// What the caller's storage holds: which controller, the update's working values (so that they
+// live in the caller's static memory rather than on the stack) and the controller. magic and kind
+// come first, where instance_of reads them as bytes.
+template <class Controller>
 struct Instance {
+  using Scalar = typename Controller::Scalar;
   std::uint32_t magic;
+  std::uint32_t kind;  // quadsmc_controller_kind
   FrameConvention convention;
-  SlidingModeController<Scalar> controller;
-  EstimatorState<Scalar> estimate = {};
-  ConvertedState<Scalar> converted = {};
-  Setpoint<Scalar> setpoint = {};
-  ControlOutput<Scalar> output = {};
-  Vector4<Scalar> measured = Vector4<Scalar>::Zero();
+  EstimatorState<Scalar> estimate;
+  ConvertedState<Scalar> converted;
+  Setpoint<Scalar> setpoint;
+  ControlOutput<Scalar> output;
+  Vector4<Scalar> measured;
+  Controller controller;
+
+  template <class Config>
+  Instance(std::uint32_t kind_of_controller, FrameConvention frames, const VehicleParams<Scalar>& v, const Config& c)
+      : magic(0),
+        kind(kind_of_controller),
+        convention(frames),
+        estimate(),
+        converted(),
+        setpoint(),
+        output(),
+        measured(Vector4<Scalar>::Zero()),
+        controller(v, c) {}
 };
+
+// The kind of each controller.
+template <class Controller>
+struct KindOf;
+template <class Scalar>
+struct KindOf<SlidingModeController<Scalar>> {
+  static constexpr std::uint32_t value = QUADSMC_CONTROLLER_SLIDING_MODE;
+};
+template <class Scalar>
+struct KindOf<GeometricController<Scalar>> {
+  static constexpr std::uint32_t value = QUADSMC_CONTROLLER_GEOMETRIC;
+};
+template <class Scalar>
+struct KindOf<PidController<Scalar>> {
+  static constexpr std::uint32_t value = QUADSMC_CONTROLLER_PID;
+};
+
+// The controllers this build holds (QUADSMC_C_CONTROLLERS, quadsmc.h): bit k - 1 for kind k. A
+// firmware that flies one controller leaves the others' code out of its image.
+#ifndef QUADSMC_C_CONTROLLERS
+#define QUADSMC_C_CONTROLLERS 7u
+#endif
+static_assert((QUADSMC_C_CONTROLLERS) > 0u && (QUADSMC_C_CONTROLLERS) <= 7u,
+              "QUADSMC_C_CONTROLLERS: a non-empty set of 1 (sliding mode), 2 (geometric) and 4 (PID)");
+template <class Controller>
+constexpr bool built_in() {
+  return ((unsigned(QUADSMC_C_CONTROLLERS) >> (KindOf<Controller>::value - 1u)) & 1u) != 0u;
+}
 
 // The C types of one scalar.
 template <class Scalar>
@@ -74,6 +117,9 @@ struct CTypes<float> {
   using SetpointC = quadsmc_setpoint_f;
   using Output = quadsmc_output_f;
   using Storage = quadsmc_controller_f;
+  using Limits = quadsmc_limits_f;
+  using GeometricConfigC = quadsmc_geometric_config_f;
+  using PidConfigC = quadsmc_pid_config_f;
 };
 template <>
 struct CTypes<double> {
@@ -83,12 +129,23 @@ struct CTypes<double> {
   using SetpointC = quadsmc_setpoint_d;
   using Output = quadsmc_output_d;
   using Storage = quadsmc_controller_d;
+  using Limits = quadsmc_limits_d;
+  using GeometricConfigC = quadsmc_geometric_config_d;
+  using PidConfigC = quadsmc_pid_config_d;
 };
-static_assert(sizeof(Instance<float>) <= sizeof(quadsmc_controller_f) &&
-                  alignof(Instance<float>) <= alignof(quadsmc_controller_f),
+// Every controller fits the storage, and its header is where instance_of reads it.
+template <class Controller>
+constexpr bool fits() {
+  using Storage = typename CTypes<typename Controller::Scalar>::Storage;
+  return sizeof(Instance<Controller>) <= sizeof(Storage) && alignof(Instance<Controller>) <= alignof(Storage) &&
+         std::is_standard_layout<Instance<Controller>>::value && offsetof(Instance<Controller>, magic) == 0 &&
+         offsetof(Instance<Controller>, kind) == sizeof(std::uint32_t);
+}
+static_assert(fits<SlidingModeController<float>>() && fits<GeometricController<float>>() &&
+                  fits<PidController<float>>(),
               "QUADSMC_CONTROLLER_F_SIZE is too small for this build: raise it in quadsmc.h");
-static_assert(sizeof(Instance<double>) <= sizeof(quadsmc_controller_d) &&
-                  alignof(Instance<double>) <= alignof(quadsmc_controller_d),
+static_assert(fits<SlidingModeController<double>>() && fits<GeometricController<double>>() &&
+                  fits<PidController<double>>(),
               "QUADSMC_CONTROLLER_D_SIZE is too small for this build: raise it in quadsmc.h");
 
 template <class Scalar, std::size_t N>
@@ -265,6 +322,108 @@ bool from_c(const typename CTypes<Scalar>::Config& c, SmcConfig<Scalar>& s) {
          enum_of(static_cast<int>(c.angle_derivatives), 2, s.angle_derivatives);
 }
 
+// ---- the baselines' configurations ----
+
+template <class Scalar>
+void to_c(const SmcLimits<Scalar>& l, typename CTypes<Scalar>::Limits& c) {
+  c = {l.max_tilt,  l.min_vertical_accel, l.max_dt,  l.max_tracking_error, l.max_tracking_tilt, l.max_position,
+       l.max_speed, l.max_angle,          l.max_rate};
+}
+// min_thrust_cosine and max_integral_accel, which the baselines do not use, stay at their defaults.
+template <class Scalar>
+void from_c(const typename CTypes<Scalar>::Limits& c, SmcLimits<Scalar>& l) {
+  l.max_tilt = c.max_tilt;
+  l.min_vertical_accel = c.min_vertical_accel;
+  l.max_dt = c.max_dt;
+  l.max_tracking_error = c.max_tracking_error;
+  l.max_tracking_tilt = c.max_tracking_tilt;
+  l.max_position = c.max_position;
+  l.max_speed = c.max_speed;
+  l.max_angle = c.max_angle;
+  l.max_rate = c.max_rate;
+}
+
+template <class Scalar>
+void to_c(const GeometricConfig<Scalar>& s, typename CTypes<Scalar>::GeometricConfigC& c) {
+  const GeometricGains<Scalar>& g = s.gains;
+  copy_to(c.position_gain, g.position);
+  copy_to(c.velocity_gain, g.velocity);
+  copy_to(c.attitude_gain, g.attitude);
+  copy_to(c.rate_gain, g.rate);
+  c.rotor_speed_gain = g.rotor_speed_gain;
+  c.jerk_feedforward = s.jerk_feedforward;
+  to_c(s.limits, c.limits);
+}
+template <class Scalar>
+bool from_c(const typename CTypes<Scalar>::GeometricConfigC& c, GeometricConfig<Scalar>& s) {
+  GeometricGains<Scalar>& g = s.gains;
+  g.position = vector_of(c.position_gain);
+  g.velocity = vector_of(c.velocity_gain);
+  g.attitude = vector_of(c.attitude_gain);
+  g.rate = vector_of(c.rate_gain);
+  g.rotor_speed_gain = c.rotor_speed_gain;
+  s.jerk_feedforward = c.jerk_feedforward;
+  from_c<Scalar>(c.limits, s.limits);
+  return true;  // no enumerations
+}
+
+template <class Scalar>
+void to_c(const PidConfig<Scalar>& s, typename CTypes<Scalar>::PidConfigC& c) {
+  const PidGains<Scalar>& g = s.gains;
+  copy_to(c.position_p, g.position_p);
+  copy_to(c.velocity_p, g.velocity_p);
+  copy_to(c.velocity_i, g.velocity_i);
+  copy_to(c.attitude_p, g.attitude_p);
+  copy_to(c.attitude_i, g.attitude_i);
+  copy_to(c.rate_p, g.rate_p);
+  copy_to(c.rate_i, g.rate_i);
+  copy_to(c.rate_d, g.rate_d);
+  c.max_speed_offset = g.max_speed_offset;
+  c.max_velocity_integral = g.max_velocity_integral;
+  c.max_attitude_integral = g.max_attitude_integral;
+  c.max_rate_integral = g.max_rate_integral;
+  c.rotor_speed_gain = g.rotor_speed_gain;
+  to_c(s.limits, c.limits);
+}
+template <class Scalar>
+bool from_c(const typename CTypes<Scalar>::PidConfigC& c, PidConfig<Scalar>& s) {
+  PidGains<Scalar>& g = s.gains;
+  g.position_p = vector_of(c.position_p);
+  g.velocity_p = vector_of(c.velocity_p);
+  g.velocity_i = vector_of(c.velocity_i);
+  g.attitude_p = vector_of(c.attitude_p);
+  g.attitude_i = vector_of(c.attitude_i);
+  g.rate_p = vector_of(c.rate_p);
+  g.rate_i = vector_of(c.rate_i);
+  g.rate_d = vector_of(c.rate_d);
+  g.max_speed_offset = c.max_speed_offset;
+  g.max_velocity_integral = c.max_velocity_integral;
+  g.max_attitude_integral = c.max_attitude_integral;
+  g.max_rate_integral = c.max_rate_integral;
+  g.rotor_speed_gain = c.rotor_speed_gain;
+  from_c<Scalar>(c.limits, s.limits);
+  return true;  // no enumerations
+}
+
+// The C configuration type of each controller.
+template <class Controller>
+struct CConfigOf;
+template <class Scalar>
+struct CConfigOf<SlidingModeController<Scalar>> {
+  using C = typename CTypes<Scalar>::Config;
+  using Cpp = SmcConfig<Scalar>;
+};
+template <class Scalar>
+struct CConfigOf<GeometricController<Scalar>> {
+  using C = typename CTypes<Scalar>::GeometricConfigC;
+  using Cpp = GeometricConfig<Scalar>;
+};
+template <class Scalar>
+struct CConfigOf<PidController<Scalar>> {
+  using C = typename CTypes<Scalar>::PidConfigC;
+  using Cpp = PidConfig<Scalar>;
+};
+
 template <class Scalar>
 int vehicle_preset(typename CTypes<Scalar>::Vehicle* out, int preset) {
   if (out == nullptr) return QUADSMC_ERROR_NULL;
@@ -301,6 +460,21 @@ int failed(int code, const char* why, const char** message) {
 constexpr const char* kVehicleEnums =
     "vehicle.rotor.model or vehicle.airframe.layout is not a QUADSMC_ROTOR_* or QUADSMC_AIRFRAME_* value";
 
+// The vehicle and design spec of a config_design call, both checked: QUADSMC_OK or the code, with
+// what is wrong in *message.
+template <class Scalar>
+int design_inputs(const typename CTypes<Scalar>::Vehicle& vehicle, Scalar control_rate, Scalar budget_mass,
+                  Scalar budget_inertia, Scalar budget_wind, VehicleParams<Scalar>& v, DesignSpec<Scalar>& spec,
+                  const char** message) {
+  if (!from_c<Scalar>(vehicle, v)) return failed(QUADSMC_ERROR_ARGUMENT, kVehicleEnums, message);
+  if (const char* e = validate(v)) return failed(QUADSMC_ERROR_VEHICLE, e, message);
+  spec.control_rate = control_rate;
+  spec.budget = {budget_mass, budget_inertia, budget_wind};
+  if (const char* e = validate(spec)) return failed(QUADSMC_ERROR_ARGUMENT, e, message);
+  if (const char* e = design_problem(v, spec)) return failed(QUADSMC_ERROR_CONFIG, e, message);
+  return QUADSMC_OK;
+}
+
 template <class Scalar>
 int config_design(typename CTypes<Scalar>::Config* out, const typename CTypes<Scalar>::Vehicle* vehicle,
                   Scalar control_rate, Scalar budget_mass, Scalar budget_inertia, Scalar budget_wind, int algorithm,
@@ -308,19 +482,55 @@ int config_design(typename CTypes<Scalar>::Config* out, const typename CTypes<Sc
   if (out == nullptr || vehicle == nullptr) {
     return failed(QUADSMC_ERROR_NULL, "quadsmc_config_design: config or vehicle is NULL", message);
   }
-  VehicleParams<Scalar> v;
-  if (!from_c<Scalar>(*vehicle, v)) return failed(QUADSMC_ERROR_ARGUMENT, kVehicleEnums, message);
-  if (const char* e = validate(v)) return failed(QUADSMC_ERROR_VEHICLE, e, message);
   DesignSpec<Scalar> spec;
   if (!enum_of(algorithm, 2, spec.algorithm)) {
     return failed(QUADSMC_ERROR_ARGUMENT, "quadsmc_config_design_law: algorithm is not a QUADSMC_ALGORITHM_* value",
                   message);
   }
-  spec.control_rate = control_rate;
-  spec.budget = {budget_mass, budget_inertia, budget_wind};
-  if (const char* e = validate(spec)) return failed(QUADSMC_ERROR_ARGUMENT, e, message);
-  if (const char* e = design_problem(v, spec)) return failed(QUADSMC_ERROR_CONFIG, e, message);
+  VehicleParams<Scalar> v;
+  const int code = design_inputs(*vehicle, control_rate, budget_mass, budget_inertia, budget_wind, v, spec, message);
+  if (code != QUADSMC_OK) return code;
   to_c(design_config(v, spec), *out);
+  return QUADSMC_OK;
+}
+
+// A baseline's design (design_geometric or design_pid), with the sliding-mode design's rules.
+template <class Scalar, class CConfig, class Design>
+int baseline_design(CConfig* out, const typename CTypes<Scalar>::Vehicle* vehicle, Scalar control_rate,
+                    Scalar budget_mass, Scalar budget_inertia, Scalar budget_wind, const char** message,
+                    Design design) {
+  if (out == nullptr || vehicle == nullptr) {
+    return failed(QUADSMC_ERROR_NULL, "quadsmc_*_config_design: config or vehicle is NULL", message);
+  }
+  VehicleParams<Scalar> v;
+  DesignSpec<Scalar> spec;
+  const int code = design_inputs(*vehicle, control_rate, budget_mass, budget_inertia, budget_wind, v, spec, message);
+  if (code != QUADSMC_OK) return code;
+  to_c(design(v, spec), *out);
+  return QUADSMC_OK;
+}
+
+template <class Scalar>
+int geometric_config_design(typename CTypes<Scalar>::GeometricConfigC* out,
+                            const typename CTypes<Scalar>::Vehicle* vehicle, Scalar control_rate, Scalar budget_mass,
+                            Scalar budget_inertia, Scalar budget_wind, const char** message) {
+  return baseline_design<Scalar>(out, vehicle, control_rate, budget_mass, budget_inertia, budget_wind, message,
+                                 design_geometric<Scalar>);
+}
+
+template <class Scalar>
+int pid_config_design(typename CTypes<Scalar>::PidConfigC* out, const typename CTypes<Scalar>::Vehicle* vehicle,
+                      Scalar control_rate, Scalar budget_mass, Scalar budget_inertia, Scalar budget_wind,
+                      const char** message) {
+  return baseline_design<Scalar>(out, vehicle, control_rate, budget_mass, budget_inertia, budget_wind, message,
+                                 design_pid<Scalar>);
+}
+
+// A baseline's defaults: the C++ ones.
+template <class CppConfig, class CConfig>
+int baseline_default(CConfig* out) {
+  if (out == nullptr) return QUADSMC_ERROR_NULL;
+  to_c(CppConfig{}, *out);
   return QUADSMC_OK;
 }
 
@@ -360,19 +570,28 @@ bool usable(const typename CTypes<Scalar>::Storage* storage) {
   return storage != nullptr && reinterpret_cast<std::uintptr_t>(storage) % alignof(Storage) == 0;
 }
 
+// Which controller the storage holds, QUADSMC_CONTROLLER_NONE when none (read as bytes: the
+// storage may hold no instance yet).
 template <class Scalar>
-Instance<Scalar>* instance_of(typename CTypes<Scalar>::Storage* storage) {
-  if (!usable<Scalar>(storage)) return nullptr;
-  std::uint32_t magic;  // read as bytes: the storage may hold no instance yet
-  std::memcpy(&magic, storage->storage.bytes, sizeof magic);
-  return magic == kMagic ? std::launder(reinterpret_cast<Instance<Scalar>*>(storage->storage.bytes)) : nullptr;
+std::uint32_t kind_in(const typename CTypes<Scalar>::Storage* storage) {
+  if (!usable<Scalar>(storage)) return QUADSMC_CONTROLLER_NONE;
+  std::uint32_t header[2];
+  std::memcpy(header, storage->storage.bytes, sizeof header);
+  return header[0] == kMagic ? header[1] : std::uint32_t(QUADSMC_CONTROLLER_NONE);
+}
+
+template <class Controller>
+Instance<Controller>* instance_of(typename CTypes<typename Controller::Scalar>::Storage* storage) {
+  using Scalar = typename Controller::Scalar;
+  if (kind_in<Scalar>(storage) != KindOf<Controller>::value) return nullptr;
+  return std::launder(reinterpret_cast<Instance<Controller>*>(storage->storage.bytes));
 }
 
 // The C vehicle and configuration as C++ ones, both validated: QUADSMC_OK, or the code with
 // what is wrong in `why`.
-template <class Scalar>
-int checked_from_c(const typename CTypes<Scalar>::Vehicle& vehicle, const typename CTypes<Scalar>::Config& config,
-                   VehicleParams<Scalar>& v, SmcConfig<Scalar>& c, const char*& why) {
+template <class Scalar, class CConfig, class CppConfig>
+int checked_from_c(const typename CTypes<Scalar>::Vehicle& vehicle, const CConfig& config, VehicleParams<Scalar>& v,
+                   CppConfig& c, const char*& why) {
   if (!from_c<Scalar>(vehicle, v)) {
     why = kVehicleEnums;
     return QUADSMC_ERROR_ARGUMENT;
@@ -392,9 +611,13 @@ int checked_from_c(const typename CTypes<Scalar>::Vehicle& vehicle, const typena
   return QUADSMC_OK;
 }
 
-template <class Scalar>
-int init(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar>::Vehicle* vehicle,
-         const typename CTypes<Scalar>::Config* config, int convention, const char** message) {
+// Builds the controller in the caller's storage: its arguments checked, a controller this build
+// leaves out refused, the instance constructed only once everything is valid.
+template <class Controller>
+int init(typename CTypes<typename Controller::Scalar>::Storage* storage,
+         const typename CTypes<typename Controller::Scalar>::Vehicle* vehicle,
+         const typename CConfigOf<Controller>::C* config, int convention, const char** message) {
+  using Scalar = typename Controller::Scalar;
   if (storage == nullptr || vehicle == nullptr || config == nullptr) {
     return failed(QUADSMC_ERROR_NULL, "quadsmc_init: a pointer argument is NULL", message);
   }
@@ -404,22 +627,75 @@ int init(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar
                   "placed by hand?): nothing was written",
                   message);
   }
-  // an instance only after everything is checked: a failed init leaves update's safe zeros
+  // a failed init leaves update's safe zeros
   const std::uint32_t no_instance = 0;
   std::memcpy(storage->storage.bytes, &no_instance, sizeof no_instance);
-  FrameConvention frames;
-  if (!enum_of(convention, 2, frames)) {
-    return failed(QUADSMC_ERROR_ARGUMENT, "frame_convention must be QUADSMC_FRAME_ENU_FLU or QUADSMC_FRAME_NED_FRD",
-                  message);
+  if constexpr (!built_in<Controller>()) {
+    (void)convention;
+    return failed(QUADSMC_ERROR_ARGUMENT,
+                  "quadsmc_init: this build of the C API leaves that controller out (QUADSMC_C_CONTROLLERS)", message);
+  } else {
+    FrameConvention frames;
+    if (!enum_of(convention, 2, frames)) {
+      return failed(QUADSMC_ERROR_ARGUMENT, "frame_convention must be QUADSMC_FRAME_ENU_FLU or QUADSMC_FRAME_NED_FRD",
+                    message);
+    }
+    VehicleParams<Scalar> v;
+    typename CConfigOf<Controller>::Cpp c;
+    const char* why = nullptr;
+    if (const int code = checked_from_c(*vehicle, *config, v, c, why)) return failed(code, why, message);
+    Instance<Controller>* instance = ::new (static_cast<void*>(storage->storage.bytes))
+        Instance<Controller>(KindOf<Controller>::value, frames, v, c);
+    instance->magic = kMagic;
+    return QUADSMC_OK;
   }
-  VehicleParams<Scalar> v;
-  SmcConfig<Scalar> c;
-  const char* why = nullptr;
-  if (const int code = checked_from_c(*vehicle, *config, v, c, why)) return failed(code, why, message);
-  Instance<Scalar>* instance = ::new (static_cast<void*>(storage->storage.bytes))
-      Instance<Scalar>{0, frames, {v, c}, {}, {}, {}, {}, Vector4<Scalar>::Zero()};
-  instance->magic = kMagic;
-  return QUADSMC_OK;
+}
+
+// One update of the controller in `instance`: the C structs to the C++ state and setpoint in
+// quadsmc's frames, the update, and back.
+template <class Controller>
+void update_instance(Instance<Controller>& instance, const typename CTypes<typename Controller::Scalar>::State& state,
+                     const typename CTypes<typename Controller::Scalar>::SetpointC& setpoint,
+                     typename Controller::Scalar dt, typename CTypes<typename Controller::Scalar>::Output& output) {
+  using Scalar = typename Controller::Scalar;
+  const FrameConvention frames = instance.convention;
+  EstimatorState<Scalar>& estimate = instance.estimate;
+  estimate.position_W = vector_of(state.position);
+  estimate.velocity_W = vector_of(state.velocity);
+  estimate.q_WB = {state.quaternion[0], state.quaternion[1], state.quaternion[2], state.quaternion[3]};
+  estimate.rate_B = vector_of(state.body_rate);
+  from_estimator(estimate, frames, instance.converted);
+  Setpoint<Scalar>& sp = instance.setpoint;
+  sp.position = vector_of(setpoint.position);
+  sp.velocity = vector_of(setpoint.velocity);
+  sp.acceleration = vector_of(setpoint.acceleration);
+  sp.yaw = setpoint.yaw;
+  sp.yaw_rate = setpoint.yaw_rate;
+  sp.yaw_accel = setpoint.yaw_accel;
+  setpoint_from_host(sp, frames);  // NED world to ENU, yaw from north to from east
+  const bool measured = state.rotor_speed_valid;
+  if (measured) instance.measured = vector_of(state.rotor_speed);
+  ControlOutput<Scalar>& out = instance.output;
+  QUADSMC_C_PROFILE(quadsmc_c_profile_begin());
+  instance.controller.update(out, instance.converted.state, sp, dt, measured ? &instance.measured : nullptr);
+  QUADSMC_C_PROFILE(quadsmc_c_profile_end());
+  write_output(out, frames, instance.converted.status, output);
+}
+
+// Updates the controller in the storage when it is of this kind (and this build holds it).
+template <class Controller>
+bool update_if(std::uint32_t kind, typename CTypes<typename Controller::Scalar>::Storage* storage,
+               const typename CTypes<typename Controller::Scalar>::State& state,
+               const typename CTypes<typename Controller::Scalar>::SetpointC& setpoint, typename Controller::Scalar dt,
+               typename CTypes<typename Controller::Scalar>::Output& output) {
+  if constexpr (built_in<Controller>()) {
+    if (kind == KindOf<Controller>::value) {
+      update_instance(*std::launder(reinterpret_cast<Instance<Controller>*>(storage->storage.bytes)), state, setpoint,
+                      dt, output);
+      return true;
+    }
+  }
+  return false;
 }
 
 template <class Scalar>
@@ -431,38 +707,21 @@ void update(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Sca
     output->status = QUADSMC_STATUS_ARGUMENT_INVALID;
     return;
   }
-  Instance<Scalar>* instance = instance_of<Scalar>(storage);
-  if (instance == nullptr) {  // not initialised, or its init refused: motors off
-    std::memset(output, 0, sizeof *output);
+  const std::uint32_t kind = kind_in<Scalar>(storage);
+  if (!(update_if<SlidingModeController<Scalar>>(kind, storage, *state, *setpoint, dt, *output) ||
+        update_if<GeometricController<Scalar>>(kind, storage, *state, *setpoint, dt, *output) ||
+        update_if<PidController<Scalar>>(kind, storage, *state, *setpoint, dt, *output))) {
+    std::memset(output, 0, sizeof *output);  // not initialised, or its init refused: motors off
     output->status = status_config_invalid;
-    return;
   }
-  const FrameConvention frames = instance->convention;
-  EstimatorState<Scalar>& estimate = instance->estimate;
-  estimate.position_W = vector_of(state->position);
-  estimate.velocity_W = vector_of(state->velocity);
-  estimate.q_WB = {state->quaternion[0], state->quaternion[1], state->quaternion[2], state->quaternion[3]};
-  estimate.rate_B = vector_of(state->body_rate);
-  from_estimator(estimate, frames, instance->converted);
-  Setpoint<Scalar>& sp = instance->setpoint;
-  sp.position = vector_of(setpoint->position);
-  sp.velocity = vector_of(setpoint->velocity);
-  sp.acceleration = vector_of(setpoint->acceleration);
-  sp.yaw = setpoint->yaw;
-  sp.yaw_rate = setpoint->yaw_rate;
-  sp.yaw_accel = setpoint->yaw_accel;
-  setpoint_from_host(sp, frames);  // NED world to ENU, yaw from north to from east
-  const bool measured = state->rotor_speed_valid;
-  if (measured) instance->measured = vector_of(state->rotor_speed);
-  ControlOutput<Scalar>& out = instance->output;
-  QUADSMC_C_PROFILE(quadsmc_c_profile_begin());
-  instance->controller.update(out, instance->converted.state, sp, dt, measured ? &instance->measured : nullptr);
-  QUADSMC_C_PROFILE(quadsmc_c_profile_end());
-  write_output(out, frames, instance->converted.status, *output);
 }
 
-// A new vehicle and configuration for an initialised controller, kept flying: what it has built
-// up goes on (SlidingModeController::retune). A refused pair changes nothing.
+// A new vehicle and configuration for an initialised sliding-mode controller, kept flying: what it
+// has built up goes on (SlidingModeController::retune). A refused pair changes nothing.
+template <class Scalar>
+int retune_built_in(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar>::Vehicle* vehicle,
+                    const typename CTypes<Scalar>::Config* config, const char** message);
+
 template <class Scalar>
 int retune(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar>::Vehicle* vehicle,
            const typename CTypes<Scalar>::Config* config, const char** message) {
@@ -473,10 +732,29 @@ int retune(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scal
     return failed(QUADSMC_ERROR_ALIGNMENT,
                   "quadsmc_retune: the controller storage is not at quadsmc_controller_alignment_S()", message);
   }
-  Instance<Scalar>* instance = instance_of<Scalar>(storage);
+  if constexpr (!built_in<SlidingModeController<Scalar>>()) {
+    (void)vehicle;
+    (void)config;
+    return failed(QUADSMC_ERROR_ARGUMENT,
+                  "quadsmc_retune: this build of the C API leaves the sliding-mode controller out "
+                  "(QUADSMC_C_CONTROLLERS)",
+                  message);
+  } else {
+    return retune_built_in<Scalar>(storage, vehicle, config, message);
+  }
+}
+
+template <class Scalar>
+int retune_built_in(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scalar>::Vehicle* vehicle,
+                    const typename CTypes<Scalar>::Config* config, const char** message) {
+  Instance<SlidingModeController<Scalar>>* instance = instance_of<SlidingModeController<Scalar>>(storage);
   if (instance == nullptr) {
     return failed(QUADSMC_ERROR_ARGUMENT,
-                  "quadsmc_retune: the controller was not initialised by a successful quadsmc_init", message);
+                  kind_in<Scalar>(storage) == QUADSMC_CONTROLLER_NONE
+                      ? "quadsmc_retune: the controller was not initialised by a successful quadsmc_init"
+                      : "quadsmc_retune: the storage holds a geometric or PID controller, which retune does not "
+                        "take: init it again",
+                  message);
   }
   VehicleParams<Scalar> v;
   SmcConfig<Scalar> c;
@@ -486,9 +764,18 @@ int retune(typename CTypes<Scalar>::Storage* storage, const typename CTypes<Scal
   return QUADSMC_OK;
 }
 
+template <class Controller>
+void reset_if(typename CTypes<typename Controller::Scalar>::Storage* storage) {
+  if constexpr (built_in<Controller>()) {
+    if (Instance<Controller>* instance = instance_of<Controller>(storage)) instance->controller.reset();
+  }
+}
+
 template <class Scalar>
 void reset(typename CTypes<Scalar>::Storage* storage) {
-  if (Instance<Scalar>* instance = instance_of<Scalar>(storage)) instance->controller.reset();
+  reset_if<SlidingModeController<Scalar>>(storage);
+  reset_if<GeometricController<Scalar>>(storage);
+  reset_if<PidController<Scalar>>(storage);
 }
 
 // ---- defaults and checks ----
@@ -585,7 +872,35 @@ extern "C" {
   quadsmc_result quadsmc_init_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,              \
                                   const quadsmc_config_##S* config, quadsmc_frame_convention convention,               \
                                   const char** message) {                                                              \
-    return quadsmc_result(init<T>(controller, vehicle, config, int(convention), message));                             \
+    return quadsmc_result(init<SlidingModeController<T>>(controller, vehicle, config, int(convention), message));      \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_geometric_config_default_##S(quadsmc_geometric_config_##S* config) {                          \
+    return quadsmc_result(baseline_default<GeometricConfig<T>>(config));                                               \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_geometric_config_design_##S(quadsmc_geometric_config_##S* config,                             \
+                                                     const quadsmc_vehicle_##S* vehicle, T rate, T mass, T inertia,    \
+                                                     T wind, const char** message) {                                   \
+    return quadsmc_result(geometric_config_design<T>(config, vehicle, rate, mass, inertia, wind, message));            \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_init_geometric_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,    \
+                                            const quadsmc_geometric_config_##S* config,                                \
+                                            quadsmc_frame_convention convention, const char** message) {               \
+    return quadsmc_result(init<GeometricController<T>>(controller, vehicle, config, int(convention), message));        \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_pid_config_default_##S(quadsmc_pid_config_##S* config) {                                      \
+    return quadsmc_result(baseline_default<PidConfig<T>>(config));                                                     \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_pid_config_design_##S(quadsmc_pid_config_##S* config, const quadsmc_vehicle_##S* vehicle,     \
+                                               T rate, T mass, T inertia, T wind, const char** message) {              \
+    return quadsmc_result(pid_config_design<T>(config, vehicle, rate, mass, inertia, wind, message));                  \
+  }                                                                                                                    \
+  quadsmc_result quadsmc_init_pid_##S(quadsmc_controller_##S* controller, const quadsmc_vehicle_##S* vehicle,          \
+                                      const quadsmc_pid_config_##S* config, quadsmc_frame_convention convention,       \
+                                      const char** message) {                                                          \
+    return quadsmc_result(init<PidController<T>>(controller, vehicle, config, int(convention), message));              \
+  }                                                                                                                    \
+  quadsmc_controller_kind quadsmc_controller_kind_##S(const quadsmc_controller_##S* controller) {                      \
+    return quadsmc_controller_kind(kind_in<T>(controller));                                                            \
   }                                                                                                                    \
   void quadsmc_update_##S(quadsmc_controller_##S* controller, const quadsmc_state_##S* state,                          \
                           const quadsmc_setpoint_##S* setpoint, T dt, quadsmc_output_##S* output) {                    \

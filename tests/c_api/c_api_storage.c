@@ -3,7 +3,7 @@
  * meets quadsmc_controller_alignment_S() every call works; where it does not, init and retune
  * return QUADSMC_ERROR_ALIGNMENT with a message, update writes zeros with
  * QUADSMC_STATUS_ARGUMENT_INVALID, reset does nothing, and not one byte of the storage is
- * written. The run-time queries match the header. The same source is compiled as C99 and as
+ * written; the same for every controller's init. The run-time queries match the header. The same source is compiled as C99 and as
  * C++ (c_api_storage.cpp includes it). Exit 0 when everything holds. */
 #include <stddef.h>
 #include <stdio.h>
@@ -23,6 +23,8 @@
   static void use_##S(quadsmc_controller_##S* controller, int aligned, const char* where) {                    \
     quadsmc_vehicle_##S vehicle;                                                                               \
     quadsmc_config_##S config;                                                                                 \
+    quadsmc_geometric_config_##S geometric;                                                                    \
+    quadsmc_pid_config_##S pid;                                                                                \
     quadsmc_state_##S state;                                                                                   \
     quadsmc_setpoint_##S setpoint;                                                                             \
     quadsmc_output_##S out;                                                                                    \
@@ -60,6 +62,24 @@
     code = quadsmc_retune_##S(controller, &vehicle, &config, &message);                                        \
     CHECK(code == (aligned ? QUADSMC_OK : QUADSMC_ERROR_ALIGNMENT), #S " %s: retune returned %d", where,       \
           code);                                                                                               \
+    quadsmc_reset_##S(controller);                                                                             \
+    /* the baselines' inits, and the kind query, keep the same contract */                                   \
+    quadsmc_geometric_config_default_##S(&geometric);                                                          \
+    quadsmc_pid_config_default_##S(&pid);                                                                      \
+    code = quadsmc_init_geometric_##S(controller, &vehicle, &geometric, QUADSMC_FRAME_ENU_FLU, &message);      \
+    CHECK(code == (aligned ? QUADSMC_OK : QUADSMC_ERROR_ALIGNMENT), #S " %s: geometric init returned %d",     \
+          where, code);                                                                                        \
+    CHECK(quadsmc_controller_kind_##S(controller) ==                                                           \
+              (aligned ? QUADSMC_CONTROLLER_GEOMETRIC : QUADSMC_CONTROLLER_NONE),                              \
+          #S " %s: kind %d after the geometric init", where, (int)quadsmc_controller_kind_##S(controller));    \
+    code = quadsmc_init_pid_##S(controller, &vehicle, &pid, QUADSMC_FRAME_ENU_FLU, &message);                  \
+    CHECK(code == (aligned ? QUADSMC_OK : QUADSMC_ERROR_ALIGNMENT), #S " %s: PID init returned %d", where,     \
+          code);                                                                                               \
+    memset(&out, 0xff, sizeof out);                                                                            \
+    quadsmc_update_##S(controller, &state, &setpoint, (T)0.002, &out);                                         \
+    CHECK(aligned ? out.status == 0 && out.thrust > (T)0.2 && out.thrust < (T)0.4                              \
+                  : out.status == QUADSMC_STATUS_ARGUMENT_INVALID,                                             \
+          #S " %s: PID update: status %#lx, thrust %g N", where, (unsigned long)out.status, (double)out.thrust); \
     quadsmc_reset_##S(controller);                                                                             \
     if (!aligned) {                                                                                            \
       CHECK(memcmp(before, (const void*)controller, SIZE) == 0, #S " %s: a refused call wrote the storage",    \

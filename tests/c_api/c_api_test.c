@@ -26,6 +26,9 @@
   static void fly_##S(int convention, int algorithm) {                                                    \
     quadsmc_vehicle_##S vehicle;                                                                          \
     quadsmc_config_##S config;                                                                            \
+    quadsmc_geometric_config_##S geometric;                                                               \
+    quadsmc_pid_config_##S pid;                                                                           \
+    int expected_kind = QUADSMC_CONTROLLER_SLIDING_MODE;                                                  \
     quadsmc_controller_##S controller;                                                                    \
     quadsmc_state_##S state;                                                                              \
     quadsmc_setpoint_##S setpoint;                                                                        \
@@ -36,7 +39,19 @@
     long k, updates = 0, mismatches = 0;                                                                  \
     T error = 0;                                                                                          \
     CHECK(quadsmc_vehicle_preset_##S(&vehicle, QUADSMC_PRESET_CRAZYFLIE) == QUADSMC_OK, "preset");        \
-    if (algorithm == QUADSMC_ALGORITHM_FIRST_ORDER) {                                                     \
+    if (algorithm == REFERENCE_LAW_GEOMETRIC) {                                                           \
+      expected_kind = QUADSMC_CONTROLLER_GEOMETRIC;                                                       \
+      CHECK(quadsmc_geometric_config_design_##S(&geometric, &vehicle, rate, (T)0.5, (T)0.3, (T)2, &message) == \
+                QUADSMC_OK, "geometric design: %s", message ? message : "");                              \
+      CHECK(quadsmc_init_geometric_##S(&controller, &vehicle, &geometric, convention, &message) == QUADSMC_OK, \
+            "geometric init: %s", message);                                                               \
+    } else if (algorithm == REFERENCE_LAW_PID) {                                                          \
+      expected_kind = QUADSMC_CONTROLLER_PID;                                                             \
+      CHECK(quadsmc_pid_config_design_##S(&pid, &vehicle, rate, (T)0.5, (T)0.3, (T)2, &message) == QUADSMC_OK, \
+            "PID design: %s", message ? message : "");                                                    \
+      CHECK(quadsmc_init_pid_##S(&controller, &vehicle, &pid, convention, &message) == QUADSMC_OK,        \
+            "PID init: %s", message);                                                                     \
+    } else if (algorithm == QUADSMC_ALGORITHM_FIRST_ORDER) {                                              \
       CHECK(quadsmc_config_preset_##S(&config, QUADSMC_PRESET_CRAZYFLIE, rate) == QUADSMC_OK, "config");  \
     } else {                                                                                              \
       CHECK(quadsmc_config_design_law_##S(&config, &vehicle, rate, (T)0.5, (T)0.3, (T)2,                  \
@@ -44,8 +59,12 @@
                 config.algorithm == QUADSMC_ALGORITHM_SUPER_TWISTING && config.twisting_sign_gain[3] > 0, \
             "super-twisting design: %s", message ? message : "");                                         \
     }                                                                                                     \
-    CHECK(quadsmc_init_##S(&controller, &vehicle, &config, convention, &message) == QUADSMC_OK, "init: %s", \
-          message);                                                                                       \
+    if (expected_kind == QUADSMC_CONTROLLER_SLIDING_MODE) {                                               \
+      CHECK(quadsmc_init_##S(&controller, &vehicle, &config, convention, &message) == QUADSMC_OK, "init: %s", \
+            message);                                                                                     \
+    }                                                                                                     \
+    CHECK((int)quadsmc_controller_kind_##S(&controller) == expected_kind, "kind %d, not %d",               \
+          (int)quadsmc_controller_kind_##S(&controller), expected_kind);                                  \
     reference_init_##S(QUADSMC_PRESET_CRAZYFLIE, rate, convention, algorithm);                            \
     memset(&state, 0, sizeof state);                                                                      \
     state.quaternion[0] = 1;                                                                              \
@@ -107,21 +126,34 @@
     error = (T)sqrt(error);                                                                               \
     printf(#T " %s, %s: %ld updates, %ld differ from the C++ API; final error %.4f m\n",                  \
            convention == QUADSMC_FRAME_ENU_FLU ? "ENU/FLU" : "NED/FRD",                                   \
-           algorithm == QUADSMC_ALGORITHM_FIRST_ORDER ? "first-order" : "super-twisting", updates,       \
+           law_name(algorithm), updates,                                                                  \
            mismatches, (double)error);                                                                    \
     CHECK(mismatches == 0, #T ": outputs differ from the C++ API");                                       \
-    CHECK(error < (T)0.05, #T ": the closed loop does not track (frames mixed up?)");                     \
+    /* 6 s from hover on the circle: the baselines' start transient has not yet decayed (4.8 cm) */       \
+    CHECK(error < (expected_kind == QUADSMC_CONTROLLER_SLIDING_MODE ? (T)0.015 : (T)0.1),                  \
+          #T ": the closed loop does not track (frames mixed up?)");                                      \
   }                                                                                                       \
   /* One bad input: the C API's output, status included, equals the C++ API's. */                       \
-  static void bad_input_##S(const char* what, quadsmc_state_##S state, quadsmc_setpoint_##S setpoint, T dt) { \
+  static void bad_input_##S(int law, const char* what, quadsmc_state_##S state, quadsmc_setpoint_##S setpoint, \
+                            T dt) {                                                                       \
     quadsmc_vehicle_##S vehicle;                                                                          \
     quadsmc_config_##S config;                                                                            \
+    quadsmc_geometric_config_##S geometric;                                                               \
+    quadsmc_pid_config_##S pid;                                                                           \
     quadsmc_controller_##S controller;                                                                    \
     quadsmc_output_##S out, expected;                                                                     \
     quadsmc_vehicle_preset_##S(&vehicle, QUADSMC_PRESET_CRAZYFLIE);                                       \
-    quadsmc_config_preset_##S(&config, QUADSMC_PRESET_CRAZYFLIE, (T)500);                                 \
-    quadsmc_init_##S(&controller, &vehicle, &config, QUADSMC_FRAME_NED_FRD, NULL);                        \
-    reference_init_##S(QUADSMC_PRESET_CRAZYFLIE, (T)500, QUADSMC_FRAME_NED_FRD, QUADSMC_ALGORITHM_FIRST_ORDER); \
+    if (law == REFERENCE_LAW_GEOMETRIC) {                                                                 \
+      quadsmc_geometric_config_design_##S(&geometric, &vehicle, (T)500, (T)0.5, (T)0.3, (T)2, NULL);      \
+      quadsmc_init_geometric_##S(&controller, &vehicle, &geometric, QUADSMC_FRAME_NED_FRD, NULL);         \
+    } else if (law == REFERENCE_LAW_PID) {                                                                \
+      quadsmc_pid_config_design_##S(&pid, &vehicle, (T)500, (T)0.5, (T)0.3, (T)2, NULL);                  \
+      quadsmc_init_pid_##S(&controller, &vehicle, &pid, QUADSMC_FRAME_NED_FRD, NULL);                     \
+    } else {                                                                                              \
+      quadsmc_config_preset_##S(&config, QUADSMC_PRESET_CRAZYFLIE, (T)500);                               \
+      quadsmc_init_##S(&controller, &vehicle, &config, QUADSMC_FRAME_NED_FRD, NULL);                      \
+    }                                                                                                     \
+    reference_init_##S(QUADSMC_PRESET_CRAZYFLIE, (T)500, QUADSMC_FRAME_NED_FRD, law);                     \
     memset(&expected, 0, sizeof expected);                                                                \
     quadsmc_update_##S(&controller, &state, &setpoint, dt, &out);                                         \
     reference_update_##S(&state, &setpoint, dt, &expected);                                               \
@@ -131,7 +163,7 @@
     CHECK(same_##S(&out, &expected), #T " %s: outputs differ from the C++ API", what);                    \
     CHECK(out.thrust == out.thrust && out.rotor_speed[0] == out.rotor_speed[0], #T " %s: NaN output", what); \
   }                                                                                                       \
-  static void bad_inputs_##S(void) {                                                                      \
+  static void bad_inputs_##S(int law) {                                                                   \
     quadsmc_state_##S good, s;                                                                            \
     quadsmc_setpoint_##S sp_good, sp;                                                                     \
     const T nan = (T)NAN;                                                                                 \
@@ -140,22 +172,29 @@
     good.position[2] = -1;                                                                                \
     memset(&sp_good, 0, sizeof sp_good);                                                                  \
     sp_good.position[2] = -1;                                                                             \
-    s = good; s.position[0] = nan; bad_input_##S("NaN position", s, sp_good, (T)0.002);                   \
-    s = good; s.velocity[2] = (T)INFINITY; bad_input_##S("infinite velocity", s, sp_good, (T)0.002);      \
-    s = good; s.quaternion[0] = 0; bad_input_##S("zero quaternion", s, sp_good, (T)0.002);                \
-    s = good; s.quaternion[2] = nan; bad_input_##S("NaN quaternion", s, sp_good, (T)0.002);              \
-    s = good; s.body_rate[1] = nan; bad_input_##S("NaN body rate", s, sp_good, (T)0.002);                 \
-    s = good; s.position[1] = (T)1e6; bad_input_##S("position beyond max_position", s, sp_good, (T)0.002); \
+    s = good; s.position[0] = nan; bad_input_##S(law, "NaN position", s, sp_good, (T)0.002);                   \
+    s = good; s.velocity[2] = (T)INFINITY; bad_input_##S(law, "infinite velocity", s, sp_good, (T)0.002);      \
+    s = good; s.quaternion[0] = 0; bad_input_##S(law, "zero quaternion", s, sp_good, (T)0.002);                \
+    s = good; s.quaternion[2] = nan; bad_input_##S(law, "NaN quaternion", s, sp_good, (T)0.002);              \
+    s = good; s.body_rate[1] = nan; bad_input_##S(law, "NaN body rate", s, sp_good, (T)0.002);                 \
+    s = good; s.position[1] = (T)1e6; bad_input_##S(law, "position beyond max_position", s, sp_good, (T)0.002); \
     s = good; s.quaternion[0] = (T)0.70710678; s.quaternion[2] = (T)0.70710678;                          \
-    bad_input_##S("pitch of 90 degrees", s, sp_good, (T)0.002);                                           \
-    sp = sp_good; sp.yaw = nan; bad_input_##S("NaN setpoint yaw", good, sp, (T)0.002);                    \
-    sp = sp_good; sp.velocity[0] = (T)1e7; bad_input_##S("setpoint beyond max_speed", good, sp, (T)0.002); \
-    sp = sp_good; sp.position[2] = -10; bad_input_##S("beyond the tracking envelope", good, sp, (T)0.002); \
-    bad_input_##S("dt = 0", good, sp_good, 0);                                                            \
-    bad_input_##S("negative dt", good, sp_good, (T)-0.002);                                               \
-    bad_input_##S("NaN dt", good, sp_good, nan);                                                          \
-    bad_input_##S("dt beyond max_dt", good, sp_good, (T)1);                                               \
+    bad_input_##S(law, "pitch of 90 degrees", s, sp_good, (T)0.002);                                           \
+    sp = sp_good; sp.yaw = nan; bad_input_##S(law, "NaN setpoint yaw", good, sp, (T)0.002);                    \
+    sp = sp_good; sp.velocity[0] = (T)1e7; bad_input_##S(law, "setpoint beyond max_speed", good, sp, (T)0.002); \
+    sp = sp_good; sp.position[2] = -10; bad_input_##S(law, "beyond the tracking envelope", good, sp, (T)0.002); \
+    bad_input_##S(law, "dt = 0", good, sp_good, 0);                                                            \
+    bad_input_##S(law, "negative dt", good, sp_good, (T)-0.002);                                               \
+    bad_input_##S(law, "NaN dt", good, sp_good, nan);                                                          \
+    bad_input_##S(law, "dt beyond max_dt", good, sp_good, (T)1);                                               \
   }
+
+static const char* law_name(int law) {
+  return law == QUADSMC_ALGORITHM_FIRST_ORDER      ? "first-order"
+         : law == QUADSMC_ALGORITHM_SUPER_TWISTING ? "super-twisting"
+         : law == REFERENCE_LAW_GEOMETRIC          ? "geometric"
+                                                   : "PID";
+}
 
 QUADSMC_TEST_FLIGHT(f, float)
 QUADSMC_TEST_FLIGHT(d, double)
@@ -333,7 +372,122 @@ static void design_and_retune(void) {
   CHECK(a.thrust > 0.1f, "not flying: thrust %g", (double)a.thrust);
 }
 
+/* The baselines behind the same storage: their defaults are the C++ ones and fly, a bad gain or
+ * vehicle is refused naming it and leaves no controller, the design refuses what the sliding-mode
+ * design refuses, retune refuses them, reset forgets their integrals, init again changes the kind. */
+static void baselines(void) {
+  quadsmc_vehicle_f vehicle;
+  quadsmc_config_f config;
+  quadsmc_geometric_config_f geometric;
+  quadsmc_pid_config_f pid;
+  static quadsmc_controller_f controller, fresh;
+  quadsmc_state_f state;
+  quadsmc_setpoint_f setpoint;
+  quadsmc_output_f out, out_fresh;
+  const char* message = NULL;
+  int k;
+  quadsmc_vehicle_preset_f(&vehicle, QUADSMC_PRESET_CRAZYFLIE);
+  memset(&state, 0, sizeof state);
+  memset(&setpoint, 0, sizeof setpoint);
+  state.quaternion[0] = 1.0f;
+  setpoint.position[0] = 0.2f;
+
+  CHECK(quadsmc_controller_kind_f(NULL) == QUADSMC_CONTROLLER_NONE, "kind of NULL");
+  CHECK(quadsmc_geometric_config_default_f(&geometric) == QUADSMC_OK && quadsmc_pid_config_default_f(&pid) == QUADSMC_OK,
+        "baseline defaults");
+  CHECK(quadsmc_geometric_config_default_f(NULL) == QUADSMC_ERROR_NULL && quadsmc_pid_config_default_f(NULL) ==
+                                                                              QUADSMC_ERROR_NULL,
+        "NULL defaults");
+  CHECK(geometric.position_gain[0] == 7.0f && geometric.velocity_gain[2] == 4.0f && !geometric.jerk_feedforward &&
+            geometric.limits.max_tilt == 0.6f && geometric.limits.max_dt == 0.1f,
+        "geometric defaults (crazyflie-firmware's controller_lee gains)");
+  CHECK(pid.position_p[0] == 1.5f && pid.rate_p[2] == 20.0f && pid.max_speed_offset == 1.0f &&
+            pid.limits.max_tracking_error == 2.0f,
+        "PID defaults");
+  CHECK(quadsmc_init_geometric_f(&controller, &vehicle, &geometric, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_OK &&
+            quadsmc_controller_kind_f(&controller) == QUADSMC_CONTROLLER_GEOMETRIC,
+        "geometric defaults on the Crazyflie: %s", message);
+  for (k = 0; k < 1000; ++k) quadsmc_update_f(&controller, &state, &setpoint, 0.002f, &out);
+  CHECK(out.status == 0 && out.thrust > 0.2f && out.thrust < 0.4f, "geometric at hover: status %#lx, thrust %g",
+        (unsigned long)out.status, (double)out.thrust);
+
+  /* retune takes only the sliding-mode controller; a refused one changes nothing */
+  quadsmc_config_preset_f(&config, QUADSMC_PRESET_CRAZYFLIE, 500.0f);
+  message = NULL;
+  CHECK(quadsmc_retune_f(&controller, &vehicle, &config, &message) == QUADSMC_ERROR_ARGUMENT && message != NULL &&
+            strstr(message, "geometric or PID") != NULL && quadsmc_controller_kind_f(&controller) == QUADSMC_CONTROLLER_GEOMETRIC,
+        "retune of a geometric controller: %s", message ? message : "(no message)");
+
+  /* reset: the PID's integrals forgotten, its output that of a fresh one */
+  CHECK(quadsmc_init_pid_f(&controller, &vehicle, &pid, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_OK &&
+            quadsmc_init_pid_f(&fresh, &vehicle, &pid, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_OK &&
+            quadsmc_controller_kind_f(&controller) == QUADSMC_CONTROLLER_PID,
+        "PID init: %s", message);
+  for (k = 0; k < 200; ++k) quadsmc_update_f(&controller, &state, &setpoint, 0.002f, &out);
+  quadsmc_update_f(&controller, &state, &setpoint, 0.002f, &out);
+  quadsmc_update_f(&fresh, &state, &setpoint, 0.002f, &out_fresh);
+  CHECK(!same_f(&out, &out_fresh), "200 updates of the PID changed nothing");
+  quadsmc_reset_f(&controller);
+  quadsmc_reset_f(&fresh);
+  quadsmc_update_f(&controller, &state, &setpoint, 0.002f, &out);
+  quadsmc_update_f(&fresh, &state, &setpoint, 0.002f, &out_fresh);
+  CHECK(same_f(&out, &out_fresh), "reset did not bring the PID back to a fresh one");
+
+  /* refusals: the value named, no controller left */
+  geometric.attitude_gain[1] = -1.0f;
+  message = NULL;
+  CHECK(quadsmc_init_geometric_f(&controller, &vehicle, &geometric, QUADSMC_FRAME_ENU_FLU, &message) ==
+                QUADSMC_ERROR_CONFIG &&
+            message != NULL && strstr(message, "gains.attitude") == message &&
+            quadsmc_controller_kind_f(&controller) == QUADSMC_CONTROLLER_NONE,
+        "negative geometric attitude gain: %s", message ? message : "(no message)");
+  quadsmc_update_f(&controller, &state, &setpoint, 0.002f, &out);
+  CHECK(out.status == QUADSMC_STATUS_CONFIG_INVALID && out.thrust == 0.0f, "refused geometric init: not the zeros");
+  quadsmc_geometric_config_default_f(&geometric);
+  geometric.limits.max_tilt = 2.0f;
+  message = NULL;
+  CHECK(quadsmc_init_geometric_f(&controller, &vehicle, &geometric, QUADSMC_FRAME_ENU_FLU, &message) ==
+                QUADSMC_ERROR_CONFIG &&
+            message != NULL && strstr(message, "max_tilt") != NULL,
+        "geometric max_tilt 2: %s", message ? message : "(no message)");
+  pid.max_rate_integral = -1.0f;
+  message = NULL;
+  CHECK(quadsmc_init_pid_f(&controller, &vehicle, &pid, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_CONFIG &&
+            message != NULL && strstr(message, "max_rate_integral") != NULL,
+        "negative PID rate integral bound: %s", message ? message : "(no message)");
+  quadsmc_pid_config_default_f(&pid);
+  vehicle.mass = -1.0f;
+  CHECK(quadsmc_init_pid_f(&controller, &vehicle, &pid, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_VEHICLE &&
+            strstr(message, "mass") != NULL,
+        "PID with mass -1: %s", message);
+  CHECK(quadsmc_pid_config_design_f(&pid, &vehicle, 500.0f, 0.5f, 0.3f, 2.0f, &message) == QUADSMC_ERROR_VEHICLE,
+        "PID design with mass -1: %s", message);
+  quadsmc_vehicle_preset_f(&vehicle, QUADSMC_PRESET_CRAZYFLIE);
+  CHECK(quadsmc_init_pid_f(&controller, &vehicle, &pid, 5, &message) == QUADSMC_ERROR_ARGUMENT, "frame convention 5");
+  CHECK(quadsmc_init_geometric_f(NULL, &vehicle, &geometric, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_NULL &&
+            quadsmc_init_pid_f(&controller, &vehicle, NULL, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_ERROR_NULL,
+        "NULL arguments");
+  message = NULL;
+  CHECK(quadsmc_geometric_config_design_f(&geometric, &vehicle, 5.0f, 0.5f, 0.3f, 2.0f, &message) ==
+                QUADSMC_ERROR_CONFIG &&
+            message != NULL && strstr(message, "at least 9.55 Hz") != NULL,
+        "geometric design at 5 Hz: %s", message ? message : "(no message)");
+  message = NULL;
+  CHECK(quadsmc_pid_config_design_f(&pid, &vehicle, 500.0f, 0.9f, 0.3f, 2.0f, &message) == QUADSMC_ERROR_ARGUMENT &&
+            message != NULL && strstr(message, "budget") != NULL,
+        "PID design with budget 0.9: %s", message ? message : "(no message)");
+  CHECK(quadsmc_pid_config_design_f(NULL, &vehicle, 500.0f, 0.5f, 0.3f, 2.0f, &message) == QUADSMC_ERROR_NULL,
+        "PID design into NULL");
+
+  /* init again: the same storage now holds the sliding-mode controller, and retune takes it */
+  CHECK(quadsmc_init_f(&controller, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, &message) == QUADSMC_OK &&
+            quadsmc_controller_kind_f(&controller) == QUADSMC_CONTROLLER_SLIDING_MODE &&
+            quadsmc_retune_f(&controller, &vehicle, &config, &message) == QUADSMC_OK,
+        "the sliding-mode controller after a baseline: %s", message);
+}
+
 int main(void) {
+  int law;
   fly_f(QUADSMC_FRAME_ENU_FLU, QUADSMC_ALGORITHM_FIRST_ORDER);
   fly_f(QUADSMC_FRAME_NED_FRD, QUADSMC_ALGORITHM_FIRST_ORDER);
   fly_d(QUADSMC_FRAME_ENU_FLU, QUADSMC_ALGORITHM_FIRST_ORDER);
@@ -342,8 +496,18 @@ int main(void) {
   fly_f(QUADSMC_FRAME_NED_FRD, QUADSMC_ALGORITHM_SUPER_TWISTING);
   fly_d(QUADSMC_FRAME_ENU_FLU, QUADSMC_ALGORITHM_SUPER_TWISTING);
   fly_d(QUADSMC_FRAME_NED_FRD, QUADSMC_ALGORITHM_SUPER_TWISTING);
-  bad_inputs_f();
-  bad_inputs_d();
+  for (law = QUADSMC_ALGORITHM_FIRST_ORDER; law <= REFERENCE_LAW_PID; ++law) {
+    if (law == QUADSMC_ALGORITHM_SUPER_TWISTING) continue; /* the first-order law's guards */
+    bad_inputs_f(law);
+    bad_inputs_d(law);
+  }
+  for (law = REFERENCE_LAW_GEOMETRIC; law <= REFERENCE_LAW_PID; ++law) {
+    fly_f(QUADSMC_FRAME_ENU_FLU, law);
+    fly_f(QUADSMC_FRAME_NED_FRD, law);
+    fly_d(QUADSMC_FRAME_ENU_FLU, law);
+    fly_d(QUADSMC_FRAME_NED_FRD, law);
+  }
+  baselines();
   init_errors();
   design_and_retune();
   defaults_and_checks();

@@ -9,10 +9,15 @@ namespace {
 
 using namespace quadsmc;
 
+// The reference controller: one of the three, built in static storage.
 template <class Scalar>
 struct Reference {
-  alignas(SlidingModeController<Scalar>) unsigned char storage[sizeof(SlidingModeController<Scalar>)];
-  SlidingModeController<Scalar>* controller = nullptr;
+  alignas(SlidingModeController<Scalar>) unsigned char smc_storage[sizeof(SlidingModeController<Scalar>)];
+  alignas(GeometricController<Scalar>) unsigned char geometric_storage[sizeof(GeometricController<Scalar>)];
+  alignas(PidController<Scalar>) unsigned char pid_storage[sizeof(PidController<Scalar>)];
+  SlidingModeController<Scalar>* smc = nullptr;
+  GeometricController<Scalar>* geometric = nullptr;
+  PidController<Scalar>* pid = nullptr;
   FrameConvention convention = FrameConvention::enu_flu;
 };
 Reference<float> g_float;
@@ -38,9 +43,22 @@ SmcConfig<Scalar> config_of(int preset, Scalar rate, int algorithm) {
 }
 
 template <class Scalar>
-void init(Reference<Scalar>& r, int preset, Scalar rate, int convention, int algorithm) {
-  r.controller = ::new (static_cast<void*>(r.storage))
-      SlidingModeController<Scalar>(vehicle_of<Scalar>(preset), config_of<Scalar>(preset, rate, algorithm));
+void init(Reference<Scalar>& r, int preset, Scalar rate, int convention, int law) {
+  const VehicleParams<Scalar> v = vehicle_of<Scalar>(preset);
+  DesignSpec<Scalar> spec;
+  spec.control_rate = rate;
+  r.smc = nullptr;
+  r.geometric = nullptr;
+  r.pid = nullptr;
+  if (law == REFERENCE_LAW_GEOMETRIC) {
+    r.geometric =
+        ::new (static_cast<void*>(r.geometric_storage)) GeometricController<Scalar>(v, design_geometric(v, spec));
+  } else if (law == REFERENCE_LAW_PID) {
+    r.pid = ::new (static_cast<void*>(r.pid_storage)) PidController<Scalar>(v, design_pid(v, spec));
+  } else {
+    r.smc = ::new (static_cast<void*>(r.smc_storage))
+        SlidingModeController<Scalar>(v, config_of<Scalar>(preset, rate, law));
+  }
   r.convention = convention == QUADSMC_FRAME_NED_FRD ? FrameConvention::ned_frd : FrameConvention::enu_flu;
 }
 
@@ -65,8 +83,10 @@ void update(Reference<Scalar>& r, const State* in, const SetpointC* sp_in, Scala
   sp.yaw_rate = ned ? -sp_in->yaw_rate : sp_in->yaw_rate;
   sp.yaw_accel = ned ? -sp_in->yaw_accel : sp_in->yaw_accel;
   const Vector4<Scalar> measured(in->rotor_speed[0], in->rotor_speed[1], in->rotor_speed[2], in->rotor_speed[3]);
-  const ControlOutput<Scalar> o =
-      r.controller->update(converted.state, sp, dt, in->rotor_speed_valid == 1 ? &measured : nullptr);
+  const Vector4<Scalar>* rotor_speed = in->rotor_speed_valid == 1 ? &measured : nullptr;
+  const ControlOutput<Scalar> o = r.geometric != nullptr ? r.geometric->update(converted.state, sp, dt, rotor_speed)
+                                  : r.pid != nullptr     ? r.pid->update(converted.state, sp, dt, rotor_speed)
+                                                         : r.smc->update(converted.state, sp, dt, rotor_speed);
   const Vector3<Scalar> torque = body_vector_to(r.convention, o.torque);
   const Vector3<Scalar> request = body_vector_to(r.convention, o.torque_request);
   out->thrust = o.thrust;
@@ -88,11 +108,9 @@ void update(Reference<Scalar>& r, const State* in, const SetpointC* sp_in, Scala
 }  // namespace
 
 extern "C" {
-void reference_init_f(int preset, float rate, int convention, int algorithm) {
-  init(g_float, preset, rate, convention, algorithm);
-}
-void reference_init_d(int preset, double rate, int convention, int algorithm) {
-  init(g_double, preset, rate, convention, algorithm);
+void reference_init_f(int preset, float rate, int convention, int law) { init(g_float, preset, rate, convention, law); }
+void reference_init_d(int preset, double rate, int convention, int law) {
+  init(g_double, preset, rate, convention, law);
 }
 void reference_update_f(const quadsmc_state_f* s, const quadsmc_setpoint_f* sp, float dt, quadsmc_output_f* o) {
   update(g_float, s, sp, dt, o);

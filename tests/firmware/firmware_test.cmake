@@ -1,7 +1,7 @@
 # The controller core as firmware: cross-build for Cortex-M4F, run under QEMU mps2-an386,
 # compare with the host, and report and bound size, stack and instructions per update.
-#   -DSOURCE_DIR -DWORK -DGOLDEN_TOOL -DGENERATOR -DMAX_STACK -DMAX_INSTRUCTIONS -DMAX_INSTRUCTIONS_C_API
-#   -DMAX_ERROR_FULL_SCALE
+#   -DSOURCE_DIR -DWORK -DGOLDEN_TOOL -DGENERATOR -DCONTROLLER (sliding_mode, geometric, pid) -DMAX_STACK
+#   -DMAX_INSTRUCTIONS -DMAX_INSTRUCTIONS_C_API -DMAX_ERROR_FULL_SCALE
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 function(run)
@@ -14,9 +14,16 @@ function(run)
 endfunction()
 
 set(ticks 400)
-run(${GOLDEN_TOOL} generate ${WORK} ${ticks})
+set(controller_names_sliding_mode "SlidingModeController::update")
+set(controller_names_geometric "GeometricController::update")
+set(controller_names_pid "PidController::update")
+set(controller_name "${controller_names_${CONTROLLER}}")
+if(NOT controller_name)
+  message(FATAL_ERROR "CONTROLLER must be sliding_mode, geometric or pid, not '${CONTROLLER}'")
+endif()
+run(${GOLDEN_TOOL} generate ${WORK} ${ticks} ${CONTROLLER})
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/firmware -B ${WORK}/build -G ${GENERATOR}
-    -DCMAKE_TOOLCHAIN_FILE=${SOURCE_DIR}/cmake/arm-none-eabi.cmake -DGOLDEN_DIR=${WORK})
+    -DCMAKE_TOOLCHAIN_FILE=${SOURCE_DIR}/cmake/arm-none-eabi.cmake -DGOLDEN_DIR=${WORK} -DFW_CONTROLLER=${CONTROLLER})
 run(${CMAKE_COMMAND} --build ${WORK}/build)
 set(elf ${WORK}/build/quadsmc_fw.elf)
 file(GLOB_RECURSE controller_obj ${WORK}/build/*quadsmc_c.cpp.obj ${WORK}/build/*quadsmc_c.cpp.o)
@@ -53,7 +60,7 @@ foreach(line ${symbols})
   if(line MATCHES "^[0-9a-f]+ ([0-9a-f]+) [TtWw] (.*)$")
     math(EXPR size "0x${CMAKE_MATCH_1}")
     set(name "${CMAKE_MATCH_2}")
-    if(name MATCHES "^quadsmc_(init|update|reset|vehicle_preset|config_preset|config_design)_[fd]$|^\\(anonymous namespace\\)::(init|update|reset|vehicle_preset|config_preset|config_design|from_c|to_c|instance_of)|from_estimator|body_vector_to|rotation_of")
+    if(name MATCHES "^quadsmc_(init|init_geometric|init_pid|update|reset|vehicle_preset|config_preset|config_design|geometric_config_design|pid_config_design)_[fd]$|^\\(anonymous namespace\\)::(init|update|reset|vehicle_preset|config_preset|config_design|geometric_config_design|pid_config_design|baseline_design|design_inputs|from_c|to_c|instance_of|kind_in)|from_estimator|body_vector_to|rotation_of")
       math(EXPR text_wrapper "${text_wrapper} + ${size}")
     elseif(name MATCHES "quadsmc|Eigen")
       math(EXPR text_controller "${text_controller} + ${size}")
@@ -76,7 +83,7 @@ if(NOT rc EQUAL 0 OR NOT "${out}${err}" MATCHES "DONE")
 endif()
 string(REGEX MATCH "STACK ([0-9]+)" _ "${err}${out}")
 set(stack_measured ${CMAKE_MATCH_1})
-run(${GOLDEN_TOOL} compare ${WORK}/golden_expected.txt ${WORK}/target.txt ${MAX_ERROR_FULL_SCALE})
+run(${GOLDEN_TOOL} compare ${WORK}/golden_expected.txt ${WORK}/target.txt ${MAX_ERROR_FULL_SCALE} ${CONTROLLER})
 string(REPLACE "\n" "\n-- " compare_report "${run_out}")
 message(STATUS "${compare_report}")
 
@@ -84,10 +91,10 @@ message(STATUS "${compare_report}")
 file(STRINGS ${controller_su} su_lines)
 set(stack_static 0)
 foreach(line ${su_lines})
-  if(line MATCHES "= double")  # the double API: not in the float image
+  if(line MATCHES "= double|<double>")  # the double API: not in the float image
     continue()
   endif()
-  if(line MATCHES "(quadsmc_update_f|update<float>|from_estimator|::update\\(|::drive_rotors\\(|::mix\\(|::safe_output\\()[^\t]*\t([0-9]+)")
+  if(line MATCHES "(quadsmc_update_f|update<float>|update_instance|from_estimator|::update\\(|::drive_rotors\\(|::drive\\(|::mix\\(|::safe_output\\()[^\t]*\t([0-9]+)")
     math(EXPR stack_static "${stack_static} + ${CMAKE_MATCH_2}")
   endif()
 endforeach()
@@ -121,12 +128,12 @@ set(instructions_c_api ${CMAKE_MATCH_1})
 math(EXPR instructions_wrapper "${instructions_c_api} - ${instructions}")
 file(REMOVE ${WORK}/trace.log)
 
-message(STATUS "quadsmc firmware figures (Cortex-M4F, -O2, float, QEMU mps2-an386):")
+message(STATUS "quadsmc firmware figures, ${CONTROLLER} (Cortex-M4F, -O2, float, QEMU mps2-an386):")
 message(STATUS "  code in the image: controller ${text_controller} B, C wrapper ${text_wrapper} B (libm not included); "
                "RAM: ${bss} B of static storage (the C API's controller storage, state, setpoint and output structs), data ${data} B")
-message(STATUS "  stack of one update: ${stack_measured} B measured (painted stack, wrapper included), "
+message(STATUS "  stack of one update: ${stack_measured} B measured (painted stack, wrapper included; budget ${MAX_STACK} B), "
                "${stack_static} B static sum of the frames on its call chain (-fstack-usage; libm frames not included)")
-message(STATUS "  instructions per update: ${instructions} (SlidingModeController::update with everything it calls, "
+message(STATUS "  instructions per update: ${instructions} (${controller_name} with everything it calls, "
                "libm included; budget ${MAX_INSTRUCTIONS}); ${instructions_c_api} through the C API (the wrapper adds "
                "${instructions_wrapper}: estimator state to Euler angles, structs in and out; budget ${MAX_INSTRUCTIONS_C_API}); "
                "${instructions_tick} per tick with the example's copying in and out")

@@ -22,7 +22,13 @@
  * quadsmc_controller_size_S() == sizeof(quadsmc_controller_S).
  *
  * Frames. The frame convention chosen at init applies to the state, the setpoint and the torques:
- * world ENU with body FLU, or world NED with body FRD. */
+ * world ENU with body FLU, or world NED with body FRD.
+ *
+ * Controllers. The storage holds the sliding-mode controller (quadsmc_init_S), the geometric
+ * controller (quadsmc_init_geometric_S) or the cascaded PID (quadsmc_init_pid_S): the init that
+ * built it chooses, update, reset and the status bits are the same for all three. quadsmc_c.cpp
+ * compiled with QUADSMC_C_CONTROLLERS, the sum of 1 (sliding mode), 2 (geometric) and 4 (PID),
+ * holds only those (default 7: all three): an init of another returns QUADSMC_ERROR_ARGUMENT. */
 #ifndef QUADSMC_C_QUADSMC_H
 #define QUADSMC_C_QUADSMC_H
 
@@ -36,7 +42,7 @@ extern "C" {
 
 /* The interface's version: raised whenever a struct's layout, a function's signature or a
    documented behaviour changes. */
-#define QUADSMC_ABI_VERSION 3u
+#define QUADSMC_ABI_VERSION 4u
 
 /* What a call returns. */
 typedef enum {
@@ -131,6 +137,17 @@ typedef enum {
                                                          value a valid one */
   QUADSMC_ANGLE_DERIVATIVES_FORCE_INT32_MIN = -0x7fffffff - 1
 } quadsmc_angle_derivatives;
+
+/* Which controller a storage holds: chosen by the init that built it (docs/baselines.md). */
+typedef enum {
+  QUADSMC_CONTROLLER_NONE = 0,         /* none: never initialised, or its init was refused */
+  QUADSMC_CONTROLLER_SLIDING_MODE = 1, /* quadsmc_init_S: the sliding-mode controller */
+  QUADSMC_CONTROLLER_GEOMETRIC = 2,    /* quadsmc_init_geometric_S: Lee et al.'s tracking controller on SE(3) */
+  QUADSMC_CONTROLLER_PID = 3,          /* quadsmc_init_pid_S: the cascaded PID of crazyflie-firmware's structure */
+  QUADSMC_CONTROLLER_FORCE_INT32 = 0x7fffffff, /* this and the next: the type is int32, and every int32 value a
+                                                  valid one */
+  QUADSMC_CONTROLLER_FORCE_INT32_MIN = -0x7fffffff - 1
+} quadsmc_controller_kind;
 
 /* Status bits of quadsmc_output_S.status (quadsmc::ControlStatus, and the C API's own). */
 #define QUADSMC_STATUS_CONFIG_INVALID (1u << 0)
@@ -253,6 +270,55 @@ typedef struct {
   float max_drag_adaptation;            /* bound on the learnt drag rate (1/s); default 1 */
 } quadsmc_config_f;
 
+/* The limits the baseline controllers share with the sliding-mode controller (float): the quadsmc_config_f fields
+ * of the same names, meanings and defaults.
+ */
+typedef struct {
+  float max_tilt;                       /* rad; default 0.6 */
+  float min_vertical_accel;             /* m/s^2; default 2 */
+  float max_dt;                         /* s; default 0.1 */
+  float max_tracking_error;             /* m; default 2 */
+  float max_tracking_tilt;              /* rad; default 1.2 */
+  float max_position;                   /* m; default 1e5 */
+  float max_speed;                      /* m/s, m/s^2; default 1e3 */
+  float max_angle;                      /* rad; default 1e4 */
+  float max_rate;                       /* rad/s, rad/s^2; default 1e3 */
+} quadsmc_limits_f;
+
+/* The geometric controller's gains (float), per unit mass and inertia (docs/baselines.md). quadsmc_geometric_config_
+ * default_f() gives crazyflie-firmware's controller_lee gains on the Crazyflie's inertia; quadsmc_geometric_config_
+ * design_f() the gains designed from a vehicle.
+ */
+typedef struct {
+  float position_gain[3];               /* k_x / m, world x, y, z (1/s^2); default 7 */
+  float velocity_gain[3];               /* k_v / m (1/s); default 4 */
+  float attitude_gain[3];               /* k_R / J, body x, y, z (1/s^2) */
+  float rate_gain[3];                   /* k_W / J, body x, y, z (1/s) */
+  float rotor_speed_gain;               /* rotor speed loop bandwidth with measured speeds (1/s); default 40 */
+  bool jerk_feedforward;                /* Omega_d from the change of the setpoint's acceleration; default false */
+  quadsmc_limits_f limits;
+} quadsmc_geometric_config_f;
+
+/* The cascaded PID's gains (float), per unit mass and inertia (docs/baselines.md). quadsmc_pid_config_default_f()
+ * gives its defaults, quadsmc_pid_config_design_f() the gains designed from a vehicle.
+ */
+typedef struct {
+  float position_p[3];                  /* velocity command per position error, world x, y, z (1/s); default 1.5 */
+  float velocity_p[3];                  /* acceleration per velocity error (1/s); default 6 */
+  float velocity_i[3];                  /* ... per integrated velocity error (1/s^2); default 1 */
+  float attitude_p[3];                  /* rate command per roll, pitch, yaw error (1/s); default 7, 7, 5 */
+  float attitude_i[3];                  /* ... per integrated angle error (1/s^2); default 0 */
+  float rate_p[3];                      /* angular acceleration per rate error, body x, y, z (1/s); default 28, 28, 20 */
+  float rate_i[3];                      /* ... per integrated rate error (1/s^2); default 0 */
+  float rate_d[3];                      /* ... per rate error's derivative (-); default 0 */
+  float max_speed_offset;               /* bound on the velocity command's offset from the setpoint's (m/s); default 1 */
+  float max_velocity_integral;          /* anti-windup bound of the velocity integral (m/s^2); default 3 */
+  float max_attitude_integral;          /* ... of the attitude integrals (rad/s); default 2 */
+  float max_rate_integral;              /* ... of the rate integrals (rad/s^2); default 50 */
+  float rotor_speed_gain;               /* rotor speed loop bandwidth with measured speeds (1/s); default 40 */
+  quadsmc_limits_f limits;
+} quadsmc_pid_config_f;
+
 /* The estimator's state in the host's frames (float). */
 typedef struct {
   float position[3];                    /* world frame (m) */
@@ -373,7 +439,41 @@ void quadsmc_reset_f(quadsmc_controller_f* controller);
 
 /* sizeof(quadsmc_controller_f) and its alignment in the library linked in. */
 size_t quadsmc_controller_size_f(void);
-                                 size_t quadsmc_controller_alignment_f(void);
+size_t quadsmc_controller_alignment_f(void);
+
+/* The baselines, behind the same storage, update, reset and status bits (docs/baselines.md). quadsmc_retune_f
+ * refuses them: init again.
+ */
+/* The geometric controller's defaults (the comments above). */
+quadsmc_result quadsmc_geometric_config_default_f(quadsmc_geometric_config_f* config);
+
+/* Its gains designed from the vehicle, for control_rate_hz and the uncertainty budget, as quadsmc_config_design_f
+ * (the same rules and refusals).
+ */
+quadsmc_result quadsmc_geometric_config_design_f(quadsmc_geometric_config_f* config, const quadsmc_vehicle_f* vehicle,
+                                                 float control_rate_hz, float budget_mass, float budget_inertia,
+                                                 float budget_wind_speed, const char** message);
+
+/* Builds the geometric controller in the caller's storage, as quadsmc_init_f. */
+quadsmc_result quadsmc_init_geometric_f(quadsmc_controller_f* controller, const quadsmc_vehicle_f* vehicle,
+                                        const quadsmc_geometric_config_f* config,
+                                        quadsmc_frame_convention frame_convention, const char** message);
+
+/* The cascaded PID's defaults (the comments above). */
+quadsmc_result quadsmc_pid_config_default_f(quadsmc_pid_config_f* config);
+
+/* Its gains designed from the vehicle, as quadsmc_config_design_f. */
+quadsmc_result quadsmc_pid_config_design_f(quadsmc_pid_config_f* config, const quadsmc_vehicle_f* vehicle,
+                                           float control_rate_hz, float budget_mass, float budget_inertia,
+                                           float budget_wind_speed, const char** message);
+
+/* Builds the cascaded PID in the caller's storage, as quadsmc_init_f. */
+quadsmc_result quadsmc_init_pid_f(quadsmc_controller_f* controller, const quadsmc_vehicle_f* vehicle,
+                                  const quadsmc_pid_config_f* config, quadsmc_frame_convention frame_convention,
+                                  const char** message);
+
+/* Which controller the storage holds (QUADSMC_CONTROLLER_NONE for NULL, misaligned or uninitialised storage). */
+quadsmc_controller_kind quadsmc_controller_kind_f(const quadsmc_controller_f* controller);
 
 /* ==== double ==== */
 
@@ -463,6 +563,55 @@ typedef struct {
   double drag_adaptation_gain;          /* gamma of the horizontal drag adaptation (1/m^2); default 0: off */
   double max_drag_adaptation;           /* bound on the learnt drag rate (1/s); default 1 */
 } quadsmc_config_d;
+
+/* The limits the baseline controllers share with the sliding-mode controller (double): the quadsmc_config_d fields
+ * of the same names, meanings and defaults.
+ */
+typedef struct {
+  double max_tilt;                       /* rad; default 0.6 */
+  double min_vertical_accel;             /* m/s^2; default 2 */
+  double max_dt;                         /* s; default 0.1 */
+  double max_tracking_error;             /* m; default 2 */
+  double max_tracking_tilt;              /* rad; default 1.2 */
+  double max_position;                   /* m; default 1e5 */
+  double max_speed;                      /* m/s, m/s^2; default 1e3 */
+  double max_angle;                      /* rad; default 1e4 */
+  double max_rate;                       /* rad/s, rad/s^2; default 1e3 */
+} quadsmc_limits_d;
+
+/* The geometric controller's gains (double), per unit mass and inertia (docs/baselines.md). quadsmc_geometric_config_
+ * default_d() gives crazyflie-firmware's controller_lee gains on the Crazyflie's inertia; quadsmc_geometric_config_
+ * design_d() the gains designed from a vehicle.
+ */
+typedef struct {
+  double position_gain[3];               /* k_x / m, world x, y, z (1/s^2); default 7 */
+  double velocity_gain[3];               /* k_v / m (1/s); default 4 */
+  double attitude_gain[3];               /* k_R / J, body x, y, z (1/s^2) */
+  double rate_gain[3];                   /* k_W / J, body x, y, z (1/s) */
+  double rotor_speed_gain;               /* rotor speed loop bandwidth with measured speeds (1/s); default 40 */
+  bool jerk_feedforward;                /* Omega_d from the change of the setpoint's acceleration; default false */
+  quadsmc_limits_d limits;
+} quadsmc_geometric_config_d;
+
+/* The cascaded PID's gains (double), per unit mass and inertia (docs/baselines.md). quadsmc_pid_config_default_d()
+ * gives its defaults, quadsmc_pid_config_design_d() the gains designed from a vehicle.
+ */
+typedef struct {
+  double position_p[3];                  /* velocity command per position error, world x, y, z (1/s); default 1.5 */
+  double velocity_p[3];                  /* acceleration per velocity error (1/s); default 6 */
+  double velocity_i[3];                  /* ... per integrated velocity error (1/s^2); default 1 */
+  double attitude_p[3];                  /* rate command per roll, pitch, yaw error (1/s); default 7, 7, 5 */
+  double attitude_i[3];                  /* ... per integrated angle error (1/s^2); default 0 */
+  double rate_p[3];                      /* angular acceleration per rate error, body x, y, z (1/s); default 28, 28, 20 */
+  double rate_i[3];                      /* ... per integrated rate error (1/s^2); default 0 */
+  double rate_d[3];                      /* ... per rate error's derivative (-); default 0 */
+  double max_speed_offset;               /* bound on the velocity command's offset from the setpoint's (m/s); default 1 */
+  double max_velocity_integral;          /* anti-windup bound of the velocity integral (m/s^2); default 3 */
+  double max_attitude_integral;          /* ... of the attitude integrals (rad/s); default 2 */
+  double max_rate_integral;              /* ... of the rate integrals (rad/s^2); default 50 */
+  double rotor_speed_gain;               /* rotor speed loop bandwidth with measured speeds (1/s); default 40 */
+  quadsmc_limits_d limits;
+} quadsmc_pid_config_d;
 
 /* The estimator's state in the host's frames (double). */
 typedef struct {
@@ -585,7 +734,41 @@ void quadsmc_reset_d(quadsmc_controller_d* controller);
 
 /* sizeof(quadsmc_controller_d) and its alignment in the library linked in. */
 size_t quadsmc_controller_size_d(void);
-                                 size_t quadsmc_controller_alignment_d(void);
+size_t quadsmc_controller_alignment_d(void);
+
+/* The baselines, behind the same storage, update, reset and status bits (docs/baselines.md). quadsmc_retune_d
+ * refuses them: init again.
+ */
+/* The geometric controller's defaults (the comments above). */
+quadsmc_result quadsmc_geometric_config_default_d(quadsmc_geometric_config_d* config);
+
+/* Its gains designed from the vehicle, for control_rate_hz and the uncertainty budget, as quadsmc_config_design_d
+ * (the same rules and refusals).
+ */
+quadsmc_result quadsmc_geometric_config_design_d(quadsmc_geometric_config_d* config, const quadsmc_vehicle_d* vehicle,
+                                                 double control_rate_hz, double budget_mass, double budget_inertia,
+                                                 double budget_wind_speed, const char** message);
+
+/* Builds the geometric controller in the caller's storage, as quadsmc_init_d. */
+quadsmc_result quadsmc_init_geometric_d(quadsmc_controller_d* controller, const quadsmc_vehicle_d* vehicle,
+                                        const quadsmc_geometric_config_d* config,
+                                        quadsmc_frame_convention frame_convention, const char** message);
+
+/* The cascaded PID's defaults (the comments above). */
+quadsmc_result quadsmc_pid_config_default_d(quadsmc_pid_config_d* config);
+
+/* Its gains designed from the vehicle, as quadsmc_config_design_d. */
+quadsmc_result quadsmc_pid_config_design_d(quadsmc_pid_config_d* config, const quadsmc_vehicle_d* vehicle,
+                                           double control_rate_hz, double budget_mass, double budget_inertia,
+                                           double budget_wind_speed, const char** message);
+
+/* Builds the cascaded PID in the caller's storage, as quadsmc_init_d. */
+quadsmc_result quadsmc_init_pid_d(quadsmc_controller_d* controller, const quadsmc_vehicle_d* vehicle,
+                                  const quadsmc_pid_config_d* config, quadsmc_frame_convention frame_convention,
+                                  const char** message);
+
+/* Which controller the storage holds (QUADSMC_CONTROLLER_NONE for NULL, misaligned or uninitialised storage). */
+quadsmc_controller_kind quadsmc_controller_kind_d(const quadsmc_controller_d* controller);
 
 /* QUADSMC_ABI_VERSION of the library linked in. */
 uint32_t quadsmc_abi_version(void);
