@@ -1,7 +1,7 @@
 find_package(tomlplusplus 3 REQUIRED)
 
 # quad_sim's rooms (apps/quad_sim/README.md): io <- scenario <- flight <- engine <- {batch,
-# campaign} <- cli. Everything but cli/ is the library quadsmc_sim, which the tests, the fuzz
+# campaign, compare} <- cli. Everything but cli/ is the library quadsmc_sim, which the tests, the fuzz
 # targets, the Python package and the benchmark link too.
 set(quad_sim_dir ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim)
 add_library(quadsmc_sim STATIC
@@ -12,7 +12,7 @@ add_library(quadsmc_sim STATIC
   quad_sim/batch/batch.cpp quad_sim/batch/batch_output.cpp
   quad_sim/campaign/campaign.cpp quad_sim/campaign/statistics.cpp quad_sim/campaign/merge.cpp
   quad_sim/cli/fly_command.cpp quad_sim/cli/flight_output.cpp quad_sim/cli/row_stream.cpp quad_sim/cli/campaign_command.cpp
-  quad_sim/cli/merge_command.cpp)
+  quad_sim/compare/compare.cpp quad_sim/cli/merge_command.cpp quad_sim/cli/compare_command.cpp)
 # The batch engine's AVX2 kernels, in a file of their own built for AVX2 without FMA (the same
 # bits as the scalar code); the program picks them at run time where the processor has AVX2.
 include(CheckCXXCompilerFlag)

@@ -304,6 +304,13 @@ if(TARGET quad_sim)
     set_tests_properties(quad_sim_campaign_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
   set_tests_properties(quad_sim_campaign_resume quad_sim_campaign_two_writers PROPERTIES RUN_SERIAL ON)
+  # quad_sim compare: its report's bytes, its figures against quad_sim's own flights, its refusals.
+  foreach(case same_bytes same_as_quad_sim figures refusals)
+    add_test(NAME quad_sim_compare_${case}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/compare_test.sh $<TARGET_FILE:quad_sim> ${cli_work}/compare_${case}
+              ${case})
+    set_tests_properties(quad_sim_compare_${case} PROPERTIES TIMEOUT 300)
+  endforeach()
   # A one-node Slurm cluster brought up and stopped by the test (root, slurm-wlm and munge).
   add_test(NAME slurm_campaign_four_shards
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:quad_sim> ${PROJECT_SOURCE_DIR}

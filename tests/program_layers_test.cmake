@@ -1,16 +1,17 @@
 # quad_sim's rooms are its layer diagram: io <- scenario <- flight <- engine <- {batch, campaign}
-# <- cli (apps/quad_sim/README.md). Every source of a room includes, of the program, only its own
+# <- compare <- cli (apps/quad_sim/README.md). Every source of a room includes, of the program, only its own
 # room and the rooms before it, by the room's name ("io/text.hpp", never "../"); every room has
 # a README.md that says what it holds; the tools include only io/ of the program.
 #   -DPROGRAM_DIR=apps/quad_sim -DTOOLS_DIR=tools
-set(rooms io scenario flight engine batch campaign cli)
+set(rooms io scenario flight engine batch campaign compare cli)
 set(allowed_io "io")
 set(allowed_scenario "io|scenario")
 set(allowed_flight "io|scenario|flight")
 set(allowed_engine "io|scenario|flight|engine")
 set(allowed_batch "io|scenario|flight|engine|batch")
 set(allowed_campaign "io|scenario|flight|engine|campaign")
-set(allowed_cli "io|scenario|flight|engine|batch|campaign|cli")
+set(allowed_compare "io|scenario|flight|engine|campaign|compare")
+set(allowed_cli "io|scenario|flight|engine|batch|campaign|compare|cli")
 set(failures "")
 set(checked 0)
 

@@ -12,5 +12,7 @@ int fly_command(const std::vector<std::string>& args);
 int campaign_command(const std::vector<std::string>& args);
 /// quad_sim merge [OPTIONS] SHARD...: a campaign's shards checked, combined and reported.
 int merge_command(const std::vector<std::string>& args);
+/// quad_sim compare [OPTIONS]: the controllers side by side through one suite of scenarios.
+int compare_command(const std::vector<std::string>& args);
 
 }  // namespace quadsmc::sim

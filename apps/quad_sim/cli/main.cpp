@@ -1,5 +1,5 @@
 // quad_sim: flies a quadrotor under sliding-mode control and writes the trajectory. The first
-// argument names the command (campaign, merge); without one, quad_sim flies (cli/commands.hpp).
+// argument names the command (campaign, merge, compare); without one, quad_sim flies (cli/commands.hpp).
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -18,6 +18,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"campaign", quadsmc::sim::campaign_command},
     {"merge", quadsmc::sim::merge_command},
+    {"compare", quadsmc::sim::compare_command},
 };
 
 }  // namespace

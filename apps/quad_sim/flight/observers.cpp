@@ -22,6 +22,12 @@ void FlightStatistics<Scalar>::operator()(const FlightTick<Scalar>& tick) {
   if (tick.control_tick && tick.control.is_fallback()) ++sum_.fallback_updates;
   if (!all_finite(x)) return;
   tracking_(tick);
+  const Vector3<double> reference = in_double(tick.setpoint.position), error = position(x) - reference;
+  if (tick.step == 0) first_setpoint_ = reference;
+  const Vector3<double> moved = reference - first_setpoint_;
+  const double moved_norm = moved.norm();
+  if (moved_norm > 0) sum_.overshoot = std::max(sum_.overshoot, error.dot(moved) / moved_norm);
+  if (error.squaredNorm() > 0.05 * 0.05) sum_.last_time_outside_5cm = double(tick.time);
   const RotorWrench<Scalar> acting = acting_wrench(plant_, tick);
   const double thrust = double(acting.thrust);
   sum_thrust_ += thrust;

@@ -24,10 +24,15 @@ struct Summary {
   double saturation_time = 0;                 // s with the mixer saturated
   double tilt_limit_time = 0;                 // s with the desired tilt or U_z limited
   double max_tilt = 0;                        // rad, acos(cos(theta) cos(phi)), over t >= settle_time
-  std::int64_t fallback_updates = 0;          // controller updates that gave the safe output
-  std::int64_t steps = 0;                     // physics steps flown
-  std::int64_t error_samples = 0;             // steps at t >= settle_time behind the error figures
-  std::int64_t rows = 0;                      // CSV rows written
+  // A step's figures, over the whole flight: how far the position went past the setpoint along
+  // the setpoint's displacement from its first value (m, 0 while the setpoint has not moved),
+  // and the last time the position error exceeded 5 cm (s; 0 if it never did).
+  double overshoot = 0;
+  double last_time_outside_5cm = 0;
+  std::int64_t fallback_updates = 0;  // controller updates that gave the safe output
+  std::int64_t steps = 0;             // physics steps flown
+  std::int64_t error_samples = 0;     // steps at t >= settle_time behind the error figures
+  std::int64_t rows = 0;              // CSV rows written
 };
 
 /// Thrust and torque the rotors produce at this step.
@@ -51,6 +56,7 @@ class FlightStatistics {
   LoopConfig<Scalar> loop_;
   Summary sum_;
   double sum_thrust_ = 0, sum_torque_ = 0, variation_ = 0, previous_thrust_ = 0;
+  Vector3<double> first_setpoint_ = Vector3<double>::Zero();  // the setpoint at step 0
   std::int64_t saturated_steps_ = 0, limited_steps_ = 0;
 };
 
