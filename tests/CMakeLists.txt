@@ -304,6 +304,10 @@ if(TARGET quad_sim)
     set_tests_properties(quad_sim_campaign_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
   set_tests_properties(quad_sim_campaign_resume quad_sim_campaign_two_writers PROPERTIES RUN_SERIAL ON)
+  add_test(NAME quad_sim_rotor_thrust_loss_in_the_plant
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quad_sim/rotor_loss_test.sh $<TARGET_FILE:quad_sim> ${cli_work}/rotor_loss)
+  quad_sim_case(bad_rotor_thrust_loss 2 "--rotor-thrust-loss|0.2,0,0,0.95" STDERR
+                "--rotor-thrust-loss: expected a number in \\[0, 0.9\\], got 0.95")
   # quad_sim compare: its report's bytes, its figures against quad_sim's own flights, its refusals.
   foreach(case same_bytes same_as_quad_sim figures refusals)
     add_test(NAME quad_sim_compare_${case}

@@ -62,6 +62,8 @@ const std::vector<SuiteScenario>& suite() {
        true, kCircle},
       {"rotor-drag", "the circle with twice the rotor drag the controller assumes", false,
        with_circle({"--rotor-drag-error", "1"})},
+      {"rotor-loss", "the circle with rotor 1 giving 20 % less thrust than the controller expects", false,
+       with_circle({"--rotor-thrust-loss", "0.2,0,0,0"})},
   };
   return s;
 }

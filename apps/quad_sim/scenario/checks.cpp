@@ -10,6 +10,7 @@ VehicleParams<double> plant_vehicle(const Scenario& o) {
   v.mass *= 1 + o.mass_error;
   v.inertia *= 1 + o.inertia_error;
   v.rotor.rotor_drag_coeff *= 1 + o.rotor_drag_error;
+  for (int i = 0; i < 4; ++i) v.airframe.thrust_scale[i] *= 1 - o.rotor_thrust_loss[i];
   return v;
 }
 

@@ -338,7 +338,7 @@ constexpr Range kTime{0, 1e9, false, false}, kWaypoint{-1e4, 1e4, false, false},
 constexpr Range kYaw0{-100, 100, false, false}, kYawRate{-10, 10, false, false}, kYawAmplitude{0, 10, false, false};
 constexpr Range kYawFrequency{0, 20, false, false}, kInitialVelocity{-100, 100, false, false};
 constexpr Range kInitialAttitude{-1.4, 1.4, false, false}, kWind{-100, 100, false, false};
-constexpr Range kTorque{-10, 10, false, false}, kMismatch{-0.9, 10, false, false};
+constexpr Range kTorque{-10, 10, false, false}, kMismatch{-0.9, 10, false, false}, kThrustLoss{0, 0.9, false, false};
 constexpr Range kAnimateSpeed{0, 1000, true, false};
 constexpr Range kNoiseAngle{0, 1, false, false}, kNoise{0, 10, false, false}, kLogEvery{1, 1e9, false, false};
 constexpr Range kFlights{0, 1e8, false, false}, kThreads{0, 1024, false, false}, kSigma{0, 1, false, false};
@@ -429,6 +429,9 @@ const Option kOptions[] = {
                                                             "plant rotor drag coefficient = vehicle's x (1 + this)"),
     row<Number<ScenarioField<&Scenario::inertia_error>>>("inertia-error", "plant", "inertia_error", "NUM", "",
                                                          &kMismatch, "plant inertia = vehicle inertia x (1 + this)"),
+    row<Vector<ScenarioField<&Scenario::rotor_thrust_loss>, 4>>(
+        "rotor-thrust-loss", "plant", "rotor_thrust_loss", "L1,L2,L3,L4", "", &kThrustLoss,
+        "plant rotor i's thrust = (1 - L_i) x what the controller expects (a weak motor), in the layout's numbering"),
     // vehicle (the controller's model; the plant's before mismatch)
     row<VehiclePreset>("vehicle", "vehicle", "preset", "paper|crazyflie|hummingbird", "", nullptr,
                        "vehicle preset (sources: docs/model.md, Parameters); the vehicle options below override it"),

@@ -84,7 +84,10 @@ struct Scenario {
   Vec3 disturbance_torque = Vec3::Zero();
   double mass_error = 0, inertia_error = 0;
   double rotor_drag_error = 0;  // plant rotor_drag_coeff = vehicle's x (1 + this)
-  double settle_time = 5.0;     // s, start of the error statistics
+  // the plant's rotor i gives (1 - this_i) of the thrust the controller expects (a weak motor or a
+  // damaged propeller), in the vehicle's rotor numbering
+  Eigen::Vector4d rotor_thrust_loss = Eigen::Vector4d::Zero();
+  double settle_time = 5.0;  // s, start of the error statistics
 };
 
 /// A batch's Monte-Carlo draws around its scenario (recorded): flights > 0 flies a batch.
