@@ -1,6 +1,6 @@
 # The firmware example, built with cmake/arm-none-eabi.cmake:
 #   cmake -S firmware -B build-fw -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake -DGOLDEN_DIR=<dir>
-#         [-DFW_CONTROLLER=sliding_mode|geometric|pid]
+#         [-DFW_CONTROLLER=sliding_mode|super_twisting|geometric|pid]
 # GOLDEN_DIR holds golden_inputs.inc, written by the host tool quadsmc_fw_golden.
 cmake_minimum_required(VERSION 3.16)
 project(quadsmc_firmware LANGUAGES CXX)
@@ -20,16 +20,19 @@ set(common_definitions EIGEN_NO_MALLOC NDEBUG EIGEN_DONT_VECTORIZE)
 add_library(controller OBJECT controller_tu.cpp ${QUADSMC_ROOT}/src/c_api/quadsmc_c.cpp)
 target_compile_definitions(controller PRIVATE QUADSMC_C_PROFILE_HOOKS)
 # The controller the example flies (controller_tu.cpp): sliding_mode, geometric or pid.
-set(FW_CONTROLLER sliding_mode CACHE STRING "the controller the example flies: sliding_mode, geometric or pid")
+set(FW_CONTROLLER sliding_mode CACHE STRING
+    "the controller the example flies: sliding_mode, super_twisting, geometric or pid")
 # The C API holds that controller alone (QUADSMC_C_CONTROLLERS), as a firmware that flies one.
 if(FW_CONTROLLER STREQUAL "geometric")
   target_compile_definitions(controller PRIVATE QUADSMC_FW_GEOMETRIC QUADSMC_C_CONTROLLERS=2u)
+elseif(FW_CONTROLLER STREQUAL "super_twisting")
+  target_compile_definitions(controller PRIVATE QUADSMC_FW_SUPER_TWISTING QUADSMC_C_CONTROLLERS=1u)
 elseif(FW_CONTROLLER STREQUAL "pid")
   target_compile_definitions(controller PRIVATE QUADSMC_FW_PID QUADSMC_C_CONTROLLERS=4u)
 elseif(FW_CONTROLLER STREQUAL "sliding_mode")
   target_compile_definitions(controller PRIVATE QUADSMC_C_CONTROLLERS=1u)
 else()
-  message(FATAL_ERROR "FW_CONTROLLER must be sliding_mode, geometric or pid, not '${FW_CONTROLLER}'")
+  message(FATAL_ERROR "FW_CONTROLLER must be sliding_mode, super_twisting, geometric or pid, not '${FW_CONTROLLER}'")
 endif()
 target_include_directories(controller SYSTEM PRIVATE ${EIGEN_INCLUDE})
 target_include_directories(controller PRIVATE ${QUADSMC_ROOT}/include)

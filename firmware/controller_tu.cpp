@@ -1,9 +1,9 @@
 // The flight software's side of the example: it uses quadsmc through the C API only
 // (include/quadsmc/c/quadsmc.h; src/c_api/quadsmc_c.cpp is the only quadsmc code in the image),
 // float, one update per tick. The controller it flies is chosen when it is built
-// (-DFW_CONTROLLER): the sliding-mode controller with the paper's vehicle and gains, or one of
-// the baselines, QUADSMC_FW_GEOMETRIC or QUADSMC_FW_PID, with the Crazyflie and the baseline's
-// gains designed for 500 Hz.
+// (-DFW_CONTROLLER): the sliding-mode controller with the paper's vehicle and gains, or with
+// QUADSMC_FW_SUPER_TWISTING, QUADSMC_FW_GEOMETRIC or QUADSMC_FW_PID the Crazyflie with the
+// super-twisting law's, the geometric controller's or the PID's gains designed for 500 Hz.
 #include <cstring>
 
 #include <quadsmc/c/quadsmc.h>
@@ -27,6 +27,13 @@ extern "C" int fw_controller_init(void) {
   if (quadsmc_geometric_config_design_f(&config, &vehicle, 500.0f, 0.5f, 0.3f, 2.0f, nullptr) != QUADSMC_OK) return 1;
   return quadsmc_init_geometric_f(&g_controller, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, nullptr) == QUADSMC_OK ? 0
                                                                                                                   : 1;
+#elif defined(QUADSMC_FW_SUPER_TWISTING)
+  quadsmc_config_f config;
+  if (quadsmc_vehicle_preset_f(&vehicle, QUADSMC_PRESET_CRAZYFLIE) != QUADSMC_OK) return 1;
+  if (quadsmc_config_design_law_f(&config, &vehicle, 500.0f, 0.5f, 0.3f, 2.0f, QUADSMC_ALGORITHM_SUPER_TWISTING,
+                                  nullptr) != QUADSMC_OK)
+    return 1;
+  return quadsmc_init_f(&g_controller, &vehicle, &config, QUADSMC_FRAME_ENU_FLU, nullptr) == QUADSMC_OK ? 0 : 1;
 #elif defined(QUADSMC_FW_PID)
   quadsmc_pid_config_f config;
   if (quadsmc_vehicle_preset_f(&vehicle, QUADSMC_PRESET_CRAZYFLIE) != QUADSMC_OK) return 1;

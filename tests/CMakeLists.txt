@@ -359,15 +359,18 @@ target_compile_options(quadsmc_fw_golden PRIVATE -ffp-contract=off)  # as the fi
 set(QUADSMC_FW_MAX_STACK 512 CACHE STRING "stack budget of one controller update on the target (bytes)")
 set(QUADSMC_FW_MAX_INSTRUCTIONS_C_API 1800 CACHE STRING "instruction budget of one C API update on the target")
 set(QUADSMC_FW_MAX_INSTRUCTIONS 1150 CACHE STRING "instruction budget of one controller update on the target (Cortex-M4F, -O2)")
-# The baselines fly the Crazyflie with their designed gains at 500 Hz (its X airframe's general
-# mixer and first-order rotors), stack 640 B each: the geometric controller 1620 and 2100 (measured
-# 1569 and 2045, 568 B of stack), the PID 1640 and 2120 (measured 1589 and 2067, 520 B).
+# The super-twisting law and the baselines fly the Crazyflie with their designed gains at 500 Hz
+# (its X airframe's general mixer and first-order rotors; the super-twisting design's command
+# filter): super-twisting 1850 and 2320 instructions, 560 B (measured 1795 and 2255, 504 B); the
+# geometric controller 1620 and 2100, 640 B (measured 1569 and 2029, 568 B); the PID 1640 and
+# 2120, 640 B (measured 1580 and 2040, 520 B).
 set(fw_budget_sliding_mode ${QUADSMC_FW_MAX_INSTRUCTIONS} ${QUADSMC_FW_MAX_INSTRUCTIONS_C_API} ${QUADSMC_FW_MAX_STACK})
+set(fw_budget_super_twisting 1850 2320 560)
 set(fw_budget_geometric 1620 2100 640)
 set(fw_budget_pid 1640 2120 640)
 find_program(ARM_GCC arm-none-eabi-gcc)
 find_program(QEMU_ARM qemu-system-arm)
-foreach(fw_controller sliding_mode geometric pid)
+foreach(fw_controller sliding_mode super_twisting geometric pid)
   set(fw_test firmware_cortex_m4f_qemu)
   if(NOT fw_controller STREQUAL "sliding_mode")
     set(fw_test firmware_cortex_m4f_qemu_${fw_controller})

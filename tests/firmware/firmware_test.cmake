@@ -1,6 +1,7 @@
 # The controller core as firmware: cross-build for Cortex-M4F, run under QEMU mps2-an386,
 # compare with the host, and report and bound size, stack and instructions per update.
-#   -DSOURCE_DIR -DWORK -DGOLDEN_TOOL -DGENERATOR -DCONTROLLER (sliding_mode, geometric, pid) -DMAX_STACK
+#   -DSOURCE_DIR -DWORK -DGOLDEN_TOOL -DGENERATOR -DCONTROLLER (sliding_mode, super_twisting, geometric,
+#   pid) -DMAX_STACK
 #   -DMAX_INSTRUCTIONS -DMAX_INSTRUCTIONS_C_API -DMAX_ERROR_FULL_SCALE
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -15,11 +16,12 @@ endfunction()
 
 set(ticks 400)
 set(controller_names_sliding_mode "SlidingModeController::update")
+set(controller_names_super_twisting "SlidingModeController::update, super-twisting")
 set(controller_names_geometric "GeometricController::update")
 set(controller_names_pid "PidController::update")
 set(controller_name "${controller_names_${CONTROLLER}}")
 if(NOT controller_name)
-  message(FATAL_ERROR "CONTROLLER must be sliding_mode, geometric or pid, not '${CONTROLLER}'")
+  message(FATAL_ERROR "CONTROLLER must be sliding_mode, super_twisting, geometric or pid, not '${CONTROLLER}'")
 endif()
 run(${GOLDEN_TOOL} generate ${WORK} ${ticks} ${CONTROLLER})
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/firmware -B ${WORK}/build -G ${GENERATOR}

@@ -5,7 +5,8 @@
 //   quadsmc_fw_golden compare EXPECTED ACTUAL LIMIT CONTROLLER   compares the firmware's outputs
 //       (LIMIT: of full scale)
 // CONTROLLER is what firmware/controller_tu.cpp flies: sliding_mode (the paper's vehicle and
-// gains, 1 kHz), geometric or pid (the Crazyflie and the baseline's designed gains, 500 Hz).
+// gains, 1 kHz), super_twisting, geometric or pid (the Crazyflie and the law's or baseline's
+// designed gains, 500 Hz).
 //   quadsmc_fw_golden count TRACE BEGIN END UPDATE_BEGIN UPDATE_END TICKS   instructions per update from a QEMU exec trace
 #include <cmath>
 #include <cstdint>
@@ -128,10 +129,11 @@ struct Flown {
 bool flown_of(const std::string& controller, Flown& f) {
   if (controller == "sliding_mode") {
     f = {QUADSMC_PRESET_PAPER, 1e-3};
-  } else if (controller == "geometric" || controller == "pid") {
+  } else if (controller == "geometric" || controller == "pid" || controller == "super_twisting") {
     f = {QUADSMC_PRESET_CRAZYFLIE, 2e-3};
   } else {
-    std::fprintf(stderr, "quadsmc_fw_golden: CONTROLLER must be sliding_mode, geometric or pid, not '%s'\n",
+    std::fprintf(stderr,
+                 "quadsmc_fw_golden: CONTROLLER must be sliding_mode, super_twisting, geometric or pid, not '%s'\n",
                  controller.c_str());
     return false;
   }
@@ -148,6 +150,12 @@ bool init_controller(const std::string& controller, quadsmc_controller_f& storag
     quadsmc_geometric_config_f c;
     return quadsmc_geometric_config_design_f(&c, &c_vehicle, 500.0f, 0.5f, 0.3f, 2.0f, nullptr) == QUADSMC_OK &&
            quadsmc_init_geometric_f(&storage, &c_vehicle, &c, QUADSMC_FRAME_ENU_FLU, nullptr) == QUADSMC_OK;
+  }
+  if (controller == "super_twisting") {
+    quadsmc_config_f c;
+    return quadsmc_config_design_law_f(&c, &c_vehicle, 500.0f, 0.5f, 0.3f, 2.0f, QUADSMC_ALGORITHM_SUPER_TWISTING,
+                                       nullptr) == QUADSMC_OK &&
+           quadsmc_init_f(&storage, &c_vehicle, &c, QUADSMC_FRAME_ENU_FLU, nullptr) == QUADSMC_OK;
   }
   if (controller == "pid") {
     quadsmc_pid_config_f c;
@@ -318,6 +326,6 @@ int main(int argc, char** argv) {
       stderr,
       "usage: quadsmc_fw_golden generate DIR TICKS CONTROLLER | compare EXPECTED ACTUAL LIMIT CONTROLLER | count "
       "TRACE BEGIN END UPDATE_BEGIN UPDATE_END TICKS\n"
-      "  CONTROLLER: sliding_mode, geometric or pid\n");
+      "  CONTROLLER: sliding_mode, super_twisting, geometric or pid\n");
   return 2;
 }
