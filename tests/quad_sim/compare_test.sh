@@ -80,6 +80,14 @@ figures)
     head -c 8 "fig/$png.png" | od -An -c | grep -q "P   N   G" || fail "$png.png is not a PNG"
   done
   grep -q "warning" err.txt && fail "gnuplot warned: $(cat err.txt)"
+  # the circle of both controllers as one GIF: 25 s at 25 flight seconds per second of playback,
+  # one frame at t = 0 and one every second after it (counted from the GIF's own blocks)
+  "$exe" compare --vehicles hummingbird --scenarios circle --controllers smc,pid --animate 25 --report gif \
+    >/dev/null 2>err.txt || fail "compare --animate: $(cat err.txt)"
+  [ "$(python3 "$here/gif_frames.py" gif/circle_hummingbird.gif)" = "frames 26 delays 4" ] ||
+    fail "circle_hummingbird.gif: $(python3 "$here/gif_frames.py" gif/circle_hummingbird.gif)"
+  ls gif | grep -q partial && fail "a temporary was left: $(ls gif)"
+  grep -q "warning" err.txt && fail "gnuplot warned: $(cat err.txt)"
   true
   ;;
 refusals)
@@ -94,6 +102,7 @@ refusals)
   refused "--threads: expected a whole number in [0, 1024], got 'many'" --threads many
   refused "unexpected argument 'circle'" circle
   refused "--flight: unknown option of quad_sim compare" --flight 3
+  refused "--animate: expected the playback speed in (0, 1000] (flight seconds per second), got '0'" --animate 0
   ;;
 *) fail "unknown case $case" ;;
 esac

@@ -18,12 +18,13 @@ namespace {
 const OptionSyntax kCompareOptions[] = {
     {"controllers", false, "LIST"}, {"vehicles", false, "LIST"}, {"scenarios", false, "LIST"},
     {"flights", false, "N"},        {"seed", false, "N"},        {"control-rate", false, "HZ"},
-    {"threads", false, "N"},        {"report", false, "DIR"},    {nullptr, false, ""},
+    {"threads", false, "N"},        {"report", false, "DIR"},    {"animate", false, "SPEED"},
+    {nullptr, false, ""},
 };
 
 std::string compare_help() {
   return "usage: quad_sim compare [--controllers LIST] [--vehicles LIST] [--scenarios LIST] [--flights N]\n"
-         "                        [--seed N] [--control-rate HZ] [--threads N] [--report DIR]\n"
+         "                        [--seed N] [--control-rate HZ] [--threads N] [--report DIR] [--animate SPEED]\n"
          "Flies each controller, its gains designed from the vehicle, through the same scenarios on each vehicle\n"
          "(quadsmc's rigid body with first-order motors, rotor drag and inflow), and writes the report into DIR:\n"
          "compare.md and compare.csv (per vehicle, scenario and controller: RMS and largest error, overshoot and\n"
@@ -38,6 +39,8 @@ std::string compare_help() {
          "  --control-rate HZ   the controllers' rate; 1000 Hz must be a whole multiple of it (default 500)\n"
          "  --threads N         worker threads, 0 for every core [0, 1024] (default 0)\n"
          "  --report DIR        where the report goes, created if needed (default compare)\n"
+         "  --animate SPEED     also circle_VEHICLE.gif: the circle of every controller, SPEED flight seconds per\n"
+         "                      second of playback, 25 frames per second, in (0, 1000]\n"
          "  --help              this text\n"
          "The suite:\n" +
          compare_scenario_descriptions();
@@ -102,6 +105,11 @@ int compare_command(const std::vector<std::string>& args) {
         if (!written_whole(a.value, 0, 1024, whole))
           throw UsageError("--threads: expected a whole number in [0, 1024], got " + echo(a.value));
         spec.threads = unsigned(whole);
+      } else if (a.name == "animate") {
+        if (!written_number(a.value, 0, 1000, number) || !(number > 0))
+          throw UsageError("--animate: expected the playback speed in (0, 1000] (flight seconds per second), got " +
+                           echo(a.value));
+        spec.animate_speed = number;
       } else if (a.name == "report") {
         if (a.value.empty()) throw UsageError("--report: expected a directory, got an empty string");
         report = a.value;

@@ -10,6 +10,7 @@
 #include "scenario/checks.hpp"
 #include "engine/ordered_pool.hpp"
 #include "flight/simulation.hpp"
+#include "io/animation.hpp"
 #include "io/errors.hpp"
 #include "io/output_file.hpp"
 #include "io/plot.hpp"
@@ -467,6 +468,20 @@ std::vector<std::string> write_compare_report(const CompareSpec& spec, const std
         "compare_overlay.gp",
         {{"files", files}, {"titles", titles}, {"png", dir + "/circle_" + v + ".png"}, {"vehicle", vehicle_title(v)}});
     figures.push_back(dir + "/circle_" + v + ".png");
+    if (spec.animate_speed > 0) {
+      const Scenario s = compare_scenario(spec, v, spec.controllers.front(), "circle", 0);
+      const auto g = RotorGeometry<double>::from(s.vehicle.airframe, s.vehicle.arm_length, s.vehicle.rotor);
+      AnimationVehicle drawn;
+      for (int i = 0; i < 4; ++i) {
+        drawn.hub_x.push_back(g.x[i]);
+        drawn.hub_y.push_back(g.y[i]);
+      }
+      drawn.title = vehicle_title(v) + ", the circle from hover at its start, every controller";
+      std::vector<std::string> csvs;
+      for (const std::string& c : spec.controllers) csvs.push_back(dir + "/circle_" + v + "_" + c + ".csv");
+      render_comparison_animation(csvs, spec.controllers, dir + "/circle_" + v + ".gif", spec.animate_speed, drawn);
+      figures.push_back(dir + "/circle_" + v + ".gif");
+    }
   }
   return figures;
 }

@@ -22,6 +22,7 @@ struct CompareSpec {
   std::uint64_t seed = 1;
   double control_rate = 500;  // Hz
   unsigned threads = 0;       // 0: every core
+  double animate_speed = 0;   // > 0: the circle of every controller as one GIF per vehicle, at this speed
 };
 
 /// The controllers and the scenarios compare knows, in the default order.
@@ -65,7 +66,8 @@ std::string compare_flights_csv(const std::vector<CompareGroup>& groups);
 std::string compare_markdown(const CompareSpec& spec, const std::vector<CompareGroup>& groups);
 
 /// Writes the tables and the figures into `dir` (created if needed): per vehicle, the median RMS
-/// error of each scenario as grouped bars, and the circle flown by every controller overlaid.
+/// error of each scenario as grouped bars, the circle flown by every controller overlaid, and
+/// with `animate_speed` the same flights as one animated GIF.
 /// Returns the figures' paths; throws OutputError.
 std::vector<std::string> write_compare_report(const CompareSpec& spec, const std::vector<CompareGroup>& groups,
                                               const std::string& dir);

@@ -75,15 +75,18 @@ struct Scene {
   double disc_radius;      // of each rotor as drawn (m): 0.45 of the longest arm drawn
 };
 
-// A cube around the path and the reference, and a scale that draws the arms 8 % of its side.
-Scene scene_of(const std::vector<FlightRow>& rows, const AnimationVehicle& v) {
+// A cube around the paths and the reference, and a scale that draws the arms 8 % of its side.
+Scene scene_of(const std::vector<std::vector<FlightRow>>& flights, const AnimationVehicle& v) {
+  const std::vector<FlightRow>& rows = flights.front();
   Scene s{};
   for (int a = 0; a < 3; ++a) {
     s.low[a] = s.high[a] = rows[0].value[1 + a];
-    for (const FlightRow& r : rows) {
-      for (double p : {r.value[1 + a], r.value[7 + a]}) {
-        s.low[a] = std::min(s.low[a], p);
-        s.high[a] = std::max(s.high[a], p);
+    for (const std::vector<FlightRow>& flight : flights) {
+      for (const FlightRow& r : flight) {
+        for (double p : {r.value[1 + a], r.value[7 + a]}) {
+          s.low[a] = std::min(s.low[a], p);
+          s.high[a] = std::max(s.high[a], p);
+        }
       }
     }
   }
@@ -112,17 +115,21 @@ void body_to_world(const FlightRow& row, double bx, double by, double out[3]) {
   out[2] = row.value[3] - sth * bx + cth * sph * by;
 }
 
-// One frame's vehicle: an arm to each hub, a disc at each (front rotors red, rear blue), as
-// gnuplot blocks "x y z colour"; the frame ends with two blank lines (gnuplot's index).
-void write_vehicle(std::FILE* f, const FlightRow& row, const AnimationVehicle& v, const Scene& scene) {
+// One frame's vehicle: an arm to each hub, a disc at each (front rotors red, rear blue; or all
+// in `colour` when it is not negative), as gnuplot blocks "x y z colour"; with `end_frame` the
+// frame ends with two blank lines (gnuplot's index).
+void write_vehicle(std::FILE* f, const FlightRow& row, const AnimationVehicle& v, const Scene& scene,
+                   long colour_of_all = -1, bool end_frame = true) {
   double centre[3], p[3];
   body_to_world(row, 0, 0, centre);
   const double radius = scene.disc_radius;
   for (std::size_t i = 0; i < v.hub_x.size(); ++i) {
     const double hx = scene.scale * v.hub_x[i], hy = scene.scale * v.hub_y[i];
     body_to_world(row, hx, hy, p);
-    std::fprintf(f, "%.6g %.6g %.6g 0\n%.6g %.6g %.6g 0\n\n", centre[0], centre[1], centre[2], p[0], p[1], p[2]);
-    const long colour = v.hub_x[i] > 0 ? 0xd62728 : 0x1f77b4;
+    const long arm_colour = colour_of_all >= 0 ? colour_of_all : 0;
+    std::fprintf(f, "%.6g %.6g %.6g %ld\n%.6g %.6g %.6g %ld\n\n", centre[0], centre[1], centre[2], arm_colour, p[0],
+                 p[1], p[2], arm_colour);
+    const long colour = colour_of_all >= 0 ? colour_of_all : v.hub_x[i] > 0 ? 0xd62728 : 0x1f77b4;
     for (int k = 0; k <= 16; ++k) {
       const double a = 2 * 3.14159265358979323846 * k / 16;
       body_to_world(row, hx + radius * std::cos(a), hy + radius * std::sin(a), p);
@@ -130,7 +137,7 @@ void write_vehicle(std::FILE* f, const FlightRow& row, const AnimationVehicle& v
     }
     std::fprintf(f, "\n");
   }
-  std::fprintf(f, "\n");
+  if (end_frame) std::fprintf(f, "\n");
 }
 
 struct Temporaries {
@@ -163,7 +170,7 @@ long long render_animation(const std::string& csv, const std::string& gif, doubl
   const std::vector<FlightRow> rows = read_flight(csv);
   const double t0 = rows.front().value[0];
   const long long frames = animation_frame_count(rows.back().value[0] - t0, speed);
-  const Scene scene = scene_of(rows, vehicle);
+  const Scene scene = scene_of({rows}, vehicle);
   Temporaries temporaries;
   const std::string vehicle_path = gif + ".vehicle.partial", path_path = gif + ".path.partial";
   const std::string scene_path = gif + ".scene.partial", partial = gif + ".partial";
@@ -190,6 +197,63 @@ long long render_animation(const std::string& csv, const std::string& gif, doubl
                                  {"vehicle", vehicle_path},
                                  {"path", path_path},
                                  {"label", vehicle.title}});
+  if (std::rename(partial.c_str(), gif.c_str()) != 0) {
+    throw OutputError("--animate: cannot write " + gif + ": " + std::strerror(errno));
+  }
+  return frames;
+}
+
+long long render_comparison_animation(const std::vector<std::string>& csvs, const std::vector<std::string>& names,
+                                      const std::string& gif, double speed, const AnimationVehicle& vehicle) {
+  // one colour per flight, as data/plots/compare_*.gp's line types
+  static const long kColours[] = {0x1f77b4, 0x2ca02c, 0xff7f0e, 0x9467bd, 0x8c564b, 0xe377c2};
+  if (csvs.empty() || csvs.size() != names.size() || csvs.size() > sizeof kColours / sizeof kColours[0])
+    throw OutputError("--animate: between 1 and 6 flights, each with a name");
+  std::vector<std::vector<FlightRow>> flights;
+  for (const std::string& csv : csvs) flights.push_back(read_flight(csv));
+  const std::vector<FlightRow>& first = flights.front();
+  const double t0 = first.front().value[0];
+  const long long frames = animation_frame_count(first.back().value[0] - t0, speed);
+  const Scene scene = scene_of(flights, vehicle);
+  Temporaries temporaries;
+  const std::string vehicle_path = gif + ".vehicle.partial", path_path = gif + ".path.partial";
+  const std::string scene_path = gif + ".scene.partial", partial = gif + ".partial";
+  std::FILE* drawn = open_temporary(vehicle_path, temporaries);
+  std::FILE* path = open_temporary(path_path, temporaries);
+  std::FILE* settings = open_temporary(scene_path, temporaries);
+  std::string name_list;
+  for (const std::string& n : names) name_list += (name_list.empty() ? "" : " ") + n;
+  std::fprintf(settings, "n_frames = %lld\nn_flights = %zu\nscale = %.3g\nnames = \"%s\"\narray frame_time[%lld]\n",
+               frames, flights.size(), scene.scale, name_list.c_str(), frames);
+  // path: index 0 the first flight's reference, index f its flight f (frame k on line k)
+  for (std::size_t f = 0; f <= flights.size(); ++f) {
+    const std::vector<FlightRow>& rows = flights[f == 0 ? 0 : f - 1];
+    for (long long k = 0; k < frames; ++k) {
+      const FlightRow& row = rows[row_at(rows, t0 + double(k) * speed / kAnimationFramesPerSecond)];
+      const int at = f == 0 ? 7 : 1;
+      std::fprintf(path, "%.9g %.9g %.9g %.9g\n", row.value[0], row.value[at], row.value[at + 1], row.value[at + 2]);
+    }
+    std::fprintf(path, "\n\n");
+  }
+  for (long long k = 0; k < frames; ++k) {
+    const double t = t0 + double(k) * speed / kAnimationFramesPerSecond;
+    for (std::size_t f = 0; f < flights.size(); ++f) {
+      write_vehicle(drawn, flights[f][row_at(flights[f], t)], vehicle, scene, kColours[f], f + 1 == flights.size());
+    }
+    std::fprintf(settings, "frame_time[%lld] = %.9g\n", k + 1, first[row_at(first, t)].value[0]);
+  }
+  const char axis[] = {'x', 'y', 'z'};
+  for (int a = 0; a < 3; ++a) std::fprintf(settings, "set %crange [%.6g:%.6g]\n", axis[a], scene.low[a], scene.high[a]);
+  close_temporary(drawn, vehicle_path);
+  close_temporary(path, path_path);
+  close_temporary(settings, scene_path);
+  temporaries.paths.push_back(partial);
+  std::remove(partial.c_str());
+  run_plot_script("compare_animate.gp", {{"gif", partial},
+                                         {"scene", scene_path},
+                                         {"vehicle", vehicle_path},
+                                         {"path", path_path},
+                                         {"label", vehicle.title}});
   if (std::rename(partial.c_str(), gif.c_str()) != 0) {
     throw OutputError("--animate: cannot write " + gif + ": " + std::strerror(errno));
   }

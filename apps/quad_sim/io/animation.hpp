@@ -29,4 +29,10 @@ long long animation_frame_count(double duration_s, double speed);
 long long render_animation(const std::string& csv, const std::string& gif, double speed,
                            const AnimationVehicle& vehicle);
 
+/// Several flights of one reference in one GIF (quad_sim compare --animate): each vehicle with
+/// its trail in its own colour (`names` label them, in order), the first flight's reference, the
+/// frames of the first flight's duration. Written as render_animation writes one flight.
+long long render_comparison_animation(const std::vector<std::string>& csvs, const std::vector<std::string>& names,
+                                      const std::string& gif, double speed, const AnimationVehicle& vehicle);
+
 }  // namespace quadsmc::sim
