@@ -159,6 +159,44 @@ void close_temporary(std::FILE* f, const std::string& path) {
   if (std::fclose(f) != 0 || failed) throw OutputError("--animate: cannot write " + path + ": " + std::strerror(errno));
 }
 
+// An animation's three frame files beside its GIF: gnuplot's settings, the drawn vehicles, the paths.
+struct FrameFiles {
+  std::string scene_path, vehicle_path, path_path, partial;
+  std::FILE *settings, *drawn, *path;
+  FrameFiles(const std::string& gif, Temporaries& t)
+      : scene_path(gif + ".scene.partial"),
+        vehicle_path(gif + ".vehicle.partial"),
+        path_path(gif + ".path.partial"),
+        partial(gif + ".partial"),
+        settings(nullptr),
+        drawn(open_temporary(vehicle_path, t)),
+        path(open_temporary(path_path, t)) {
+    settings = open_temporary(scene_path, t);
+  }
+};
+
+// The scene's ranges into the settings, the frame files closed, then gnuplot draws `script` into
+// GIF.partial, renamed to `gif` once complete.
+void draw_frames(FrameFiles& files, const Scene& scene, Temporaries& temporaries, const std::string& script,
+                 const std::string& gif, const std::string& label) {
+  const char axis[] = {'x', 'y', 'z'};
+  for (int a = 0; a < 3; ++a)
+    std::fprintf(files.settings, "set %crange [%.6g:%.6g]\n", axis[a], scene.low[a], scene.high[a]);
+  close_temporary(files.drawn, files.vehicle_path);
+  close_temporary(files.path, files.path_path);
+  close_temporary(files.settings, files.scene_path);
+  temporaries.paths.push_back(files.partial);
+  std::remove(files.partial.c_str());  // gnuplot's own temporary of an earlier, killed run
+  run_plot_script(script, {{"gif", files.partial},
+                           {"scene", files.scene_path},
+                           {"vehicle", files.vehicle_path},
+                           {"path", files.path_path},
+                           {"label", label}});
+  if (std::rename(files.partial.c_str(), gif.c_str()) != 0) {
+    throw OutputError("--animate: cannot write " + gif + ": " + std::strerror(errno));
+  }
+}
+
 }  // namespace
 
 long long animation_frame_count(double duration_s, double speed) {
@@ -172,11 +210,8 @@ long long render_animation(const std::string& csv, const std::string& gif, doubl
   const long long frames = animation_frame_count(rows.back().value[0] - t0, speed);
   const Scene scene = scene_of({rows}, vehicle);
   Temporaries temporaries;
-  const std::string vehicle_path = gif + ".vehicle.partial", path_path = gif + ".path.partial";
-  const std::string scene_path = gif + ".scene.partial", partial = gif + ".partial";
-  std::FILE* drawn = open_temporary(vehicle_path, temporaries);
-  std::FILE* path = open_temporary(path_path, temporaries);
-  std::FILE* settings = open_temporary(scene_path, temporaries);
+  FrameFiles files(gif, temporaries);
+  std::FILE *const drawn = files.drawn, *const path = files.path, *const settings = files.settings;
   std::fprintf(settings, "n_frames = %lld\nscale = %.3g\narray frame_time[%lld]\n", frames, scene.scale, frames);
   for (long long k = 0; k < frames; ++k) {
     const FlightRow& row = rows[row_at(rows, t0 + double(k) * speed / kAnimationFramesPerSecond)];
@@ -185,21 +220,7 @@ long long render_animation(const std::string& csv, const std::string& gif, doubl
                  row.value[7], row.value[8], row.value[9]);
     std::fprintf(settings, "frame_time[%lld] = %.9g\n", k + 1, row.value[0]);  // the row drawn, gnuplot counts from 1
   }
-  const char axis[] = {'x', 'y', 'z'};
-  for (int a = 0; a < 3; ++a) std::fprintf(settings, "set %crange [%.6g:%.6g]\n", axis[a], scene.low[a], scene.high[a]);
-  close_temporary(drawn, vehicle_path);
-  close_temporary(path, path_path);
-  close_temporary(settings, scene_path);
-  temporaries.paths.push_back(partial);
-  std::remove(partial.c_str());  // gnuplot's own temporary of an earlier, killed run
-  run_plot_script("animate.gp", {{"gif", partial},
-                                 {"scene", scene_path},
-                                 {"vehicle", vehicle_path},
-                                 {"path", path_path},
-                                 {"label", vehicle.title}});
-  if (std::rename(partial.c_str(), gif.c_str()) != 0) {
-    throw OutputError("--animate: cannot write " + gif + ": " + std::strerror(errno));
-  }
+  draw_frames(files, scene, temporaries, "animate.gp", gif, vehicle.title);
   return frames;
 }
 
@@ -216,11 +237,8 @@ long long render_comparison_animation(const std::vector<std::string>& csvs, cons
   const long long frames = animation_frame_count(first.back().value[0] - t0, speed);
   const Scene scene = scene_of(flights, vehicle);
   Temporaries temporaries;
-  const std::string vehicle_path = gif + ".vehicle.partial", path_path = gif + ".path.partial";
-  const std::string scene_path = gif + ".scene.partial", partial = gif + ".partial";
-  std::FILE* drawn = open_temporary(vehicle_path, temporaries);
-  std::FILE* path = open_temporary(path_path, temporaries);
-  std::FILE* settings = open_temporary(scene_path, temporaries);
+  FrameFiles files(gif, temporaries);
+  std::FILE *const drawn = files.drawn, *const path = files.path, *const settings = files.settings;
   std::string name_list;
   for (const std::string& n : names) name_list += (name_list.empty() ? "" : " ") + n;
   std::fprintf(settings, "n_frames = %lld\nn_flights = %zu\nscale = %.3g\nnames = \"%s\"\narray frame_time[%lld]\n",
@@ -242,21 +260,7 @@ long long render_comparison_animation(const std::vector<std::string>& csvs, cons
     }
     std::fprintf(settings, "frame_time[%lld] = %.9g\n", k + 1, first[row_at(first, t)].value[0]);
   }
-  const char axis[] = {'x', 'y', 'z'};
-  for (int a = 0; a < 3; ++a) std::fprintf(settings, "set %crange [%.6g:%.6g]\n", axis[a], scene.low[a], scene.high[a]);
-  close_temporary(drawn, vehicle_path);
-  close_temporary(path, path_path);
-  close_temporary(settings, scene_path);
-  temporaries.paths.push_back(partial);
-  std::remove(partial.c_str());
-  run_plot_script("compare_animate.gp", {{"gif", partial},
-                                         {"scene", scene_path},
-                                         {"vehicle", vehicle_path},
-                                         {"path", path_path},
-                                         {"label", vehicle.title}});
-  if (std::rename(partial.c_str(), gif.c_str()) != 0) {
-    throw OutputError("--animate: cannot write " + gif + ": " + std::strerror(errno));
-  }
+  draw_frames(files, scene, temporaries, "compare_animate.gp", gif, vehicle.title);
   return frames;
 }
 
