@@ -425,12 +425,7 @@ void most_influential(const MergedCampaign& m, MergeReport& r) {
   }
 }
 
-void write_file(const std::string& path, const std::string& text) {
-  OutputFile f;
-  f.open(path, "--report");
-  f.write(text);
-  f.commit(f.target());
-}
+void write_file(const std::string& path, const std::string& text) { write_whole_file(path, text, "--report"); }
 
 // The CDF of the RMS error over the flown flights (a lost one keeps the curve below 1); its
 // figure needs an error above 0 for the logarithmic axis. Returns whether it was drawn.

@@ -34,18 +34,6 @@ RunFigureLabels figure_labels(const Scenario& o) {
   return labels;
 }
 
-// The vehicle's hubs as the plant flies them, and the figures' title.
-AnimationVehicle animation_vehicle(const Scenario& o) {
-  const auto g = RotorGeometry<double>::from(o.vehicle.airframe, o.vehicle.arm_length, o.vehicle.rotor);
-  AnimationVehicle v;
-  for (int i = 0; i < 4; ++i) {
-    v.hub_x.push_back(g.x[i]);
-    v.hub_y.push_back(g.y[i]);
-  }
-  v.title = figure_labels(o).title;
-  return v;
-}
-
 // "dir/name.csv" -> "dir/name.FAILED.csv"; other names get ".FAILED" appended.
 std::string failed_name(const std::string& path) {
   const std::string ext = ".csv";
@@ -91,8 +79,9 @@ int write_flight(const SimOptions& options, const std::string& command_line, con
     }
   }
   if (!options.run.animate_gif.empty()) {
-    const long long frames = render_animation(output.target(), options.run.animate_gif, options.run.animate_speed,
-                                              animation_vehicle(options.scenario));
+    const long long frames =
+        render_animation(output.target(), options.run.animate_gif, options.run.animate_speed,
+                         animation_vehicle(options.scenario.vehicle, figure_labels(options.scenario).title));
     std::fprintf(stderr, "  animated %s (%lld frames)\n", options.run.animate_gif.c_str(), frames);
   }
   return kExitDone;

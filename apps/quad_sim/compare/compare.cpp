@@ -203,12 +203,7 @@ std::string vehicle_title(const std::string& vehicle) {
   return vehicle == "crazyflie" ? "Crazyflie 2.x (27 g)" : vehicle == "hummingbird" ? "Hummingbird (0.68 kg)" : vehicle;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  OutputFile f;
-  f.open(path, "--report");
-  f.write(text);
-  f.commit(f.target());
-}
+void write_text(const std::string& path, const std::string& text) { write_whole_file(path, text, "--report"); }
 
 }  // namespace
 
@@ -470,13 +465,8 @@ std::vector<std::string> write_compare_report(const CompareSpec& spec, const std
     figures.push_back(dir + "/circle_" + v + ".png");
     if (spec.animate_speed > 0) {
       const Scenario s = compare_scenario(spec, v, spec.controllers.front(), "circle", 0);
-      const auto g = RotorGeometry<double>::from(s.vehicle.airframe, s.vehicle.arm_length, s.vehicle.rotor);
-      AnimationVehicle drawn;
-      for (int i = 0; i < 4; ++i) {
-        drawn.hub_x.push_back(g.x[i]);
-        drawn.hub_y.push_back(g.y[i]);
-      }
-      drawn.title = vehicle_title(v) + ", the circle from hover at its start, every controller";
+      const AnimationVehicle drawn =
+          animation_vehicle(s.vehicle, vehicle_title(v) + ", the circle from hover at its start, every controller");
       std::vector<std::string> csvs;
       for (const std::string& c : spec.controllers) csvs.push_back(dir + "/circle_" + v + "_" + c + ".csv");
       render_comparison_animation(csvs, spec.controllers, dir + "/circle_" + v + ".gif", spec.animate_speed, drawn);

@@ -199,6 +199,17 @@ void draw_frames(FrameFiles& files, const Scene& scene, Temporaries& temporaries
 
 }  // namespace
 
+AnimationVehicle animation_vehicle(const VehicleParams<double>& vehicle, const std::string& title) {
+  const auto g = RotorGeometry<double>::from(vehicle.airframe, vehicle.arm_length, vehicle.rotor);
+  AnimationVehicle v;
+  for (int i = 0; i < 4; ++i) {
+    v.hub_x.push_back(g.x[i]);
+    v.hub_y.push_back(g.y[i]);
+  }
+  v.title = title;
+  return v;
+}
+
 long long animation_frame_count(double duration_s, double speed) {
   return static_cast<long long>(std::floor(duration_s * kAnimationFramesPerSecond / speed + 1e-9)) + 1;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/errors.hpp"
+#include "quadsmc/model/vehicle.hpp"
 
 namespace quadsmc::sim {
 
@@ -17,6 +18,9 @@ struct AnimationVehicle {
   std::vector<double> hub_x, hub_y;
   std::string title;  ///< e.g. "Crazyflie 2.x, circle, rigid body, 500 Hz"
 };
+
+/// What the animation draws of `vehicle`: its hubs as the plant flies them, titled `title`.
+AnimationVehicle animation_vehicle(const VehicleParams<double>& vehicle, const std::string& title);
 
 /// The frames of a flight of `duration_s` played `speed` times faster than real time: one at
 /// t0 and one every speed / 25 s of flight after it.

@@ -320,4 +320,11 @@ bool rewrite_cut_header(std::FILE* file, const std::string& path, const std::str
   return true;
 }
 
+void write_whole_file(const std::string& path, const std::string& text, const std::string& option) {
+  OutputFile f;
+  f.open(path, option);
+  f.write(text);
+  f.commit(f.target());
+}
+
 }  // namespace quadsmc::sim

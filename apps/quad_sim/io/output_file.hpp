@@ -82,4 +82,8 @@ void forget_on_signal();
 /// A child process (gnuplot) the signals end with quad_sim (SIGTERM); 0: none.
 void end_child_on_signal(long pid);
 
+/// Writes `text` as the whole of `path` by OutputFile's rules (a report's tables); `option`
+/// names it in messages. Throws UsageError or OutputError.
+void write_whole_file(const std::string& path, const std::string& text, const std::string& option);
+
 }  // namespace quadsmc::sim
